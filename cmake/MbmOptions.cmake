@@ -1,0 +1,11 @@
+# One warnings list for every mbm target: mbm_target_options(target).
+function(mbm_target_options target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wno-unused-parameter)
+  if(MBM_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+  if(MBM_SANITIZE)
+    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer)
+    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+  endif()
+endfunction()

@@ -1,0 +1,31 @@
+# Engine component libraries. Dependencies point down: core <- model <- scene <- collision.
+# Each component's sources live in engine/<component>/; public headers in engine/include/mbm/.
+
+function(mbm_component name)
+  cmake_parse_arguments(ARG "" "" "DEPS;PRIVATE_DEPS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
+  if(NOT sources)
+    message(FATAL_ERROR "engine/${name}/ has no sources")
+  endif()
+  add_library(mbm_${name} STATIC ${sources})
+  add_library(mbm::${name} ALIAS mbm_${name})
+  target_include_directories(mbm_${name} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:include>
+    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/${name})
+  target_link_libraries(mbm_${name} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+  mbm_target_options(mbm_${name})
+endfunction()
+
+mbm_component(core DEPS Eigen3::Eigen yaml-cpp PRIVATE_DEPS assimp::assimp)
+target_compile_definitions(mbm_core PRIVATE MBM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+mbm_component(model DEPS mbm_core PRIVATE_DEPS urdfdom::urdfdom_model tinyxml2::tinyxml2)
+
+mbm_component(scene DEPS mbm_model)
+
+mbm_component(fit DEPS mbm_core)
+
+mbm_component(collision DEPS mbm_scene)
+target_include_directories(mbm_collision SYSTEM PUBLIC ${BULLET_INCLUDE_DIRS})
+target_link_libraries(mbm_collision PUBLIC ${BULLET_LIBRARIES})

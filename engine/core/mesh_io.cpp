@@ -1,0 +1,85 @@
+#include <mbm/error.h>
+#include <mbm/geometry.h>
+
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <map>
+#include <mutex>
+
+namespace mbm {
+
+std::string to_string(Shape::Type type) {
+  switch (type) {
+    case Shape::Type::Box: return "box";
+    case Shape::Type::Sphere: return "sphere";
+    case Shape::Type::Cylinder: return "cylinder";
+    case Shape::Type::Cone: return "cone";
+    case Shape::Type::Mesh: return "mesh";
+    case Shape::Type::Plane: return "plane";
+  }
+  return "unknown";
+}
+
+namespace {
+
+void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent, Mesh& out) {
+  const aiMatrix4x4 T = parent * node->mTransformation;
+  for (unsigned m = 0; m < node->mNumMeshes; ++m) {
+    const aiMesh* mesh = scene->mMeshes[node->mMeshes[m]];
+    const auto base = static_cast<std::uint32_t>(out.vertices.size());
+    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+      const aiVector3D p = T * mesh->mVertices[v];
+      out.vertices.emplace_back(p.x, p.y, p.z);
+    }
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices != 3) continue;  // points and lines carry no volume
+      out.triangles.push_back(
+          {base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]});
+    }
+  }
+  for (unsigned c = 0; c < node->mNumChildren; ++c) collect(scene, node->mChildren[c], T, out);
+}
+
+}  // namespace
+
+std::shared_ptr<const Mesh> loadMeshFile(const std::filesystem::path& file, const Vec3& scale) {
+  static std::mutex mutex;
+  static std::map<std::tuple<std::string, double, double, double>, std::shared_ptr<const Mesh>>
+      cache;
+  const auto key = std::make_tuple(file.string(), scale.x(), scale.y(), scale.z());
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (auto it = cache.find(key); it != cache.end()) return it->second;
+  }
+  Assimp::Importer importer;
+  // Keep the file's own vertex order; only triangulate and merge duplicates.
+  const aiScene* scene = importer.ReadFile(
+      file.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                         aiProcess_SortByPType);
+  if (!scene || !scene->mRootNode)
+    throw InputError(file.string(), "", std::string("cannot load mesh: ") +
+                                            importer.GetErrorString());
+  auto mesh = std::make_shared<Mesh>();
+  aiMatrix4x4 root;  // identity; Collada unit and up-axis live in the root node's transform
+  collect(scene, scene->mRootNode, root, *mesh);
+  if (mesh->triangles.empty())
+    throw InputError(file.string(), "", "mesh has no triangles");
+  for (auto& v : mesh->vertices) v = v.cwiseProduct(scale);
+  std::lock_guard<std::mutex> lock(mutex);
+  return cache.emplace(key, std::move(mesh)).first->second;
+}
+
+std::pair<Vec3, Vec3> meshBounds(const Mesh& mesh) {
+  if (mesh.vertices.empty()) return {Vec3::Zero(), Vec3::Zero()};
+  Vec3 lo = mesh.vertices.front(), hi = lo;
+  for (const auto& v : mesh.vertices) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  return {lo, hi};
+}
+
+}  // namespace mbm

@@ -1,0 +1,151 @@
+#include <mbm/error.h>
+#include <mbm/log.h>
+#include <mbm/paths.h>
+#include <mbm/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace mbm {
+
+namespace {
+std::string shorten(const std::string& s) {
+  return s.size() > 40 ? s.substr(0, 37) + "..." : s;
+}
+
+std::string childField(const std::string& parent, const std::string& key) {
+  return parent.empty() ? key : parent + "." + key;
+}
+}  // namespace
+
+Yaml Yaml::loadString(const std::string& text, const std::string& name) {
+  try {
+    return Yaml(YAML::Load(text), name, "");
+  } catch (const YAML::Exception& e) {
+    std::ostringstream ss;
+    ss << name << ":" << e.mark.line + 1 << ":" << e.mark.column + 1 << ": malformed YAML: "
+       << e.msg;
+    throw InputError(ss.str());
+  }
+}
+
+Yaml Yaml::loadFile(const std::filesystem::path& file) {
+  return loadString(readTextFile(file), file.string());
+}
+
+std::string Yaml::describe() const {
+  if (!node_.IsDefined() || node_.IsNull()) return "nothing";
+  if (node_.IsMap()) return "a map";
+  if (node_.IsSequence()) return "a list of " + std::to_string(node_.size());
+  return "'" + shorten(node_.Scalar()) + "'";
+}
+
+void Yaml::fail(const std::string& message) const { throw InputError(file_, field_, message); }
+
+void Yaml::failExpected(const std::string& expected) const {
+  fail("expected " + expected + ", got " + describe());
+}
+
+Yaml Yaml::operator[](const std::string& key) const {
+  const std::string f = childField(field_, key);
+  if (!defined()) return Yaml(YAML::Node(YAML::NodeType::Undefined), file_, f);
+  if (!node_.IsMap()) failExpected("a map with key '" + key + "'");
+  return Yaml(node_[key], file_, f);
+}
+
+Yaml Yaml::operator[](std::size_t i) const {
+  if (!node_.IsSequence()) failExpected("a list");
+  if (i >= node_.size())
+    fail("expected at least " + std::to_string(i + 1) + " elements, got " +
+         std::to_string(node_.size()));
+  return Yaml(node_[i], file_, field_ + "[" + std::to_string(i) + "]");
+}
+
+Yaml Yaml::required(const std::string& key, const std::string& expected) const {
+  Yaml c = (*this)[key];
+  if (!c.node_.IsDefined()) c.fail("missing (expected " + expected + ")");
+  return c;
+}
+
+bool Yaml::has(const std::string& key) const {
+  return node_.IsMap() && node_[key].IsDefined();
+}
+
+std::size_t Yaml::size() const {
+  if (!defined()) return 0;
+  if (!node_.IsSequence()) failExpected("a list");
+  return node_.size();
+}
+
+std::vector<std::string> Yaml::keys() const {
+  std::vector<std::string> out;
+  if (!defined()) return out;
+  if (!node_.IsMap()) failExpected("a map");
+  for (const auto& kv : node_) out.push_back(kv.first.Scalar());
+  return out;
+}
+
+double Yaml::asDouble() const {
+  if (!node_.IsScalar()) failExpected("a number");
+  const std::string& s = node_.Scalar();
+  // yaml-cpp accepts .inf/.nan; also accept plain numbers. Reject trailing garbage.
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(s, &used);
+    if (used == s.size()) return v;
+  } catch (const std::exception&) {
+  }
+  double v;
+  if (YAML::convert<double>::decode(node_, v)) return v;
+  failExpected("a number");
+}
+
+int Yaml::asInt() const {
+  const double v = asDouble();
+  if (std::floor(v) != v || std::abs(v) > 2e9) failExpected("an integer");
+  return static_cast<int>(v);
+}
+
+bool Yaml::asBool() const {
+  bool b;
+  if (node_.IsScalar() && YAML::convert<bool>::decode(node_, b)) return b;
+  if (node_.IsScalar() && (node_.Scalar() == "0" || node_.Scalar() == "1"))
+    return node_.Scalar() == "1";
+  failExpected("true or false");
+}
+
+std::string Yaml::asString() const {
+  if (!node_.IsScalar()) failExpected("a string");
+  return node_.Scalar();
+}
+
+std::vector<double> Yaml::asDoubles(int n) const {
+  if (!node_.IsSequence()) failExpected(n >= 0 ? "a list of " + std::to_string(n) + " numbers"
+                                               : "a list of numbers");
+  if (n >= 0 && static_cast<int>(node_.size()) != n)
+    fail("expected " + std::to_string(n) + " numbers, got " + std::to_string(node_.size()));
+  std::vector<double> out;
+  out.reserve(node_.size());
+  for (std::size_t i = 0; i < node_.size(); ++i) out.push_back((*this)[i].asDouble());
+  return out;
+}
+
+std::vector<std::string> Yaml::asStrings() const {
+  if (!node_.IsSequence()) failExpected("a list of strings");
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < node_.size(); ++i) out.push_back((*this)[i].asString());
+  return out;
+}
+
+void Yaml::warnUnknownKeys(std::initializer_list<const char*> known) const {
+  if (!node_.IsMap()) return;
+  for (const auto& kv : node_) {
+    const std::string& k = kv.first.Scalar();
+    if (std::none_of(known.begin(), known.end(), [&](const char* s) { return k == s; }))
+      warnOnce(file_ + "#" + childField(field_, k),
+               file_ + ": " + childField(field_, k) + ": unknown key, ignored");
+  }
+}
+
+}  // namespace mbm

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages mbm builds and tests with. Idempotent: quiet and
+# quick when everything is already there. Run as root (or with sudo available).
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config git
+  libbullet-dev libbullet-extras-dev libompl-dev liboctomap-dev liburdfdom-dev
+  libassimp-dev libyaml-cpp-dev libeigen3-dev libtinyxml2-dev libsqlite3-dev
+  libcli11-dev libfcl-dev libgtest-dev libgmock-dev libbenchmark-dev
+  libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
+  sqlite3 ompl-demos
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+sudo=""
+[ "$(id -u)" -ne 0 ] && sudo="sudo"
+echo "install-deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -qq
+$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

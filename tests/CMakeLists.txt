@@ -1,0 +1,30 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test program per folder of tests/unit (and one for tests/integration); each links
+# only the engine components it uses.
+function(mbm_test name dir)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${name} ${sources})
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gmock GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    MBM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    MBM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    MBM_CLI_PATH="$<TARGET_FILE:mbm>")
+  mbm_target_options(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+mbm_test(test_core unit/core mbm_core)
+mbm_test(test_model unit/model mbm_model)
+mbm_test(test_scene unit/scene mbm_scene)
+mbm_test(test_collision unit/collision mbm_collision)
+mbm_test(test_assets unit/assets mbm_model)
+mbm_test(test_integration integration mbm_collision)
+if(TARGET test_integration)
+  add_dependencies(test_integration mbm)
+endif()

@@ -1,0 +1,60 @@
+// Helpers shared by the tests: where test data and ../shared live, and error matchers.
+#pragma once
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <mbm/error.h>
+#include <mbm/paths.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+namespace mbm::test {
+
+/// tests/data in the source tree.
+inline std::filesystem::path dataDir() { return MBM_TEST_DATA_DIR; }
+
+/// The project's source root.
+inline std::filesystem::path sourceDir() { return MBM_SOURCE_DIR; }
+
+/// ../shared beside the project (the real robots and the original's problems), or $MBM_SHARED.
+inline std::filesystem::path sharedDir() {
+  if (const char* env = std::getenv("MBM_SHARED"); env && *env) return env;
+  return sourceDir().parent_path() / "shared";
+}
+
+/// True when ../shared is present; tests that need it call MBM_REQUIRE_SHARED() first.
+inline bool haveShared() { return std::filesystem::exists(sharedDir() / "packages"); }
+
+/// A resolver that finds package:// URIs in ../shared/packages.
+inline ResourceResolver sharedResolver() {
+  ResourceResolver r;
+  r.addSearchPath(sharedDir() / "packages");
+  return r;
+}
+
+/// Path of the built mbm executable.
+inline std::filesystem::path cliPath() { return MBM_CLI_PATH; }
+
+}  // namespace mbm::test
+
+#define MBM_REQUIRE_SHARED()                                                          \
+  do {                                                                                \
+    if (!::mbm::test::haveShared())                                                   \
+      GTEST_SKIP() << "../shared is absent (" << ::mbm::test::sharedDir() << ")";  \
+  } while (0)
+
+/// Expects `statement` to throw mbm::InputError whose message contains every substring given.
+#define EXPECT_INPUT_ERROR(statement, ...)                                              \
+  do {                                                                                  \
+    try {                                                                               \
+      statement;                                                                        \
+      ADD_FAILURE() << "expected mbm::InputError from " #statement;                    \
+    } catch (const ::mbm::InputError& e) {                                              \
+      for (const char* part : {__VA_ARGS__})                                            \
+        EXPECT_THAT(std::string(e.what()), ::testing::HasSubstr(part));                 \
+      EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << "one line";     \
+    }                                                                                   \
+  } while (0)
