@@ -1,6 +1,10 @@
 # One warnings list for every mbm target: mbm_target_options(target).
 function(mbm_target_options target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wno-unused-parameter)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # GCC 12 reports false -Wrestrict positives inside libstdc++ string code.
+    target_compile_options(${target} PRIVATE -Wno-restrict)
+  endif()
   if(MBM_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
