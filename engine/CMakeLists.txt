@@ -29,6 +29,5 @@ mbm_component(scene DEPS mbm_model)
 
 mbm_component(fit DEPS mbm_core)
 
-mbm_component(collision DEPS mbm_scene)
-target_include_directories(mbm_collision SYSTEM INTERFACE ${BULLET_INCLUDE_DIRS})
-target_link_libraries(mbm_collision INTERFACE ${BULLET_LIBRARIES})
+# Bullet in double precision (Debian ships float and float64 builds side by side).
+mbm_component(collision DEPS mbm_scene PRIVATE_DEPS PkgConfig::BULLET)

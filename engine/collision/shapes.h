@@ -1,0 +1,64 @@
+// Internal: Bullet shapes built from mbm shapes, and the narrow-phase pair tests.
+#pragma once
+
+#include <mbm/geometry.h>
+#include <mbm/math.h>
+
+#include <btBulletCollisionCommon.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace mbm::detail {
+
+/// One collision geometry: a convex Bullet shape, an exact triangle mesh, or a plane.
+struct Geom {
+  enum class Kind { Convex, Concave, Plane };
+  Kind kind = Kind::Convex;
+  std::unique_ptr<btCollisionShape> shape;
+  // Concave meshes: the data Bullet's mesh interface points into.
+  std::shared_ptr<const Mesh> mesh;
+  std::vector<int> indices;
+  std::vector<btScalar> vertices;
+  std::unique_ptr<btTriangleIndexVertexArray> mesh_interface;
+  // Plane: n . x + d = 0 in the geometry frame (unit n).
+  Vec3 plane_normal = Vec3::UnitZ();
+  double plane_d = 0.0;
+  /// Pose of the geometry in its body's frame (link frame, or world for world objects).
+  Pose local = Pose::Identity();
+  /// Bounds of the shape in its own frame: centre and half extents.
+  Vec3 aabb_center = Vec3::Zero();
+  Vec3 aabb_half = Vec3::Zero();
+  std::string description;  // "box", "hull(42)", "mesh(1200 triangles)", ...
+};
+
+/// Builds a Geom from a shape. Meshes are convex hulls when the mesh is convex (closed and
+/// its hull's volume within 1 % of its own), otherwise exact triangle meshes.
+std::unique_ptr<Geom> makeGeom(const Shape& shape, const Pose& local);
+/// A capsule of radius r whose segment of length `length` runs along the local z axis.
+std::unique_ptr<Geom> makeCapsule(double radius, double length, const Pose& local);
+
+btTransform toBt(const Pose& p);
+inline btVector3 toBt(const Vec3& v) { return btVector3(v.x(), v.y(), v.z()); }
+inline Vec3 fromBt(const btVector3& v) { return Vec3(v.x(), v.y(), v.z()); }
+
+/// Result of a pair test.
+struct PairResult {
+  bool hit = false;        // closer than the threshold
+  double distance = 0.0;   // signed distance when hit (negative = penetration)
+  Vec3 point = Vec3::Zero();  // world point on b
+};
+
+/// Tests two geometries at world transforms ta, tb. `threshold` (m): report a hit when the
+/// signed distance is below it. With `deepest` false the test stops at the first hit (for
+/// meshes); with true it returns the deepest one. Performs no heap allocation.
+PairResult testPair(const Geom& a, const btTransform& ta, const Geom& b, const btTransform& tb,
+                    double threshold, bool deepest);
+
+/// Signed distance between two geometries (m), searched up to `max_distance`; returns
+/// max_distance when farther.
+double pairDistance(const Geom& a, const btTransform& ta, const Geom& b, const btTransform& tb,
+                    double max_distance);
+
+}  // namespace mbm::detail

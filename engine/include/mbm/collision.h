@@ -1,0 +1,102 @@
+// Collision checking with Bullet's narrow phase.
+//
+//   auto world = CollisionWorld::create(model, scene);   // once per scene; immutable, shared
+//   CollisionContext ctx(world);                         // one per thread
+//   KinematicState state(model);  state.apply(request.start_state);
+//   bool ok = ctx.isValid(state);                        // forward kinematics + check
+//
+// Shapes are built once per world: primitives become Bullet primitives (a URDF cylinder with
+// a sphere of its radius on each end cap becomes one capsule), convex meshes become convex
+// hulls, and concave meshes (checked by comparing the hull's volume with the mesh's) stay
+// exact triangle meshes under a bounding-volume tree, so a hull never reports a collision the
+// real mesh does not have. Robot-robot pairs disabled in the SRDF or allowed by the scene's
+// allowed collision matrix are never tested.
+#pragma once
+
+#include <mbm/kinematics.h>
+#include <mbm/robot_model.h>
+#include <mbm/scene.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace mbm {
+
+struct CollisionOptions {
+  /// Extra clearance (m): two bodies closer than this count as colliding. 0 = touching.
+  double padding = 0.0;
+  bool check_self = true;   // robot vs robot (and attached objects)
+  bool check_world = true;  // robot vs world objects
+};
+
+/// A colliding pair: bodies are link names or object ids. depth > 0 is the penetration
+/// depth (m); with padding, depth >= 0 is how far inside the padding the pair is.
+struct Contact {
+  std::string body_a;
+  std::string body_b;
+  double depth = 0.0;
+  Vec3 point = Vec3::Zero();  // world frame, on body_b's surface
+};
+
+class CollisionWorldImpl;
+
+/// The robot's and the scene's collision shapes and the pairs to test. Immutable once
+/// created; share it between threads, each with its own CollisionContext.
+class CollisionWorld {
+ public:
+  /// Throws InputError when the scene names links the robot lacks (attached objects).
+  static std::shared_ptr<const CollisionWorld> create(RobotModelPtr model,
+                                                      const PlanningScene& scene,
+                                                      const CollisionOptions& options = {});
+  ~CollisionWorld();
+
+  const RobotModel& model() const;
+  const RobotModelPtr& modelPtr() const;
+  const CollisionOptions& options() const;
+  /// Number of robot-robot and robot-world geometry pairs that are tested per check.
+  std::size_t selfPairCount() const;
+  std::size_t worldPairCount() const;
+  /// How each robot link's meshes were turned into shapes, e.g. "panda_link1: hull(128)".
+  std::vector<std::string> describeShapes() const;
+
+  const CollisionWorldImpl& impl() const { return *impl_; }
+
+ private:
+  CollisionWorld() = default;
+  std::unique_ptr<CollisionWorldImpl> impl_;
+};
+
+using CollisionWorldPtr = std::shared_ptr<const CollisionWorld>;
+
+/// Per-thread checking state (scratch space for poses and bounds). Not thread-safe itself;
+/// make one per thread. Checks perform no heap allocation (contacts() appends to its vector).
+class CollisionContext {
+ public:
+  explicit CollisionContext(CollisionWorldPtr world);
+  ~CollisionContext();
+  CollisionContext(CollisionContext&&) noexcept;
+
+  /// Runs forward kinematics on `state`, then inCollision(). True when collision-free.
+  bool isValid(KinematicState& state);
+  /// True when the robot at `state` (forward kinematics already done) collides.
+  bool inCollision(const KinematicState& state);
+  /// Every colliding pair at `state` (forward kinematics already done), deepest contact per
+  /// pair of bodies. Returns the number of pairs found.
+  std::size_t contacts(const KinematicState& state, std::vector<Contact>& out);
+  /// Signed distance between the robot and the world (m; negative when penetrating), over all
+  /// world pairs; +infinity when there are none.
+  double worldDistance(const KinematicState& state);
+
+  /// Number of checks (inCollision/isValid/contacts calls) made with this context.
+  std::size_t checkCount() const { return checks_; }
+  const CollisionWorld& world() const { return *world_; }
+
+ private:
+  CollisionWorldPtr world_;
+  struct Scratch;
+  std::unique_ptr<Scratch> scratch_;
+  std::size_t checks_ = 0;
+};
+
+}  // namespace mbm
