@@ -1,0 +1,30 @@
+// Counts heap allocations made through the global operator new, so that a test can assert
+// that a hot loop (forward kinematics, a collision check) allocates nothing. Include it in
+// exactly one source file of a test program: it replaces the global operator new.
+#pragma once
+
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+namespace mbm::test {
+inline std::atomic<long> g_allocations{0};
+inline long allocationCount() { return g_allocations.load(); }
+}  // namespace mbm::test
+
+void* operator new(std::size_t n) {
+  ++mbm::test::g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) {
+  ++mbm::test::g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
