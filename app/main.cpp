@@ -1,18 +1,43 @@
 // mbm: the command-line front end. It parses arguments, calls the engine and maps errors to
 // exit codes: 0 success, 1 a check found problems (where documented), 2 bad input.
+#include "commands.h"
+
 #include <mbm/error.h>
 
-#include <CLI/CLI.hpp>
-
 #include <cstdio>
+#include <exception>
 
 int main(int argc, char** argv) {
   CLI::App app{"mbm: generate motion-planning datasets and benchmark planners on them"};
   app.require_subcommand(1);
+  mbm::app::GlobalOptions global;
+  app.add_option("--packages", global.packages,
+                 "Folder holding package folders, for package://NAME/... (repeatable; searched "
+                 "before $MBM_PACKAGE_PATH)")
+      ->type_name("DIR");
+  std::vector<std::pair<CLI::App*, mbm::app::CommandRun>> commands;
+  auto add = [&](auto adder) {
+    const std::size_t before = app.get_subcommands({}).size();
+    mbm::app::CommandRun run = adder(app, global);
+    commands.emplace_back(app.get_subcommands({})[before], std::move(run));
+  };
+  add(mbm::app::addCheckCommand);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  try {
+    for (auto& [sub, run] : commands)
+      if (sub->parsed()) return run();
+  } catch (const mbm::InputError& e) {
+    std::fprintf(stderr, "mbm: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mbm: internal error: %s\n", e.what());
+    return 3;
   }
   return 0;
 }

@@ -9,7 +9,7 @@ packages=(
   libassimp-dev libyaml-cpp-dev libeigen3-dev libtinyxml2-dev libsqlite3-dev
   libcli11-dev libfcl-dev libgtest-dev libgmock-dev libbenchmark-dev
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
-  sqlite3 ompl-demos
+  nlohmann-json3-dev sqlite3 ompl-demos
 )
 
 missing=()

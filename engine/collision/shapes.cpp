@@ -179,8 +179,9 @@ PairResult convexConvex(const btConvexShape* a, const btTransform& ta, const btC
   btDiscreteCollisionDetectorInterface::ClosestPointInput in;
   in.m_transformA = ta;
   in.m_transformB = tb;
-  // GJK stops early once it proves the shapes farther apart than this.
-  const double reach = std::max(threshold, 0.0) + 1e-9;
+  // GJK stops early once it proves the shapes' cores (shapes without margins) farther apart
+  // than this; spheres and capsules are a core plus a margin.
+  const double reach = std::max(threshold, 0.0) + a->getMargin() + b->getMargin() + 1e-9;
   in.m_maximumDistanceSquared = reach * reach;
   btPointCollector out;
   gjk.getClosestPoints(in, out, nullptr);

@@ -428,17 +428,27 @@ void RobotModelBuilder::parseSrdf(const std::string& text, const std::string& na
     needLink(ee.parent_link, "end_effector '" + ee.name + "'.parent_link");
     m.end_effectors_.push_back(std::move(ee));
   }
+  std::set<std::string> unknown_links;
+  std::size_t ignored_pairs = 0;
   for (const auto* d = robot->FirstChildElement("disable_collisions"); d;
        d = d->NextSiblingElement("disable_collisions")) {
     const std::string a = attr(d, "link1"), b = attr(d, "link2");
     const int ia = m.linkIndex(a), ib = m.linkIndex(b);
     if (ia < 0 || ib < 0) {
-      // MoveIt ignores pairs naming unknown links; so do we, with a warning.
-      warnOnce(name + "#dc" + a + b, name + ": disable_collisions: unknown link '" +
-                                          (ia < 0 ? a : b) + "', pair ignored");
+      // MoveIt ignores pairs naming links the URDF lacks; so do we, with one warning.
+      if (ia < 0) unknown_links.insert(a);
+      if (ib < 0) unknown_links.insert(b);
+      ++ignored_pairs;
       continue;
     }
     m.disabled_.insert({std::min(ia, ib), std::max(ia, ib)});
+  }
+  if (ignored_pairs > 0) {
+    std::string names;
+    for (const auto& n : unknown_links) names += (names.empty() ? "" : ", ") + n;
+    warnOnce(name + "#disable_collisions",
+             name + ": disable_collisions: " + std::to_string(ignored_pairs) +
+                 " pairs name links the URDF lacks (" + names + "); ignored");
   }
 }
 

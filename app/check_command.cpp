@@ -1,0 +1,179 @@
+// mbm check: validity of problems' start and goal states, or timing of random checks.
+#include "commands.h"
+
+#include <mbm/collision.h>
+#include <mbm/error.h>
+#include <mbm/kinematics.h>
+#include <mbm/paths.h>
+#include <mbm/problem_check.h>
+#include <mbm/request.h>
+#include <mbm/scene.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+namespace mbm::app {
+
+namespace {
+
+struct CheckOptions {
+  std::string robot;
+  std::string scene;
+  std::string request;
+  std::string dataset;
+  std::size_t random = 0;
+  std::string group;
+  std::uint64_t seed = 1;
+  double padding = 0.0;
+  bool json = false;
+};
+
+ResourceResolver makeResolver(const GlobalOptions& g) {
+  ResourceResolver r = ResourceResolver::fromEnvironment();
+  for (auto it = g.packages.rbegin(); it != g.packages.rend(); ++it) r.addSearchPath(*it);
+  return r;
+}
+
+nlohmann::json contactsJson(const std::vector<Contact>& contacts) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& c : contacts)
+    out.push_back({{"a", c.body_a}, {"b", c.body_b}, {"depth", c.depth}});
+  return out;
+}
+
+std::string describeContacts(const std::vector<Contact>& contacts) {
+  std::string s;
+  for (const auto& c : contacts) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, " (depth %.4f m)", c.depth);
+    s += (s.empty() ? "" : ", ") + c.body_a + " - " + c.body_b + buf;
+  }
+  return s;
+}
+
+int runProblems(const CheckOptions& o, const ResourceResolver& resolver) {
+  const RobotModelPtr model = loadRobot(o.robot, resolver);
+  std::vector<ProblemFiles> files;
+  if (!o.dataset.empty()) {
+    files = listProblems(o.dataset);
+  } else {
+    files.push_back({"", o.scene, o.request});
+  }
+  CollisionOptions copts;
+  copts.padding = o.padding;
+  std::size_t start_valid = 0, goal_valid = 0, goal_checked = 0;
+  nlohmann::json invalid = nlohmann::json::array();
+  nlohmann::json problems = nlohmann::json::array();
+  for (const auto& f : files) {
+    const PlanningScene scene = loadPlanningScene(f.scene, resolver);
+    const MotionPlanRequest request = loadMotionPlanRequest(f.request, resolver);
+    ProblemCheck pc = checkProblem(model, scene, request, copts);
+    start_valid += pc.start.valid ? 1 : 0;
+    if (pc.goal.checked) {
+      ++goal_checked;
+      goal_valid += pc.goal.valid ? 1 : 0;
+    }
+    const std::string label = f.name.empty() ? f.scene.filename().string() : f.name;
+    auto note = [&](const char* which, const StateCheck& s) {
+      if (!s.checked || s.valid) return;
+      invalid.push_back({{"problem", label}, {"scene", f.scene.string()}, {"state", which},
+                         {"pairs", contactsJson(s.contacts)}});
+      if (!o.json)
+        std::printf("  %s %s: in collision: %s\n", label.c_str(), which,
+                    describeContacts(s.contacts).c_str());
+    };
+    note("start", pc.start);
+    note("goal", pc.goal);
+    problems.push_back({{"problem", label},
+                        {"start_valid", pc.start.valid},
+                        {"goal_valid", pc.goal.checked ? nlohmann::json(pc.goal.valid) : nlohmann::json()}});
+    if (!o.json && files.size() == 1) {
+      std::printf("start: %s\n", pc.start.valid ? "valid" : "in collision");
+      std::printf("goal: %s\n", !pc.goal.checked ? "a pose goal (needs IK), not checked"
+                                  : pc.goal.valid ? "valid" : "in collision");
+    }
+  }
+  const bool all_valid = start_valid == files.size() && goal_valid == goal_checked;
+  if (o.json) {
+    nlohmann::json out = {{"robot", model->name()},
+                          {"problems", files.size()},
+                          {"start_valid", start_valid},
+                          {"goal_valid", goal_valid},
+                          {"goal_checked", goal_checked},
+                          {"invalid", invalid},
+                          {"per_problem", problems}};
+    std::cout << out.dump(2) << std::endl;
+  } else if (files.size() > 1) {
+    std::printf("%zu problems: %zu of %zu start states valid, %zu of %zu goal states valid\n",
+                files.size(), start_valid, files.size(), goal_valid, goal_checked);
+  }
+  return all_valid ? 0 : 1;
+}
+
+int runRandom(const CheckOptions& o, const ResourceResolver& resolver) {
+  const RobotModelPtr model = loadRobot(o.robot, resolver);
+  const PlanningScene scene = loadPlanningScene(o.scene, resolver);
+  if (model->groups().empty())
+    throw InputError("--robot", "", "robot '" + model->name() + "' has no planning groups (no SRDF)");
+  const GroupModel& group = o.group.empty() ? model->groups().front() : model->group(o.group);
+  CollisionOptions copts;
+  copts.padding = o.padding;
+  auto world = CollisionWorld::create(model, scene, copts);
+  KinematicState state(model);
+  if (!scene.robot_state.empty()) state.apply(scene.robot_state, o.scene + " robot_state");
+  const RandomCheckStats s = checkRandomStates(world, group, state, o.random, o.seed);
+  if (o.json) {
+    nlohmann::json out = {{"robot", model->name()}, {"group", group.name}, {"seed", o.seed},
+                          {"checks", s.checks},     {"valid", s.valid},     {"mean_ns", s.mean_ns},
+                          {"median_ns", s.median_ns}};
+    std::cout << out.dump(2) << std::endl;
+  } else {
+    std::printf("%zu random states of %s: %zu valid; %.0f ns mean, %.0f ns median per check\n",
+                s.checks, group.name.c_str(), s.valid, s.mean_ns, s.median_ns);
+  }
+  return 0;
+}
+
+}  // namespace
+
+CommandRun addCheckCommand(CLI::App& app, const GlobalOptions& global) {
+  auto o = std::make_shared<CheckOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "check",
+      "Check start and goal states of problems for collisions, or time collision checks at "
+      "random states.\n"
+      "  mbm check --robot R --scene S.yaml --request Q.yaml\n"
+      "  mbm check --robot R --dataset DIR --json\n"
+      "  mbm check --robot R --scene S.yaml --random N [--group G] [--seed K] --json\n"
+      "Exit status: 0 all checked states valid, 1 some in collision, 2 bad input.");
+  cmd->add_option("--robot", o->robot,
+                  "Robot description YAML, URDF, or the name of a built-in robot (panda)")
+      ->required();
+  auto* scene = cmd->add_option("--scene", o->scene, "PlanningScene YAML (sceneNNNN.yaml)");
+  auto* request = cmd->add_option("--request", o->request, "MotionPlanRequest YAML");
+  auto* dataset = cmd->add_option("--dataset", o->dataset,
+                                  "Folder of sceneNNNN.yaml / requestNNNN.yaml pairs");
+  auto* random = cmd->add_option("--random", o->random,
+                                 "Time N checks at states uniform within the group's limits");
+  cmd->add_option("--group", o->group, "Planning group for --random (default: the first)");
+  cmd->add_option("--seed", o->seed, "Seed for --random")->capture_default_str();
+  cmd->add_option("--padding", o->padding, "Collision padding in metres")->capture_default_str();
+  cmd->add_flag("--json", o->json, "Print one JSON object");
+  dataset->excludes(scene)->excludes(request)->excludes(random);
+  request->excludes(random);
+  return [o, &global, scene, request, dataset, random]() {
+    const ResourceResolver resolver = makeResolver(global);
+    if (random->count() > 0) {
+      if (o->scene.empty()) throw InputError("--random", "", "needs --scene");
+      return runRandom(*o, resolver);
+    }
+    if (dataset->count() == 0 && (scene->count() == 0 || request->count() == 0))
+      throw InputError("mbm check", "", "give --dataset DIR, or --scene and --request, or --scene and --random N");
+    return runProblems(*o, resolver);
+  };
+}
+
+}  // namespace mbm::app

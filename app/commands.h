@@ -1,0 +1,23 @@
+// The mbm subcommands. Each registers its options on the CLI app and returns a callback
+// run after parsing; main() maps mbm::InputError to exit status 2.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace mbm::app {
+
+/// Options every subcommand shares.
+struct GlobalOptions {
+  std::vector<std::string> packages;  // --packages DIR (repeatable)
+};
+
+/// The exit status a command's run function returns.
+using CommandRun = std::function<int()>;
+
+CommandRun addCheckCommand(CLI::App& app, const GlobalOptions& global);
+
+}  // namespace mbm::app

@@ -1,0 +1,113 @@
+#include <mbm/error.h>
+#include <mbm/problem_check.h>
+#include <mbm/rng.h>
+
+#include <algorithm>
+#include <chrono>
+#include <regex>
+
+namespace fs = std::filesystem;
+
+namespace mbm {
+
+void applyStartState(const PlanningScene& scene, const MotionPlanRequest& request,
+                     KinematicState& state, const std::string& source) {
+  state.setToDefault();
+  if (!scene.robot_state.empty()) state.apply(scene.robot_state, source + " (scene robot_state)");
+  state.apply(request.start_state, source + " start_state");
+}
+
+bool applyGoalJoints(const MotionPlanRequest& request, KinematicState& state,
+                     const std::string& source) {
+  if (request.goal_constraints.empty() || request.goal_constraints.front().joint_constraints.empty())
+    return false;
+  const auto& jc = request.goal_constraints.front().joint_constraints;
+  std::vector<std::string> names;
+  std::vector<double> values;
+  for (const auto& c : jc) {
+    names.push_back(c.joint_name);
+    values.push_back(c.position);
+  }
+  state.setNamedPositions(names, values, source + " goal_constraints[0]");
+  return true;
+}
+
+namespace {
+StateCheck checkState(CollisionContext& ctx, KinematicState& state) {
+  StateCheck out;
+  out.checked = true;
+  out.valid = ctx.isValid(state);
+  if (!out.valid) ctx.contacts(state, out.contacts);
+  return out;
+}
+}  // namespace
+
+ProblemCheck checkProblem(const RobotModelPtr& model, const PlanningScene& scene,
+                          const MotionPlanRequest& request, const CollisionOptions& options) {
+  ProblemCheck out;
+  CollisionContext ctx(CollisionWorld::create(model, scene, options));
+  KinematicState state(model);
+  applyStartState(scene, request, state);
+  out.start = checkState(ctx, state);
+  if (applyGoalJoints(request, state)) out.goal = checkState(ctx, state);
+  return out;
+}
+
+std::vector<ProblemFiles> listProblems(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec))
+    throw InputError(dir.string(), "", "not a folder (expected a dataset folder with sceneNNNN.yaml files)");
+  static const std::regex scene_re(R"(scene(\d+)\.yaml)");
+  std::vector<ProblemFiles> out;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    std::smatch m;
+    const std::string name = e.path().filename().string();
+    if (!std::regex_match(name, m, scene_re)) continue;
+    ProblemFiles p{m[1].str(), e.path(), dir / ("request" + m[1].str() + ".yaml")};
+    if (!fs::exists(p.request))
+      throw InputError(p.scene.string(), "", "has no matching " + p.request.filename().string());
+    out.push_back(std::move(p));
+  }
+  if (out.empty()) throw InputError(dir.string(), "", "no sceneNNNN.yaml files in the folder");
+  std::sort(out.begin(), out.end(), [](const ProblemFiles& a, const ProblemFiles& b) {
+    return std::stoull(a.name) < std::stoull(b.name);
+  });
+  return out;
+}
+
+RandomCheckStats checkRandomStates(const CollisionWorldPtr& world, const GroupModel& group,
+                                   KinematicState& state, std::size_t n, std::uint64_t seed) {
+  const RobotModel& model = world->model();
+  CollisionContext ctx(world);
+  Rng rng(seed);
+  const std::size_t dof = group.active_joints.size();
+  // Draw all states first so that timing covers only the checks.
+  std::vector<double> samples(n * dof);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t d = 0; d < dof; ++d) {
+      const JointModel& j = model.joint(group.active_joints[d]);
+      samples[i * dof + d] = rng.uniform(j.lower, j.upper);
+    }
+  std::vector<double> ns(n);
+  RandomCheckStats stats;
+  stats.checks = n;
+  using clock = std::chrono::steady_clock;
+  for (std::size_t i = 0; i < n; ++i) {
+    state.setGroupPositions(group, samples.data() + i * dof);
+    const auto t0 = clock::now();
+    const bool valid = ctx.isValid(state);
+    const auto t1 = clock::now();
+    ns[i] = std::chrono::duration<double, std::nano>(t1 - t0).count();
+    stats.valid += valid ? 1 : 0;
+  }
+  if (n > 0) {
+    double sum = 0;
+    for (double x : ns) sum += x;
+    stats.mean_ns = sum / static_cast<double>(n);
+    std::nth_element(ns.begin(), ns.begin() + static_cast<std::ptrdiff_t>(n / 2), ns.end());
+    stats.median_ns = ns[n / 2];
+  }
+  return stats;
+}
+
+}  // namespace mbm
