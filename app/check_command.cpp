@@ -55,7 +55,7 @@ std::string describeContacts(const std::vector<Contact>& contacts) {
 }
 
 int runProblems(const CheckOptions& o, const ResourceResolver& resolver) {
-  const RobotModelPtr model = loadRobot(o.robot, resolver);
+  const RobotModelPtr model = loadRobot(o.robot, resolver, /*visual_meshes=*/false);
   std::vector<ProblemFiles> files;
   if (!o.dataset.empty()) {
     files = listProblems(o.dataset);
@@ -114,7 +114,7 @@ int runProblems(const CheckOptions& o, const ResourceResolver& resolver) {
 }
 
 int runRandom(const CheckOptions& o, const ResourceResolver& resolver) {
-  const RobotModelPtr model = loadRobot(o.robot, resolver);
+  const RobotModelPtr model = loadRobot(o.robot, resolver, /*visual_meshes=*/false);
   const PlanningScene scene = loadPlanningScene(o.scene, resolver);
   if (model->groups().empty())
     throw InputError("--robot", "", "robot '" + model->name() + "' has no planning groups (no SRDF)");

@@ -26,6 +26,13 @@ struct GeomRef {
   int body = -1;
 };
 
+/// An oriented bounding box: the shape's local bounds, posed in the world.
+struct Obb {
+  Vec3 center = Vec3::Zero();
+  Mat3 axes = Mat3::Identity();
+  Vec3 half = Vec3::Zero();
+};
+
 struct GeomPair {
   int a = -1;  // robot geometry index
   int b = -1;  // robot geometry (self pairs) or world geometry index
@@ -40,6 +47,7 @@ class CollisionWorldImpl {
   std::vector<GeomRef> world_geoms;  // poses in the world
   std::vector<btTransform> world_transforms;
   std::vector<Vec3> world_lo, world_hi;  // world bounds (planes: infinite)
+  std::vector<Obb> world_obb;            // oriented bounds (planes: unused)
   std::vector<GeomPair> self_pairs;
   std::vector<GeomPair> world_pairs;
 };
@@ -145,6 +153,7 @@ std::shared_ptr<const CollisionWorld> CollisionWorld::create(RobotModelPtr model
   }
   for (const auto& g : w.world_geoms) {
     w.world_transforms.push_back(detail::toBt(g.geom->local));
+    w.world_obb.push_back({g.geom->local * g.geom->aabb_center, g.geom->local.linear(), g.geom->aabb_half});
     if (g.geom->kind == Geom::Kind::Plane) {
       const double inf = std::numeric_limits<double>::infinity();
       w.world_lo.emplace_back(-inf, -inf, -inf);
@@ -214,6 +223,7 @@ std::vector<std::string> CollisionWorld::describeShapes() const {
 struct CollisionContext::Scratch {
   std::vector<btTransform> transforms;  // per robot geometry, world frame
   std::vector<Vec3> lo, hi;             // per robot geometry, world bounds
+  std::vector<Obb> obb;                 // per robot geometry, oriented bounds
 };
 
 CollisionContext::CollisionContext(CollisionWorldPtr world)
@@ -222,6 +232,7 @@ CollisionContext::CollisionContext(CollisionWorldPtr world)
   scratch_->transforms.resize(n);
   scratch_->lo.resize(n);
   scratch_->hi.resize(n);
+  scratch_->obb.resize(n);
 }
 
 CollisionContext::~CollisionContext() = default;
@@ -230,18 +241,44 @@ CollisionContext::CollisionContext(CollisionContext&&) noexcept = default;
 namespace {
 
 void updateRobotGeoms(const CollisionWorldImpl& w, const KinematicState& state,
-                      std::vector<btTransform>& transforms, std::vector<Vec3>& lo,
-                      std::vector<Vec3>& hi, double pad) {
+                      CollisionContext::Scratch& s, double pad) {
   for (std::size_t i = 0; i < w.robot_geoms.size(); ++i) {
     const Geom& g = *w.robot_geoms[i].geom;
     const int link = w.bodies[static_cast<std::size_t>(w.robot_geoms[i].body)].link;
     const Pose p = state.linkPose(link) * g.local;
-    transforms[i] = detail::toBt(p);
+    s.transforms[i] = detail::toBt(p);
     const Vec3 c = p * g.aabb_center;
     const Vec3 h = p.linear().cwiseAbs() * g.aabb_half + Vec3::Constant(pad);
-    lo[i] = c - h;
-    hi[i] = c + h;
+    s.lo[i] = c - h;
+    s.hi[i] = c + h;
+    s.obb[i].center = c;
+    s.obb[i].axes = p.linear();
+    s.obb[i].half = g.aabb_half + Vec3::Constant(pad);
   }
+}
+
+// Separating-axis test of two oriented boxes (Gottschalk et al., OBBTree): false when some
+// axis separates them.
+bool obbOverlap(const Obb& a, const Obb& b) {
+  const Mat3 R = a.axes.transpose() * b.axes;
+  const Vec3 t = a.axes.transpose() * (b.center - a.center);
+  const Mat3 AR = R.cwiseAbs() + Mat3::Constant(1e-12);
+  const Vec3& ha = a.half;
+  const Vec3& hb = b.half;
+  for (int i = 0; i < 3; ++i)
+    if (std::abs(t[i]) > ha[i] + hb.dot(AR.row(i))) return false;
+  for (int j = 0; j < 3; ++j)
+    if (std::abs(t.dot(R.col(j))) > ha.dot(AR.col(j)) + hb[j]) return false;
+  for (int i = 0; i < 3; ++i) {
+    const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
+    for (int j = 0; j < 3; ++j) {
+      const int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+      const double ra = ha[i1] * AR(i2, j) + ha[i2] * AR(i1, j);
+      const double rb = hb[j1] * AR(i, j2) + hb[j2] * AR(i, j1);
+      if (std::abs(t[i2] * R(i1, j) - t[i1] * R(i2, j)) > ra + rb) return false;
+    }
+  }
+  return true;
 }
 
 inline bool overlap(const Vec3& alo, const Vec3& ahi, const Vec3& blo, const Vec3& bhi) {
@@ -261,11 +298,12 @@ bool CollisionContext::inCollision(const KinematicState& state) {
   const CollisionWorldImpl& w = world_->impl();
   Scratch& s = *scratch_;
   const double pad = w.options.padding;
-  updateRobotGeoms(w, state, s.transforms, s.lo, s.hi, pad);
+  updateRobotGeoms(w, state, s, pad);
   if (w.options.check_world) {
     for (const GeomPair& p : w.world_pairs) {
       const auto a = static_cast<std::size_t>(p.a), b = static_cast<std::size_t>(p.b);
       if (!overlap(s.lo[a], s.hi[a], w.world_lo[b], w.world_hi[b])) continue;
+      if (w.world_geoms[b].geom->kind != Geom::Kind::Plane && !obbOverlap(s.obb[a], w.world_obb[b])) continue;
       if (detail::testPair(*w.robot_geoms[a].geom, s.transforms[a], *w.world_geoms[b].geom,
                            w.world_transforms[b], pad, false)
               .hit)
@@ -276,6 +314,7 @@ bool CollisionContext::inCollision(const KinematicState& state) {
     for (const GeomPair& p : w.self_pairs) {
       const auto a = static_cast<std::size_t>(p.a), b = static_cast<std::size_t>(p.b);
       if (!overlap(s.lo[a], s.hi[a], s.lo[b], s.hi[b])) continue;
+      if (!obbOverlap(s.obb[a], s.obb[b])) continue;
       if (detail::testPair(*w.robot_geoms[a].geom, s.transforms[a], *w.robot_geoms[b].geom,
                            s.transforms[b], pad, false)
               .hit)
@@ -290,7 +329,7 @@ std::size_t CollisionContext::contacts(const KinematicState& state, std::vector<
   const CollisionWorldImpl& w = world_->impl();
   Scratch& s = *scratch_;
   const double pad = w.options.padding;
-  updateRobotGeoms(w, state, s.transforms, s.lo, s.hi, pad);
+  updateRobotGeoms(w, state, s, pad);
   // Deepest contact per body pair.
   std::map<std::pair<int, int>, Contact> found;
   auto record = [&](int body_a, int body_b, const detail::PairResult& r) {
@@ -323,7 +362,7 @@ std::size_t CollisionContext::contacts(const KinematicState& state, std::vector<
 double CollisionContext::worldDistance(const KinematicState& state) {
   const CollisionWorldImpl& w = world_->impl();
   Scratch& s = *scratch_;
-  updateRobotGeoms(w, state, s.transforms, s.lo, s.hi, 0.0);
+  updateRobotGeoms(w, state, s, 0.0);
   double best = std::numeric_limits<double>::infinity();
   for (const GeomPair& p : w.world_pairs) {
     const auto a = static_cast<std::size_t>(p.a), b = static_cast<std::size_t>(p.b);

@@ -24,6 +24,97 @@ btTransform toBt(const Pose& p) {
 
 namespace {
 
+// A convex hull whose support mapping climbs the hull's vertex graph instead of scanning every
+// vertex: on a convex polytope a vertex no neighbour of which lies further along a direction
+// is the furthest of all. Starting from the vertex furthest along the direction's dominant
+// axis, a climb visits a handful of vertices where a scan visits them all. Immutable and so
+// safe to share between threads.
+class HullShape : public btConvexInternalAabbCachingShape {
+ public:
+  explicit HullShape(const btConvexHullComputer& hull) {
+    m_shapeType = CUSTOM_POLYHEDRAL_SHAPE_TYPE;
+    const int n = hull.vertices.size();
+    vertices_.resize(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) vertices_[static_cast<std::size_t>(i)] = hull.vertices[i];
+    std::vector<std::vector<int>> adjacent(static_cast<std::size_t>(n));
+    for (int e = 0; e < hull.edges.size(); ++e) {
+      const auto& edge = hull.edges[e];
+      adjacent[static_cast<std::size_t>(edge.getSourceVertex())].push_back(edge.getTargetVertex());
+    }
+    offsets_.push_back(0);
+    for (auto& a : adjacent) {
+      std::sort(a.begin(), a.end());
+      a.erase(std::unique(a.begin(), a.end()), a.end());
+      neighbours_.insert(neighbours_.end(), a.begin(), a.end());
+      offsets_.push_back(static_cast<int>(neighbours_.size()));
+    }
+    // Start vertices for 27 direction buckets: each component of a direction is -1, 0 or +1
+    // by its sign, once above 0.4 of the largest component.
+    for (int b = 0; b < 27; ++b) {
+      const btVector3 d(b / 9 - 1, (b / 3) % 3 - 1, b % 3 - 1);
+      start_[b] = d.length2() > 0 ? scan(d.normalized()) : 0;
+    }
+    setMargin(0);
+    recalcLocalAabb();
+  }
+
+  btVector3 localGetSupportingVertexWithoutMargin(const btVector3& dir) const override {
+    return vertices_[static_cast<std::size_t>(climb(dir))];
+  }
+  void batchedUnitVectorGetSupportingVertexWithoutMargin(const btVector3* dirs, btVector3* out,
+                                                         int n) const override {
+    for (int i = 0; i < n; ++i) out[i] = localGetSupportingVertexWithoutMargin(dirs[i]);
+  }
+  void calculateLocalInertia(btScalar, btVector3& inertia) const override { inertia.setZero(); }
+  const char* getName() const override { return "mbmHull"; }
+  std::size_t vertexCount() const { return vertices_.size(); }
+
+  /// The furthest vertex along dir by scanning them all (for tests and start points).
+  int scan(const btVector3& dir) const {
+    int best = 0;
+    btScalar best_dot = -BT_LARGE_FLOAT;
+    for (std::size_t i = 0; i < vertices_.size(); ++i) {
+      const btScalar d = vertices_[i].dot(dir);
+      if (d > best_dot) {
+        best_dot = d;
+        best = static_cast<int>(i);
+      }
+    }
+    return best;
+  }
+
+  static int bucket(const btVector3& dir) {
+    const btScalar m = 0.4 * std::max({std::abs(dir.x()), std::abs(dir.y()), std::abs(dir.z())});
+    auto sign = [m](btScalar c) { return c > m ? 2 : (c < -m ? 0 : 1); };
+    return sign(dir.x()) * 9 + sign(dir.y()) * 3 + sign(dir.z());
+  }
+
+  int climb(const btVector3& dir) const {
+    int cur = start_[bucket(dir)];
+    btScalar cur_dot = vertices_[static_cast<std::size_t>(cur)].dot(dir);
+    for (bool improved = true; improved;) {
+      improved = false;
+      for (int k = offsets_[static_cast<std::size_t>(cur)]; k < offsets_[static_cast<std::size_t>(cur) + 1]; ++k) {
+        const int nb = neighbours_[static_cast<std::size_t>(k)];
+        const btScalar d = vertices_[static_cast<std::size_t>(nb)].dot(dir);
+        if (d > cur_dot) {
+          cur = nb;
+          cur_dot = d;
+          improved = true;
+          break;
+        }
+      }
+    }
+    return cur;
+  }
+
+ private:
+  std::vector<btVector3> vertices_;
+  std::vector<int> offsets_;     // neighbours of vertex i: neighbours_[offsets_[i] .. offsets_[i+1])
+  std::vector<int> neighbours_;
+  int start_[27] = {};
+};
+
 void setBounds(Geom& g) {
   btVector3 lo, hi;
   g.shape->getAabb(btTransform::getIdentity(), lo, hi);
@@ -86,11 +177,7 @@ std::unique_ptr<Geom> makeMeshGeom(const Shape& shape, const Pose& local) {
   const double hull_volume = hullVolume(hull);
   const bool convex = mesh_volume > 0.0 && hull_volume <= mesh_volume * 1.01 + 1e-12;
   if (convex && hull.vertices.size() >= 4) {
-    auto* s = new btConvexHullShape();
-    for (int i = 0; i < hull.vertices.size(); ++i) s->addPoint(hull.vertices[i], false);
-    s->recalcLocalAabb();
-    s->setMargin(0);
-    g->shape.reset(s);
+    g->shape = std::make_unique<HullShape>(hull);
     g->kind = Geom::Kind::Convex;
     g->description = "hull(" + std::to_string(hull.vertices.size()) + " vertices)";
   } else {
@@ -171,11 +258,159 @@ std::unique_ptr<Geom> makeGeom(const Shape& shape, const Pose& local) {
 
 namespace {
 
+// Stands in for EPA when only a yes/no answer is wanted: GJK calls the penetration solver once
+// it has found the shapes' cores overlapping, and the depth does not matter then.
+class OverlapOnly : public btConvexPenetrationDepthSolver {
+ public:
+  bool calcPenDepth(btSimplexSolverInterface&, const btConvexShape*, const btConvexShape*,
+                    const btTransform& ta, const btTransform&, btVector3& v, btVector3& pa,
+                    btVector3& pb, btIDebugDraw*) override {
+    v.setValue(0, 0, 1);
+    pa = ta.getOrigin();
+    pb = pa - btVector3(0, 0, 1e-9);  // a tiny penetration: reported as a hit
+    return true;
+  }
+};
+
+// Boolean GJK: do the two convex shapes (each with its margin, and A grown by `inflate`)
+// intersect? Works on the Minkowski difference A - B and stops as soon as a support point
+// proves a separating plane or a simplex encloses the origin, which for a yes/no question is
+// several times cheaper than computing the distance. Returns false in `resolved` when it ran
+// out of iterations (near-degenerate touching cases); the caller then asks Bullet's GJK.
+class BooleanGjk {
+ public:
+  BooleanGjk(const btConvexShape* a, const btTransform& ta, const btConvexShape* b,
+             const btTransform& tb, double inflate)
+      : a_(a), b_(b), ta_(ta), tb_(tb), inflate_(inflate) {}
+
+  bool intersect(bool& resolved) {
+    resolved = true;
+    btVector3 d = tb_.getOrigin() - ta_.getOrigin();
+    if (d.length2() < 1e-18) d.setValue(1, 0, 0);
+    btVector3 p = support(d);
+    simplex_[0] = p;
+    n_ = 1;
+    d = -p;
+    for (int iter = 0; iter < 64; ++iter) {
+      if (d.length2() < 1e-24) return true;  // the origin lies on the simplex: touching
+      p = support(d);
+      if (p.dot(d) < 0) return false;  // nothing of A - B reaches past the origin along d
+      simplex_[n_++] = p;
+      if (evolve(d)) return true;
+    }
+    resolved = false;
+    return false;
+  }
+
+ private:
+  btVector3 support(const btVector3& d) const {
+    const btVector3 la = a_->localGetSupportVertexNonVirtual(d * ta_.getBasis());
+    const btVector3 lb = b_->localGetSupportVertexNonVirtual(-d * tb_.getBasis());
+    btVector3 s = ta_(la) - tb_(lb);
+    if (inflate_ > 0) s += d.normalized() * inflate_;
+    return s;
+  }
+
+  // Reduces the simplex (newest point last) to the feature nearest the origin and picks the
+  // next search direction; true when the origin is enclosed.
+  bool evolve(btVector3& d) {
+    const btVector3 a = simplex_[n_ - 1];
+    const btVector3 ao = -a;
+    if (n_ == 2) {
+      const btVector3 ab = simplex_[0] - a;
+      if (ab.dot(ao) > 0) {
+        d = ab.cross(ao).cross(ab);
+      } else {
+        simplex_[0] = a;
+        n_ = 1;
+        d = ao;
+      }
+      return false;
+    }
+    if (n_ == 3) return triangle(d);
+    // Tetrahedron a (newest), b, c, dd: test the three faces that contain a.
+    const btVector3 b = simplex_[2], c = simplex_[1], e = simplex_[0];
+    const btVector3 ab = b - a, ac = c - a, ae = e - a;
+    btVector3 abc = ab.cross(ac), ace = ac.cross(ae), aeb = ae.cross(ab);
+    // Orient each face normal away from the opposite vertex.
+    if (abc.dot(ae) > 0) abc = -abc;
+    if (ace.dot(ab) > 0) ace = -ace;
+    if (aeb.dot(ac) > 0) aeb = -aeb;
+    if (abc.dot(ao) > 0) {
+      simplex_[0] = c, simplex_[1] = b, simplex_[2] = a, n_ = 3;
+      return triangle(d);
+    }
+    if (ace.dot(ao) > 0) {
+      simplex_[0] = e, simplex_[1] = c, simplex_[2] = a, n_ = 3;
+      return triangle(d);
+    }
+    if (aeb.dot(ao) > 0) {
+      simplex_[0] = b, simplex_[1] = e, simplex_[2] = a, n_ = 3;
+      return triangle(d);
+    }
+    return true;
+  }
+
+  bool triangle(btVector3& d) {
+    const btVector3 a = simplex_[2], b = simplex_[1], c = simplex_[0];
+    const btVector3 ab = b - a, ac = c - a, ao = -a;
+    const btVector3 abc = ab.cross(ac);
+    if (abc.cross(ac).dot(ao) > 0) {
+      if (ac.dot(ao) > 0) {
+        simplex_[0] = c, simplex_[1] = a, n_ = 2;
+        d = ac.cross(ao).cross(ac);
+        return false;
+      }
+      return edgeAB(a, b, ab, ao, d);
+    }
+    if (ab.cross(abc).dot(ao) > 0) return edgeAB(a, b, ab, ao, d);
+    if (abc.dot(ao) > 0) {
+      d = abc;
+    } else {  // keep the winding consistent: origin on the other side
+      simplex_[0] = b, simplex_[1] = c;
+      d = -abc;
+    }
+    return false;
+  }
+
+  bool edgeAB(const btVector3& a, const btVector3& b, const btVector3& ab, const btVector3& ao,
+              btVector3& d) {
+    if (ab.dot(ao) > 0) {
+      simplex_[0] = b, simplex_[1] = a, n_ = 2;
+      d = ab.cross(ao).cross(ab);
+    } else {
+      simplex_[0] = a, n_ = 1;
+      d = ao;
+    }
+    return false;
+  }
+
+  const btConvexShape* a_;
+  const btConvexShape* b_;
+  const btTransform& ta_;
+  const btTransform& tb_;
+  double inflate_;
+  btVector3 simplex_[4];
+  int n_ = 0;
+};
+
 PairResult convexConvex(const btConvexShape* a, const btTransform& ta, const btConvexShape* b,
-                        const btTransform& tb, double threshold) {
+                        const btTransform& tb, double threshold, bool need_depth) {
+  if (!need_depth && threshold >= 0) {
+    bool resolved = false;
+    BooleanGjk gjk(a, ta, b, tb, threshold);
+    const bool hit = gjk.intersect(resolved);
+    if (resolved) {
+      PairResult r;
+      r.hit = hit;
+      return r;
+    }
+  }
   btVoronoiSimplexSolver simplex;
   btGjkEpaPenetrationDepthSolver epa;
-  btGjkPairDetector gjk(a, b, &simplex, &epa);
+  OverlapOnly overlap;
+  btGjkPairDetector gjk(a, b, &simplex,
+                        need_depth ? static_cast<btConvexPenetrationDepthSolver*>(&epa) : &overlap);
   btDiscreteCollisionDetectorInterface::ClosestPointInput in;
   in.m_transformA = ta;
   in.m_transformB = tb;
@@ -207,7 +442,7 @@ struct TriangleTester : public btTriangleCallback {
     if (done) return;
     btTriangleShape t(tri[0], tri[1], tri[2]);
     t.setMargin(0);
-    const PairResult r = convexConvex(convex, convex_in_mesh, &t, btTransform::getIdentity(), threshold);
+    const PairResult r = convexConvex(convex, convex_in_mesh, &t, btTransform::getIdentity(), threshold, deepest);
     if (r.hit && (!best.hit || r.distance < best.distance)) {
       best = r;
       if (!deepest) done = true;
@@ -312,7 +547,7 @@ PairResult testPair(const Geom& a, const btTransform& ta, const Geom& b, const b
   }
   if (a.kind == K::Convex && b.kind == K::Convex)
     return convexConvex(static_cast<const btConvexShape*>(a.shape.get()), ta,
-                        static_cast<const btConvexShape*>(b.shape.get()), tb, threshold);
+                        static_cast<const btConvexShape*>(b.shape.get()), tb, threshold, deepest);
   if (a.kind == K::Convex)
     return convexConcave(static_cast<const btConvexShape*>(a.shape.get()), ta, b, tb, threshold, deepest);
   if (b.kind == K::Convex)

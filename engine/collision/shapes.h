@@ -51,8 +51,9 @@ struct PairResult {
 };
 
 /// Tests two geometries at world transforms ta, tb. `threshold` (m): report a hit when the
-/// signed distance is below it. With `deepest` false the test stops at the first hit (for
-/// meshes); with true it returns the deepest one. Performs no heap allocation.
+/// signed distance is below it. With `deepest` false the answer is only yes or no: the test
+/// stops at the first hit and computes no penetration depth. With true it returns the
+/// deepest contact and its depth. Performs no heap allocation.
 PairResult testPair(const Geom& a, const btTransform& ta, const Geom& b, const btTransform& tb,
                     double threshold, bool deepest);
 

@@ -7,6 +7,7 @@
 
 #include <map>
 #include <mutex>
+#include <tuple>
 
 namespace mbm {
 
@@ -43,6 +44,30 @@ void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
   for (unsigned c = 0; c < node->mNumChildren; ++c) collect(scene, node->mChildren[c], T, out);
 }
 
+// Merges vertices at exactly the same position. Formats like STL repeat each vertex per
+// triangle (and assimp keeps copies that differ only in their normals); welding makes the
+// mesh's topology visible, so that closed meshes are seen to be closed.
+void weldVertices(Mesh& mesh) {
+  std::map<std::tuple<double, double, double>, std::uint32_t> index;
+  std::vector<Vec3> unique;
+  std::vector<std::uint32_t> remap(mesh.vertices.size());
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    const Vec3& v = mesh.vertices[i];
+    auto [it, inserted] = index.emplace(std::make_tuple(v.x(), v.y(), v.z()),
+                                        static_cast<std::uint32_t>(unique.size()));
+    if (inserted) unique.push_back(v);
+    remap[i] = it->second;
+  }
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+  triangles.reserve(mesh.triangles.size());
+  for (const auto& t : mesh.triangles) {
+    const std::array<std::uint32_t, 3> r{remap[t[0]], remap[t[1]], remap[t[2]]};
+    if (r[0] != r[1] && r[1] != r[2] && r[0] != r[2]) triangles.push_back(r);  // drop degenerate
+  }
+  mesh.vertices = std::move(unique);
+  mesh.triangles = std::move(triangles);
+}
+
 }  // namespace
 
 std::shared_ptr<const Mesh> loadMeshFile(const std::filesystem::path& file, const Vec3& scale) {
@@ -68,6 +93,7 @@ std::shared_ptr<const Mesh> loadMeshFile(const std::filesystem::path& file, cons
   if (mesh->triangles.empty())
     throw InputError(file.string(), "", "mesh has no triangles");
   for (auto& v : mesh->vertices) v = v.cwiseProduct(scale);
+  weldVertices(*mesh);
   std::lock_guard<std::mutex> lock(mutex);
   return cache.emplace(key, std::move(mesh)).first->second;
 }

@@ -70,8 +70,8 @@ std::string collisionField(const std::string& link, const char* kind, std::size_
 // Builds a RobotModel; a friend so that RobotModel stays immutable from the outside.
 class RobotModelBuilder {
  public:
-  RobotModelBuilder(const ResourceResolver& resolver, std::string urdf_name)
-      : resolver_(resolver), urdf_name_(std::move(urdf_name)) {}
+  RobotModelBuilder(const ResourceResolver& resolver, std::string urdf_name, bool visual_meshes = true)
+      : resolver_(resolver), urdf_name_(std::move(urdf_name)), visual_meshes_(visual_meshes) {}
 
   std::shared_ptr<RobotModel> build(const std::string& urdf_text, const std::string& srdf_text,
                                     const std::string& srdf_name) {
@@ -96,6 +96,7 @@ class RobotModelBuilder {
 
   const ResourceResolver& resolver_;
   std::string urdf_name_;
+  bool visual_meshes_ = true;
   std::shared_ptr<RobotModel> model_;
 };
 
@@ -139,6 +140,7 @@ std::optional<LinkGeometry> RobotModelBuilder::convertGeometry(const urdf::Geome
         warn(urdf_name_ + ": " + field + ": visual " + msg + "; the visual is left out");
         return std::nullopt;
       }
+      if (!collision && !visual_meshes_) break;  // located; read only when drawn
       try {
         out.shape.mesh = loadMeshFile(file, out.shape.mesh_scale);
       } catch (const InputError& e) {
@@ -561,8 +563,9 @@ std::shared_ptr<const RobotModel> RobotModel::fromStrings(const std::string& urd
 }
 
 std::shared_ptr<const RobotModel> RobotModel::load(const RobotDescription& d,
-                                                   const ResourceResolver& resolver) {
-  RobotModelBuilder b(resolver, d.urdf.string());
+                                                   const ResourceResolver& resolver,
+                                                   bool visual_meshes) {
+  RobotModelBuilder b(resolver, d.urdf.string(), visual_meshes);
   const std::string srdf = d.srdf.empty() ? std::string() : readTextFile(d.srdf);
   auto model = b.build(readTextFile(d.urdf), srdf, d.srdf.string());
   if (!d.limits.empty()) b.applyLimits(d.limits);
@@ -622,7 +625,8 @@ std::vector<std::string> builtinRobots() {
   return out;
 }
 
-RobotModelPtr loadRobot(const std::string& robot, const ResourceResolver& resolver) {
+RobotModelPtr loadRobot(const std::string& robot, const ResourceResolver& resolver,
+                        bool visual_meshes) {
   const fs::path builtin = builtinAssetsDir() / "robots" / robot / (robot + ".yaml");
   if (robot.find('/') == std::string::npos && robot.find('.') == std::string::npos) {
     if (!fs::exists(builtin)) {
@@ -631,7 +635,7 @@ RobotModelPtr loadRobot(const std::string& robot, const ResourceResolver& resolv
       throw InputError("--robot", "", "'" + robot + "' is neither a file nor a built-in robot (built-in: " +
                                           known + ")");
     }
-    return RobotModel::load(loadRobotDescription(builtin, resolver), resolver);
+    return RobotModel::load(loadRobotDescription(builtin, resolver), resolver, visual_meshes);
   }
   const fs::path file = resolver.resolve(robot);
   const std::string ext = file.extension().string();
@@ -641,9 +645,9 @@ RobotModelPtr loadRobot(const std::string& robot, const ResourceResolver& resolv
     fs::path srdf = file;
     srdf.replace_extension(".srdf");
     if (fs::exists(srdf)) d.srdf = srdf;
-    return RobotModel::load(d, resolver);
+    return RobotModel::load(d, resolver, visual_meshes);
   }
-  return RobotModel::load(loadRobotDescription(file, resolver), resolver);
+  return RobotModel::load(loadRobotDescription(file, resolver), resolver, visual_meshes);
 }
 
 }  // namespace mbm

@@ -92,9 +92,10 @@ class CollisionContext {
   std::size_t checkCount() const { return checks_; }
   const CollisionWorld& world() const { return *world_; }
 
+  struct Scratch;  // opaque per-context buffers
+
  private:
   CollisionWorldPtr world_;
-  struct Scratch;
   std::unique_ptr<Scratch> scratch_;
   std::size_t checks_ = 0;
 };

@@ -120,9 +120,12 @@ RobotDescription loadRobotDescription(const std::filesystem::path& file,
 class RobotModel {
  public:
   /// Loads URDF + SRDF + limits of a description. Collision meshes are loaded (a missing one
-  /// is an InputError); a missing visual mesh is a warning and the visual is dropped.
+  /// is an InputError); a missing visual mesh is a warning and the visual is dropped. With
+  /// `visual_meshes` false, visual meshes are only located, not read (their Shape::mesh stays
+  /// null): batch jobs that never draw start faster.
   static std::shared_ptr<const RobotModel> load(const RobotDescription& description,
-                                                const ResourceResolver& resolver);
+                                                const ResourceResolver& resolver,
+                                                bool visual_meshes = true);
   /// From URDF/SRDF text (tests); `urdf_name` stands for the file in messages and relative
   /// mesh paths.
   static std::shared_ptr<const RobotModel> fromStrings(const std::string& urdf,
@@ -195,7 +198,8 @@ using RobotModelPtr = std::shared_ptr<const RobotModel>;
 
 /// Loads a robot by the name of a built-in robot (`panda`), a robot description YAML, or a
 /// URDF file (with an SRDF of the same stem beside it, if any). Throws InputError.
-RobotModelPtr loadRobot(const std::string& robot, const ResourceResolver& resolver);
+RobotModelPtr loadRobot(const std::string& robot, const ResourceResolver& resolver,
+                        bool visual_meshes = true);
 
 /// Names of the built-in robots (folders of assets/robots with a ROBOT.yaml).
 std::vector<std::string> builtinRobots();
