@@ -74,7 +74,8 @@ struct MotionPlanRequest {
   double max_acceleration_scaling_factor = 0.0;
 };
 
-/// Reads a MotionPlanRequest YAML file. Throws InputError.
+/// Reads a MotionPlanRequest YAML file; group_name is required, other fields default to the
+/// values above (a missing joint tolerance is 0). Throws InputError naming file and field.
 MotionPlanRequest loadMotionPlanRequest(const std::filesystem::path& file,
                                         const ResourceResolver& resolver);
 MotionPlanRequest parseMotionPlanRequest(const std::string& text, const std::string& name,

@@ -64,6 +64,8 @@ struct AllowedCollisionMatrix {
   std::vector<bool> default_values;
   bool empty() const { return names.empty() && default_names.empty(); }
   /// Whether the pair is allowed to touch: a value if the matrix decides, nullopt if not.
+  /// The pair entry when both are in `names` (upper triangle, as MoveIt reads the message);
+  /// otherwise the default entries of a and b (allowed if either allows); otherwise nullopt.
   std::optional<bool> allowed(const std::string& a, const std::string& b) const;
 };
 
@@ -87,13 +89,17 @@ struct PlanningScene {
 };
 
 /// Reads a PlanningScene YAML file (the original's sceneNNNN.yaml and configs/scenes/*.yaml).
-/// Mesh resources resolve through `resolver` relative to the file. Throws InputError.
+/// Mesh resources resolve through `resolver` relative to the file; a missing mesh file is an
+/// error. Unknown keys are warnings. Rotations may differ from the file's quaternions by a
+/// few ulps, chosen so that writing the scene and reading it again gives the same bits.
+/// Throws InputError naming the file and the field.
 PlanningScene loadPlanningScene(const std::filesystem::path& file,
                                 const ResourceResolver& resolver);
 /// Same, from text; `name` stands for the file name in messages and relative paths.
 PlanningScene parsePlanningScene(const std::string& text, const std::string& name,
                                  const ResourceResolver& resolver);
-/// YAML text of a scene, in the layout the original writes.
+/// YAML text of a scene, in the layout the original writes (numbers in their shortest exact
+/// form; mesh resources as resource + dimensions (the scale), other meshes inline).
 std::string planningSceneToYaml(const PlanningScene& scene);
 /// Writes atomically (temporary file, then rename).
 void savePlanningScene(const PlanningScene& scene, const std::filesystem::path& file);
