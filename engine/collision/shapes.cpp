@@ -3,10 +3,12 @@
 #include <mbm/error.h>
 
 #include <BulletCollision/NarrowPhaseCollision/btGjkEpaPenetrationDepthSolver.h>
+#include <BulletCollision/NarrowPhaseCollision/btGjkEpa2.h>
 #include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
 #include <BulletCollision/NarrowPhaseCollision/btPointCollector.h>
 #include <BulletCollision/NarrowPhaseCollision/btVoronoiSimplexSolver.h>
 #include <BulletCollision/CollisionShapes/btTriangleShape.h>
+#include <BulletCollision/NarrowPhaseCollision/btRaycastCallback.h>
 #include <LinearMath/btConvexHullComputer.h>
 
 #include <algorithm>
@@ -192,7 +194,9 @@ std::unique_ptr<Geom> makeMeshGeom(const Shape& shape, const Pose& local) {
     s->setMargin(0);
     g->shape.reset(s);
     g->kind = Geom::Kind::Concave;
-    g->description = "mesh(" + std::to_string(mesh.triangles.size()) + " triangles, concave)";
+    g->closed = mesh_volume > 0.0;
+    g->description = "mesh(" + std::to_string(mesh.triangles.size()) + " triangles, concave" +
+                     (g->closed ? "" : ", open") + ")";
   }
   setBounds(*g);
   return g;
@@ -534,6 +538,73 @@ PairResult againstPlane(const Geom& g, const btTransform& tg, const Geom& plane,
   return r;
 }
 
+// Counts the crossings of a ray with a mesh's triangles, and the nearest crossing.
+struct CrossingCounter : public btTriangleRaycastCallback {
+  CrossingCounter(const btVector3& from, const btVector3& to) : btTriangleRaycastCallback(from, to) {}
+  btScalar reportHit(const btVector3&, btScalar fraction, int, int) override {
+    ++crossings;
+    nearest = std::min(nearest, fraction);
+    return 1.0;  // keep every crossing
+  }
+  int crossings = 0;
+  btScalar nearest = 1.0;
+};
+
+// Whether a point (mesh frame) lies inside a closed mesh, by the parity of a ray's crossings;
+// `depth` gets the distance to the nearest crossing.
+bool insideClosedMesh(const Geom& mesh, const btVector3& p, double& depth) {
+  btVector3 lo, hi;
+  mesh.shape->getAabb(btTransform::getIdentity(), lo, hi);
+  for (int k = 0; k < 3; ++k)
+    if (p[k] < lo[k] || p[k] > hi[k]) return false;
+  // An irrational-looking direction, so that the ray almost surely misses edges and vertices.
+  const btVector3 dir = btVector3(0.8137, 0.4392, 0.3806).normalized();
+  const btScalar reach = (hi - lo).length() * 2 + 1;
+  const btVector3 to = p + dir * reach;
+  CrossingCounter counter(p, to);
+  // performRaycast is not declared const but only reads the tree, so sharing is safe.
+  const_cast<btBvhTriangleMeshShape*>(static_cast<const btBvhTriangleMeshShape*>(mesh.shape.get()))
+      ->performRaycast(&counter, p, to);
+  depth = counter.nearest * reach;
+  return counter.crossings % 2 == 1;
+}
+
+// A point on a geometry's surface (or inside it), in the world.
+btVector3 somePoint(const Geom& g, const btTransform& t) {
+  if (g.kind == Geom::Kind::Convex)
+    return t(static_cast<const btConvexShape*>(g.shape.get())->localGetSupportVertexNonVirtual(btVector3(1, 0, 0)));
+  return t(btVector3(g.vertices[0], g.vertices[1], g.vertices[2]));
+}
+
+// Whether a world point lies inside a convex geometry.
+bool insideConvex(const Geom& g, const btTransform& t, const btVector3& p) {
+  btGjkEpaSolver2::sResults r;
+  return btGjkEpaSolver2::SignedDistance(p, 0, static_cast<const btConvexShape*>(g.shape.get()), t, r) < 0;
+}
+
+// When no surfaces touch, one geometry can still lie wholly inside the other: a point of the
+// inner one is then inside the outer one. Only closed meshes have an inside.
+PairResult containment(const Geom& a, const btTransform& ta, const Geom& b, const btTransform& tb) {
+  PairResult r;
+  double depth = 0.0;
+  auto inside = [&](const Geom& outer, const btTransform& to, const btVector3& world_point) {
+    if (outer.kind == Geom::Kind::Concave)
+      return outer.closed && insideClosedMesh(outer, to.inverse()(world_point), depth);
+    if (outer.kind == Geom::Kind::Convex) return insideConvex(outer, to, world_point);
+    return false;
+  };
+  const btVector3 pa = somePoint(a, ta), pb = somePoint(b, tb);
+  if (inside(b, tb, pa)) {
+    r.hit = true;
+    r.point = fromBt(pa);
+  } else if (inside(a, ta, pb)) {
+    r.hit = true;
+    r.point = fromBt(pb);
+  }
+  r.distance = -depth;
+  return r;
+}
+
 }  // namespace
 
 PairResult testPair(const Geom& a, const btTransform& ta, const Geom& b, const btTransform& tb,
@@ -548,11 +619,15 @@ PairResult testPair(const Geom& a, const btTransform& ta, const Geom& b, const b
   if (a.kind == K::Convex && b.kind == K::Convex)
     return convexConvex(static_cast<const btConvexShape*>(a.shape.get()), ta,
                         static_cast<const btConvexShape*>(b.shape.get()), tb, threshold, deepest);
+  PairResult r;
   if (a.kind == K::Convex)
-    return convexConcave(static_cast<const btConvexShape*>(a.shape.get()), ta, b, tb, threshold, deepest);
-  if (b.kind == K::Convex)
-    return convexConcave(static_cast<const btConvexShape*>(b.shape.get()), tb, a, ta, threshold, deepest);
-  return concaveConcave(a, ta, b, tb, threshold, deepest);
+    r = convexConcave(static_cast<const btConvexShape*>(a.shape.get()), ta, b, tb, threshold, deepest);
+  else if (b.kind == K::Convex)
+    r = convexConcave(static_cast<const btConvexShape*>(b.shape.get()), tb, a, ta, threshold, deepest);
+  else
+    r = concaveConcave(a, ta, b, tb, threshold, deepest);
+  if (!r.hit) r = containment(a, ta, b, tb);
+  return r;
 }
 
 double pairDistance(const Geom& a, const btTransform& ta, const Geom& b, const btTransform& tb,

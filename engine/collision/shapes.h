@@ -22,6 +22,9 @@ struct Geom {
   std::vector<int> indices;
   std::vector<btScalar> vertices;
   std::unique_ptr<btTriangleIndexVertexArray> mesh_interface;
+  /// A closed concave mesh has an inside: a shape wholly within it collides too, which
+  /// triangle tests alone cannot see.
+  bool closed = false;
   // Plane: n . x + d = 0 in the geometry frame (unit n).
   Vec3 plane_normal = Vec3::UnitZ();
   double plane_d = 0.0;

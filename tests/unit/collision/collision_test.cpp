@@ -125,6 +125,9 @@ TEST_F(BallRobot, ConcaveMeshesAreExactNotHulls) {
   EXPECT_TRUE(collides(scene, Vec3(0.55, 0.45, 0.5)));  // touches the inner corner
   EXPECT_TRUE(collides(scene, Vec3(0.25, 0.25, 1.05)));  // on the top face
   EXPECT_FALSE(collides(scene, Vec3(-0.15, 0.5, 0.5)));
+  // Wholly inside the material, touching no face: a closed mesh has an inside.
+  EXPECT_TRUE(collides(scene, Vec3(0.25, 0.25, 0.5)));
+  EXPECT_TRUE(collides(scene, Vec3(0.25, 0.75, 0.3)));
 }
 
 TEST_F(BallRobot, ConvexMeshBecomesAHull) {
