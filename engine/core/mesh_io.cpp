@@ -2,6 +2,7 @@
 #include <mbm/geometry.h>
 
 #include <assimp/Importer.hpp>
+#include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
@@ -80,6 +81,9 @@ std::shared_ptr<const Mesh> loadMeshFile(const std::filesystem::path& file, cons
     if (auto it = cache.find(key); it != cache.end()) return it->second;
   }
   Assimp::Importer importer;
+  // ROS meshes keep their Z-up axes: don't let assimp turn Collada files to Y-up (MoveIt's
+  // geometric_shapes undoes that rotation too). Units (<unit meter=...>) are still applied.
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   // Keep the file's own vertex order; only triangulate and merge duplicates.
   const aiScene* scene = importer.ReadFile(
       file.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |

@@ -597,6 +597,11 @@ RobotDescription loadRobotDescription(const fs::path& file, const ResourceResolv
     }
     return p;
   };
+  for (const char* key : {"urdf", "srdf"})
+    if (doc[key].defined() && fs::path(doc[key].asString()).extension() == ".xacro")
+      doc[key].fail("'" + doc[key].asString() +
+                    "' is a xacro file, which needs ROS; mbm reads plain URDF/SRDF: expand it once "
+                    "with xacro, or name a flattened file");
   d.urdf = resolveField("urdf", true);
   d.srdf = resolveField("srdf", false);
   d.kinematics = resolveField("kinematics", false);

@@ -36,9 +36,10 @@ struct Shape {
 
 std::string to_string(Shape::Type type);
 
-/// Loads a mesh file (STL, DAE, OBJ, ... through assimp) with a scale per axis; DAE unit
-/// and up-axis metadata are honoured. Results are cached per (file, scale), so loading the
-/// same mesh twice shares it. Thread-safe. Throws InputError naming the file.
+/// Loads a mesh file (STL, DAE, OBJ, ... through assimp) with a scale per axis. A DAE's units
+/// are honoured, its up axis is not (ROS meshes are Z-up whatever the file says). Vertices at
+/// the same position are merged. Results are cached per (file, scale), so loading the same
+/// mesh twice shares it. Thread-safe. Throws InputError naming the file.
 std::shared_ptr<const Mesh> loadMeshFile(const std::filesystem::path& file,
                                          const Vec3& scale = Vec3::Ones());
 

@@ -75,6 +75,17 @@ TEST(RobotModel, LoadsTheRealFetchUr5AndBaxter) {
   EXPECT_EQ(baxter->group("both_arms").tips.size(), 2u);
 }
 
+TEST(RobotModel, LoadsTheOriginalsShadowHandAndRejectsXacro) {
+  MBM_REQUIRE_SHARED();
+  auto hand = loadShared("packages/motion_bench_maker/configs/robots/shadowhand.yaml");
+  EXPECT_GE(hand->variableCount(), 24);
+  EXPECT_FALSE(hand->groups().empty());
+  // The original's UR5 description names .xacro files, which need ROS.
+  const auto resolver = test::sharedResolver();
+  EXPECT_INPUT_ERROR(loadRobotDescription(sharedDir() / "packages/motion_bench_maker/configs/robots/ur5.yaml", resolver),
+                     "ur5.yaml", "urdf", "xacro");
+}
+
 // Craig's modified DH transform.
 Pose mdh(double a, double alpha, double d, double theta) {
   Pose T = Pose::Identity();
