@@ -1,0 +1,297 @@
+// Time per full collision check (forward kinematics included) of the Panda at random states
+// in box_panda/scene0001, for mbm's Bullet checker and the FCL baseline (fcl_checker.h), with
+// the real Panda meshes and with mbm's built-in primitive Panda; see docs/PERFORMANCE.md.
+//
+//   ./build/bench/collision_bench                       # all cases, then the ratios
+//   ./build/bench/collision_bench --benchmark_repetitions=3
+//
+// Each case checks the same 10 000 pre-drawn states (fixed seed; panda_arm uniform within its
+// limits, the other joints at the scene's robot_state) five times over, timing every check;
+// counters give the mean, median, 90th percentile and maximum per check, the mean over the checks that
+// found the state free (those test every pair) and the share of free states. Fetch (box_fetch,
+// arm_with_torso) and UR5 (box_ur5, manipulator) cases check 2 000 states once, for reference.
+// The last case, Collision/Ratios, divides the figures of the cases run before it. Needs
+// ../shared (or $MBM_SHARED); the cases skip with a message without it.
+#include "fcl_checker.h"
+
+#include <benchmark/benchmark.h>
+
+#include <mbm/collision.h>
+#include <mbm/kinematics.h>
+#include <mbm/paths.h>
+#include <mbm/rng.h>
+#include <mbm/robot_model.h>
+#include <mbm/scene.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace mbm {
+namespace {
+
+constexpr std::uint64_t kSeed = 2;
+constexpr std::size_t kStates = 10000;
+constexpr std::size_t kPasses = 5;  // each Panda case checks every state this many times
+const char* const kScene = "problems/box_panda/scene0001.yaml";
+const char* const kRealPanda = "packages/motion_bench_maker/configs/robots/panda.yaml";
+const char* const kGroup = "panda_arm";
+// Reference cases with the other real robots (fewer states: the UR5's meshes are slow).
+constexpr std::size_t kOtherStates = 2000;
+const char* const kFetch = "packages/motion_bench_maker/configs/robots/fetch.yaml";
+const char* const kFetchScene = "problems/box_fetch/scene0001.yaml";
+const char* const kUr5 = "robots/ur5.yaml";
+const char* const kUr5Scene = "problems/box_ur5/scene0001.yaml";
+
+fs::path sharedDir() {
+  if (const char* env = std::getenv("MBM_SHARED"); env && *env) return env;
+  return fs::path(MBM_SOURCE_DIR).parent_path() / "shared";
+}
+
+/// The CPU model from /proc/cpuinfo ("unknown" elsewhere).
+std::string cpuModel() {
+  std::ifstream in("/proc/cpuinfo");
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("model name", 0) == 0) {
+      const auto colon = line.find(':');
+      if (colon != std::string::npos) return line.substr(line.find_first_not_of(' ', colon + 1));
+    }
+  return "unknown";
+}
+
+std::string hostName() {
+  char name[256] = {};
+  if (gethostname(name, sizeof(name) - 1) != 0) return "unknown";
+  return name;
+}
+
+/// One robot in a scene with its pre-drawn states.
+struct RobotCase {
+  std::string error;  // why this case is unavailable; empty when loaded
+  RobotModelPtr model;
+  PlanningScene scene;
+  std::vector<VecX> states;
+  CollisionWorldPtr world;
+};
+
+/// Loads `robot` (a built-in name, or a description YAML under ../shared) in `scene` (under
+/// ../shared) and draws `n` states of `group`: uniform within its limits, the other joints at
+/// the scene's robot_state.
+RobotCase loadCase(const std::string& robot, const char* scene, const char* group, std::size_t n) {
+  RobotCase c;
+  const fs::path shared = sharedDir();
+  if (!fs::exists(shared / "packages")) {
+    c.error = "../shared is absent (" + shared.string() + "); set MBM_SHARED";
+    return c;
+  }
+  try {
+    ResourceResolver resolver;
+    resolver.addSearchPath(shared / "packages");
+    c.scene = loadPlanningScene(shared / scene, resolver);
+    const bool builtin = robot.find('/') == std::string::npos;
+    c.model = loadRobot(builtin ? robot : (shared / robot).string(), resolver);
+    const GroupModel& g = c.model->group(group);
+    KinematicState state(c.model);
+    state.setToDefault();
+    if (!c.scene.robot_state.empty()) state.apply(c.scene.robot_state, "scene robot_state");
+    Rng rng(kSeed);
+    std::vector<double> values(g.active_joints.size());
+    c.states.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t d = 0; d < values.size(); ++d) {
+        const JointModel& j = c.model->joint(g.active_joints[d]);
+        values[d] = rng.uniform(j.lower, j.upper);
+      }
+      state.setGroupPositions(g, values.data());
+      c.states.push_back(state.positions());
+    }
+    c.world = CollisionWorld::create(c.model, c.scene);
+  } catch (const std::exception& e) {
+    c.error = e.what();
+    c.model = nullptr;
+  }
+  return c;
+}
+
+// Each case is loaded on first use (outside the timed loop) and kept.
+const RobotCase& realPanda() {
+  static const RobotCase c = loadCase(kRealPanda, kScene, kGroup, kStates);
+  return c;
+}
+const RobotCase& builtinPanda() {
+  static const RobotCase c = loadCase("panda", kScene, kGroup, kStates);
+  return c;
+}
+const RobotCase& fetch() {
+  static const RobotCase c = loadCase(kFetch, kFetchScene, "arm_with_torso", kOtherStates);
+  return c;
+}
+const RobotCase& ur5() {
+  static const RobotCase c = loadCase(kUr5, kUr5Scene, "manipulator", kOtherStates);
+  return c;
+}
+
+struct Figures {
+  double mean_ns = 0.0;
+  double median_ns = 0.0;
+  double free_mean_ns = 0.0;  // over the checks that found the state valid (no early exit)
+};
+std::map<std::string, Figures>& figures() {
+  static std::map<std::string, Figures> f;
+  return f;
+}
+
+/// Times `check` (FK + collision check of a state; true when valid) at every pre-drawn state.
+void timeChecks(benchmark::State& st, const std::string& name, const RobotCase& robot,
+                const std::function<bool(KinematicState&)>& check) {
+  KinematicState state(robot.model);
+  std::vector<double> ns;
+  ns.reserve(static_cast<std::size_t>(st.max_iterations));
+  std::size_t i = 0, valid = 0;
+  double valid_sum = 0.0;
+  using clock = std::chrono::steady_clock;
+  for (auto _ : st) {
+    state.setPositions(robot.states[i]);
+    const auto t0 = clock::now();
+    const bool ok = check(state);
+    const auto t1 = clock::now();
+    benchmark::DoNotOptimize(ok);
+    ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count());
+    if (ok) {
+      ++valid;
+      valid_sum += ns.back();
+    }
+    if (++i == robot.states.size()) i = 0;
+  }
+  if (ns.empty()) return;
+  double sum = 0.0;
+  for (double x : ns) sum += x;
+  Figures f;
+  f.mean_ns = sum / static_cast<double>(ns.size());
+  auto mid = ns.begin() + static_cast<std::ptrdiff_t>(ns.size() / 2);
+  std::nth_element(ns.begin(), mid, ns.end());
+  f.median_ns = *mid;
+  f.free_mean_ns = valid > 0 ? valid_sum / static_cast<double>(valid) : 0.0;
+  auto p90 = ns.begin() + static_cast<std::ptrdiff_t>(ns.size() * 9 / 10);
+  std::nth_element(ns.begin(), p90, ns.end());
+  figures()[name] = f;
+  st.counters["mean_ns"] = f.mean_ns;
+  st.counters["median_ns"] = f.median_ns;
+  st.counters["p90_ns"] = *p90;
+  st.counters["max_ns"] = *std::max_element(p90, ns.end());
+  st.counters["free_mean_ns"] = f.free_mean_ns;
+  st.counters["valid_frac"] = static_cast<double>(valid) / static_cast<double>(ns.size());
+}
+
+bool unavailable(benchmark::State& st, const RobotCase& robot) {
+  if (!robot.error.empty()) {
+    st.SkipWithError(robot.error.c_str());
+    return true;
+  }
+  return false;
+}
+
+void bulletCase(benchmark::State& st, const std::string& name, const RobotCase& robot) {
+  if (unavailable(st, robot)) return;
+  CollisionContext ctx(robot.world);
+  timeChecks(st, name, robot, [&](KinematicState& s) { return ctx.isValid(s); });
+}
+
+void fclCase(benchmark::State& st, const std::string& name, const RobotCase& robot) {
+  if (unavailable(st, robot)) return;
+  FclChecker fcl(robot.model, robot.scene);
+  timeChecks(st, name, robot, [&](KinematicState& s) { return fcl.isValid(s); });
+}
+
+void ratios(benchmark::State& st) {
+  const auto& f = figures();
+  const char* needed[] = {"BulletMesh", "BulletPrimitive", "FclMesh"};
+  for (const char* n : needed)
+    if (!f.count(n)) {
+      const std::string msg = std::string("Collision/") + n + " did not run; ratios need it";
+      st.SkipWithError(msg.c_str());
+      return;
+    }
+  for (auto _ : st) benchmark::DoNotOptimize(f.size());
+  const Figures& bm = f.at("BulletMesh");
+  const Figures& bp = f.at("BulletPrimitive");
+  const Figures& fm = f.at("FclMesh");
+  st.counters["fcl_over_bullet_mesh_mean"] = fm.mean_ns / bm.mean_ns;
+  st.counters["fcl_over_bullet_mesh_median"] = fm.median_ns / bm.median_ns;
+  st.counters["mesh_over_primitive_mean"] = bm.mean_ns / bp.mean_ns;
+  st.counters["mesh_over_primitive_median"] = bm.median_ns / bp.median_ns;
+  st.counters["fcl_over_bullet_primitive_mean"] = fm.mean_ns / bp.mean_ns;
+  // Free states test every pair: the same work whatever the share of colliding states.
+  st.counters["fcl_over_bullet_mesh_free_mean"] = fm.free_mean_ns / bm.free_mean_ns;
+  st.counters["mesh_over_primitive_free_mean"] = bm.free_mean_ns / bp.free_mean_ns;
+  if (f.count("FclPrimitive"))
+    st.counters["fcl_prim_over_bullet_prim_mean"] = f.at("FclPrimitive").mean_ns / bp.mean_ns;
+  for (const char* robot : {"Fetch", "Ur5"}) {
+    const std::string b = std::string(robot) + "/BulletMesh", c = std::string(robot) + "/FclMesh";
+    if (f.count(b) && f.count(c))
+      st.counters[std::string(robot) + "_fcl_over_bullet_mean"] = f.at(c).mean_ns / f.at(b).mean_ns;
+  }
+}
+
+void registerAll() {
+  const auto panda = static_cast<benchmark::IterationCount>(kStates * kPasses);
+  const auto other = static_cast<benchmark::IterationCount>(kOtherStates);
+  benchmark::RegisterBenchmark("Collision/BulletMesh", [](benchmark::State& st) {
+    bulletCase(st, "BulletMesh", realPanda());
+  })->Iterations(panda);
+  benchmark::RegisterBenchmark("Collision/BulletPrimitive", [](benchmark::State& st) {
+    bulletCase(st, "BulletPrimitive", builtinPanda());
+  })->Iterations(panda);
+  benchmark::RegisterBenchmark("Collision/FclMesh", [](benchmark::State& st) {
+    fclCase(st, "FclMesh", realPanda());
+  })->Iterations(panda);
+  benchmark::RegisterBenchmark("Collision/FclPrimitive", [](benchmark::State& st) {
+    fclCase(st, "FclPrimitive", builtinPanda());
+  })->Iterations(panda);
+  benchmark::RegisterBenchmark("Collision/Fetch/BulletMesh", [](benchmark::State& st) {
+    bulletCase(st, "Fetch/BulletMesh", fetch());
+  })->Iterations(other);
+  benchmark::RegisterBenchmark("Collision/Fetch/FclMesh", [](benchmark::State& st) {
+    fclCase(st, "Fetch/FclMesh", fetch());
+  })->Iterations(other);
+  benchmark::RegisterBenchmark("Collision/Ur5/BulletMesh", [](benchmark::State& st) {
+    bulletCase(st, "Ur5/BulletMesh", ur5());
+  })->Iterations(other);
+  benchmark::RegisterBenchmark("Collision/Ur5/FclMesh", [](benchmark::State& st) {
+    fclCase(st, "Ur5/FclMesh", ur5());
+  })->Iterations(other);
+  benchmark::RegisterBenchmark("Collision/Ratios", ratios)->Iterations(1);
+}
+
+}  // namespace
+}  // namespace mbm
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::AddCustomContext("mbm_version", MBM_VERSION);
+  benchmark::AddCustomContext("mbm_git_revision", MBM_GIT_REVISION);
+  benchmark::AddCustomContext("mbm_build_type", MBM_BUILD_TYPE);
+  benchmark::AddCustomContext("host", mbm::hostName());
+  benchmark::AddCustomContext("cpu_model", mbm::cpuModel());
+  benchmark::AddCustomContext("scene", mbm::kScene);
+  benchmark::AddCustomContext("group", mbm::kGroup);
+  benchmark::AddCustomContext("seed", std::to_string(mbm::kSeed));
+  benchmark::AddCustomContext("states", std::to_string(mbm::kStates) + " x " +
+                                            std::to_string(mbm::kPasses) + " passes");
+  mbm::registerAll();
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
