@@ -33,9 +33,26 @@ struct Obb {
   Vec3 half = Vec3::Zero();
 };
 
-struct GeomPair {
-  int a = -1;  // robot geometry index
-  int b = -1;  // robot geometry (self pairs) or world geometry index
+/// A robot body (link or attached object) with its geometries [first, last) in robot_geoms
+/// and a bounding sphere in its link's frame, tested before any of its geometries.
+struct RobotBody {
+  int body = -1;
+  int link = -1;
+  int first = 0, last = 0;
+  Vec3 sphere_center = Vec3::Zero();
+  double sphere_radius = 0.0;
+};
+
+/// A world object with its geometries [first, last) in world_geoms and their union's bounds.
+struct WorldBody {
+  int body = -1;
+  int first = 0, last = 0;
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();  // infinite for planes
+};
+
+struct BodyPair {
+  int a = -1;  // index into robot_bodies
+  int b = -1;  // index into robot_bodies (self pairs) or world_bodies
 };
 
 class CollisionWorldImpl {
@@ -43,13 +60,18 @@ class CollisionWorldImpl {
   RobotModelPtr model;
   CollisionOptions options;
   std::vector<Body> bodies;
-  std::vector<GeomRef> robot_geoms;  // poses relative to their link
-  std::vector<GeomRef> world_geoms;  // poses in the world
+  std::vector<GeomRef> robot_geoms;  // poses relative to their link, grouped by body
+  std::vector<GeomRef> world_geoms;  // poses in the world, grouped by body
+  std::vector<RobotBody> robot_bodies;
+  std::vector<WorldBody> world_bodies;
   std::vector<btTransform> world_transforms;
-  std::vector<Vec3> world_lo, world_hi;  // world bounds (planes: infinite)
-  std::vector<Obb> world_obb;            // oriented bounds (planes: unused)
-  std::vector<GeomPair> self_pairs;
-  std::vector<GeomPair> world_pairs;
+  std::vector<Vec3> world_lo, world_hi;  // per world geometry (planes: infinite)
+  std::vector<Obb> world_obb;            // per world geometry (planes: unused)
+  std::vector<BodyPair> self_pairs;
+  std::vector<BodyPair> world_pairs;            // grouped by robot body, in order
+  std::vector<int> world_pairs_begin;            // per robot body: its first world pair
+  Vec3 world_lo_all = Vec3::Zero(), world_hi_all = Vec3::Zero();  // bounds of every world object
+  std::size_t self_geom_pairs = 0, world_geom_pairs = 0;
 };
 
 namespace {
@@ -127,11 +149,41 @@ std::shared_ptr<const CollisionWorld> CollisionWorld::create(RobotModelPtr model
   if (!scene.robot_state.empty()) state.apply(scene.robot_state, "scene robot_state");
   forwardKinematics(m, state);
 
+  auto addRobotBody = [&](int link) {
+    RobotBody rb;
+    rb.body = static_cast<int>(w.bodies.size()) - 1;
+    rb.link = link;
+    rb.first = static_cast<int>(w.robot_geoms.size());
+    return rb;
+  };
+  auto finishRobotBody = [&](RobotBody rb) {
+    rb.last = static_cast<int>(w.robot_geoms.size());
+    if (rb.last == rb.first) return;
+    // Bounding sphere of the geometries' local boxes, in the link frame.
+    Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    std::vector<Vec3> corners;
+    for (int g = rb.first; g < rb.last; ++g) {
+      const Geom& geom = *w.robot_geoms[static_cast<std::size_t>(g)].geom;
+      for (int k = 0; k < 8; ++k) {
+        const Vec3 sgn(k & 1 ? 1 : -1, k & 2 ? 1 : -1, k & 4 ? 1 : -1);
+        const Vec3 c = geom.local * (geom.aabb_center + sgn.cwiseProduct(geom.aabb_half));
+        corners.push_back(c);
+        lo = lo.cwiseMin(c);
+        hi = hi.cwiseMax(c);
+      }
+    }
+    rb.sphere_center = 0.5 * (lo + hi);
+    for (const Vec3& c : corners) rb.sphere_radius = std::max(rb.sphere_radius, (c - rb.sphere_center).norm());
+    w.robot_bodies.push_back(rb);
+  };
+
   for (std::size_t l = 0; l < m.links().size(); ++l) {
     const LinkModel& link = m.links()[l];
     if (link.collision.empty()) continue;
     w.bodies.push_back({link.name, static_cast<int>(l), false, {}});
-    addLinkGeoms(w, static_cast<int>(w.bodies.size()) - 1, link.collision);
+    RobotBody rb = addRobotBody(static_cast<int>(l));
+    addLinkGeoms(w, rb.body, link.collision);
+    finishRobotBody(rb);
   }
   for (const auto& a : scene.robot_state.attached) {
     const int link = m.linkIndex(a.link_name);
@@ -139,32 +191,42 @@ std::shared_ptr<const CollisionWorld> CollisionWorld::create(RobotModelPtr model
       throw InputError("scene", "robot_state.attached_collision_objects",
                        "object '" + a.object.id + "' is attached to unknown link '" + a.link_name + "'");
     w.bodies.push_back({a.object.id, link, true, a.touch_links});
+    RobotBody rb = addRobotBody(link);
     // Shapes are given relative to the object's frame; convert to the link frame.
     const std::string& frame = a.object.frame_id;
     const Pose frame_in_link = (frame.empty() || frame == a.link_name)
                                    ? Pose::Identity()
                                    : state.linkPose(link).inverse() * framePose(frame, m, state, scene);
-    addObjectGeoms(w.robot_geoms, static_cast<int>(w.bodies.size()) - 1, a.object, frame_in_link);
+    addObjectGeoms(w.robot_geoms, rb.body, a.object, frame_in_link);
+    finishRobotBody(rb);
   }
+  const double inf = std::numeric_limits<double>::infinity();
   for (const auto& o : scene.objects) {
     w.bodies.push_back({o.id, -1, false, {}});
-    addObjectGeoms(w.world_geoms, static_cast<int>(w.bodies.size()) - 1, o,
-                   framePose(o.frame_id, m, state, scene));
-  }
-  for (const auto& g : w.world_geoms) {
-    w.world_transforms.push_back(detail::toBt(g.geom->local));
-    w.world_obb.push_back({g.geom->local * g.geom->aabb_center, g.geom->local.linear(), g.geom->aabb_half});
-    if (g.geom->kind == Geom::Kind::Plane) {
-      const double inf = std::numeric_limits<double>::infinity();
-      w.world_lo.emplace_back(-inf, -inf, -inf);
-      w.world_hi.emplace_back(inf, inf, inf);
-      continue;
+    WorldBody wb;
+    wb.body = static_cast<int>(w.bodies.size()) - 1;
+    wb.first = static_cast<int>(w.world_geoms.size());
+    addObjectGeoms(w.world_geoms, wb.body, o, framePose(o.frame_id, m, state, scene));
+    wb.last = static_cast<int>(w.world_geoms.size());
+    wb.lo = Vec3::Constant(inf);
+    wb.hi = -wb.lo;
+    for (int gi = wb.first; gi < wb.last; ++gi) {
+      const Geom& g = *w.world_geoms[static_cast<std::size_t>(gi)].geom;
+      w.world_transforms.push_back(detail::toBt(g.local));
+      w.world_obb.push_back({g.local * g.aabb_center, g.local.linear(), g.aabb_half});
+      Vec3 glo = Vec3::Constant(-inf), ghi = Vec3::Constant(inf);
+      if (g.kind != Geom::Kind::Plane) {
+        const Vec3 c = g.local * g.aabb_center;
+        const Vec3 h = g.local.linear().cwiseAbs() * g.aabb_half;
+        glo = c - h;
+        ghi = c + h;
+      }
+      w.world_lo.push_back(glo);
+      w.world_hi.push_back(ghi);
+      wb.lo = wb.lo.cwiseMin(glo);
+      wb.hi = wb.hi.cwiseMax(ghi);
     }
-    const Mat3 R = g.geom->local.linear();
-    const Vec3 c = g.geom->local * g.geom->aabb_center;
-    const Vec3 h = R.cwiseAbs() * g.geom->aabb_half;
-    w.world_lo.push_back(c - h);
-    w.world_hi.push_back(c + h);
+    if (wb.last > wb.first) w.world_bodies.push_back(wb);
   }
 
   // Which body pairs are tested: the scene's ACM decides where it names both, then the SRDF.
@@ -178,22 +240,34 @@ std::shared_ptr<const CollisionWorld> CollisionWorld::create(RobotModelPtr model
     if (other.link == att.link && !other.attached) return true;  // its own link
     return std::find(att.touch_links.begin(), att.touch_links.end(), other.name) != att.touch_links.end();
   };
-  for (std::size_t i = 0; i < w.robot_geoms.size(); ++i) {
-    const Body& bi = w.bodies[static_cast<std::size_t>(w.robot_geoms[i].body)];
-    for (std::size_t j = i + 1; j < w.robot_geoms.size(); ++j) {
-      const Body& bj = w.bodies[static_cast<std::size_t>(w.robot_geoms[j].body)];
-      if (w.robot_geoms[i].body == w.robot_geoms[j].body) continue;
+  w.world_lo_all = Vec3::Constant(inf);
+  w.world_hi_all = -w.world_lo_all;
+  for (const WorldBody& wb : w.world_bodies) {
+    w.world_lo_all = w.world_lo_all.cwiseMin(wb.lo);
+    w.world_hi_all = w.world_hi_all.cwiseMax(wb.hi);
+  }
+  for (std::size_t i = 0; i < w.robot_bodies.size(); ++i) {
+    const RobotBody& ri = w.robot_bodies[i];
+    const Body& bi = w.bodies[static_cast<std::size_t>(ri.body)];
+    w.world_pairs_begin.push_back(static_cast<int>(w.world_pairs.size()));
+    for (std::size_t j = i + 1; j < w.robot_bodies.size(); ++j) {
+      const RobotBody& rj = w.robot_bodies[j];
+      const Body& bj = w.bodies[static_cast<std::size_t>(rj.body)];
       if (bi.attached && bj.attached && bi.link == bj.link) continue;
       if ((bi.attached && touches(bi, bj)) || (bj.attached && touches(bj, bi))) continue;
       if (allowed(bi, bj)) continue;
       w.self_pairs.push_back({static_cast<int>(i), static_cast<int>(j)});
+      w.self_geom_pairs += static_cast<std::size_t>((ri.last - ri.first) * (rj.last - rj.first));
     }
-    for (std::size_t j = 0; j < w.world_geoms.size(); ++j) {
-      const Body& bj = w.bodies[static_cast<std::size_t>(w.world_geoms[j].body)];
+    for (std::size_t j = 0; j < w.world_bodies.size(); ++j) {
+      const WorldBody& wj = w.world_bodies[j];
+      const Body& bj = w.bodies[static_cast<std::size_t>(wj.body)];
       if (auto v = scene.acm.allowed(bi.name, bj.name); v && *v) continue;
       w.world_pairs.push_back({static_cast<int>(i), static_cast<int>(j)});
+      w.world_geom_pairs += static_cast<std::size_t>((ri.last - ri.first) * (wj.last - wj.first));
     }
   }
+  w.world_pairs_begin.push_back(static_cast<int>(w.world_pairs.size()));
   return world;
 }
 
@@ -201,61 +275,47 @@ CollisionWorld::~CollisionWorld() = default;
 const RobotModel& CollisionWorld::model() const { return *impl_->model; }
 const RobotModelPtr& CollisionWorld::modelPtr() const { return impl_->model; }
 const CollisionOptions& CollisionWorld::options() const { return impl_->options; }
-std::size_t CollisionWorld::selfPairCount() const { return impl_->self_pairs.size(); }
-std::size_t CollisionWorld::worldPairCount() const { return impl_->world_pairs.size(); }
+std::size_t CollisionWorld::selfPairCount() const { return impl_->self_geom_pairs; }
+std::size_t CollisionWorld::worldPairCount() const { return impl_->world_geom_pairs; }
 
 std::vector<std::string> CollisionWorld::describeShapes() const {
-  std::map<std::string, std::string> per_body;
-  std::vector<std::string> order;
-  for (const auto& g : impl_->robot_geoms) {
-    const std::string& name = impl_->bodies[static_cast<std::size_t>(g.body)].name;
-    if (!per_body.count(name)) order.push_back(name);
-    std::string& s = per_body[name];
-    s += (s.empty() ? "" : ", ") + g.geom->description;
-  }
   std::vector<std::string> out;
-  for (const auto& n : order) out.push_back(n + ": " + per_body[n]);
+  for (const RobotBody& rb : impl_->robot_bodies) {
+    std::string s = impl_->bodies[static_cast<std::size_t>(rb.body)].name + ": ";
+    for (int g = rb.first; g < rb.last; ++g)
+      s += (g > rb.first ? ", " : "") + impl_->robot_geoms[static_cast<std::size_t>(g)].geom->description;
+    out.push_back(s);
+  }
   return out;
 }
 
 // ---------------------------------------------------------------------------------------------
 
 struct CollisionContext::Scratch {
-  std::vector<btTransform> transforms;  // per robot geometry, world frame
-  std::vector<Vec3> lo, hi;             // per robot geometry, world bounds
-  std::vector<Obb> obb;                 // per robot geometry, oriented bounds
+  // Per robot geometry, filled on first use in a check (stamp == the check's number).
+  std::vector<std::uint64_t> stamp;
+  std::vector<btTransform> transforms;
+  std::vector<Vec3> lo, hi;
+  std::vector<Obb> obb;
+  std::vector<Vec3> sphere;  // per robot body: bounding sphere centre in the world
+  std::uint64_t now = 0;
 };
 
 CollisionContext::CollisionContext(CollisionWorldPtr world)
     : world_(std::move(world)), scratch_(std::make_unique<Scratch>()) {
   const std::size_t n = world_->impl().robot_geoms.size();
+  scratch_->stamp.assign(n, 0);
   scratch_->transforms.resize(n);
   scratch_->lo.resize(n);
   scratch_->hi.resize(n);
   scratch_->obb.resize(n);
+  scratch_->sphere.resize(world_->impl().robot_bodies.size());
 }
 
 CollisionContext::~CollisionContext() = default;
 CollisionContext::CollisionContext(CollisionContext&&) noexcept = default;
 
 namespace {
-
-void updateRobotGeoms(const CollisionWorldImpl& w, const KinematicState& state,
-                      CollisionContext::Scratch& s, double pad) {
-  for (std::size_t i = 0; i < w.robot_geoms.size(); ++i) {
-    const Geom& g = *w.robot_geoms[i].geom;
-    const int link = w.bodies[static_cast<std::size_t>(w.robot_geoms[i].body)].link;
-    const Pose p = state.linkPose(link) * g.local;
-    s.transforms[i] = detail::toBt(p);
-    const Vec3 c = p * g.aabb_center;
-    const Vec3 h = p.linear().cwiseAbs() * g.aabb_half + Vec3::Constant(pad);
-    s.lo[i] = c - h;
-    s.hi[i] = c + h;
-    s.obb[i].center = c;
-    s.obb[i].axes = p.linear();
-    s.obb[i].half = g.aabb_half + Vec3::Constant(pad);
-  }
-}
 
 // Separating-axis test of two oriented boxes (Gottschalk et al., OBBTree): false when some
 // axis separates them.
@@ -286,6 +346,103 @@ inline bool overlap(const Vec3& alo, const Vec3& ahi, const Vec3& blo, const Vec
          alo.z() <= bhi.z() && blo.z() <= ahi.z();
 }
 
+// Whether a sphere reaches a box (infinite boxes always).
+inline bool sphereReachesBox(const Vec3& c, double r, const Vec3& lo, const Vec3& hi) {
+  double d2 = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    const double below = lo[k] - c[k], above = c[k] - hi[k];
+    const double d = below > 0 ? below : (above > 0 ? above : 0.0);
+    d2 += d * d;
+  }
+  return d2 <= r * r;
+}
+
+// The pair walk shared by yes/no checks and contact listing: `visit(geom a, transform a,
+// geom b, transform b, body a, body b)` returns true to stop.
+class PairWalker {
+ public:
+  PairWalker(const CollisionWorldImpl& w, const KinematicState& state, CollisionContext::Scratch& s)
+      : w_(w), state_(state), s_(s), pad_(w.options.padding) {
+    ++s_.now;
+    for (std::size_t i = 0; i < w_.robot_bodies.size(); ++i)
+      s_.sphere[i] = state_.linkPose(w_.robot_bodies[i].link) * w_.robot_bodies[i].sphere_center;
+  }
+
+  template <class Visit>
+  bool walk(Visit&& visit) {
+    if (w_.options.check_world)
+      for (std::size_t body = 0; body < w_.robot_bodies.size(); ++body) {
+        // One test against the bounds of the whole world first: most links are far from it.
+        const RobotBody& rb = w_.robot_bodies[body];
+        const Vec3& centre = s_.sphere[body];
+        const double r = rb.sphere_radius + pad_;
+        if (!sphereReachesBox(centre, r, w_.world_lo_all, w_.world_hi_all)) continue;
+        for (int pi = w_.world_pairs_begin[body]; pi < w_.world_pairs_begin[body + 1]; ++pi) {
+        const BodyPair& p = w_.world_pairs[static_cast<std::size_t>(pi)];
+        const WorldBody& wb = w_.world_bodies[static_cast<std::size_t>(p.b)];
+        if (!sphereReachesBox(centre, r, wb.lo, wb.hi)) continue;
+        for (int ga = rb.first; ga < rb.last; ++ga) {
+          const auto a = static_cast<std::size_t>(ga);
+          update(a, rb.link);
+          for (int gb = wb.first; gb < wb.last; ++gb) {
+            const auto b = static_cast<std::size_t>(gb);
+            if (!overlap(s_.lo[a], s_.hi[a], w_.world_lo[b], w_.world_hi[b])) continue;
+            const Geom& geom_b = *w_.world_geoms[b].geom;
+            if (geom_b.kind != Geom::Kind::Plane && !obbOverlap(s_.obb[a], w_.world_obb[b])) continue;
+            if (visit(*w_.robot_geoms[a].geom, s_.transforms[a], geom_b, w_.world_transforms[b], rb.body, wb.body))
+              return true;
+          }
+        }
+        }
+      }
+    if (w_.options.check_self)
+      for (const BodyPair& p : w_.self_pairs) {
+        const RobotBody& ra = w_.robot_bodies[static_cast<std::size_t>(p.a)];
+        const RobotBody& rb = w_.robot_bodies[static_cast<std::size_t>(p.b)];
+        const double reach = ra.sphere_radius + rb.sphere_radius + pad_;
+        if ((s_.sphere[static_cast<std::size_t>(p.a)] - s_.sphere[static_cast<std::size_t>(p.b)]).squaredNorm() >
+            reach * reach)
+          continue;
+        for (int ga = ra.first; ga < ra.last; ++ga) {
+          const auto a = static_cast<std::size_t>(ga);
+          update(a, ra.link);
+          for (int gb = rb.first; gb < rb.last; ++gb) {
+            const auto b = static_cast<std::size_t>(gb);
+            update(b, rb.link);
+            if (!overlap(s_.lo[a], s_.hi[a], s_.lo[b], s_.hi[b])) continue;
+            if (!obbOverlap(s_.obb[a], s_.obb[b])) continue;
+            if (visit(*w_.robot_geoms[a].geom, s_.transforms[a], *w_.robot_geoms[b].geom, s_.transforms[b],
+                      ra.body, rb.body))
+              return true;
+          }
+        }
+      }
+    return false;
+  }
+
+ private:
+  // World pose and bounds of robot geometry i, computed once per check.
+  void update(std::size_t i, int link) {
+    if (s_.stamp[i] == s_.now) return;
+    s_.stamp[i] = s_.now;
+    const Geom& g = *w_.robot_geoms[i].geom;
+    const Pose p = state_.linkPose(link) * g.local;
+    s_.transforms[i] = detail::toBt(p);
+    const Vec3 c = p * g.aabb_center;
+    const Vec3 h = p.linear().cwiseAbs() * g.aabb_half + Vec3::Constant(pad_);
+    s_.lo[i] = c - h;
+    s_.hi[i] = c + h;
+    s_.obb[i].center = c;
+    s_.obb[i].axes = p.linear();
+    s_.obb[i].half = g.aabb_half + Vec3::Constant(pad_);
+  }
+
+  const CollisionWorldImpl& w_;
+  const KinematicState& state_;
+  CollisionContext::Scratch& s_;
+  double pad_;
+};
+
 }  // namespace
 
 bool CollisionContext::isValid(KinematicState& state) {
@@ -295,80 +452,51 @@ bool CollisionContext::isValid(KinematicState& state) {
 
 bool CollisionContext::inCollision(const KinematicState& state) {
   ++checks_;
-  const CollisionWorldImpl& w = world_->impl();
-  Scratch& s = *scratch_;
-  const double pad = w.options.padding;
-  updateRobotGeoms(w, state, s, pad);
-  if (w.options.check_world) {
-    for (const GeomPair& p : w.world_pairs) {
-      const auto a = static_cast<std::size_t>(p.a), b = static_cast<std::size_t>(p.b);
-      if (!overlap(s.lo[a], s.hi[a], w.world_lo[b], w.world_hi[b])) continue;
-      if (w.world_geoms[b].geom->kind != Geom::Kind::Plane && !obbOverlap(s.obb[a], w.world_obb[b])) continue;
-      if (detail::testPair(*w.robot_geoms[a].geom, s.transforms[a], *w.world_geoms[b].geom,
-                           w.world_transforms[b], pad, false)
-              .hit)
-        return true;
-    }
-  }
-  if (w.options.check_self) {
-    for (const GeomPair& p : w.self_pairs) {
-      const auto a = static_cast<std::size_t>(p.a), b = static_cast<std::size_t>(p.b);
-      if (!overlap(s.lo[a], s.hi[a], s.lo[b], s.hi[b])) continue;
-      if (!obbOverlap(s.obb[a], s.obb[b])) continue;
-      if (detail::testPair(*w.robot_geoms[a].geom, s.transforms[a], *w.robot_geoms[b].geom,
-                           s.transforms[b], pad, false)
-              .hit)
-        return true;
-    }
-  }
-  return false;
+  const double pad = world_->impl().options.padding;
+  PairWalker walker(world_->impl(), state, *scratch_);
+  return walker.walk([pad](const Geom& a, const btTransform& ta, const Geom& b, const btTransform& tb, int, int) {
+    return detail::testPair(a, ta, b, tb, pad, false).hit;
+  });
 }
 
 std::size_t CollisionContext::contacts(const KinematicState& state, std::vector<Contact>& out) {
   ++checks_;
   const CollisionWorldImpl& w = world_->impl();
-  Scratch& s = *scratch_;
   const double pad = w.options.padding;
-  updateRobotGeoms(w, state, s, pad);
   // Deepest contact per body pair.
   std::map<std::pair<int, int>, Contact> found;
-  auto record = [&](int body_a, int body_b, const detail::PairResult& r) {
-    const auto key = std::make_pair(body_a, body_b);
-    Contact c{w.bodies[static_cast<std::size_t>(body_a)].name,
-              w.bodies[static_cast<std::size_t>(body_b)].name, -r.distance, r.point};
-    auto it = found.find(key);
-    if (it == found.end() || c.depth > it->second.depth) found[key] = c;
-  };
-  if (w.options.check_world)
-    for (const GeomPair& p : w.world_pairs) {
-      const auto a = static_cast<std::size_t>(p.a), b = static_cast<std::size_t>(p.b);
-      if (!overlap(s.lo[a], s.hi[a], w.world_lo[b], w.world_hi[b])) continue;
-      const auto r = detail::testPair(*w.robot_geoms[a].geom, s.transforms[a], *w.world_geoms[b].geom,
-                                      w.world_transforms[b], pad, true);
-      if (r.hit) record(w.robot_geoms[a].body, w.world_geoms[b].body, r);
-    }
-  if (w.options.check_self)
-    for (const GeomPair& p : w.self_pairs) {
-      const auto a = static_cast<std::size_t>(p.a), b = static_cast<std::size_t>(p.b);
-      if (!overlap(s.lo[a], s.hi[a], s.lo[b], s.hi[b])) continue;
-      const auto r = detail::testPair(*w.robot_geoms[a].geom, s.transforms[a], *w.robot_geoms[b].geom,
-                                      s.transforms[b], pad, true);
-      if (r.hit) record(w.robot_geoms[a].body, w.robot_geoms[b].body, r);
-    }
+  PairWalker walker(w, state, *scratch_);
+  walker.walk([&](const Geom& a, const btTransform& ta, const Geom& b, const btTransform& tb, int body_a,
+                  int body_b) {
+    const auto r = detail::testPair(a, ta, b, tb, pad, true);
+    if (!r.hit) return false;
+    Contact c{w.bodies[static_cast<std::size_t>(body_a)].name, w.bodies[static_cast<std::size_t>(body_b)].name,
+              -r.distance, r.point};
+    auto it = found.find({body_a, body_b});
+    if (it == found.end() || c.depth > it->second.depth) found[{body_a, body_b}] = c;
+    return false;
+  });
   for (auto& [key, c] : found) out.push_back(std::move(c));
   return found.size();
 }
 
 double CollisionContext::worldDistance(const KinematicState& state) {
   const CollisionWorldImpl& w = world_->impl();
-  Scratch& s = *scratch_;
-  updateRobotGeoms(w, state, s, 0.0);
   double best = std::numeric_limits<double>::infinity();
-  for (const GeomPair& p : w.world_pairs) {
-    const auto a = static_cast<std::size_t>(p.a), b = static_cast<std::size_t>(p.b);
-    const double limit = std::isfinite(best) ? best : 1e3;
-    best = std::min(best, detail::pairDistance(*w.robot_geoms[a].geom, s.transforms[a],
-                                               *w.world_geoms[b].geom, w.world_transforms[b], limit));
+  // Every world pair, without culling: a distance query needs them all.
+  KinematicState const& st = state;
+  for (const BodyPair& p : w.world_pairs) {
+    const RobotBody& rb = w.robot_bodies[static_cast<std::size_t>(p.a)];
+    const WorldBody& wb = w.world_bodies[static_cast<std::size_t>(p.b)];
+    for (int ga = rb.first; ga < rb.last; ++ga) {
+      const Geom& g = *w.robot_geoms[static_cast<std::size_t>(ga)].geom;
+      const btTransform ta = detail::toBt(st.linkPose(rb.link) * g.local);
+      for (int gb = wb.first; gb < wb.last; ++gb) {
+        const double limit = std::isfinite(best) ? best : 1e3;
+        best = std::min(best, detail::pairDistance(g, ta, *w.world_geoms[static_cast<std::size_t>(gb)].geom,
+                                                   w.world_transforms[static_cast<std::size_t>(gb)], limit));
+      }
+    }
   }
   return best;
 }

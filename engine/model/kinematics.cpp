@@ -87,21 +87,37 @@ void forwardKinematics(const RobotModel& model, KinematicState& state) {
       }
     }
     state.joint_values_[i] = q;
+    const Mat3& O = j.origin.linear();
+    const auto Pl = parent.linear();
     switch (j.type) {
       case JointModel::Type::Fixed:
-        child = parent * j.origin;
+        child.linear().noalias() = Pl * O;
+        child.translation().noalias() = Pl * j.origin.translation();
+        child.translation() += parent.translation();
         break;
       case JointModel::Type::Revolute:
       case JointModel::Type::Continuous: {
-        Pose motion = Pose::Identity();
-        motion.linear() = Eigen::AngleAxisd(q, j.axis).toRotationMatrix();
-        child = parent * j.origin * motion;
+        Mat3 M;
+        if (j.axis_index >= 0) {
+          // Rotation about a frame axis: mix two columns of the origin's rotation.
+          const double angle = j.axis_sign * q;
+          const double c = std::cos(angle), s = std::sin(angle);
+          const int a = j.axis_index, b = (a + 1) % 3, d = (a + 2) % 3;
+          M.col(a) = O.col(a);
+          M.col(b) = c * O.col(b) + s * O.col(d);
+          M.col(d) = c * O.col(d) - s * O.col(b);
+        } else {
+          M.noalias() = O * Eigen::AngleAxisd(q, j.axis).toRotationMatrix();
+        }
+        child.linear().noalias() = Pl * M;
+        child.translation().noalias() = Pl * j.origin.translation();
+        child.translation() += parent.translation();
         break;
       }
       case JointModel::Type::Prismatic: {
-        child.linear() = parent.linear() * j.origin.linear();
-        child.translation() = parent * (j.origin.translation() + j.origin.linear() * (j.axis * q));
-        child.makeAffine();
+        child.linear().noalias() = Pl * O;
+        child.translation().noalias() = Pl * (j.origin.translation() + O * (j.axis * q));
+        child.translation() += parent.translation();
         break;
       }
     }

@@ -211,6 +211,11 @@ void RobotModelBuilder::buildTree(const urdf::ModelInterface& urdf) {
           if (jm.type != JointModel::Type::Fixed) {
             if (jm.axis.norm() < 1e-12) throw InputError(urdf_name_, field, "axis must be non-zero");
             jm.axis.normalize();
+            for (int k = 0; k < 3; ++k)
+              if (std::abs(jm.axis[k]) == 1.0) {
+                jm.axis_index = k;
+                jm.axis_sign = jm.axis[k];
+              }
           }
           if (jm.type == JointModel::Type::Continuous) {
             jm.lower = -M_PI;

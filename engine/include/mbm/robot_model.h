@@ -43,6 +43,10 @@ struct JointModel {
   double mimic_offset = 0.0;
   /// Marked passive in the SRDF: never planned for.
   bool passive = false;
+  /// 0, 1 or 2 when the axis is exactly +-x, +-y or +-z (forward kinematics takes a shortcut
+  /// then); -1 otherwise. axis_sign is that axis's sign.
+  int axis_index = -1;
+  double axis_sign = 1.0;
 
   bool isActive() const { return variable >= 0 && mimic_source < 0 && !passive; }
   bool wraps() const { return type == Type::Continuous; }
