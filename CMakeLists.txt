@@ -27,6 +27,7 @@ find_package(assimp REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 find_package(CLI11 REQUIRED)
+find_package(ompl REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
 add_subdirectory(engine)

@@ -31,12 +31,6 @@ struct CheckOptions {
   bool json = false;
 };
 
-ResourceResolver makeResolver(const GlobalOptions& g) {
-  ResourceResolver r = ResourceResolver::fromEnvironment();
-  for (auto it = g.packages.rbegin(); it != g.packages.rend(); ++it) r.addSearchPath(*it);
-  return r;
-}
-
 nlohmann::json contactsJson(const std::vector<Contact>& contacts) {
   nlohmann::json out = nlohmann::json::array();
   for (const auto& c : contacts)
@@ -138,6 +132,12 @@ int runRandom(const CheckOptions& o, const ResourceResolver& resolver) {
 }
 
 }  // namespace
+
+ResourceResolver makeResolver(const GlobalOptions& g) {
+  ResourceResolver r = ResourceResolver::fromEnvironment();
+  for (auto it = g.packages.rbegin(); it != g.packages.rend(); ++it) r.addSearchPath(*it);
+  return r;
+}
 
 CommandRun addCheckCommand(CLI::App& app, const GlobalOptions& global) {
   auto o = std::make_shared<CheckOptions>();

@@ -2,6 +2,8 @@
 // run after parsing; main() maps mbm::InputError to exit status 2.
 #pragma once
 
+#include <mbm/paths.h>
+
 #include <CLI/CLI.hpp>
 
 #include <functional>
@@ -19,5 +21,9 @@ struct GlobalOptions {
 using CommandRun = std::function<int()>;
 
 CommandRun addCheckCommand(CLI::App& app, const GlobalOptions& global);
+CommandRun addPlanCommand(CLI::App& app, const GlobalOptions& global);
+
+/// The resolver for package:// URIs: --packages folders first, then $MBM_PACKAGE_PATH.
+ResourceResolver makeResolver(const GlobalOptions& global);
 
 }  // namespace mbm::app

@@ -1,0 +1,175 @@
+// Motion planning with OMPL on mbm's collision engine.
+//
+//   PlanningProblem problem = PlanningProblem::create(model, scene, request);   // immutable
+//   PlannerRegistry planners = PlannerRegistry::fromYaml("ompl_planning.yaml");  // optional
+//   PlanResult r = plan(problem, planners.resolve("RRTConnect:range=0.5"), options);
+#pragma once
+
+#include <mbm/collision.h>
+#include <mbm/request.h>
+#include <mbm/scene.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace ompl::base {
+class SpaceInformation;
+class Planner;
+}  // namespace ompl::base
+
+namespace mbm {
+
+/// A planner configuration: an OMPL geometric planner type and its parameters.
+struct PlannerConfig {
+  std::string name;  // how results name it: the config name ("RRTConnectkConfigDefault") or spec
+  std::string type;  // OMPL planner class without namespace, e.g. "RRTConnect", "BKPIECE1"
+  std::map<std::string, std::string> params;  // OMPL parameter name -> value
+  std::string source;  // where it was defined (a file, or "command line"), for messages
+};
+
+/// Settings of a planning group in a MoveIt ompl_planning.yaml.
+struct GroupPlanningSettings {
+  std::vector<std::string> planner_configs;  // names offered for the group
+  double longest_valid_segment_fraction = 0.0;  // 0: use the default
+  std::string default_planner_config;
+};
+
+/// The geometric planners of OMPL 1.5 and the configurations of an ompl_planning.yaml.
+class PlannerRegistry {
+ public:
+  /// Every OMPL geometric planner type mbm can run, e.g. {"ABITstar", "AITstar", "BFMT", ...}.
+  static const std::vector<std::string>& plannerTypes();
+  /// The canonical type for a name: "RRTConnect", "geometric::RRTConnect" and "rrtconnect"
+  /// give "RRTConnect"; MoveIt's "BKPIECE" gives "BKPIECE1". Empty when unknown.
+  static std::string canonicalType(const std::string& name);
+
+  PlannerRegistry() = default;
+  /// Reads `planner_configs:` and the per-group sections of a MoveIt ompl_planning.yaml.
+  /// Throws InputError for unknown planner types (listing the known ones) and bad fields.
+  static PlannerRegistry fromYaml(const std::filesystem::path& file);
+
+  /// A planner from a spec: a config name from the YAML, a planner type (default params),
+  /// or either followed by ":param=value,param=value" (e.g. "RRTConnect:range=0.5").
+  /// Throws InputError naming the spec and listing what is known.
+  PlannerConfig resolve(const std::string& spec) const;
+
+  const std::map<std::string, PlannerConfig>& configs() const { return configs_; }
+  /// Whether a spec names a config of this registry or an OMPL planner type.
+  bool knows(const std::string& spec) const { return configs_.count(spec) || !canonicalType(spec).empty(); }
+  /// Settings for a group (defaults when the YAML has none).
+  GroupPlanningSettings group(const std::string& name) const;
+
+ private:
+  PlannerConfig resolveName(const std::string& spec) const;
+  std::map<std::string, PlannerConfig> configs_;
+  std::map<std::string, GroupPlanningSettings> groups_;
+};
+
+/// Allocates the planner for a config on `si` and sets its parameters. Parameters that the
+/// planner does not know throw InputError listing the ones it knows (from a YAML config they
+/// are warnings, as in MoveIt, since MoveIt configs carry keys for other OMPL versions).
+std::shared_ptr<ompl::base::Planner> allocatePlanner(
+    const PlannerConfig& config, const std::shared_ptr<ompl::base::SpaceInformation>& si);
+
+/// An immutable planning problem: robot, collision world, group, start and goal.
+class PlanningProblem {
+ public:
+  /// Builds the collision world for the scene and reads start and goal from the request (the
+  /// goal state is the start with the goal's joint values). A pose goal (position and
+  /// orientation constraints only) has no goal state: status NeedsIk until IK lands.
+  /// Throws InputError for unknown groups or joints.
+  static std::shared_ptr<const PlanningProblem> create(RobotModelPtr model, const PlanningScene& scene,
+                                                       const MotionPlanRequest& request,
+                                                       const CollisionOptions& options = {},
+                                                       const std::string& name = "");
+
+  const std::string& name() const { return name_; }
+  const RobotModelPtr& model() const { return model_; }
+  const CollisionWorldPtr& world() const { return world_; }
+  const GroupModel& group() const { return *group_; }
+  const MotionPlanRequest& request() const { return request_; }
+  /// Full state (all variables) at the start; the joints outside the group keep these values.
+  const VecX& startState() const { return start_; }
+  /// Group values at the start and the goal.
+  const VecX& start() const { return start_group_; }
+  const VecX& goal() const { return goal_group_; }
+  bool hasGoalState() const { return has_goal_; }
+  /// Goal tolerance on each joint (the largest of the request's joint tolerances, or 1e-6).
+  double goalTolerance() const { return goal_tolerance_; }
+
+ private:
+  std::string name_;
+  RobotModelPtr model_;
+  CollisionWorldPtr world_;
+  const GroupModel* group_ = nullptr;
+  MotionPlanRequest request_;
+  VecX start_, start_group_, goal_group_;
+  bool has_goal_ = false;
+  double goal_tolerance_ = 1e-6;
+};
+
+using PlanningProblemPtr = std::shared_ptr<const PlanningProblem>;
+
+struct PlanningOptions {
+  double timeout = 10.0;  // seconds of planning time
+  /// Motion checking resolution as a fraction of the state space's extent (MoveIt: 0.005).
+  double segment_fraction = 0.005;
+  /// A reported path counts as solved only if it is valid at this finer resolution.
+  double validation_fraction = 0.0005;
+  bool simplify = true;
+  double simplify_timeout = 1.0;  // seconds, at most
+  /// Interpolate the final path to at least this many states (0: leave as is).
+  unsigned interpolate_states = 0;
+  std::uint64_t seed = 1;
+};
+
+enum class PlanStatus {
+  Solved,          // exact solution, valid at the validation resolution
+  Approximate,     // only an approximate solution
+  Timeout,         // no solution in the time allowed
+  InvalidStart,    // the start state collides or is outside the bounds
+  InvalidGoal,     // the goal state collides or is outside the bounds
+  NeedsIk,         // a pose goal: needs inverse kinematics (not available yet)
+  InvalidPath,     // the planner's path fails re-validation at the finer resolution
+  Crash,           // the planner threw
+};
+std::string to_string(PlanStatus status);
+
+struct PlanResult {
+  PlanStatus status = PlanStatus::Crash;
+  std::string message;
+  double plan_time = 0.0;      // seconds in the planner
+  double simplify_time = 0.0;  // seconds simplifying
+  double length = 0.0;         // length of the final path in the state space (rad/m)
+  std::size_t collision_checks = 0;
+  std::vector<VecX> path;  // group values, start to goal (empty unless solved)
+  bool solved() const { return status == PlanStatus::Solved; }
+};
+
+/// Plans one problem with one planner configuration. Never throws for planning outcomes;
+/// throws InputError for a bad configuration (unknown planner or parameter).
+PlanResult plan(const PlanningProblem& problem, const PlannerConfig& config,
+                const PlanningOptions& options);
+
+/// Checks a path (group values) of a problem: every segment, interpolated at
+/// `fraction` of the space's extent, must be collision-free and within bounds.
+bool pathValid(const PlanningProblem& problem, const std::vector<VecX>& path, double fraction);
+
+/// A joint-space path as moveit_msgs/RobotTrajectory YAML (the original's pathNNNN.yaml):
+/// joint_trajectory with joint_names and points (positions, time_from_start in seconds).
+std::string trajectoryToYaml(const std::vector<std::string>& joint_names, const std::vector<VecX>& path,
+                             double seconds_per_point = 0.0);
+void saveTrajectory(const std::vector<std::string>& joint_names, const std::vector<VecX>& path,
+                    const std::filesystem::path& file);
+/// Reads a trajectory back: joint names and positions. Throws InputError.
+std::pair<std::vector<std::string>, std::vector<VecX>> loadTrajectory(const std::filesystem::path& file);
+
+/// Names of a group's active joints, in group order.
+std::vector<std::string> groupJointNames(const RobotModel& model, const GroupModel& group);
+
+}  // namespace mbm

@@ -1,0 +1,406 @@
+#include <mbm/error.h>
+#include <mbm/log.h>
+#include <mbm/paths.h>
+#include <mbm/planning.h>
+#include <mbm/problem_check.h>
+#include <mbm/rng.h>
+#include <mbm/yaml.h>
+
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/base/samplers/UniformValidStateSampler.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+#include <ompl/util/Time.h>
+
+#include <yaml-cpp/yaml.h>
+
+#include <atomic>
+#include <cmath>
+#include <mutex>
+#include <sstream>
+#include <thread>
+#include <unordered_map>
+
+namespace mbm {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+std::string to_string(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::Solved: return "solved";
+    case PlanStatus::Approximate: return "approximate solution";
+    case PlanStatus::Timeout: return "timeout";
+    case PlanStatus::InvalidStart: return "invalid start";
+    case PlanStatus::InvalidGoal: return "invalid goal";
+    case PlanStatus::NeedsIk: return "needs IK (pose goal)";
+    case PlanStatus::InvalidPath: return "path failed re-validation";
+    case PlanStatus::Crash: return "crash";
+  }
+  return "unknown";
+}
+
+std::vector<std::string> groupJointNames(const RobotModel& model, const GroupModel& group) {
+  std::vector<std::string> out;
+  for (int j : group.active_joints) out.push_back(model.joint(j).name);
+  return out;
+}
+
+// ---- PlanningProblem ------------------------------------------------------------------------
+
+std::shared_ptr<const PlanningProblem> PlanningProblem::create(RobotModelPtr model, const PlanningScene& scene,
+                                                               const MotionPlanRequest& request,
+                                                               const CollisionOptions& options,
+                                                               const std::string& name) {
+  auto p = std::shared_ptr<PlanningProblem>(new PlanningProblem());
+  p->name_ = name;
+  p->model_ = model;
+  p->request_ = request;
+  p->group_ = &model->group(request.group_name);
+  p->world_ = CollisionWorld::create(model, scene, options);
+  KinematicState state(model);
+  applyStartState(scene, request, state, name.empty() ? "request" : name);
+  p->start_ = state.positions();
+  p->start_group_ = state.groupPositions(*p->group_);
+  p->has_goal_ = applyGoalJoints(request, state, name.empty() ? "request" : name);
+  p->goal_group_ = state.groupPositions(*p->group_);
+  if (p->has_goal_) {
+    double tol = 0.0;
+    for (const auto& c : request.goal_constraints.front().joint_constraints)
+      tol = std::max({tol, c.tolerance_above, c.tolerance_below});
+    p->goal_tolerance_ = std::max(tol, 1e-6);
+  }
+  return p;
+}
+
+namespace {
+
+// ---- State space ----------------------------------------------------------------------------
+
+// The group's joints as a real vector space; continuous joints wrap around (distance and
+// interpolation take the short way, values stay in [-pi, pi]).
+class GroupStateSpace : public ob::RealVectorStateSpace {
+ public:
+  GroupStateSpace(const RobotModel& model, const GroupModel& group)
+      : ob::RealVectorStateSpace(static_cast<unsigned>(group.active_joints.size())) {
+    ob::RealVectorBounds bounds(static_cast<unsigned>(group.active_joints.size()));
+    for (std::size_t i = 0; i < group.active_joints.size(); ++i) {
+      const JointModel& j = model.joint(group.active_joints[i]);
+      bounds.setLow(static_cast<unsigned>(i), j.lower);
+      bounds.setHigh(static_cast<unsigned>(i), j.upper);
+      wraps_.push_back(j.wraps());
+      any_wrap_ = any_wrap_ || j.wraps();
+      setDimensionName(static_cast<unsigned>(i), j.name);
+    }
+    setBounds(bounds);
+    setName(group.name);
+  }
+
+  double distance(const ob::State* a, const ob::State* b) const override {
+    if (!any_wrap_) return ob::RealVectorStateSpace::distance(a, b);
+    const double* x = a->as<StateType>()->values;
+    const double* y = b->as<StateType>()->values;
+    double d2 = 0.0;
+    for (std::size_t i = 0; i < wraps_.size(); ++i) {
+      double d = std::abs(x[i] - y[i]);
+      if (wraps_[i]) d = std::min(d, 2 * M_PI - d);
+      d2 += d * d;
+    }
+    return std::sqrt(d2);
+  }
+
+  void interpolate(const ob::State* from, const ob::State* to, double t, ob::State* out) const override {
+    if (!any_wrap_) return ob::RealVectorStateSpace::interpolate(from, to, t, out);
+    const double* x = from->as<StateType>()->values;
+    const double* y = to->as<StateType>()->values;
+    double* z = out->as<StateType>()->values;
+    for (std::size_t i = 0; i < wraps_.size(); ++i) {
+      double d = y[i] - x[i];
+      if (wraps_[i]) {
+        if (d > M_PI) d -= 2 * M_PI;
+        if (d < -M_PI) d += 2 * M_PI;
+        z[i] = wrap(x[i] + t * d);
+      } else {
+        z[i] = x[i] + t * d;
+      }
+    }
+  }
+
+  void enforceBounds(ob::State* s) const override {
+    ob::RealVectorStateSpace::enforceBounds(s);  // wrapping dims hold [-pi, pi] bounds too
+  }
+
+  bool satisfiesBounds(const ob::State* s) const override {
+    const double* x = s->as<StateType>()->values;
+    for (std::size_t i = 0; i < wraps_.size(); ++i) {
+      if (wraps_[i]) continue;
+      if (x[i] < bounds_.low[i] - 1e-9 || x[i] > bounds_.high[i] + 1e-9) return false;
+    }
+    return true;
+  }
+
+  static double wrap(double a) {
+    a = std::fmod(a + M_PI, 2 * M_PI);
+    if (a < 0) a += 2 * M_PI;
+    return a - M_PI;
+  }
+
+ private:
+  std::vector<bool> wraps_;
+  bool any_wrap_ = false;
+};
+
+// A uniform sampler with its own seed, so that a run's samples depend on its seed only.
+class SeededSampler : public ob::RealVectorStateSampler {
+ public:
+  SeededSampler(const ob::StateSpace* space, std::uint32_t seed) : ob::RealVectorStateSampler(space) {
+    rng_.setLocalSeed(seed == 0 ? 1 : seed);
+  }
+};
+
+// ---- Validity checking ----------------------------------------------------------------------
+
+// Collision checking of group states: the other joints keep the start state's values. Each
+// thread that calls it gets its own kinematic state and collision context (OMPL's parallel
+// planners call it from several threads); the creating thread's is found without a lock.
+class GroupValidityChecker : public ob::StateValidityChecker {
+ public:
+  GroupValidityChecker(const ob::SpaceInformationPtr& si, const PlanningProblem& problem)
+      : ob::StateValidityChecker(si), problem_(problem), owner_(std::this_thread::get_id()),
+        own_(makeContext()) {
+    specs_.clearanceComputationType = ob::StateValidityCheckerSpecs::EXACT;
+  }
+
+  bool isValid(const ob::State* s) const override {
+    Context& c = context();
+    const double* x = s->as<ob::RealVectorStateSpace::StateType>()->values;
+    c.state.setGroupPositions(problem_.group(), x);
+    return si_->satisfiesBounds(s) && c.collision.isValid(c.state);
+  }
+
+  double clearance(const ob::State* s) const override {
+    Context& c = context();
+    const double* x = s->as<ob::RealVectorStateSpace::StateType>()->values;
+    c.state.setGroupPositions(problem_.group(), x);
+    forwardKinematics(*problem_.model(), c.state);
+    return c.collision.worldDistance(c.state);
+  }
+
+  std::size_t checks() const {
+    std::size_t n = own_->collision.checkCount();
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const auto& [id, c] : others_) n += c->collision.checkCount();
+    return n;
+  }
+
+ private:
+  struct Context {
+    KinematicState state;
+    CollisionContext collision;
+  };
+
+  std::unique_ptr<Context> makeContext() const {
+    KinematicState st(problem_.model());
+    st.setPositions(problem_.startState());
+    return std::make_unique<Context>(Context{std::move(st), CollisionContext(problem_.world())});
+  }
+
+  Context& context() const {
+    if (std::this_thread::get_id() == owner_) return *own_;
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto& slot = others_[std::this_thread::get_id()];
+    if (!slot) slot = makeContext();
+    return *slot;
+  }
+
+  const PlanningProblem& problem_;
+  std::thread::id owner_;
+  std::unique_ptr<Context> own_;
+  mutable std::mutex mutex_;
+  mutable std::unordered_map<std::thread::id, std::unique_ptr<Context>> others_;
+};
+
+void toState(const VecX& q, ob::State* s) {
+  double* x = s->as<ob::RealVectorStateSpace::StateType>()->values;
+  for (Eigen::Index i = 0; i < q.size(); ++i) x[i] = q[i];
+}
+
+VecX fromState(const ob::State* s, std::size_t n) {
+  const double* x = s->as<ob::RealVectorStateSpace::StateType>()->values;
+  VecX q(static_cast<Eigen::Index>(n));
+  for (std::size_t i = 0; i < n; ++i) q[static_cast<Eigen::Index>(i)] = x[i];
+  return q;
+}
+
+std::once_flag g_ompl_setup;
+
+}  // namespace
+
+// ---- Planning -------------------------------------------------------------------------------
+
+PlanResult plan(const PlanningProblem& problem, const PlannerConfig& config, const PlanningOptions& options) {
+  std::call_once(g_ompl_setup, [&] {
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(options.seed == 0 ? 1 : options.seed));
+  });
+  PlanResult result;
+  if (!problem.hasGoalState()) {
+    result.status = PlanStatus::NeedsIk;
+    result.message = "the goal is a pose (position/orientation constraints): it needs IK, which mbm does not have yet";
+    return result;
+  }
+  const std::size_t dof = problem.group().active_joints.size();
+  auto space = std::make_shared<GroupStateSpace>(*problem.model(), problem.group());
+  og::SimpleSetup ss(space);
+  const ob::SpaceInformationPtr si = ss.getSpaceInformation();
+  auto checker = std::make_shared<GroupValidityChecker>(si, problem);
+  ss.setStateValidityChecker(checker);
+  space->setLongestValidSegmentFraction(options.segment_fraction);
+  auto counter = std::make_shared<std::atomic<std::uint64_t>>(0);
+  const std::uint64_t seed = options.seed;
+  space->setStateSamplerAllocator([counter, seed](const ob::StateSpace* s) -> ob::StateSamplerPtr {
+    return std::make_shared<SeededSampler>(s, static_cast<std::uint32_t>(deriveSeed(seed, (*counter)++)));
+  });
+
+  ob::ScopedState<> start(space), goal(space);
+  toState(problem.start(), start.get());
+  toState(problem.goal(), goal.get());
+  ss.setStartState(start);
+  auto goal_state = std::make_shared<ob::GoalState>(si);
+  goal_state->setState(goal);
+  goal_state->setThreshold(problem.goalTolerance());
+  ss.setGoal(goal_state);
+
+  ob::PlannerPtr planner = allocatePlanner(config, si);  // InputError for bad configs
+  ss.setPlanner(planner);
+  try {
+    ss.setup();
+    if (!checker->isValid(start.get())) {
+      result.status = PlanStatus::InvalidStart;
+      result.message = "the start state is in collision or outside the joint limits";
+      result.collision_checks = checker->checks();
+      return result;
+    }
+    if (!checker->isValid(goal.get())) {
+      result.status = PlanStatus::InvalidGoal;
+      result.message = "the goal state is in collision or outside the joint limits";
+      result.collision_checks = checker->checks();
+      return result;
+    }
+    const ob::PlannerStatus st = ss.solve(options.timeout);
+    result.plan_time = ss.getLastPlanComputationTime();
+    if (st == ob::PlannerStatus::APPROXIMATE_SOLUTION) {
+      result.status = PlanStatus::Approximate;
+    } else if (st != ob::PlannerStatus::EXACT_SOLUTION) {
+      result.status = st == ob::PlannerStatus::INVALID_START ? PlanStatus::InvalidStart
+                      : st == ob::PlannerStatus::INVALID_GOAL ? PlanStatus::InvalidGoal
+                      : st == ob::PlannerStatus::CRASH        ? PlanStatus::Crash
+                                                              : PlanStatus::Timeout;
+    } else {
+      og::PathGeometric& path = ss.getSolutionPath();
+      if (options.simplify) {
+        const ompl::time::point t0 = ompl::time::now();
+        ss.getPathSimplifier()->simplify(path, options.simplify_timeout);
+        result.simplify_time = ompl::time::seconds(ompl::time::now() - t0);
+      }
+      std::vector<VecX> states;
+      for (const ob::State* s : path.getStates()) states.push_back(fromState(s, dof));
+      if (!pathValid(problem, states, options.validation_fraction)) {
+        result.status = PlanStatus::InvalidPath;
+        result.message = "the path collides between its states at the validation resolution";
+      } else {
+        if (options.interpolate_states > 0) path.interpolate(options.interpolate_states);
+        result.status = PlanStatus::Solved;
+        result.length = path.length();
+        result.path.clear();
+        for (const ob::State* s : path.getStates()) result.path.push_back(fromState(s, dof));
+      }
+    }
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    result.status = PlanStatus::Crash;
+    result.message = e.what();
+  }
+  result.collision_checks = checker->checks();
+  return result;
+}
+
+bool pathValid(const PlanningProblem& problem, const std::vector<VecX>& path, double fraction) {
+  if (path.empty()) return false;
+  GroupStateSpace space(*problem.model(), problem.group());
+  const double step = std::max(fraction * space.getMaximumExtent(), 1e-6);
+  CollisionContext ctx(problem.world());
+  KinematicState state(problem.model());
+  state.setPositions(problem.startState());
+  const GroupModel& g = problem.group();
+  const RobotModel& model = *problem.model();
+  auto valid = [&](const VecX& q) {
+    state.setGroupPositions(g, q.data());
+    return withinBounds(model, g, state.positions(), 1e-6) && ctx.isValid(state);
+  };
+  if (!valid(path.front())) return false;
+  auto* sa = space.allocState();
+  auto* sb = space.allocState();
+  auto* sm = space.allocState();
+  bool ok = true;
+  for (std::size_t k = 1; k < path.size() && ok; ++k) {
+    toState(path[k - 1], sa);
+    toState(path[k], sb);
+    const double d = space.distance(sa, sb);
+    const int n = static_cast<int>(std::ceil(d / step));
+    for (int i = 1; i <= n && ok; ++i) {
+      space.interpolate(sa, sb, static_cast<double>(i) / n, sm);
+      ok = valid(fromState(sm, g.active_joints.size()));
+    }
+    if (n == 0) ok = valid(path[k]);
+  }
+  space.freeState(sa);
+  space.freeState(sb);
+  space.freeState(sm);
+  return ok;
+}
+
+// ---- Trajectory files -----------------------------------------------------------------------
+
+std::string trajectoryToYaml(const std::vector<std::string>& joint_names, const std::vector<VecX>& path,
+                             double seconds_per_point) {
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  out << YAML::BeginMap << YAML::Key << "joint_trajectory" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "header" << YAML::Value << YAML::BeginMap << YAML::Key << "frame_id" << YAML::Value << ""
+      << YAML::EndMap;
+  out << YAML::Key << "joint_names" << YAML::Value << YAML::Flow << joint_names;
+  out << YAML::Key << "points" << YAML::Value << YAML::BeginSeq;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    out << YAML::BeginMap << YAML::Key << "positions" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (Eigen::Index k = 0; k < path[i].size(); ++k) out << path[i][k];
+    out << YAML::EndSeq;
+    out << YAML::Key << "time_from_start" << YAML::Value << seconds_per_point * static_cast<double>(i);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq << YAML::EndMap << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+void saveTrajectory(const std::vector<std::string>& joint_names, const std::vector<VecX>& path,
+                    const std::filesystem::path& file) {
+  writeFileAtomic(file, trajectoryToYaml(joint_names, path));
+}
+
+std::pair<std::vector<std::string>, std::vector<VecX>> loadTrajectory(const std::filesystem::path& file) {
+  const Yaml doc = Yaml::loadFile(file);
+  const Yaml jt = doc.required("joint_trajectory", "a joint trajectory");
+  auto names = jt.required("joint_names", "a list of joint names").asStrings();
+  std::vector<VecX> path;
+  const Yaml points = jt["points"];
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const auto v = points[i].required("positions", "a list of numbers").asDoubles(static_cast<int>(names.size()));
+    path.push_back(Eigen::Map<const VecX>(v.data(), static_cast<Eigen::Index>(v.size())));
+  }
+  return {std::move(names), std::move(path)};
+}
+
+}  // namespace mbm
