@@ -2,6 +2,7 @@
 #include "commands.h"
 
 #include <mbm/error.h>
+#include <mbm/log.h>
 #include <mbm/planning.h>
 #include <mbm/request.h>
 #include <mbm/scene.h>
@@ -62,6 +63,11 @@ CommandRun addPlanCommand(CLI::App& app, const GlobalOptions& global) {
     if (spec.empty()) {
       spec = "RRTConnect";
       if (!request.planner_id.empty() && registry.knows(request.planner_id)) spec = request.planner_id;
+      else if (!request.planner_id.empty())
+        warn(o->request + ": planner_id '" + request.planner_id + "' is not " +
+             (o->config.empty() ? "an OMPL planner (pass --config ompl_planning.yaml to resolve configs)"
+                                : "defined in " + o->config) +
+             "; using RRTConnect");
     }
     const PlannerConfig config = registry.resolve(spec);
     auto problem = PlanningProblem::create(model, scene, request, {}, o->request);

@@ -138,6 +138,10 @@ PlannerRegistry PlannerRegistry::fromYaml(const std::filesystem::path& file) {
   const Yaml configs = doc["planner_configs"];
   for (const std::string& name : configs.keys()) {
     const Yaml c = configs[name];
+    if (!c.isMap()) {  // e.g. a group-level key written one level too deep
+      warnOnce(file.string() + "#" + name, file.string() + ": planner_configs." + name + ": not a planner config, ignored");
+      continue;
+    }
     const std::string type = c.required("type", "an OMPL planner type such as geometric::RRTConnect").asString();
     PlannerConfig pc;
     pc.name = name;

@@ -240,26 +240,20 @@ std::once_flag g_ompl_setup;
 
 // ---- Planning -------------------------------------------------------------------------------
 
-PlanResult plan(const PlanningProblem& problem, const PlannerConfig& config, const PlanningOptions& options) {
-  std::call_once(g_ompl_setup, [&] {
-    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-    ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(options.seed == 0 ? 1 : options.seed));
-  });
+namespace {
+
+// One planner run at one motion-checking resolution.
+PlanResult planOnce(const PlanningProblem& problem, const PlannerConfig& config, const PlanningOptions& options,
+                    double segment_fraction, double timeout, std::uint64_t seed) {
   PlanResult result;
-  if (!problem.hasGoalState()) {
-    result.status = PlanStatus::NeedsIk;
-    result.message = "the goal is a pose (position/orientation constraints): it needs IK, which mbm does not have yet";
-    return result;
-  }
   const std::size_t dof = problem.group().active_joints.size();
   auto space = std::make_shared<GroupStateSpace>(*problem.model(), problem.group());
   og::SimpleSetup ss(space);
   const ob::SpaceInformationPtr si = ss.getSpaceInformation();
   auto checker = std::make_shared<GroupValidityChecker>(si, problem);
   ss.setStateValidityChecker(checker);
-  space->setLongestValidSegmentFraction(options.segment_fraction);
+  space->setLongestValidSegmentFraction(segment_fraction);
   auto counter = std::make_shared<std::atomic<std::uint64_t>>(0);
-  const std::uint64_t seed = options.seed;
   space->setStateSamplerAllocator([counter, seed](const ob::StateSpace* s) -> ob::StateSamplerPtr {
     return std::make_shared<SeededSampler>(s, static_cast<std::uint32_t>(deriveSeed(seed, (*counter)++)));
   });
@@ -289,7 +283,7 @@ PlanResult plan(const PlanningProblem& problem, const PlannerConfig& config, con
       result.collision_checks = checker->checks();
       return result;
     }
-    const ob::PlannerStatus st = ss.solve(options.timeout);
+    const ob::PlannerStatus st = ss.solve(timeout);
     result.plan_time = ss.getLastPlanComputationTime();
     if (st == ob::PlannerStatus::APPROXIMATE_SOLUTION) {
       result.status = PlanStatus::Approximate;
@@ -300,14 +294,20 @@ PlanResult plan(const PlanningProblem& problem, const PlannerConfig& config, con
                                                               : PlanStatus::Timeout;
     } else {
       og::PathGeometric& path = ss.getSolutionPath();
+      og::PathGeometric raw(path);
       if (options.simplify) {
         const ompl::time::point t0 = ompl::time::now();
         ss.getPathSimplifier()->simplify(path, options.simplify_timeout);
         result.simplify_time = ompl::time::seconds(ompl::time::now() - t0);
       }
-      std::vector<VecX> states;
-      for (const ob::State* s : path.getStates()) states.push_back(fromState(s, dof));
-      if (!pathValid(problem, states, options.validation_fraction)) {
+      auto states = [dof](og::PathGeometric& p) {
+        std::vector<VecX> out;
+        for (const ob::State* s : p.getStates()) out.push_back(fromState(s, dof));
+        return out;
+      };
+      // Shortcuts are checked at the planner's resolution too: fall back to the raw path.
+      if (options.simplify && !pathValid(problem, states(path), options.validation_fraction)) path = raw;
+      if (!pathValid(problem, states(path), options.validation_fraction)) {
         result.status = PlanStatus::InvalidPath;
         result.message = "the path collides between its states at the validation resolution";
       } else {
@@ -326,6 +326,38 @@ PlanResult plan(const PlanningProblem& problem, const PlannerConfig& config, con
   }
   result.collision_checks = checker->checks();
   return result;
+}
+
+}  // namespace
+
+PlanResult plan(const PlanningProblem& problem, const PlannerConfig& config, const PlanningOptions& options) {
+  std::call_once(g_ompl_setup, [&] {
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(options.seed == 0 ? 1 : options.seed));
+  });
+  if (!problem.hasGoalState()) {
+    PlanResult result;
+    result.status = PlanStatus::NeedsIk;
+    result.message = "the goal is a pose (position/orientation constraints): it needs IK, which mbm does not have yet";
+    return result;
+  }
+  // A path that fails re-validation came from motions checked too coarsely: plan again at a
+  // finer resolution with the time left, as long as attempts remain.
+  PlanResult total;
+  double fraction = options.segment_fraction;
+  double left = options.timeout;
+  for (unsigned attempt = 0; attempt < std::max(1u, options.max_attempts); ++attempt) {
+    PlanResult r = planOnce(problem, config, options, fraction, left, deriveSeed(options.seed, attempt));
+    r.plan_time += total.plan_time;
+    r.simplify_time += total.simplify_time;
+    r.collision_checks += total.collision_checks;
+    r.attempts = attempt + 1;
+    total = std::move(r);
+    left = options.timeout - total.plan_time - total.simplify_time;
+    if (total.status != PlanStatus::InvalidPath || left <= 0.0) break;
+    fraction = std::max(fraction / 2.0, options.validation_fraction);
+  }
+  return total;
 }
 
 bool pathValid(const PlanningProblem& problem, const std::vector<VecX>& path, double fraction) {

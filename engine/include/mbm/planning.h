@@ -126,6 +126,9 @@ struct PlanningOptions {
   /// Interpolate the final path to at least this many states (0: leave as is).
   unsigned interpolate_states = 0;
   std::uint64_t seed = 1;
+  /// When a path fails re-validation, plan again (within the timeout) with the motion
+  /// resolution halved, up to this many attempts in all. 1: a single run (benchmarks).
+  unsigned max_attempts = 4;
 };
 
 enum class PlanStatus {
@@ -147,6 +150,7 @@ struct PlanResult {
   double simplify_time = 0.0;  // seconds simplifying
   double length = 0.0;         // length of the final path in the state space (rad/m)
   std::size_t collision_checks = 0;
+  unsigned attempts = 1;   // planner runs made (see PlanningOptions::max_attempts)
   std::vector<VecX> path;  // group values, start to goal (empty unless solved)
   bool solved() const { return status == PlanStatus::Solved; }
 };

@@ -1,0 +1,196 @@
+// Planning: every original problem solved by RRTConnect, re-validation rejects paths through
+// obstacles, planner names and parameters, failure statuses, trajectory files.
+#include "fixture.h"
+
+#include <mbm/log.h>
+#include <mbm/planning.h>
+#include <mbm/problem_check.h>
+
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/Planner.h>
+
+namespace mbm {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string robotFor(const std::string& dataset) {
+  const fs::path s = test::sharedDir();
+  if (dataset.find("fetch") != std::string::npos) return (s / "packages/motion_bench_maker/configs/robots/fetch.yaml").string();
+  if (dataset.find("ur5") != std::string::npos) return (s / "robots/ur5.yaml").string();
+  if (dataset.find("baxter") != std::string::npos) return (s / "robots/baxter.yaml").string();
+  return (s / "packages/motion_bench_maker/configs/robots/panda.yaml").string();
+}
+
+PlanningProblemPtr load(const std::string& dataset, const std::string& number) {
+  const ResourceResolver r = test::sharedResolver();
+  const fs::path dir = test::sharedDir() / "problems" / dataset;
+  setWarningsEnabled(false);
+  auto model = loadRobot(robotFor(dataset), r, false);
+  auto p = PlanningProblem::create(model, loadPlanningScene(dir / ("scene" + number + ".yaml"), r),
+                                   loadMotionPlanRequest(dir / ("request" + number + ".yaml"), r), {},
+                                   dataset + "/" + number);
+  setWarningsEnabled(true);
+  return p;
+}
+
+// The original's OMPL config for the robot of a dataset.
+PlannerRegistry configFor(const std::string& dataset) {
+  std::string robot = "panda";
+  for (const char* r : {"fetch", "ur5", "baxter"})
+    if (dataset.find(r) != std::string::npos) robot = r;
+  setWarningsEnabled(false);
+  auto reg = PlannerRegistry::fromYaml(test::sharedDir() / "packages/motion_bench_maker/configs/ompl" /
+                                       ("ompl_planning_" + robot + ".yaml"));
+  setWarningsEnabled(true);
+  return reg;
+}
+
+TEST(Planning, RRTConnectSolvesEveryOriginalProblem) {
+  MBM_REQUIRE_SHARED();
+  PlanningOptions options;
+  options.timeout = 10.0;
+  int problems = 0;
+  for (const auto& e : fs::directory_iterator(test::sharedDir() / "problems")) {
+    const std::string dataset = e.path().filename().string();
+    // RRTConnect as the robot's config sets it up (the Baxter's sets range 0.5).
+    const PlannerRegistry reg = configFor(dataset);
+    const PlannerConfig rrtc = reg.resolve(reg.knows("RRTConnectkConfigDefault") ? "RRTConnectkConfigDefault" : "RRTConnect");
+    ASSERT_EQ(rrtc.type, "RRTConnect");
+    for (const auto& f : listProblems(e.path())) {
+      auto problem = load(dataset, f.name);
+      const PlanResult r = plan(*problem, rrtc, options);
+      EXPECT_TRUE(r.solved()) << problem->name() << ": " << to_string(r.status) << " " << r.message;
+      if (!r.solved()) continue;
+      ++problems;
+      EXPECT_LT((r.path.front() - problem->start()).norm(), 1e-9) << problem->name();
+      EXPECT_LT((r.path.back() - problem->goal()).norm(), 1e-5) << problem->name();
+      EXPECT_TRUE(pathValid(*problem, r.path, 0.0005)) << problem->name();
+      EXPECT_GT(r.collision_checks, 0u);
+    }
+  }
+  EXPECT_GE(problems, 19);
+}
+
+TEST(Planning, RevalidationRejectsAPathThroughAnObstacle) {
+  MBM_REQUIRE_SHARED();
+  auto problem = load("box_panda", "0001");
+  // Straight from start to goal: both ends are valid, the middle passes through the box.
+  const std::vector<VecX> straight = {problem->start(), problem->goal()};
+  EXPECT_FALSE(pathValid(*problem, straight, 0.0005));
+  // A planned path passes.
+  const PlanResult r = plan(*problem, PlannerRegistry().resolve("RRTConnect"), PlanningOptions{});
+  ASSERT_TRUE(r.solved());
+  EXPECT_TRUE(pathValid(*problem, r.path, 0.0005));
+}
+
+TEST(Planning, InvalidStartIsAStatusNotACrash) {
+  MBM_REQUIRE_SHARED();
+  const ResourceResolver res = test::sharedResolver();
+  const fs::path dir = test::sharedDir() / "problems/box_panda";
+  setWarningsEnabled(false);
+  auto model = loadRobot(robotFor("box_panda"), res, false);
+  PlanningScene scene = loadPlanningScene(dir / "scene0001.yaml", res);
+  MotionPlanRequest request = loadMotionPlanRequest(dir / "request0001.yaml", res);
+  setWarningsEnabled(true);
+  // Fold the elbow back into the upper arm: the start self-collides.
+  for (std::size_t i = 0; i < request.start_state.joint_names.size(); ++i) {
+    if (request.start_state.joint_names[i] == "panda_joint4") request.start_state.joint_positions[i] = -3.0;
+    if (request.start_state.joint_names[i] == "panda_joint2") request.start_state.joint_positions[i] = 0.6;
+    if (request.start_state.joint_names[i] == "panda_joint6") request.start_state.joint_positions[i] = 0.2;
+  }
+  auto problem = PlanningProblem::create(model, scene, request);
+  const PlanResult r = plan(*problem, PlannerRegistry().resolve("RRTConnect"), PlanningOptions{});
+  EXPECT_EQ(r.status, PlanStatus::InvalidStart);
+  EXPECT_FALSE(r.solved());
+  EXPECT_TRUE(r.path.empty());
+}
+
+TEST(Planning, PoseGoalsNeedIk) {
+  MBM_REQUIRE_SHARED();
+  const ResourceResolver res = test::sharedResolver();
+  const fs::path dir = test::sharedDir() / "problems/box_panda";
+  setWarningsEnabled(false);
+  auto model = loadRobot(robotFor("box_panda"), res, false);
+  MotionPlanRequest request = loadMotionPlanRequest(dir / "request0001.yaml", res);
+  auto scene = loadPlanningScene(dir / "scene0001.yaml", res);
+  setWarningsEnabled(true);
+  request.goal_constraints[0].joint_constraints.clear();
+  PositionConstraint pc;
+  pc.link_name = "panda_link8";
+  request.goal_constraints[0].position_constraints.push_back(pc);
+  const PlanResult r = plan(*PlanningProblem::create(model, scene, request), PlannerRegistry().resolve("RRTConnect"), {});
+  EXPECT_EQ(r.status, PlanStatus::NeedsIk);
+}
+
+TEST(PlannerRegistry, NamesSpecsAndParameters) {
+  PlannerRegistry reg;
+  EXPECT_EQ(PlannerRegistry::canonicalType("geometric::BKPIECE"), "BKPIECE1");
+  EXPECT_EQ(PlannerRegistry::canonicalType("rrtconnect"), "RRTConnect");
+  EXPECT_GE(PlannerRegistry::plannerTypes().size(), 30u);
+  const PlannerConfig c = reg.resolve("RRTConnect:range=0.5,intermediate_states=1");
+  EXPECT_EQ(c.type, "RRTConnect");
+  EXPECT_EQ(c.params.at("range"), "0.5");
+  EXPECT_EQ(c.name, "RRTConnect:range=0.5,intermediate_states=1");
+  EXPECT_INPUT_ERROR(reg.resolve("RRTConect"), "'RRTConect'", "unknown planner", "RRTConnect", "BKPIECE1");
+  EXPECT_INPUT_ERROR(reg.resolve("RRTConnect:range"), "expected param=value");
+}
+
+TEST(PlannerRegistry, UnknownParameterListsTheKnownOnes) {
+  MBM_REQUIRE_SHARED();
+  auto problem = load("box_panda", "0001");
+  EXPECT_INPUT_ERROR(plan(*problem, PlannerRegistry().resolve("RRTConnect:rnage=0.5"), {}),
+                     "unknown parameter 'rnage'", "range");
+  // A parameter is really applied to the planner.
+  const PlannerConfig c = PlannerRegistry().resolve("RRTConnect:range=0.05");
+  auto planner = allocatePlanner(c, std::make_shared<ompl::base::SpaceInformation>(
+                                        std::make_shared<ompl::base::RealVectorStateSpace>(2)));
+  std::string range;
+  ASSERT_TRUE(planner->params().getParam("range", range));
+  EXPECT_EQ(std::stod(range), 0.05);
+  EXPECT_TRUE(plan(*problem, c, PlanningOptions{}).solved());
+}
+
+TEST(PlannerRegistry, ReadsTheOriginalsMoveItConfigs) {
+  MBM_REQUIRE_SHARED();
+  const fs::path dir = test::sharedDir() / "packages/motion_bench_maker/configs/ompl";
+  for (const auto& e : fs::directory_iterator(dir)) {
+    setWarningsEnabled(false);
+    const PlannerRegistry reg = PlannerRegistry::fromYaml(e.path());
+    setWarningsEnabled(true);
+    EXPECT_FALSE(reg.configs().empty()) << e.path();
+  }
+  const PlannerRegistry panda = PlannerRegistry::fromYaml(dir / "ompl_planning_panda.yaml");
+  const PlannerConfig bk = panda.resolve("BKPIECEkConfigDefault");
+  EXPECT_EQ(bk.type, "BKPIECE1");
+  EXPECT_EQ(bk.params.at("border_fraction"), "0.9");
+  EXPECT_FALSE(panda.group("panda_arm").planner_configs.empty());
+  // A request's planner_id resolves through a config that defines it, and that planner plans.
+  auto problem = load("box_panda", "0001");
+  EXPECT_EQ(problem->request().planner_id, "BKPIECEGood");
+  EXPECT_FALSE(panda.knows("BKPIECEGood"));  // only the Baxter's config defines it
+  const PlannerRegistry baxter = PlannerRegistry::fromYaml(dir / "ompl_planning_baxter.yaml");
+  const PlannerConfig good = baxter.resolve(problem->request().planner_id);
+  EXPECT_EQ(good.type, "BKPIECE1");
+  EXPECT_EQ(good.params.at("range"), "0.256");
+  const PlanResult r = plan(*problem, good, PlanningOptions{});
+  EXPECT_TRUE(r.solved()) << to_string(r.status);
+  // Configs of planners OMPL 1.5 lacks load, and fail when used.
+  EXPECT_INPUT_ERROR(panda.resolve("TrajOptDefault"), "TrajOpt", "not one of OMPL 1.5");
+}
+
+TEST(Trajectory, WritesAndReadsBack) {
+  const std::vector<std::string> names = {"a", "b"};
+  const std::vector<VecX> path = {VecX::Constant(2, 0.1), VecX::Constant(2, -1.0 / 3.0)};
+  const fs::path f = fs::temp_directory_path() / "mbm_traj_test.yaml";
+  saveTrajectory(names, path, f);
+  const auto [n, p] = loadTrajectory(f);
+  EXPECT_EQ(n, names);
+  ASSERT_EQ(p.size(), 2u);
+  EXPECT_EQ(p[1][0], -1.0 / 3.0);  // exact: 17 significant digits
+  EXPECT_INPUT_ERROR(loadTrajectory(fs::temp_directory_path() / "mbm_no_such_traj.yaml"), "cannot read");
+}
+
+}  // namespace
+}  // namespace mbm
