@@ -36,3 +36,6 @@ mbm_component(collision DEPS mbm_scene PRIVATE_DEPS PkgConfig::BULLET)
 mbm_component(planning DEPS mbm_collision)
 target_include_directories(mbm_planning SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
 target_link_libraries(mbm_planning PUBLIC ${OMPL_LIBRARIES})
+
+find_package(SQLite3 REQUIRED)
+mbm_component(benchmark DEPS mbm_core PRIVATE_DEPS SQLite::SQLite3)

@@ -35,7 +35,9 @@ struct PlannerRecord {
   std::string name;  // as OMPL names it in logs, e.g. "geometric_RRTConnect" or a config name
   /// The planner's settings ("name = value" pairs, OMPL's "common properties").
   std::vector<std::pair<std::string, std::string>> settings;
-  /// Progress property names and types, e.g. {"best cost", "REAL"}; empty when none.
+  /// Progress property names and types, e.g. {"best cost", "REAL"}; empty when none. Include
+  /// {"time", "REAL"} (seconds since the run started) as OMPL does: the database keys
+  /// progress samples by (run, time).
   std::vector<std::pair<std::string, std::string>> progress_properties;
   std::vector<RunRecord> runs;
 };
@@ -45,7 +47,11 @@ struct ExperimentRecord {
   std::string name;  // e.g. "box_panda/0003"
   /// Experiment parameters (PlannerArena filters on them): name, type, value.
   std::vector<Property> parameters;
-  std::string version;   // e.g. "OMPL 1.5.2, mbm 0.1.0 (git abc123)"
+  /// e.g. "OMPL 1.5.2, mbm 0.1.0 (git abc123)". OMPL's parser keeps only the last word of
+  /// the log's "OMPL version ..." line, so logs and the database carry it as one word: a
+  /// leading "OMPL " dropped, whitespace as '_' ("OMPL 1.5.2,_mbm_0.1.0_(git_abc123)").
+  /// Names and host are written as one word for the same reason.
+  std::string version;
   std::string host;
   std::string cpu_info;  // free text (lscpu output)
   std::string start_date;  // "YYYY-MM-DD HH:MM:SS", local time like OMPL
@@ -63,12 +69,21 @@ const std::vector<std::string>& plannerStatusNames();
 
 /// Writes an experiment in OMPL's benchmark log format (as ompl::tools::Benchmark's
 /// saveResultsToStream does), atomically. Throws InputError when the file can't be written.
+/// Parameters, settings and properties are sorted as OMPL's std::maps sort them (by
+/// "name TYPE"), so any order in the record gives OMPL's text. Where OMPL would write a log
+/// its own parser misreads, the text is made readable: parameters with an empty value are
+/// left out, a final newline is added to the setup and CPU blocks, separators inside values
+/// (';' in run values, ',' and ';' in progress values, line breaks anywhere) are replaced.
 void writeOmplLog(const ExperimentRecord& experiment, const std::filesystem::path& file);
 
 /// The SQLite database PlannerArena reads, in the schema of OMPL's ompl_benchmark_statistics
 /// (tables experiments, plannerConfigs, enums, runs, progress, and its views). Opening an
 /// existing file continues it (for --resume). Every add is one transaction, so a kill never
 /// leaves a half-written run. Not thread-safe: one writer (the benchmark runner's sink).
+/// What it stores is what ompl_benchmark_statistics stores when it reads writeOmplLog's
+/// output (same columns, column order, values and NULLs), except that values keep the
+/// separators the log has to replace, and nan/inf of any sign and case are NULL.
+/// Resume bookkeeping is the extra table mbm_runs(runid, experimentid, planner, run_index).
 class ResultsDatabase {
  public:
   /// Opens or creates. Throws InputError naming the file on failure.
@@ -81,6 +96,7 @@ class ResultsDatabase {
   /// with the same name is reused (resume).
   int addExperiment(const ExperimentRecord& experiment);
   /// Adds one run of `planner` (config row created on first use) with its progress samples.
+  /// A run already recorded (same experiment, planner name and run index) is left as it is.
   void addRun(int experiment_id, const PlannerRecord& planner, const RunRecord& run);
   /// Whether a run of this planner with this index is already recorded for the experiment.
   bool hasRun(int experiment_id, const std::string& planner_name, int run_index) const;
@@ -95,7 +111,9 @@ class ResultsDatabase {
 };
 
 /// Writes every run of every experiment as one CSV row (experiment, planner, run, then each
-/// property by name; the header is the union of property names), atomically.
+/// property by name; the header is the union of property names in the order first seen),
+/// atomically. RFC 4180: CRLF line ends; a field with a comma, quote, CR or LF is quoted,
+/// its quotes doubled. Throws InputError when the file can't be written.
 void writeRunsCsv(const std::vector<ExperimentRecord>& experiments, const std::filesystem::path& file);
 
 }  // namespace mbm
