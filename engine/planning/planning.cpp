@@ -2,6 +2,7 @@
 #include <mbm/log.h>
 #include <mbm/paths.h>
 #include <mbm/planning.h>
+#include <mbm/planning_context.h>
 #include <mbm/problem_check.h>
 #include <mbm/rng.h>
 #include <mbm/yaml.h>
@@ -160,6 +161,8 @@ class SeededSampler : public ob::RealVectorStateSampler {
   }
 };
 
+}  // namespace
+
 // ---- Validity checking ----------------------------------------------------------------------
 
 // Collision checking of group states: the other joints keep the start state's values. Each
@@ -222,6 +225,8 @@ class GroupValidityChecker : public ob::StateValidityChecker {
   mutable std::unordered_map<std::thread::id, std::unique_ptr<Context>> others_;
 };
 
+namespace {
+
 void toState(const VecX& q, ob::State* s) {
   double* x = s->as<ob::RealVectorStateSpace::StateType>()->values;
   for (Eigen::Index i = 0; i < q.size(); ++i) x[i] = q[i];
@@ -238,6 +243,55 @@ std::once_flag g_ompl_setup;
 
 }  // namespace
 
+void initOmpl(std::uint64_t seed) {
+  std::call_once(g_ompl_setup, [&] {
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed == 0 ? 1 : seed));
+  });
+}
+
+PlanningContext::PlanningContext(const PlanningProblem& problem, const PlannerConfig& config,
+                                 double segment_fraction, std::uint64_t seed)
+    : problem_(problem) {
+  MBM_ASSERT(problem.hasGoalState());
+  auto space = std::make_shared<GroupStateSpace>(*problem.model(), problem.group());
+  ss_ = std::make_unique<og::SimpleSetup>(space);
+  const ob::SpaceInformationPtr si = ss_->getSpaceInformation();
+  checker_ = std::make_shared<GroupValidityChecker>(si, problem);
+  ss_->setStateValidityChecker(checker_);
+  space->setLongestValidSegmentFraction(segment_fraction);
+  auto counter = std::make_shared<std::atomic<std::uint64_t>>(0);
+  space->setStateSamplerAllocator([counter, seed](const ob::StateSpace* s) -> ob::StateSamplerPtr {
+    return std::make_shared<SeededSampler>(s, static_cast<std::uint32_t>(deriveSeed(seed, (*counter)++)));
+  });
+  start_ = std::make_unique<ob::ScopedState<>>(space);
+  goal_ = std::make_unique<ob::ScopedState<>>(space);
+  toState(problem.start(), start_->get());
+  toState(problem.goal(), goal_->get());
+  ss_->setStartState(*start_);
+  auto goal_state = std::make_shared<ob::GoalState>(si);
+  goal_state->setState(*goal_);
+  goal_state->setThreshold(problem.goalTolerance());
+  ss_->setGoal(goal_state);
+  planner_ = allocatePlanner(config, si);  // InputError for bad configs
+  ss_->setPlanner(planner_);
+  ss_->setup();
+}
+
+PlanningContext::~PlanningContext() = default;
+
+bool PlanningContext::startValid() const { return checker_->isValid(start_->get()); }
+bool PlanningContext::goalValid() const { return checker_->isValid(goal_->get()); }
+std::size_t PlanningContext::collisionChecks() const { return checker_->checks(); }
+
+std::vector<VecX> PlanningContext::states(const og::PathGeometric& path) const {
+  std::vector<VecX> out;
+  // PathGeometric::getStates() is not const in OMPL 1.5; it only returns a reference.
+  for (const ob::State* s : const_cast<og::PathGeometric&>(path).getStates())
+    out.push_back(fromState(s, problem_.group().active_joints.size()));
+  return out;
+}
+
 // ---- Planning -------------------------------------------------------------------------------
 
 namespace {
@@ -246,41 +300,19 @@ namespace {
 PlanResult planOnce(const PlanningProblem& problem, const PlannerConfig& config, const PlanningOptions& options,
                     double segment_fraction, double timeout, std::uint64_t seed) {
   PlanResult result;
-  const std::size_t dof = problem.group().active_joints.size();
-  auto space = std::make_shared<GroupStateSpace>(*problem.model(), problem.group());
-  og::SimpleSetup ss(space);
-  const ob::SpaceInformationPtr si = ss.getSpaceInformation();
-  auto checker = std::make_shared<GroupValidityChecker>(si, problem);
-  ss.setStateValidityChecker(checker);
-  space->setLongestValidSegmentFraction(segment_fraction);
-  auto counter = std::make_shared<std::atomic<std::uint64_t>>(0);
-  space->setStateSamplerAllocator([counter, seed](const ob::StateSpace* s) -> ob::StateSamplerPtr {
-    return std::make_shared<SeededSampler>(s, static_cast<std::uint32_t>(deriveSeed(seed, (*counter)++)));
-  });
-
-  ob::ScopedState<> start(space), goal(space);
-  toState(problem.start(), start.get());
-  toState(problem.goal(), goal.get());
-  ss.setStartState(start);
-  auto goal_state = std::make_shared<ob::GoalState>(si);
-  goal_state->setState(goal);
-  goal_state->setThreshold(problem.goalTolerance());
-  ss.setGoal(goal_state);
-
-  ob::PlannerPtr planner = allocatePlanner(config, si);  // InputError for bad configs
-  ss.setPlanner(planner);
+  PlanningContext ctx(problem, config, segment_fraction, seed);  // InputError for bad configs
+  og::SimpleSetup& ss = ctx.simpleSetup();
   try {
-    ss.setup();
-    if (!checker->isValid(start.get())) {
+    if (!ctx.startValid()) {
       result.status = PlanStatus::InvalidStart;
       result.message = "the start state is in collision or outside the joint limits";
-      result.collision_checks = checker->checks();
+      result.collision_checks = ctx.collisionChecks();
       return result;
     }
-    if (!checker->isValid(goal.get())) {
+    if (!ctx.goalValid()) {
       result.status = PlanStatus::InvalidGoal;
       result.message = "the goal state is in collision or outside the joint limits";
-      result.collision_checks = checker->checks();
+      result.collision_checks = ctx.collisionChecks();
       return result;
     }
     const ob::PlannerStatus st = ss.solve(timeout);
@@ -300,22 +332,16 @@ PlanResult planOnce(const PlanningProblem& problem, const PlannerConfig& config,
         ss.getPathSimplifier()->simplify(path, options.simplify_timeout);
         result.simplify_time = ompl::time::seconds(ompl::time::now() - t0);
       }
-      auto states = [dof](og::PathGeometric& p) {
-        std::vector<VecX> out;
-        for (const ob::State* s : p.getStates()) out.push_back(fromState(s, dof));
-        return out;
-      };
       // Shortcuts are checked at the planner's resolution too: fall back to the raw path.
-      if (options.simplify && !pathValid(problem, states(path), options.validation_fraction)) path = raw;
-      if (!pathValid(problem, states(path), options.validation_fraction)) {
+      if (options.simplify && !pathValid(problem, ctx.states(path), options.validation_fraction)) path = raw;
+      if (!pathValid(problem, ctx.states(path), options.validation_fraction)) {
         result.status = PlanStatus::InvalidPath;
         result.message = "the path collides between its states at the validation resolution";
       } else {
         if (options.interpolate_states > 0) path.interpolate(options.interpolate_states);
         result.status = PlanStatus::Solved;
         result.length = path.length();
-        result.path.clear();
-        for (const ob::State* s : path.getStates()) result.path.push_back(fromState(s, dof));
+        result.path = ctx.states(path);
       }
     }
   } catch (const InputError&) {
@@ -324,17 +350,14 @@ PlanResult planOnce(const PlanningProblem& problem, const PlannerConfig& config,
     result.status = PlanStatus::Crash;
     result.message = e.what();
   }
-  result.collision_checks = checker->checks();
+  result.collision_checks = ctx.collisionChecks();
   return result;
 }
 
 }  // namespace
 
 PlanResult plan(const PlanningProblem& problem, const PlannerConfig& config, const PlanningOptions& options) {
-  std::call_once(g_ompl_setup, [&] {
-    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-    ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(options.seed == 0 ? 1 : options.seed));
-  });
+  initOmpl(options.seed);
   if (!problem.hasGoalState()) {
     PlanResult result;
     result.status = PlanStatus::NeedsIk;
