@@ -38,4 +38,10 @@ target_include_directories(mbm_planning SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
 target_link_libraries(mbm_planning PUBLIC ${OMPL_LIBRARIES})
 
 find_package(SQLite3 REQUIRED)
-mbm_component(benchmark DEPS mbm_core PRIVATE_DEPS SQLite::SQLite3)
+mbm_component(benchmark DEPS mbm_planning PRIVATE_DEPS SQLite::SQLite3 nlohmann_json::nlohmann_json)
+execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_VARIABLE MBM_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT MBM_GIT_REVISION)
+  set(MBM_GIT_REVISION unknown)
+endif()
+target_compile_definitions(mbm_benchmark PRIVATE MBM_VERSION="${PROJECT_VERSION}" MBM_GIT_REVISION="${MBM_GIT_REVISION}")

@@ -3,6 +3,8 @@
 // values and views, so that a database made from writeOmplLog's output by that script and one
 // made here hold the same data.
 #include <mbm/benchmark_results.h>
+
+#include <nlohmann/json.hpp>
 #include <mbm/error.h>
 
 #include "ompl_format.h"
@@ -44,7 +46,7 @@ constexpr const char* kSchema = R"(CREATE TABLE IF NOT EXISTS experiments
 // index of which planner (by name) each row of runs is.
 constexpr const char* kMbmSchema = R"(CREATE TABLE IF NOT EXISTS mbm_runs
         (runid INTEGER PRIMARY KEY, experimentid INTEGER NOT NULL, planner TEXT NOT NULL,
-        run_index INTEGER NOT NULL, UNIQUE (experimentid, planner, run_index),
+        run_index INTEGER NOT NULL, record TEXT, UNIQUE (experimentid, planner, run_index),
         FOREIGN KEY (runid) REFERENCES runs(id) ON DELETE CASCADE))";
 
 // The views of ompl_benchmark_statistics' computeViews (non-MoveIt logs).
@@ -328,6 +330,23 @@ struct ResultsDatabase::Impl {
   }
 };
 
+namespace {
+// A run as mbm recorded it (the runs table keeps OMPL's columns only), for loadRuns().
+std::string recordJson(const PlannerRecord& planner, const RunRecord& run) {
+  nlohmann::json j;
+  j["planner"] = planner.name;
+  j["settings"] = nlohmann::json::array();
+  for (const auto& [k, v] : planner.settings) j["settings"].push_back({k, v});
+  j["progress_properties"] = nlohmann::json::array();
+  for (const auto& [n, t] : planner.progress_properties) j["progress_properties"].push_back({n, t});
+  j["run_index"] = run.run_index;
+  j["properties"] = nlohmann::json::array();
+  for (const Property& p : run.properties) j["properties"].push_back({p.name, p.type, p.value});
+  j["progress"] = run.progress;
+  return j.dump();
+}
+}  // namespace
+
 ResultsDatabase::ResultsDatabase(const std::filesystem::path& file)
     : impl_(std::make_unique<Impl>()) {
   impl_->open(file);
@@ -442,11 +461,12 @@ void ResultsDatabase::addRun(int experiment_id, const PlannerRecord& planner,
       }
     }
 
-    Statement(d, "INSERT INTO mbm_runs (runid, experimentid, planner, run_index) VALUES (?,?,?,?)")
+    Statement(d, "INSERT INTO mbm_runs (runid, experimentid, planner, run_index, record) VALUES (?,?,?,?,?)")
         .integer(run_id)
         .integer(experiment_id)
         .text(of::oneLine(planner.name))
         .integer(run.run_index)
+        .text(recordJson(planner, run))
         .step();
     if (added) d.computeViews();
   });
@@ -466,6 +486,33 @@ void ResultsDatabase::finishExperiment(int experiment_id, double total_time, int
         .integer(experiment_id)
         .step();
   });
+}
+
+std::vector<PlannerRecord> ResultsDatabase::loadRuns(int experiment_id) const {
+  std::vector<PlannerRecord> out;
+  Impl::Statement s(*impl_, "SELECT record FROM mbm_runs WHERE experimentid = ? ORDER BY runid");
+  s.integer(experiment_id);
+  while (s.step()) {
+    const nlohmann::json j = nlohmann::json::parse(s.columnText(0));
+    const std::string name = j.at("planner").get<std::string>();
+    auto it = std::find_if(out.begin(), out.end(), [&](const PlannerRecord& p) { return p.name == name; });
+    if (it == out.end()) {
+      PlannerRecord p;
+      p.name = name;
+      for (const auto& kv : j.at("settings")) p.settings.emplace_back(kv.at(0).get<std::string>(), kv.at(1).get<std::string>());
+      for (const auto& kv : j.at("progress_properties"))
+        p.progress_properties.emplace_back(kv.at(0).get<std::string>(), kv.at(1).get<std::string>());
+      out.push_back(std::move(p));
+      it = out.end() - 1;
+    }
+    RunRecord r;
+    r.run_index = j.at("run_index").get<int>();
+    for (const auto& p : j.at("properties"))
+      r.properties.push_back({p.at(0).get<std::string>(), p.at(1).get<std::string>(), p.at(2).get<std::string>()});
+    r.progress = j.at("progress").get<std::vector<std::vector<std::string>>>();
+    it->runs.push_back(std::move(r));
+  }
+  return out;
 }
 
 std::size_t ResultsDatabase::runCount() const {

@@ -105,6 +105,10 @@ class ResultsDatabase {
 
   std::size_t runCount() const;
 
+  /// Every run recorded for an experiment, grouped by planner (in the order first recorded),
+  /// as they were added: for writing logs and CSV after a resumed benchmark.
+  std::vector<PlannerRecord> loadRuns(int experiment_id) const;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

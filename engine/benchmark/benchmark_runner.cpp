@@ -1,0 +1,359 @@
+#include <mbm/benchmark.h>
+#include <mbm/error.h>
+#include <mbm/log.h>
+#include <mbm/planning_context.h>
+#include <mbm/problem_check.h>
+#include <mbm/rng.h>
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/config.h>
+#include <ompl/geometric/PathSimplifier.h>
+
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+namespace fs = std::filesystem;
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace mbm {
+
+#ifndef MBM_VERSION
+#define MBM_VERSION "0.0.0"
+#endif
+#ifndef MBM_GIT_REVISION
+#define MBM_GIT_REVISION "unknown"
+#endif
+
+std::string versionString() {
+  return "OMPL " + std::to_string(OMPL_MAJOR_VERSION) + "." + std::to_string(OMPL_MINOR_VERSION) + "." +
+         std::to_string(OMPL_PATCH_VERSION) + ", mbm " + MBM_VERSION + " (git " + MBM_GIT_REVISION + ")";
+}
+
+std::vector<BenchmarkProblem> loadBenchmarkProblems(const RobotModelPtr& model, const fs::path& dir,
+                                                    const ResourceResolver& resolver,
+                                                    const CollisionOptions& collision) {
+  std::vector<BenchmarkProblem> out;
+  const std::string dataset = dir.filename().empty() ? dir.parent_path().filename().string() : dir.filename().string();
+  for (const ProblemFiles& f : listProblems(dir)) {
+    const PlanningScene scene = loadPlanningScene(f.scene, resolver);
+    const MotionPlanRequest request = loadMotionPlanRequest(f.request, resolver);
+    BenchmarkProblem p;
+    p.name = dataset + "/" + f.name;
+    p.problem = PlanningProblem::create(model, scene, request, collision, f.request.string());
+    p.parameters.push_back({"problem index", "INTEGER", std::to_string(std::stoull(f.name))});
+    p.parameters.push_back({"dataset", "TEXT", dataset});
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
+namespace {
+
+std::string num(double v) {
+  std::ostringstream s;
+  s.precision(9);
+  s << v;
+  return s.str();
+}
+
+std::string hostName() {
+  char buf[256] = {0};
+  if (gethostname(buf, sizeof buf - 1) != 0) return "unknown";
+  return buf;
+}
+
+std::string cpuInfo() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line, model;
+  int cores = 0;
+  while (std::getline(in, line)) {
+    if (line.rfind("model name", 0) == 0) {
+      ++cores;
+      if (model.empty()) model = line.substr(line.find(':') + 2);
+    }
+  }
+  return "Model name: " + (model.empty() ? std::string("unknown") : model) + "\nCPU(s): " + std::to_string(cores) + "\n";
+}
+
+std::string localDate() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  localtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M:%S", &tm);
+  return buf;
+}
+
+double residentMb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / 1024.0;  // kB -> MB
+}
+
+struct Task {
+  std::size_t problem = 0;
+  std::size_t planner = 0;
+  int run = 0;
+  std::uint64_t seed = 0;
+};
+
+// The settings and progress property names of a planner on a problem (OMPL's "common
+// properties"), from a context built once before the runs.
+PlannerRecord describePlanner(const PlanningProblem& problem, const PlannerConfig& config, const BenchmarkOptions& o,
+                              std::string* setup_info) {
+  PlanningContext ctx(problem, config, o.segment_fraction, o.seed);
+  PlannerRecord rec;
+  rec.name = config.name;
+  std::map<std::string, std::string> params;
+  ctx.planner()->params().getParams(params);
+  ctx.spaceInformation()->params().getParams(params);
+  for (const auto& kv : params) rec.settings.push_back(kv);
+  const auto& progress = ctx.planner()->getPlannerProgressProperties();
+  if (!progress.empty()) {
+    for (const auto& [key, fn] : progress) {
+      // OMPL names them "best cost REAL": split off the type.
+      const auto space = key.rfind(' ');
+      rec.progress_properties.push_back({key.substr(0, space), space == std::string::npos ? "REAL" : key.substr(space + 1)});
+    }
+    rec.progress_properties.push_back({"time", "REAL"});
+  }
+  if (setup_info) {
+    std::ostringstream s;
+    ctx.simpleSetup().print(s);
+    *setup_info = s.str();
+  }
+  return rec;
+}
+
+void add(RunRecord& r, const std::string& name, const std::string& type, const std::string& value) {
+  r.properties.push_back({name, type, value});
+}
+
+// One run, as OMPL's Benchmark records it, plus mbm's re-validation and collision counts.
+RunRecord runOnce(const PlanningProblem& problem, const PlannerConfig& config, const BenchmarkOptions& o,
+                  const Task& task, bool& solved_out) {
+  RunRecord rec;
+  rec.run_index = task.run;
+  solved_out = false;
+  PlanningContext ctx(problem, config, o.segment_fraction, task.seed);
+  og::SimpleSetup& ss = ctx.simpleSetup();
+  const ob::PlannerPtr& planner = ctx.planner();
+  const auto& progress_fns = planner->getPlannerProgressProperties();
+
+  using clock = std::chrono::steady_clock;
+  const auto t0 = clock::now();
+  auto seconds = [&] { return std::chrono::duration<double>(clock::now() - t0).count(); };
+  double next_sample = o.progress_interval;
+  auto sample = [&](double at) {
+    std::vector<std::string> values;
+    for (const auto& [key, fn] : progress_fns) values.push_back(fn());
+    values.push_back(num(at));
+    rec.progress.push_back(std::move(values));
+  };
+  // The planner evaluates the termination condition every iteration, in its own thread:
+  // sampling progress there needs no second thread and no locking.
+  ob::PlannerTerminationCondition ptc([&] {
+    const double now = seconds();
+    if (!progress_fns.empty() && now >= next_sample) {
+      sample(now);
+      next_sample += o.progress_interval;
+    }
+    return now >= o.timeout;
+  });
+
+  ob::PlannerStatus status = ob::PlannerStatus::UNKNOWN;
+  double time = 0.0;
+  if (!ctx.startValid()) {
+    status = ob::PlannerStatus::INVALID_START;
+  } else if (!ctx.goalValid()) {
+    status = ob::PlannerStatus::INVALID_GOAL;
+  } else {
+    try {
+      status = ss.solve(ptc);
+    } catch (const std::exception& e) {
+      status = ob::PlannerStatus::CRASH;
+      warn("planner " + config.name + " crashed on " + problem.name() + ": " + e.what());
+    }
+    time = seconds();
+  }
+  const bool exact = ss.haveExactSolutionPath();
+  add(rec, "time", "REAL", num(time));
+  add(rec, "memory", "REAL", num(residentMb()));
+  add(rec, "status", "ENUM", std::to_string(static_cast<int>(static_cast<ob::PlannerStatus::StatusType>(status))));
+  add(rec, "valid segment fraction", "REAL",
+      num(ctx.spaceInformation()->getMotionValidator()->getValidMotionFraction()));
+  bool revalidated = false;
+  if (ss.haveSolutionPath()) {
+    og::PathGeometric& path = ss.getSolutionPath();
+    auto strictCheck = [&] {
+      const unsigned factor = ss.getStateSpace()->getValidSegmentCountFactor();
+      ss.getStateSpace()->setValidSegmentCountFactor(factor * 4);
+      const bool ok = path.check();
+      ss.getStateSpace()->setValidSegmentCountFactor(factor);
+      return ok;
+    };
+    add(rec, "approximate solution", "BOOLEAN", ss.getProblemDefinition()->hasApproximateSolution() ? "1" : "0");
+    add(rec, "solution difference", "REAL", num(ss.getProblemDefinition()->getSolutionDifference()));
+    add(rec, "solution length", "REAL", num(path.length()));
+    add(rec, "solution smoothness", "REAL", num(path.smoothness()));
+    add(rec, "solution clearance", "REAL", num(path.clearance()));
+    add(rec, "solution segments", "INTEGER", std::to_string(path.getStateCount() - 1));
+    add(rec, "correct solution", "BOOLEAN", path.check() ? "1" : "0");
+    add(rec, "correct solution strict", "BOOLEAN", strictCheck() ? "1" : "0");
+    revalidated = exact && pathValid(problem, ctx.states(path), o.validation_fraction);
+    if (o.simplify) {
+      const auto s0 = clock::now();
+      ss.getPathSimplifier()->simplify(path, 1.0);
+      add(rec, "simplification time", "REAL", num(std::chrono::duration<double>(clock::now() - s0).count()));
+      add(rec, "simplified solution length", "REAL", num(path.length()));
+      add(rec, "simplified solution smoothness", "REAL", num(path.smoothness()));
+      add(rec, "simplified solution clearance", "REAL", num(path.clearance()));
+      add(rec, "simplified solution segments", "INTEGER", std::to_string(path.getStateCount() - 1));
+      add(rec, "simplified correct solution", "BOOLEAN", path.check() ? "1" : "0");
+      add(rec, "simplified correct solution strict", "BOOLEAN", strictCheck() ? "1" : "0");
+    }
+  }
+  // "solved" counts only exact solutions that are also valid at the finer resolution.
+  solved_out = exact && revalidated;
+  add(rec, "solved", "BOOLEAN", solved_out ? "1" : "0");
+  add(rec, "solution revalidated", "BOOLEAN", revalidated ? "1" : "0");
+  ob::PlannerData pd(ctx.spaceInformation());
+  planner->getPlannerData(pd);
+  add(rec, "graph states", "INTEGER", std::to_string(pd.numVertices()));
+  add(rec, "graph motions", "INTEGER", std::to_string(pd.numEdges()));
+  for (const auto& [key, value] : pd.properties) {
+    const auto space = key.rfind(' ');
+    if (space == std::string::npos) continue;
+    add(rec, key.substr(0, space), key.substr(space + 1), value);
+  }
+  add(rec, "collision checks", "INTEGER", std::to_string(ctx.collisionChecks()));
+  return rec;
+}
+
+}  // namespace
+
+BenchmarkSummary runBenchmark(const std::vector<BenchmarkProblem>& problems, const BenchmarkOptions& o) {
+  if (o.planners.empty()) throw InputError("--planners", "", "no planners to benchmark");
+  if (problems.empty()) throw InputError("benchmark", "", "no problems to benchmark");
+  if (o.runs < 1) throw InputError("--runs", "", "expected at least 1 run");
+  if (!(o.timeout > 0)) throw InputError("--timeout", "", "expected a positive number of seconds");
+  initOmpl(o.seed);
+
+  BenchmarkSummary summary;
+  summary.database = o.out_dir / "results.db";
+  summary.logs_dir = o.out_dir / "logs";
+  summary.csv = o.out_dir / "summary.csv";
+  std::error_code ec;
+  if (!o.resume && fs::exists(summary.database, ec))
+    throw InputError(summary.database.string(), "",
+                     "already exists: pass --resume to continue it, or choose another --out folder");
+  fs::create_directories(summary.logs_dir, ec);
+  if (ec) throw InputError(o.out_dir.string(), "", "cannot create the folder: " + ec.message());
+  ResultsDatabase db(summary.database);
+
+  // Describe every planner on every problem first: bad configurations fail here, before any run.
+  std::vector<ExperimentRecord> experiments(problems.size());
+  std::vector<int> experiment_ids(problems.size());
+  std::vector<std::vector<PlannerRecord>> planner_records(problems.size());
+  const std::string host = hostName(), cpu = cpuInfo(), date = localDate(), version = versionString();
+  for (std::size_t i = 0; i < problems.size(); ++i) {
+    ExperimentRecord& e = experiments[i];
+    e.name = problems[i].name;
+    e.parameters = problems[i].parameters;
+    if (!o.robot_name.empty()) e.parameters.push_back({"robot", "TEXT", o.robot_name});
+    e.parameters.push_back({"planning_group", "TEXT", problems[i].problem->group().name});
+    e.version = version;
+    e.host = host;
+    e.cpu_info = cpu;
+    e.start_date = date;
+    e.seed = o.seed;
+    e.time_limit = o.timeout;
+    e.memory_limit = 0.0;
+    e.run_count = o.runs;
+    for (std::size_t j = 0; j < o.planners.size(); ++j) {
+      if (!problems[i].problem->hasGoalState())
+        throw InputError(problems[i].name, "goal_constraints",
+                         "a pose goal needs IK, which mbm does not have yet; benchmark joint-space goals");
+      planner_records[i].push_back(describePlanner(*problems[i].problem, o.planners[j], o, j == 0 ? &e.setup_info : nullptr));
+    }
+    experiment_ids[i] = db.addExperiment(e);
+  }
+
+  std::vector<Task> tasks;
+  BenchmarkProgress progress;
+  for (std::size_t i = 0; i < problems.size(); ++i)
+    for (std::size_t j = 0; j < o.planners.size(); ++j)
+      for (int k = 0; k < o.runs; ++k) {
+        const std::uint64_t index = (i * o.planners.size() + j) * static_cast<std::uint64_t>(o.runs) + static_cast<std::uint64_t>(k);
+        if (db.hasRun(experiment_ids[i], planner_records[i][j].name, k)) {
+          ++progress.skipped;
+          continue;
+        }
+        tasks.push_back({i, j, k, deriveSeed(o.seed, index)});
+      }
+  progress.total = tasks.size();
+  const auto t0 = std::chrono::steady_clock::now();
+  std::mutex sink;
+  if (o.on_progress) o.on_progress(progress);
+
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr failure;
+  auto worker = [&] {
+    while (true) {
+      const std::size_t t = next++;
+      if (t >= tasks.size()) return;
+      const Task& task = tasks[t];
+      try {
+        bool solved = false;
+        RunRecord rec = runOnce(*problems[task.problem].problem, o.planners[task.planner], o, task, solved);
+        std::lock_guard<std::mutex> lock(sink);
+        db.addRun(experiment_ids[task.problem], planner_records[task.problem][task.planner], rec);
+        ++progress.done;
+        progress.solved += solved ? 1 : 0;
+        progress.elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        if (o.on_progress) o.on_progress(progress);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(sink);
+        if (!failure) failure = std::current_exception();
+        next = tasks.size();  // stop the others after their current run
+        return;
+      }
+    }
+  };
+  unsigned threads = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
+  threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(1, tasks.size())));
+  std::vector<std::thread> pool;
+  for (unsigned w = 0; w < threads; ++w) pool.emplace_back(worker);
+  for (auto& th : pool) th.join();
+  if (failure) std::rethrow_exception(failure);
+
+  // Logs and CSV from everything recorded, resumed runs included.
+  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  for (std::size_t i = 0; i < problems.size(); ++i) {
+    ExperimentRecord& e = experiments[i];
+    e.total_time = total;
+    db.finishExperiment(experiment_ids[i], total, o.runs);
+    e.planners = db.loadRuns(experiment_ids[i]);
+    std::string file = e.name;
+    for (char& c : file)
+      if (c == '/' || c == ' ') c = '_';
+    writeOmplLog(e, summary.logs_dir / (file + ".log"));
+  }
+  writeRunsCsv(experiments, summary.csv);
+  summary.progress = progress;
+  return summary;
+}
+
+}  // namespace mbm

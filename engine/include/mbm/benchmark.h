@@ -1,0 +1,73 @@
+// The benchmark runner: every problem x planner configuration x run, on worker threads, with
+// results in the formats OMPL's tools and PlannerArena read (benchmark_results.h).
+//
+//   std::vector<BenchmarkProblem> problems = loadBenchmarkProblems(model, "datasets/box_panda", resolver);
+//   BenchmarkOptions o;  o.planners = {registry.resolve("RRTConnect")};  o.out_dir = "results";
+//   BenchmarkSummary s = runBenchmark(problems, o);
+#pragma once
+
+#include <mbm/benchmark_results.h>
+#include <mbm/planning.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace mbm {
+
+/// A problem to benchmark on: its name (the experiment's name) and parameters.
+struct BenchmarkProblem {
+  std::string name;  // e.g. "box_panda/0003"
+  PlanningProblemPtr problem;
+  std::vector<Property> parameters;  // experiment parameters, e.g. {"problem index", "INTEGER", "3"}
+};
+
+/// The problems of a dataset folder (sceneNNNN.yaml + requestNNNN.yaml). Throws InputError.
+std::vector<BenchmarkProblem> loadBenchmarkProblems(const RobotModelPtr& model, const std::filesystem::path& dir,
+                                                    const ResourceResolver& resolver,
+                                                    const CollisionOptions& collision = {});
+
+/// Progress of a running benchmark, for a progress bar.
+struct BenchmarkProgress {
+  std::size_t done = 0;     // tasks finished (this session)
+  std::size_t total = 0;    // tasks to run (this session)
+  std::size_t skipped = 0;  // tasks already recorded (resume)
+  std::size_t solved = 0;
+  double elapsed = 0.0;  // seconds
+};
+
+struct BenchmarkOptions {
+  std::vector<PlannerConfig> planners;
+  int runs = 10;            // per problem and planner
+  double timeout = 10.0;    // seconds per run
+  unsigned threads = 0;     // worker threads; 0: one per core
+  std::uint64_t seed = 1;   // run k of planner j on problem i gets a seed derived from (seed, task index)
+  double segment_fraction = 0.005;      // motion checking resolution (fraction of the extent)
+  double validation_fraction = 0.0005;  // a solution counts as solved only if valid at this
+  bool simplify = true;                 // simplify solutions (OMPL's "simplified ..." properties)
+  double progress_interval = 0.05;      // seconds between progress samples of optimizing planners
+  std::filesystem::path out_dir;        // results.db, logs/, summary.csv
+  bool resume = false;                  // skip runs already in out_dir/results.db
+  std::string dataset_name;             // recorded as an experiment parameter
+  std::string robot_name;               // recorded as an experiment parameter
+  /// Called from the sink thread after every finished task (and once at the start).
+  std::function<void(const BenchmarkProgress&)> on_progress;
+};
+
+struct BenchmarkSummary {
+  BenchmarkProgress progress;
+  std::filesystem::path database, logs_dir, csv;
+};
+
+/// Runs the benchmark and writes out_dir/results.db (run by run, one transaction each),
+/// out_dir/logs/<problem>.log and out_dir/summary.csv (at the end, atomically). Throws
+/// InputError for bad options (no planners, unknown planner types or parameters, an existing
+/// results.db without `resume`). Planning failures are recorded as runs with their status.
+BenchmarkSummary runBenchmark(const std::vector<BenchmarkProblem>& problems, const BenchmarkOptions& options);
+
+/// "OMPL 1.5.2, mbm 0.1.0 (git REV)": the version recorded in outputs.
+std::string versionString();
+
+}  // namespace mbm
