@@ -8,12 +8,18 @@
 
 #include <unistd.h>
 
+#include <atomic>
+#include <csignal>
+
 #include <cstdio>
 #include <memory>
 
 namespace mbm::app {
 
 namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void onInterrupt(int) { g_stop = true; }
 
 struct BenchmarkCli {
   std::string dataset, robot, planners, config, out;
@@ -113,12 +119,22 @@ CommandRun addBenchmarkCommand(CLI::App& app, const GlobalOptions& global) {
                      formatDuration(p.elapsed).c_str(), formatDuration(eta).c_str());
       }
     };
+    opts.stop = &g_stop;
+    // Ctrl-C: finish cleanly (outputs for the finished runs), so --resume can continue.
+    std::signal(SIGINT, onInterrupt);
+    std::signal(SIGTERM, onInterrupt);
     const BenchmarkSummary s = runBenchmark(problems, opts);
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
     std::printf("%zu problems x %zu planners x %d runs: %zu runs done (%zu solved), %zu already recorded\n",
                 problems.size(), opts.planners.size(), opts.runs, s.progress.done, s.progress.solved,
                 s.progress.skipped);
     std::printf("  database: %s\n  logs:     %s\n  csv:      %s\n", s.database.c_str(), s.logs_dir.c_str(),
                 s.csv.c_str());
+    if (s.interrupted) {
+      std::fprintf(stderr, "mbm: interrupted; continue with the same command and --resume\n");
+      return 130;
+    }
     return 0;
   };
 }

@@ -170,7 +170,7 @@ RunRecord runOnce(const PlanningProblem& problem, const PlannerConfig& config, c
       sample(now);
       next_sample += o.progress_interval;
     }
-    return now >= o.timeout;
+    return now >= o.timeout || (o.stop && o.stop->load());
   });
 
   ob::PlannerStatus status = ob::PlannerStatus::UNKNOWN;
@@ -315,9 +315,11 @@ BenchmarkSummary runBenchmark(const std::vector<BenchmarkProblem>& problems, con
       const std::size_t t = next++;
       if (t >= tasks.size()) return;
       const Task& task = tasks[t];
+      if (o.stop && o.stop->load()) return;
       try {
         bool solved = false;
         RunRecord rec = runOnce(*problems[task.problem].problem, o.planners[task.planner], o, task, solved);
+        if (o.stop && o.stop->load()) return;  // cut short: not a real run, not recorded
         std::lock_guard<std::mutex> lock(sink);
         db.addRun(experiment_ids[task.problem], planner_records[task.problem][task.planner], rec);
         ++progress.done;
@@ -353,6 +355,7 @@ BenchmarkSummary runBenchmark(const std::vector<BenchmarkProblem>& problems, con
   }
   writeRunsCsv(experiments, summary.csv);
   summary.progress = progress;
+  summary.interrupted = o.stop && o.stop->load();
   return summary;
 }
 

@@ -9,6 +9,7 @@
 #include <mbm/benchmark_results.h>
 #include <mbm/planning.h>
 
+#include <atomic>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -54,10 +55,14 @@ struct BenchmarkOptions {
   std::string robot_name;               // recorded as an experiment parameter
   /// Called from the sink thread after every finished task (and once at the start).
   std::function<void(const BenchmarkProgress&)> on_progress;
+  /// When set and it becomes true (e.g. from a SIGINT handler), runs in flight stop and are
+  /// not recorded, no new runs start, and the outputs are written for the runs finished.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 struct BenchmarkSummary {
   BenchmarkProgress progress;
+  bool interrupted = false;  // stopped through BenchmarkOptions::stop
   std::filesystem::path database, logs_dir, csv;
 };
 
