@@ -32,6 +32,8 @@ mbm_component(fit DEPS mbm_core)
 # Bullet in double precision (Debian ships float and float64 builds side by side).
 mbm_component(collision DEPS mbm_scene PRIVATE_DEPS PkgConfig::BULLET)
 
+mbm_component(ik DEPS mbm_collision)
+
 # OMPL 1.5 (Debian): its CMake config gives OMPL_INCLUDE_DIRS / OMPL_LIBRARIES.
 mbm_component(planning DEPS mbm_collision)
 target_include_directories(mbm_planning SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})

@@ -1,0 +1,161 @@
+#include <mbm/ik.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace mbm {
+
+std::string to_string(IkStatus status) {
+  switch (status) {
+    case IkStatus::Solved: return "solved";
+    case IkStatus::OnlyColliding: return "only colliding solutions";
+    case IkStatus::NoSolution: return "no solution";
+  }
+  return "unknown";
+}
+
+Pose tipPose(const KinematicState& state, const IkTarget& target) {
+  return state.linkPose(target.link) * target.offset;
+}
+
+namespace {
+
+// The part of an error beyond its tolerance (0 inside), keeping the sign.
+inline double beyond(double e, double tol) {
+  if (tol < 0) return 0.0;  // free axis
+  const double a = std::abs(e) - tol;
+  return a <= 0 ? 0.0 : std::copysign(a, e);
+}
+
+// Errors of one target in the world frame (position, rotation vector) beyond `shrink` times
+// the tolerance; pos_err/rot_err measure what lies beyond the full tolerance. Steps aim inside
+// the tolerance (shrink < 1) so that they end within it rather than on its boundary. The
+// tolerance boxes are in the target frame: errors are measured there and rotated back.
+void targetError(const Pose& tip, const IkTarget& t, Eigen::Ref<Eigen::Matrix<double, 6, 1>> e,
+                 double& pos_err, double& rot_err, double shrink = 1.0) {
+  const Mat3& R = t.pose.linear();
+  const Vec3 dp_local = R.transpose() * (t.pose.translation() - tip.translation());
+  Vec3 p_beyond, p_step;
+  for (int k = 0; k < 3; ++k) {
+    p_beyond[k] = beyond(dp_local[k], t.position_tolerance[k]);
+    p_step[k] = beyond(dp_local[k], shrink * t.position_tolerance[k]);
+  }
+  e.head<3>() = R * p_step;
+  pos_err = p_beyond.norm();
+  if (t.position_only) {
+    e.tail<3>().setZero();
+    rot_err = 0.0;
+    return;
+  }
+  // Rotation taking the tip to the target, as a rotation vector in the target frame.
+  const Eigen::AngleAxisd err_aa(t.pose.linear() * tip.linear().transpose());
+  const Vec3 w_world = err_aa.axis() * err_aa.angle();
+  const Vec3 w_local = R.transpose() * w_world;
+  Vec3 w_beyond, w_step;
+  for (int k = 0; k < 3; ++k) {
+    w_beyond[k] = beyond(w_local[k], t.orientation_tolerance[k]);
+    w_step[k] = beyond(w_local[k], shrink * t.orientation_tolerance[k]);
+  }
+  e.tail<3>() = R * w_step;
+  rot_err = w_beyond.norm();
+}
+
+}  // namespace
+
+bool withinTolerance(const Pose& tip, const IkTarget& target) {
+  Eigen::Matrix<double, 6, 1> e;
+  double p, r;
+  targetError(tip, target, e, p, r);
+  return p == 0.0 && r == 0.0;
+}
+
+IkResult solveIk(const RobotModel& model, const GroupModel& group, KinematicState& state,
+                 const std::vector<IkTarget>& targets, CollisionContext* collision, Rng& rng,
+                 const IkOptions& options) {
+  using clock = std::chrono::steady_clock;
+  const auto t0 = clock::now();
+  IkResult result;
+  const auto n = static_cast<Eigen::Index>(group.variables.size());
+  const auto m = static_cast<Eigen::Index>(6 * targets.size());
+  Eigen::Matrix<double, 6, Eigen::Dynamic> Jt(6, n);
+  MatX J(m, n);
+  VecX e(m), dq(n), q(n);
+  MatX JJt(m, m);
+  const VecX seed = state.groupPositions(group);
+  result.position_error = result.orientation_error = std::numeric_limits<double>::infinity();
+  bool found_colliding = false;
+  auto elapsed = [&] { return std::chrono::duration<double>(clock::now() - t0).count(); };
+
+  for (int attempt = 0; attempt < options.max_attempts; ++attempt) {
+    if (attempt > 0 && elapsed() > options.timeout) break;
+    ++result.attempts;
+    if (attempt == 0) {
+      q = seed;
+    } else {
+      for (Eigen::Index i = 0; i < n; ++i) {
+        const JointModel& j = model.joint(group.active_joints[static_cast<std::size_t>(i)]);
+        q[i] = rng.uniform(j.lower, j.upper);
+      }
+    }
+    for (int it = 0; it < options.max_iterations; ++it) {
+      ++result.iterations;
+      state.setGroupPositions(group, q.data());
+      forwardKinematics(model, state);
+      double worst_p = 0.0, worst_r = 0.0;
+      for (std::size_t k = 0; k < targets.size(); ++k) {
+        double p, r;
+        targetError(tipPose(state, targets[k]), targets[k], e.segment<6>(static_cast<Eigen::Index>(6 * k)), p, r, 0.5);
+        worst_p = std::max(worst_p, p);
+        worst_r = std::max(worst_r, r);
+      }
+      if (worst_p + worst_r < result.position_error + result.orientation_error) {
+        result.position_error = worst_p;
+        result.orientation_error = worst_r;
+      }
+      if (worst_p == 0.0 && worst_r == 0.0) {
+        const bool check = options.check_collisions && collision;
+        if (!check || !collision->inCollision(state)) {
+          result.status = IkStatus::Solved;
+          result.q = q;
+          result.position_error = result.orientation_error = 0.0;
+          result.seconds = elapsed();
+          return result;
+        }
+        found_colliding = true;
+        break;  // a colliding solution: restart elsewhere
+      }
+      for (std::size_t k = 0; k < targets.size(); ++k) {
+        const Vec3 point = targets[k].offset.translation();
+        jacobian(model, state, group, targets[k].link, point, Jt);
+        J.block(static_cast<Eigen::Index>(6 * k), 0, 6, n) = Jt;
+        if (targets[k].position_only) J.block(static_cast<Eigen::Index>(6 * k) + 3, 0, 3, n).setZero();
+      }
+      // Damped least squares: dq = J^T (J J^T + lambda^2 I)^-1 e.
+      JJt.noalias() = J * J.transpose();
+      JJt.diagonal().array() += options.damping * options.damping;
+      dq.noalias() = J.transpose() * JJt.ldlt().solve(e);
+      const double biggest = dq.cwiseAbs().maxCoeff();
+      if (biggest > options.max_step) dq *= options.max_step / biggest;
+      if (biggest < 1e-12) break;  // stuck
+      q += dq;
+      for (Eigen::Index i = 0; i < n; ++i) {
+        const JointModel& j = model.joint(group.active_joints[static_cast<std::size_t>(i)]);
+        if (j.wraps()) {
+          q[i] = std::remainder(q[i], 2 * M_PI);
+        } else {
+          q[i] = std::clamp(q[i], j.lower, j.upper);
+        }
+      }
+    }
+  }
+  // Leave the state as it came.
+  state.setGroupPositions(group, seed.data());
+  forwardKinematics(model, state);
+  result.status = found_colliding ? IkStatus::OnlyColliding : IkStatus::NoSolution;
+  result.seconds = elapsed();
+  return result;
+}
+
+}  // namespace mbm

@@ -1,0 +1,74 @@
+// Numeric inverse kinematics: damped least squares (Levenberg-Marquardt style) with joint
+// limits, random restarts, position/orientation tolerances, several tips at once (both arms
+// of a Baxter, the fingertips of a hand), and collision awareness.
+//
+//   IkTarget t;  t.link = model.requireLink("panda_link8");  t.pose = goal;
+//   IkResult r = solveIk(model, model.group("panda_arm"), state, {t}, &ctx, rng);
+//   if (r.solved()) state holds the solution (group values in r.q)
+#pragma once
+
+#include <mbm/collision.h>
+#include <mbm/kinematics.h>
+#include <mbm/rng.h>
+
+#include <string>
+#include <vector>
+
+namespace mbm {
+
+/// Where one link should be: the point `offset` (link frame) of `link` at pose `pose` (world).
+struct IkTarget {
+  int link = -1;
+  Pose offset = Pose::Identity();  // tip frame in the link frame (e.g. an end-effector offset)
+  Pose pose = Pose::Identity();    // desired tip frame in the world
+  /// Per-axis position tolerance (m), in the target frame: |error_i| <= tol_i.
+  Vec3 position_tolerance = Vec3::Constant(1e-4);
+  /// Orientation tolerance (rad) on each axis of the rotation error (as rotation-vector
+  /// components in the target frame); a negative value frees that axis.
+  Vec3 orientation_tolerance = Vec3::Constant(1e-3);
+  bool position_only = false;  // ignore orientation entirely
+};
+
+struct IkOptions {
+  double timeout = 0.05;       // seconds for all attempts together
+  int max_attempts = 200;      // restarts from random states (the first starts from `state`)
+  int max_iterations = 60;     // per attempt
+  double damping = 1e-2;       // lambda of the damped least squares step
+  double max_step = 0.3;       // rad (or m) per joint and iteration
+  bool check_collisions = true;  // reject colliding solutions (needs a context)
+};
+
+enum class IkStatus {
+  Solved,        // within tolerance and, when checked, collision-free
+  OnlyColliding, // solutions within tolerance were found, but every one collides
+  NoSolution,    // no solution within tolerance in the budget
+};
+std::string to_string(IkStatus status);
+
+struct IkResult {
+  IkStatus status = IkStatus::NoSolution;
+  VecX q;                  // group values of the solution (when solved)
+  int attempts = 0;
+  int iterations = 0;
+  double seconds = 0.0;
+  double position_error = 0.0;     // m, largest over tips, of the best attempt
+  double orientation_error = 0.0;  // rad, largest over tips, of the best attempt
+  bool solved() const { return status == IkStatus::Solved; }
+};
+
+/// Solves for the group's joints so that every target is met. `state` gives the first
+/// attempt's start and the values of the joints outside the group; on success it holds the
+/// solution (forward kinematics done). Restarts draw from `rng`. With `collision` null, or
+/// options.check_collisions false, collisions are not checked. Never throws for unreachable
+/// targets (that is a status).
+IkResult solveIk(const RobotModel& model, const GroupModel& group, KinematicState& state,
+                 const std::vector<IkTarget>& targets, CollisionContext* collision, Rng& rng,
+                 const IkOptions& options = {});
+
+/// The tip frame of a target at the state's current link poses (forward kinematics done).
+Pose tipPose(const KinematicState& state, const IkTarget& target);
+
+/// Whether a tip pose meets a target within its tolerances.
+bool withinTolerance(const Pose& tip, const IkTarget& target);
+
+}  // namespace mbm

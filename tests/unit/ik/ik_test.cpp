@@ -1,0 +1,166 @@
+// IK: FK(IK(x)) = x on random reachable targets, tolerances, collision awareness, two tips.
+#include "fixture.h"
+
+#include <mbm/ik.h>
+#include <mbm/log.h>
+
+namespace mbm {
+namespace {
+
+RobotModelPtr loadShared(const std::string& rel) {
+  const auto resolver = test::sharedResolver();
+  setWarningsEnabled(false);
+  auto m = RobotModel::load(loadRobotDescription(test::sharedDir() / rel, resolver), resolver, false);
+  setWarningsEnabled(true);
+  return m;
+}
+
+VecX randomGroupState(const RobotModel& m, const GroupModel& g, Rng& rng) {
+  VecX q(static_cast<Eigen::Index>(g.active_joints.size()));
+  for (std::size_t i = 0; i < g.active_joints.size(); ++i) {
+    const JointModel& j = m.joint(g.active_joints[i]);
+    q[static_cast<Eigen::Index>(i)] = rng.uniform(j.lower, j.upper);
+  }
+  return q;
+}
+
+TEST(Ik, ReachesRandomReachablePosesOfEveryRealArm) {
+  MBM_REQUIRE_SHARED();
+  struct Case {
+    const char* file;
+    const char* group;
+  };
+  for (const Case c : {Case{"packages/motion_bench_maker/configs/robots/panda.yaml", "panda_arm"},
+                       Case{"robots/ur5.yaml", "manipulator"},
+                       Case{"packages/motion_bench_maker/configs/robots/fetch.yaml", "arm_with_torso"}}) {
+    auto model = loadShared(c.file);
+    const GroupModel& g = model->group(c.group);
+    KinematicState state(model);
+    Rng rng(17);
+    int solved = 0;
+    const int trials = 100;
+    for (int t = 0; t < trials; ++t) {
+      const VecX truth = randomGroupState(*model, g, rng);
+      state.setGroupPositions(g, truth.data());
+      forwardKinematics(*model, state);
+      IkTarget target;
+      target.link = g.tips.front();
+      target.offset = makePose(Vec3(0, 0, 0.1), Quat::Identity());
+      target.pose = tipPose(state, target);
+      // Start from somewhere else.
+      const VecX start = randomGroupState(*model, g, rng);
+      state.setGroupPositions(g, start.data());
+      IkOptions o;
+      o.check_collisions = false;
+      o.timeout = 0.2;
+      const IkResult r = solveIk(*model, g, state, {target}, nullptr, rng, o);
+      if (!r.solved()) continue;
+      ++solved;
+      // FK(IK(x)) = x within tolerance.
+      forwardKinematics(*model, state);
+      const Pose tip = tipPose(state, target);
+      // Tolerances are per axis of the target frame.
+      const Vec3 d = target.pose.linear().transpose() * (tip.translation() - target.pose.translation());
+      EXPECT_LE(d.cwiseAbs().maxCoeff(), 1e-4 + 1e-12) << c.file;
+      EXPECT_LT(Eigen::AngleAxisd(tip.linear().transpose() * target.pose.linear()).angle(), 2e-3) << c.file;
+      EXPECT_TRUE(withinBounds(*model, g, state.positions()));
+    }
+    EXPECT_GE(solved, trials * 95 / 100) << c.file << " solved " << solved << " of " << trials;
+  }
+}
+
+TEST(Ik, ToleranceIsHonouredAndUnreachableIsAStatus) {
+  MBM_REQUIRE_SHARED();
+  auto model = loadShared("packages/motion_bench_maker/configs/robots/panda.yaml");
+  const GroupModel& g = model->group("panda_arm");
+  KinematicState state(model);
+  Rng rng(3);
+  IkTarget far;
+  far.link = g.tips.front();
+  far.pose = makePose(Vec3(3.0, 0, 0.5), Quat::Identity());  // beyond reach
+  IkOptions o;
+  o.check_collisions = false;
+  o.timeout = 0.02;
+  const VecX before = state.groupPositions(g);
+  const IkResult r = solveIk(*model, g, state, {far}, nullptr, rng, o);
+  EXPECT_EQ(r.status, IkStatus::NoSolution);
+  EXPECT_GT(r.attempts, 1);
+  EXPECT_EQ(state.groupPositions(g), before);  // state left as it was
+  // A loose tolerance is met with errors up to it, not beyond.
+  forwardKinematics(*model, state);
+  IkTarget loose;
+  loose.link = g.tips.front();
+  loose.pose = state.linkPose(loose.link) * makePose(Vec3(0.05, 0, 0), Quat::Identity());
+  loose.position_tolerance = Vec3(0.04, 0.01, 0.01);
+  loose.orientation_tolerance = Vec3::Constant(0.1);
+  const IkResult lr = solveIk(*model, g, state, {loose}, nullptr, rng, o);
+  ASSERT_TRUE(lr.solved());
+  forwardKinematics(*model, state);
+  const Vec3 d = loose.pose.linear().transpose() * (tipPose(state, loose).translation() - loose.pose.translation());
+  EXPECT_LE(std::abs(d.x()), 0.04 + 1e-9);
+  EXPECT_GE(std::abs(d.x()), 0.009);  // it stopped at the tolerance, not at the centre
+}
+
+TEST(Ik, CollisionAwareSolutionsAreFree) {
+  MBM_REQUIRE_SHARED();
+  auto model = loadShared("packages/motion_bench_maker/configs/robots/panda.yaml");
+  const GroupModel& g = model->group("panda_arm");
+  const auto resolver = test::sharedResolver();
+  const PlanningScene scene = loadPlanningScene(test::sharedDir() / "problems/box_panda/scene0001.yaml", resolver);
+  CollisionContext ctx(CollisionWorld::create(model, scene));
+  KinematicState state(model);
+  Rng rng(9);
+  int solved = 0;
+  for (int t = 0; t < 40; ++t) {
+    VecX truth;
+    do {  // a random collision-free state as the target
+      truth = randomGroupState(*model, g, rng);
+      state.setGroupPositions(g, truth.data());
+    } while (!ctx.isValid(state));
+    IkTarget target;
+    target.link = g.tips.front();
+    target.pose = tipPose(state, target);
+    const VecX start = randomGroupState(*model, g, rng);
+    state.setGroupPositions(g, start.data());
+    IkOptions o;
+    o.timeout = 0.2;
+    const IkResult r = solveIk(*model, g, state, {target}, &ctx, rng, o);
+    if (!r.solved()) continue;
+    ++solved;
+    EXPECT_TRUE(ctx.isValid(state));
+  }
+  EXPECT_GE(solved, 36);
+}
+
+TEST(Ik, BothBaxterArmsAtOnce) {
+  MBM_REQUIRE_SHARED();
+  auto model = loadShared("robots/baxter.yaml");
+  const GroupModel& g = model->group("both_arms");
+  ASSERT_EQ(g.tips.size(), 2u);
+  KinematicState state(model);
+  Rng rng(5);
+  int solved = 0;
+  for (int t = 0; t < 30; ++t) {
+    const VecX truth = randomGroupState(*model, g, rng);
+    state.setGroupPositions(g, truth.data());
+    forwardKinematics(*model, state);
+    std::vector<IkTarget> targets(2);
+    for (int k = 0; k < 2; ++k) {
+      targets[static_cast<std::size_t>(k)].link = g.tips[static_cast<std::size_t>(k)];
+      targets[static_cast<std::size_t>(k)].pose = tipPose(state, targets[static_cast<std::size_t>(k)]);
+    }
+    const VecX start = randomGroupState(*model, g, rng);
+    state.setGroupPositions(g, start.data());
+    IkOptions o;
+    o.check_collisions = false;
+    o.timeout = 0.3;
+    if (!solveIk(*model, g, state, targets, nullptr, rng, o).solved()) continue;
+    ++solved;
+    forwardKinematics(*model, state);
+    for (const auto& tg : targets) EXPECT_TRUE(withinTolerance(tipPose(state, tg), tg));
+  }
+  EXPECT_GE(solved, 27);
+}
+
+}  // namespace
+}  // namespace mbm
