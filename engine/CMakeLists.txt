@@ -35,7 +35,7 @@ mbm_component(collision DEPS mbm_scene PRIVATE_DEPS PkgConfig::BULLET)
 mbm_component(ik DEPS mbm_collision)
 
 # OMPL 1.5 (Debian): its CMake config gives OMPL_INCLUDE_DIRS / OMPL_LIBRARIES.
-mbm_component(planning DEPS mbm_collision)
+mbm_component(planning DEPS mbm_ik)
 target_include_directories(mbm_planning SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
 target_link_libraries(mbm_planning PUBLIC ${OMPL_LIBRARIES})
 

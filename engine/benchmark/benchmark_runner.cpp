@@ -285,7 +285,7 @@ BenchmarkSummary runBenchmark(const std::vector<BenchmarkProblem>& problems, con
     for (std::size_t j = 0; j < o.planners.size(); ++j) {
       if (!problems[i].problem->hasGoalState())
         throw InputError(problems[i].name, "goal_constraints",
-                         "a pose goal needs IK, which mbm does not have yet; benchmark joint-space goals");
+                         "IK found no collision-free state for this pose goal");
       planner_records[i].push_back(describePlanner(*problems[i].problem, o.planners[j], o, j == 0 ? &e.setup_info : nullptr));
     }
     experiment_ids[i] = db.addExperiment(e);

@@ -1,4 +1,5 @@
 #include <mbm/error.h>
+#include <mbm/ik.h>
 #include <mbm/log.h>
 #include <mbm/paths.h>
 #include <mbm/planning.h>
@@ -8,6 +9,7 @@
 #include <mbm/yaml.h>
 
 #include <ompl/base/goals/GoalState.h>
+#include <ompl/base/goals/GoalStates.h>
 #include <ompl/base/samplers/UniformValidStateSampler.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
@@ -36,7 +38,7 @@ std::string to_string(PlanStatus status) {
     case PlanStatus::Timeout: return "timeout";
     case PlanStatus::InvalidStart: return "invalid start";
     case PlanStatus::InvalidGoal: return "invalid goal";
-    case PlanStatus::NeedsIk: return "needs IK (pose goal)";
+    case PlanStatus::NoIkSolution: return "no IK solution for the pose goal";
     case PlanStatus::InvalidPath: return "path failed re-validation";
     case PlanStatus::Crash: return "crash";
   }
@@ -50,6 +52,71 @@ std::vector<std::string> groupJointNames(const RobotModel& model, const GroupMod
 }
 
 // ---- PlanningProblem ------------------------------------------------------------------------
+
+namespace {
+
+// IK targets of a request's first goal: one per link named by its position constraints, with
+// the orientation constraint of the same link when there is one.
+std::vector<IkTarget> poseTargets(const RobotModel& model, const MotionPlanRequest& request,
+                                  const KinematicState& state) {
+  const Constraints& c = request.goal_constraints.front();
+  auto frame = [&](const std::string& id) {
+    const int l = id.empty() ? -1 : model.linkIndex(id);
+    return l >= 0 ? state.linkPose(l) : Pose::Identity();
+  };
+  std::vector<IkTarget> out;
+  for (const PositionConstraint& pc : c.position_constraints) {
+    IkTarget t;
+    t.link = model.requireLink(pc.link_name);
+    t.offset = makePose(pc.target_point_offset, Quat::Identity());
+    Pose region = pc.region_poses.empty() ? Pose::Identity() : pc.region_poses.front();
+    t.pose = frame(pc.frame_id) * region;
+    t.position_tolerance = Vec3::Constant(1e-4);
+    if (!pc.region.empty()) {
+      const Shape& r = pc.region.front();
+      if (r.type == Shape::Type::Box && r.dimensions.size() == 3)
+        t.position_tolerance = Vec3(r.dimensions[0], r.dimensions[1], r.dimensions[2]) / 2;
+      else if (r.type == Shape::Type::Sphere && !r.dimensions.empty())
+        t.position_tolerance = Vec3::Constant(r.dimensions[0] / std::sqrt(3.0));  // the cube inside
+    }
+    t.position_only = true;
+    for (const OrientationConstraint& oc : c.orientation_constraints) {
+      if (oc.link_name != pc.link_name) continue;
+      t.position_only = false;
+      t.pose.linear() = (frame(oc.frame_id).linear() * oc.orientation.toRotationMatrix());
+      t.orientation_tolerance = Vec3(std::max(oc.absolute_x_axis_tolerance, 1e-3), std::max(oc.absolute_y_axis_tolerance, 1e-3),
+                                     std::max(oc.absolute_z_axis_tolerance, 1e-3));
+    }
+    out.push_back(t);
+  }
+  if (out.empty() && !c.orientation_constraints.empty())
+    throw InputError("request", "goal_constraints[0].orientation_constraints",
+                     "an orientation constraint needs a position constraint on the same link");
+  return out;
+}
+
+// A few collision-free goal states for pose targets, deterministic for a problem.
+std::vector<VecX> sampleGoalStates(const RobotModel& model, const GroupModel& group, const CollisionWorldPtr& world,
+                                   const KinematicState& start, const std::vector<IkTarget>& targets) {
+  std::vector<VecX> goals;
+  if (targets.empty()) return goals;
+  CollisionContext ctx(world);
+  KinematicState state = start;
+  Rng rng(0x6d626d2d696bULL);
+  IkOptions options;
+  options.timeout = 0.2;
+  for (int k = 0; k < 12 && goals.size() < 4; ++k) {
+    const IkResult r = solveIk(model, group, state, targets, &ctx, rng, options);
+    if (!r.solved()) continue;
+    bool distinct = true;
+    for (const VecX& g : goals) distinct &= (g - r.q).norm() > 1e-3;
+    if (distinct) goals.push_back(r.q);
+    state.setPositions(start.positions());  // next search from the start again (random restarts)
+  }
+  return goals;
+}
+
+}  // namespace
 
 std::shared_ptr<const PlanningProblem> PlanningProblem::create(RobotModelPtr model, const PlanningScene& scene,
                                                                const MotionPlanRequest& request,
@@ -67,7 +134,15 @@ std::shared_ptr<const PlanningProblem> PlanningProblem::create(RobotModelPtr mod
   p->start_group_ = state.groupPositions(*p->group_);
   p->has_goal_ = applyGoalJoints(request, state, name.empty() ? "request" : name);
   p->goal_group_ = state.groupPositions(*p->group_);
-  if (p->has_goal_) {
+  if (!p->has_goal_ && !request.goal_constraints.empty()) {
+    p->pose_goal_ = true;
+    p->goals_ = sampleGoalStates(*model, *p->group_, p->world_, state, poseTargets(*model, request, state));
+    p->has_goal_ = !p->goals_.empty();
+    if (p->has_goal_) p->goal_group_ = p->goals_.front();
+  } else if (p->has_goal_) {
+    p->goals_ = {p->goal_group_};
+  }
+  if (p->has_goal_ && !p->pose_goal_) {
     double tol = 0.0;
     for (const auto& c : request.goal_constraints.front().joint_constraints)
       tol = std::max({tol, c.tolerance_above, c.tolerance_below});
@@ -269,10 +344,21 @@ PlanningContext::PlanningContext(const PlanningProblem& problem, const PlannerCo
   toState(problem.start(), start_->get());
   toState(problem.goal(), goal_->get());
   ss_->setStartState(*start_);
-  auto goal_state = std::make_shared<ob::GoalState>(si);
-  goal_state->setState(*goal_);
-  goal_state->setThreshold(problem.goalTolerance());
-  ss_->setGoal(goal_state);
+  if (problem.goals().size() > 1) {
+    auto goals = std::make_shared<ob::GoalStates>(si);
+    ob::ScopedState<> g(space);
+    for (const VecX& q : problem.goals()) {
+      toState(q, g.get());
+      goals->addState(g);
+    }
+    goals->setThreshold(problem.goalTolerance());
+    ss_->setGoal(goals);
+  } else {
+    auto goal_state = std::make_shared<ob::GoalState>(si);
+    goal_state->setState(*goal_);
+    goal_state->setThreshold(problem.goalTolerance());
+    ss_->setGoal(goal_state);
+  }
   planner_ = allocatePlanner(config, si);  // InputError for bad configs
   ss_->setPlanner(planner_);
   ss_->setup();
@@ -360,8 +446,8 @@ PlanResult plan(const PlanningProblem& problem, const PlannerConfig& config, con
   initOmpl(options.seed);
   if (!problem.hasGoalState()) {
     PlanResult result;
-    result.status = PlanStatus::NeedsIk;
-    result.message = "the goal is a pose (position/orientation constraints): it needs IK, which mbm does not have yet";
+    result.status = PlanStatus::NoIkSolution;
+    result.message = "IK found no collision-free state for the pose goal";
     return result;
   }
   // A path that fails re-validation came from motions checked too coarsely: plan again at a

@@ -81,8 +81,9 @@ class PlanningProblem {
  public:
   /// Builds the collision world for the scene and reads start and goal from the request (the
   /// goal state is the start with the goal's joint values). A pose goal (position and
-  /// orientation constraints only) has no goal state: status NeedsIk until IK lands.
-  /// Throws InputError for unknown groups or joints.
+  /// orientation constraints) becomes a few goal states sampled by collision-aware IK; when
+  /// IK finds none, hasGoalState() is false and planning reports NoIkSolution. Throws
+  /// InputError for unknown groups, joints or links.
   static std::shared_ptr<const PlanningProblem> create(RobotModelPtr model, const PlanningScene& scene,
                                                        const MotionPlanRequest& request,
                                                        const CollisionOptions& options = {},
@@ -98,7 +99,10 @@ class PlanningProblem {
   /// Group values at the start and the goal.
   const VecX& start() const { return start_group_; }
   const VecX& goal() const { return goal_group_; }
+  /// Every goal state (one for a joint goal; the IK samples of a pose goal).
+  const std::vector<VecX>& goals() const { return goals_; }
   bool hasGoalState() const { return has_goal_; }
+  bool isPoseGoal() const { return pose_goal_; }
   /// Goal tolerance on each joint (the largest of the request's joint tolerances, or 1e-6).
   double goalTolerance() const { return goal_tolerance_; }
 
@@ -109,7 +113,9 @@ class PlanningProblem {
   const GroupModel* group_ = nullptr;
   MotionPlanRequest request_;
   VecX start_, start_group_, goal_group_;
+  std::vector<VecX> goals_;
   bool has_goal_ = false;
+  bool pose_goal_ = false;
   double goal_tolerance_ = 1e-6;
 };
 
@@ -137,7 +143,7 @@ enum class PlanStatus {
   Timeout,         // no solution in the time allowed
   InvalidStart,    // the start state collides or is outside the bounds
   InvalidGoal,     // the goal state collides or is outside the bounds
-  NeedsIk,         // a pose goal: needs inverse kinematics (not available yet)
+  NoIkSolution,    // a pose goal for which IK found no collision-free state
   InvalidPath,     // the planner's path fails re-validation at the finer resolution
   Crash,           // the planner threw
 };

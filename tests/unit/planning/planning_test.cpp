@@ -107,7 +107,7 @@ TEST(Planning, InvalidStartIsAStatusNotACrash) {
   EXPECT_TRUE(r.path.empty());
 }
 
-TEST(Planning, PoseGoalsNeedIk) {
+TEST(Planning, PoseGoalsAreSampledByIk) {
   MBM_REQUIRE_SHARED();
   const ResourceResolver res = test::sharedResolver();
   const fs::path dir = test::sharedDir() / "problems/box_panda";
@@ -116,12 +116,38 @@ TEST(Planning, PoseGoalsNeedIk) {
   MotionPlanRequest request = loadMotionPlanRequest(dir / "request0001.yaml", res);
   auto scene = loadPlanningScene(dir / "scene0001.yaml", res);
   setWarningsEnabled(true);
+  // The joint goal's hand pose, as position and orientation constraints with tolerances.
+  auto joint_goal = PlanningProblem::create(model, scene, request);
+  KinematicState s(model);
+  s.setPositions(joint_goal->startState());
+  s.setGroupPositions(joint_goal->group(), joint_goal->goal().data());
+  forwardKinematics(*model, s);
+  const Pose hand = s.linkPose(model->linkIndex("panda_link8"));
   request.goal_constraints[0].joint_constraints.clear();
   PositionConstraint pc;
   pc.link_name = "panda_link8";
+  pc.region.push_back(Shape{Shape::Type::Box, {0.01, 0.01, 0.01}, nullptr, "", Vec3::Ones(), {}});
+  pc.region_poses.push_back(Pose(Eigen::Translation3d(hand.translation())));
+  OrientationConstraint oc;
+  oc.link_name = "panda_link8";
+  oc.orientation = Quat(hand.linear());
+  oc.absolute_x_axis_tolerance = oc.absolute_y_axis_tolerance = oc.absolute_z_axis_tolerance = 0.05;
   request.goal_constraints[0].position_constraints.push_back(pc);
-  const PlanResult r = plan(*PlanningProblem::create(model, scene, request), PlannerRegistry().resolve("RRTConnect"), {});
-  EXPECT_EQ(r.status, PlanStatus::NeedsIk);
+  request.goal_constraints[0].orientation_constraints.push_back(oc);
+  auto pose_goal = PlanningProblem::create(model, scene, request);
+  ASSERT_TRUE(pose_goal->isPoseGoal());
+  ASSERT_TRUE(pose_goal->hasGoalState());
+  const PlanResult r = plan(*pose_goal, PlannerRegistry().resolve("RRTConnect"), {});
+  ASSERT_TRUE(r.solved()) << to_string(r.status);
+  s.setGroupPositions(pose_goal->group(), r.path.back().data());
+  forwardKinematics(*model, s);
+  const Vec3 reached = s.linkPose(model->linkIndex("panda_link8")).translation();
+  EXPECT_LE((reached - hand.translation()).cwiseAbs().maxCoeff(), 0.005 + 1e-6);
+  // An unreachable pose: no IK solution, a status.
+  request.goal_constraints[0].position_constraints[0].region_poses[0] = Pose(Eigen::Translation3d(3, 0, 0));
+  auto far = PlanningProblem::create(model, scene, request);
+  EXPECT_FALSE(far->hasGoalState());
+  EXPECT_EQ(plan(*far, PlannerRegistry().resolve("RRTConnect"), {}).status, PlanStatus::NoIkSolution);
 }
 
 TEST(PlannerRegistry, NamesSpecsAndParameters) {
