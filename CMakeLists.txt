@@ -18,6 +18,7 @@ option(MBM_WERROR "Treat warnings as errors" OFF)
 option(MBM_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 
 include(cmake/MbmOptions.cmake)
+include(GNUInstallDirs)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -32,6 +33,25 @@ find_package(nlohmann_json 3 REQUIRED)
 
 add_subdirectory(engine)
 add_subdirectory(app)
+
+# The C++ API as a CMake package: `find_package(mbm)` then link mbm::benchmark (or any other
+# component). Installs the engine libraries, engine/include/mbm and mbmConfig.cmake, which
+# finds the libraries' own dependencies again (cmake/mbmConfig.cmake.in).
+include(CMakePackageConfigHelpers)
+set(MBM_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/mbm)
+get_property(mbm_components GLOBAL PROPERTY MBM_COMPONENTS)
+install(TARGETS ${mbm_components} EXPORT mbmTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY engine/include/mbm DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
+install(EXPORT mbmTargets NAMESPACE mbm:: DESTINATION ${MBM_CMAKE_INSTALL_DIR})
+configure_package_config_file(cmake/mbmConfig.cmake.in ${PROJECT_BINARY_DIR}/mbmConfig.cmake
+                              INSTALL_DESTINATION ${MBM_CMAKE_INSTALL_DIR}
+                              PATH_VARS CMAKE_INSTALL_DATADIR)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/mbmConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/mbmConfig.cmake ${PROJECT_BINARY_DIR}/mbmConfigVersion.cmake
+        DESTINATION ${MBM_CMAKE_INSTALL_DIR})
 
 if(MBM_BUILD_TESTS)
   enable_testing()

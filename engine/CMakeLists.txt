@@ -1,27 +1,40 @@
 # Engine component libraries. Dependencies point down: core <- model <- scene <- collision.
 # Each component's sources live in engine/<component>/; public headers in engine/include/mbm/.
+# Every component is installed and exported as mbm::<component> (see the top-level
+# CMakeLists.txt, which installs the targets listed in the global property MBM_COMPONENTS).
 
 function(mbm_component name)
   cmake_parse_arguments(ARG "" "" "DEPS;PRIVATE_DEPS" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
   if(NOT sources)  # a component still being written: headers only
     add_library(mbm_${name} INTERFACE)
-    target_include_directories(mbm_${name} INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+    target_include_directories(mbm_${name} INTERFACE
+      $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+      $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
     target_link_libraries(mbm_${name} INTERFACE ${ARG_DEPS})
+    target_compile_features(mbm_${name} INTERFACE cxx_std_20)
+    set_target_properties(mbm_${name} PROPERTIES EXPORT_NAME ${name})
+    set_property(GLOBAL APPEND PROPERTY MBM_COMPONENTS mbm_${name})
     return()
   endif()
   add_library(mbm_${name} STATIC ${sources})
   add_library(mbm::${name} ALIAS mbm_${name})
   target_include_directories(mbm_${name} PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-    $<INSTALL_INTERFACE:include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/${name})
   target_link_libraries(mbm_${name} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
   mbm_target_options(mbm_${name})
+  target_compile_features(mbm_${name} INTERFACE cxx_std_20)  # the headers are C++20
+  set_target_properties(mbm_${name} PROPERTIES EXPORT_NAME ${name})
+  set_property(GLOBAL APPEND PROPERTY MBM_COMPONENTS mbm_${name})
 endfunction()
 
 mbm_component(core DEPS Eigen3::Eigen yaml-cpp PRIVATE_DEPS assimp::assimp)
-target_compile_definitions(mbm_core PRIVATE MBM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Where builtinAssetsDir() looks (paths.cpp): the source tree while it exists, then the
+# configured install prefix's share/mbm (a user program linked against the installed library).
+target_compile_definitions(mbm_core PRIVATE MBM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                            MBM_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/mbm")
 
 mbm_component(model DEPS mbm_core PRIVATE_DEPS urdfdom::urdfdom_model tinyxml2::tinyxml2)
 
@@ -34,10 +47,11 @@ mbm_component(collision DEPS mbm_scene PRIVATE_DEPS PkgConfig::BULLET)
 
 mbm_component(ik DEPS mbm_collision)
 
-# OMPL 1.5 (Debian): its CMake config gives OMPL_INCLUDE_DIRS / OMPL_LIBRARIES.
+# OMPL 1.5 (Debian): its CMake config gives OMPL_INCLUDE_DIRS / OMPL_LIBRARIES, no target.
+# Installed, the paths are found again by mbmConfig.cmake, which wraps them in mbm::ompl.
 mbm_component(planning DEPS mbm_ik)
-target_include_directories(mbm_planning SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
-target_link_libraries(mbm_planning PUBLIC ${OMPL_LIBRARIES})
+target_include_directories(mbm_planning SYSTEM PUBLIC "$<BUILD_INTERFACE:${OMPL_INCLUDE_DIRS}>")
+target_link_libraries(mbm_planning PUBLIC "$<BUILD_INTERFACE:${OMPL_LIBRARIES}>" $<INSTALL_INTERFACE:mbm::ompl>)
 
 find_package(SQLite3 REQUIRED)
 mbm_component(benchmark DEPS mbm_planning PRIVATE_DEPS SQLite::SQLite3 nlohmann_json::nlohmann_json)

@@ -1,10 +1,36 @@
 #!/usr/bin/env bash
 # The quick start's second command (and what CI runs): installs what mbm needs, builds it
-# with warnings as errors, and runs every test. Tests that need ../shared (the real robots
+# with warnings as errors, runs every test, then installs mbm to a temporary prefix and builds
+# and runs examples/ against the installed package. Tests that need ../shared (the real robots
 # and the original's problems) skip with a message when it is absent.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${MBM_BUILD_DIR:-$root/build}"
 "$root/scripts/install-deps.sh"
 "$root/scripts/build.sh" -DMBM_WERROR=ON -DMBM_BUILD_TESTS=ON
-cd "${MBM_BUILD_DIR:-$root/build}"
-ctest --output-on-failure -j "${MBM_JOBS:-2}" --timeout 900
+(cd "$build" && ctest --output-on-failure -j "${MBM_JOBS:-2}" --timeout 900)
+
+# The C++ API: `find_package(mbm)` from an installed prefix, the example built and run on a
+# small dataset (the original's box_panda when ../shared is there, else the built-in scene).
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+cmake --install "$build" --prefix "$tmp/prefix" >/dev/null
+launcher=()
+command -v ccache >/dev/null 2>&1 && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+cmake -S "$root/examples" -B "$tmp/build-example" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_PREFIX_PATH="$tmp/prefix" -DCMAKE_COMPILE_WARNING_AS_ERROR=ON "${launcher[@]}" >/dev/null
+cmake --build "$tmp/build-example"
+example="$tmp/build-example/benchmark_dataset"
+export MBM_DATA_DIR="$tmp/prefix/share/mbm"  # the installed built-in robots, not the source tree's
+shared="${MBM_SHARED:-$root/../shared}"
+if [ -d "$shared/problems/box_panda" ]; then
+  MBM_PACKAGE_PATH="$shared/packages" "$example" "$shared/packages/motion_bench_maker/configs/robots/panda.yaml" \
+    "$shared/problems/box_panda" "$tmp/out" 1 2
+else
+  mkdir "$tmp/dataset"
+  cp "$root/assets/scenes/box.yaml" "$tmp/dataset/scene0001.yaml"
+  cp "$root/assets/scenes/box_request.yaml" "$tmp/dataset/request0001.yaml"
+  "$example" panda "$tmp/dataset" "$tmp/out" 1 2
+fi
+test -s "$tmp/out/results.db" && test -s "$tmp/out/summary.csv"
+echo "test.sh: tests passed; examples/ built and ran against the installed package"

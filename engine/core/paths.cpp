@@ -14,8 +14,10 @@ namespace mbm {
 
 namespace {
 
-// The folder that holds assets/ and configs/: MBM_DATA_DIR, the install prefix's share/mbm,
-// or the source tree the binary was built from.
+// The folder that holds assets/ and configs/: MBM_DATA_DIR; the share/mbm beside the
+// executable's bin/ (the installed mbm); the source tree the library was built from, while it
+// exists (so the build tree's programs never read a stale install); the share/mbm of the
+// configured install prefix (a user program linked against the installed library).
 fs::path builtinRoot() {
   if (const char* env = std::getenv("MBM_DATA_DIR"); env && *env) return fs::path(env);
   std::error_code ec;
@@ -25,7 +27,13 @@ fs::path builtinRoot() {
     if (fs::exists(installed / "assets", ec)) return installed;
   }
 #ifdef MBM_SOURCE_DIR
-  return fs::path(MBM_SOURCE_DIR);
+  if (fs::exists(fs::path(MBM_SOURCE_DIR) / "assets", ec)) return fs::path(MBM_SOURCE_DIR);
+#endif
+#ifdef MBM_INSTALL_DATA_DIR
+  if (fs::exists(fs::path(MBM_INSTALL_DATA_DIR) / "assets", ec)) return fs::path(MBM_INSTALL_DATA_DIR);
+#endif
+#ifdef MBM_SOURCE_DIR
+  return fs::path(MBM_SOURCE_DIR);  // missing files are then reported with this path
 #else
   return fs::current_path();
 #endif
