@@ -259,11 +259,8 @@ BenchmarkSummary runBenchmark(const std::vector<BenchmarkProblem>& problems, con
   if (!o.resume && fs::exists(summary.database, ec))
     throw InputError(summary.database.string(), "",
                      "already exists: pass --resume to continue it, or choose another --out folder");
-  fs::create_directories(summary.logs_dir, ec);
-  if (ec) throw InputError(o.out_dir.string(), "", "cannot create the folder: " + ec.message());
-  ResultsDatabase db(summary.database);
-
-  // Describe every planner on every problem first: bad configurations fail here, before any run.
+  // Describe every planner on every problem first: bad configurations fail here, before any
+  // file is written.
   std::vector<ExperimentRecord> experiments(problems.size());
   std::vector<int> experiment_ids(problems.size());
   std::vector<std::vector<PlannerRecord>> planner_records(problems.size());
@@ -288,8 +285,11 @@ BenchmarkSummary runBenchmark(const std::vector<BenchmarkProblem>& problems, con
                          "IK found no collision-free state for this pose goal");
       planner_records[i].push_back(describePlanner(*problems[i].problem, o.planners[j], o, j == 0 ? &e.setup_info : nullptr));
     }
-    experiment_ids[i] = db.addExperiment(e);
   }
+  fs::create_directories(summary.logs_dir, ec);
+  if (ec) throw InputError(o.out_dir.string(), "", "cannot create the folder: " + ec.message());
+  ResultsDatabase db(summary.database);
+  for (std::size_t i = 0; i < problems.size(); ++i) experiment_ids[i] = db.addExperiment(experiments[i]);
 
   std::vector<Task> tasks;
   BenchmarkProgress progress;
