@@ -1,7 +1,7 @@
 // End-to-end: `mbm benchmark` on the original's box_panda problems (the PlannerArena database,
 // OMPL logs that ompl_benchmark_statistics reads, the CSV, --resume), a problem whose start
 // collides (recorded with its status, no crash), and bad input (one error line, exit status 2).
-#include "fixture.h"
+#include "cli_runner.h"
 
 #include <mbm/problem_check.h>
 #include <mbm/request.h>
@@ -21,36 +21,10 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-struct CliRun {
-  int status = -1;
-  std::string out;
-  std::string err;
-};
-
-// Runs a shell command, capturing stdout, stderr and the exit status.
-CliRun shellRun(const std::string& command) {
-  const fs::path err_file = fs::temp_directory_path() / ("mbm_cli_bench_err_" + std::to_string(::getpid()));
-  CliRun r;
-  FILE* p = popen((command + " 2>'" + err_file.string() + "'").c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf;
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int raw = pclose(p);
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  std::ifstream e(err_file);
-  r.err.assign(std::istreambuf_iterator<char>(e), {});
-  fs::remove(err_file);
-  return r;
-}
-
-// Runs the mbm executable with `args` (a shell-quoted string), MBM_PACKAGE_PATH=../shared/packages.
-CliRun mbmRun(const std::string& args) {
-  return shellRun("MBM_PACKAGE_PATH='" + (test::sharedDir() / "packages").string() + "' '" +
-                  test::cliPath().string() + "' " + args);
-}
-
-std::string quote(const fs::path& p) { return "'" + p.string() + "'"; }
+using test::CliRun;
+using test::mbmRun;
+using test::quote;
+using test::shellRun;
 
 bool haveCommand(const std::string& name) {
   return std::system(("command -v " + name + " >/dev/null 2>&1").c_str()) == 0;
@@ -104,17 +78,7 @@ class CliBenchmark : public ::testing::Test {
     return dir;
   }
 
-  // One line on stderr starting "mbm: error:" (warnings may come first), containing every
-  // part; exit status 2.
-  static void expectError(const CliRun& r, std::initializer_list<const char*> parts) {
-    EXPECT_EQ(r.status, 2) << r.err;
-    std::size_t errors = 0, pos = 0;
-    while ((pos = r.err.find("mbm: error:", pos)) != std::string::npos) ++errors, ++pos;
-    ASSERT_EQ(errors, 1u) << r.err;
-    const std::string last = r.err.substr(r.err.rfind("mbm: error:"));
-    EXPECT_EQ(last.find('\n'), last.size() - 1) << "one line: " << last;
-    for (const char* p : parts) EXPECT_THAT(last, HasSubstr(p));
-  }
+  static void expectError(const CliRun& r, std::initializer_list<const char*> parts) { test::expectCliError(r, parts); }
 
   fs::path tmp_;
 };
@@ -235,6 +199,8 @@ TEST_F(CliBenchmark, BadInput) {
   expectError(mbmRun("benchmark " + dataset + opts() + " --planners RRTConnect,NoSuchPlanner"),
               {"NoSuchPlanner", "RRTConnect", "BKPIECE1", "PRM"});
   expectError(mbmRun("benchmark " + dataset + opts() + " --planners RRTConnect:rnage=1"), {"rnage", "range"});
+  // A bad configuration is found before any output exists, so the corrected command just runs.
+  EXPECT_FALSE(fs::exists(tmp_ / std::to_string(out_index) / "results.db"));
 
   const fs::path empty = tmp_ / "empty_dataset";
   fs::create_directories(empty);

@@ -1,6 +1,6 @@
 // End-to-end: `mbm check` on the original's problems and on the built-in robot, the states of
 // every real problem, and bad input (one error line, exit status 2, no crash).
-#include "fixture.h"
+#include "cli_runner.h"
 
 #include <mbm/problem_check.h>
 #include <mbm/request.h>
@@ -18,40 +18,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int status = -1;
-  std::string out;
-  std::string err;
-};
-
-// Runs the mbm executable with `args` (a shell-quoted string) and MBM_PACKAGE_PATH set to
-// ../shared/packages.
-CliRun mbmRun(const std::string& args) {
-  const fs::path err_file = fs::temp_directory_path() / ("mbm_cli_err_" + std::to_string(::getpid()));
-  const std::string cmd = "MBM_PACKAGE_PATH='" + (test::sharedDir() / "packages").string() + "' '" +
-                          test::cliPath().string() + "' " + args + " 2>'" + err_file.string() + "'";
-  CliRun r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf;
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int raw = pclose(p);
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  std::ifstream e(err_file);
-  r.err.assign(std::istreambuf_iterator<char>(e), {});
-  fs::remove(err_file);
-  return r;
-}
-
-std::string robotFor(const std::string& dataset) {
-  const fs::path s = test::sharedDir();
-  if (dataset.find("fetch") != std::string::npos)
-    return (s / "packages/motion_bench_maker/configs/robots/fetch.yaml").string();
-  if (dataset.find("ur5") != std::string::npos) return (s / "robots/ur5.yaml").string();
-  if (dataset.find("baxter") != std::string::npos) return (s / "robots/baxter.yaml").string();
-  return (s / "packages/motion_bench_maker/configs/robots/panda.yaml").string();
-}
+using test::CliRun;
+using test::mbmRun;
+using test::robotFor;
 
 TEST(CliCheck, EveryOriginalProblemIsValidWithItsRobot) {
   MBM_REQUIRE_SHARED();
@@ -142,18 +111,7 @@ class CliErrors : public ::testing::Test {
     std::ofstream(dir / name) << text;
     return dir / name;
   }
-  // One line on stderr starting "mbm: error:", containing every part; exit status 2.
-  void expectError(const CliRun& r, std::initializer_list<const char*> parts) {
-    EXPECT_EQ(r.status, 2) << r.err;
-    std::string err = r.err;
-    // Warnings may come first; the error is the last line, and there is one.
-    std::size_t errors = 0, pos = 0;
-    while ((pos = err.find("mbm: error:", pos)) != std::string::npos) ++errors, ++pos;
-    EXPECT_EQ(errors, 1u) << err;
-    const std::string last = err.substr(err.rfind("mbm: error:"));
-    EXPECT_EQ(last.find('\n'), last.size() - 1) << "one line: " << last;
-    for (const char* p : parts) EXPECT_THAT(last, ::testing::HasSubstr(p));
-  }
+  void expectError(const CliRun& r, std::initializer_list<const char*> parts) { test::expectCliError(r, parts); }
 };
 
 TEST_F(CliErrors, MalformedSceneYaml) {

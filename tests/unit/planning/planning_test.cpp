@@ -1,6 +1,6 @@
 // Planning: every original problem solved by RRTConnect, re-validation rejects paths through
 // obstacles, planner names and parameters, failure statuses, trajectory files.
-#include "fixture.h"
+#include "cli_runner.h"
 
 #include <mbm/log.h>
 #include <mbm/planning.h>
@@ -15,13 +15,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string robotFor(const std::string& dataset) {
-  const fs::path s = test::sharedDir();
-  if (dataset.find("fetch") != std::string::npos) return (s / "packages/motion_bench_maker/configs/robots/fetch.yaml").string();
-  if (dataset.find("ur5") != std::string::npos) return (s / "robots/ur5.yaml").string();
-  if (dataset.find("baxter") != std::string::npos) return (s / "robots/baxter.yaml").string();
-  return (s / "packages/motion_bench_maker/configs/robots/panda.yaml").string();
-}
+using test::robotFor;
 
 PlanningProblemPtr load(const std::string& dataset, const std::string& number) {
   const ResourceResolver r = test::sharedResolver();
