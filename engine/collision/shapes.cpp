@@ -8,7 +8,6 @@
 #include <BulletCollision/NarrowPhaseCollision/btPointCollector.h>
 #include <BulletCollision/NarrowPhaseCollision/btVoronoiSimplexSolver.h>
 #include <BulletCollision/CollisionShapes/btTriangleShape.h>
-#include <BulletCollision/NarrowPhaseCollision/btRaycastCallback.h>
 #include <LinearMath/btConvexHullComputer.h>
 
 #include <algorithm>
@@ -187,16 +186,14 @@ std::unique_ptr<Geom> makeMeshGeom(const Shape& shape, const Pose& local) {
     g->indices.reserve(mesh.triangles.size() * 3);
     for (const auto& t : mesh.triangles)
       for (auto i : t) g->indices.push_back(static_cast<int>(i));
-    g->mesh_interface = std::make_unique<btTriangleIndexVertexArray>(
-        static_cast<int>(mesh.triangles.size()), g->indices.data(), 3 * sizeof(int),
-        static_cast<int>(mesh.vertices.size()), g->vertices.data(), 3 * sizeof(btScalar));
-    auto* s = new btBvhTriangleMeshShape(g->mesh_interface.get(), true, true);
-    s->setMargin(0);
-    g->shape.reset(s);
+    g->bvh = std::make_shared<const MeshBvh>(mesh);
     g->kind = Geom::Kind::Concave;
     g->closed = mesh_volume > 0.0;
     g->description = "mesh(" + std::to_string(mesh.triangles.size()) + " triangles, concave" +
                      (g->closed ? "" : ", open") + ")";
+    g->aabb_center = 0.5 * (g->bvh->lower() + g->bvh->upper());
+    g->aabb_half = 0.5 * (g->bvh->upper() - g->bvh->lower());
+    return g;
   }
   setBounds(*g);
   return g;
@@ -433,77 +430,120 @@ PairResult convexConvex(const btConvexShape* a, const btTransform& ta, const btC
   return r;
 }
 
-// Tests a convex shape against the triangles of a mesh near it.
-struct TriangleTester : public btTriangleCallback {
-  const btConvexShape* convex = nullptr;
-  btTransform convex_in_mesh;
-  double threshold = 0.0;
-  bool deepest = false;
-  PairResult best;
-  bool done = false;
-
-  void processTriangle(btVector3* tri, int, int) override {
-    if (done) return;
-    btTriangleShape t(tri[0], tri[1], tri[2]);
-    t.setMargin(0);
-    const PairResult r = convexConvex(convex, convex_in_mesh, &t, btTransform::getIdentity(), threshold, deepest);
-    if (r.hit && (!best.hit || r.distance < best.distance)) {
-      best = r;
-      if (!deepest) done = true;
-    }
-  }
-};
-
-PairResult convexConcave(const btConvexShape* c, const btTransform& tc, const Geom& mesh,
-                         const btTransform& tm, double threshold, bool deepest) {
-  TriangleTester tester;
-  tester.convex = c;
-  tester.convex_in_mesh = tm.inverse() * tc;
-  tester.threshold = threshold;
-  tester.deepest = deepest;
-  btVector3 lo, hi;
-  c->getAabb(tester.convex_in_mesh, lo, hi);
-  const btVector3 pad(std::max(threshold, 0.0), std::max(threshold, 0.0), std::max(threshold, 0.0));
-  static_cast<const btConcaveShape*>(mesh.shape.get())->processAllTriangles(&tester, lo - pad, hi + pad);
-  PairResult r = tester.best;
-  if (r.hit) r.point = fromBt(tm * toBt(r.point));
+Mat3 toMat3(const btMatrix3x3& m) {
+  Mat3 r;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) r(i, j) = m[i][j];
   return r;
 }
 
-// Tests the triangles of mesh A near mesh B against B.
-struct MeshMeshTester : public btTriangleCallback {
-  const Geom* b = nullptr;
-  btTransform ta, tb;
-  double threshold = 0.0;
-  bool deepest = false;
+btTriangleShape triangleShape(const Vec3* corners) {
+  btTriangleShape t(toBt(corners[0]), toBt(corners[1]), toBt(corners[2]));
+  t.setMargin(0);
+  return t;
+}
+
+void keepDeepest(PairResult& best, const PairResult& r) {
+  if (r.hit && (!best.hit || r.distance < best.distance)) best = r;
+}
+
+// Tests a convex shape against the triangles of a mesh near it: the tree culls by the shape's
+// oriented bounds (in the mesh frame, grown by the threshold), then each triangle meets the
+// same box (exact separating axes, which also settles boxes), then the shape itself: a
+// sphere by its centre's nearest point on the triangle (exact), the others by GJK, and GJK/EPA
+// for depths.
+PairResult convexConcave(const btConvexShape* c, const btTransform& tc, const Geom& mesh,
+                         const btTransform& tm, double threshold, bool deepest) {
+  const btTransform rel = tm.inverseTimes(tc);  // the convex in the mesh frame
+  btVector3 lo, hi;
+  c->getAabb(btTransform::getIdentity(), lo, hi);
+  Obb box;
+  box.axes = toMat3(rel.getBasis());
+  box.center = fromBt(rel(0.5 * (lo + hi)));
+  box.half = fromBt(0.5 * (hi - lo)) + Vec3::Constant(std::max(threshold, 0.0));
+  const MeshBvh& bvh = *mesh.bvh;
+  const int type = c->getShapeType();
+  const bool exact_sphere = type == SPHERE_SHAPE_PROXYTYPE && threshold >= 0;
+  const bool exact_box = type == BOX_SHAPE_PROXYTYPE && threshold == 0 && c->getMargin() == 0;
+  const Vec3 centre = fromBt(rel.getOrigin());
+  const double radius = exact_sphere ? static_cast<const btSphereShape*>(c)->getRadius() : 0.0;
+  auto sphereGap = [&](const Vec3* t, Vec3& nearest) {  // surface distance, m
+    nearest = closestPointOnTriangle(centre, t[0], t[1], t[2]);
+    return (nearest - centre).norm() - radius;
+  };
   PairResult best;
-  bool done = false;
-
-  void processTriangle(btVector3* tri, int, int) override {
-    if (done) return;
-    btTriangleShape t(tri[0], tri[1], tri[2]);
-    t.setMargin(0);
-    const PairResult r = convexConcave(&t, ta, *b, tb, threshold, deepest);
-    if (r.hit && (!best.hit || r.distance < best.distance)) {
-      best = r;
-      if (!deepest) done = true;
-    }
+  if (!deepest && exact_sphere) {
+    const double reach = radius + threshold;
+    best.hit = bvh.anyInBox(box, [&](int i) {
+      const Vec3* t = bvh.triangle(i);
+      return (closestPointOnTriangle(centre, t[0], t[1], t[2]) - centre).squaredNorm() <= reach * reach;
+    });
+    return best;
   }
-};
+  if (!deepest && exact_box) {  // the box is its own bounds
+    best.hit = bvh.anyInBox(box, [&](int i) {
+      const Vec3* t = bvh.triangle(i);
+      return triangleObbOverlap(box, t[0], t[1], t[2]);
+    });
+    return best;
+  }
+  bvh.anyInBox(box, [&](int i) {
+    const Vec3* t = bvh.triangle(i);
+    if (!triangleObbOverlap(box, t[0], t[1], t[2])) return false;
+    const btTriangleShape tri = triangleShape(t);
+    PairResult r = convexConvex(c, rel, &tri, btTransform::getIdentity(), threshold, deepest);
+    if (deepest && !r.hit && (exact_box || exact_sphere)) {
+      // GJK/EPA can miss a graze that the exact yes/no test sees: report what that test saw.
+      Vec3 nearest;
+      const double gap = exact_sphere ? sphereGap(t, nearest) : 0.0;
+      if (exact_box) nearest = closestPointOnTriangle(box.center, t[0], t[1], t[2]);
+      if (gap <= threshold) {
+        r.hit = true;
+        r.distance = gap;
+        r.point = nearest;
+      }
+    }
+    keepDeepest(best, r);
+    return best.hit && !deepest;
+  });
+  if (best.hit) best.point = fromBt(tm * toBt(best.point));
+  return best;
+}
 
+// Two meshes: the trees descended together. A yes/no answer stops at the first pair of
+// triangles that intersect (or come closer than a positive threshold); the deepest contact
+// visits every such pair and takes GJK/EPA's signed distance between the two triangles.
 PairResult concaveConcave(const Geom& a, const btTransform& ta, const Geom& b,
                           const btTransform& tb, double threshold, bool deepest) {
-  MeshMeshTester tester;
-  tester.b = &b;
-  tester.ta = ta;
-  tester.tb = tb;
-  tester.threshold = threshold;
-  tester.deepest = deepest;
-  btVector3 lo, hi;
-  b.shape->getAabb(ta.inverse() * tb, lo, hi);
-  const btVector3 pad(std::max(threshold, 0.0), std::max(threshold, 0.0), std::max(threshold, 0.0));
-  static_cast<const btConcaveShape*>(a.shape.get())->processAllTriangles(&tester, lo - pad, hi + pad);
-  return tester.best;
+  const btTransform rel = ta.inverseTimes(tb);  // b in a's frame
+  const Mat3 R = toMat3(rel.getBasis());
+  const Vec3 t = fromBt(rel.getOrigin());
+  PairResult best;
+  if (!deepest && threshold >= 0) {
+    best.hit = a.bvh->intersects(*b.bvh, R, t, threshold);
+    return best;
+  }
+  // GJK/EPA runs in b's frame, as it did before the tree: its depths between flat triangles
+  // depend on the frame by a fraction of a millimetre.
+  const btTransform a_in_b = tb.inverseTimes(ta);
+  a.bvh->anyPair(*b.bvh, R, t, threshold, [&](const Vec3* p, const Vec3* q, int, int jb) {
+    const bool touch = trianglesIntersect(p, q);
+    if (!touch && !(threshold > 0 && triangleDistance(p, q) < threshold)) return false;
+    const btTriangleShape tri_a = triangleShape(p);
+    const btTriangleShape tri_b = triangleShape(b.bvh->triangle(jb));
+    PairResult r = convexConvex(&tri_a, a_in_b, &tri_b, btTransform::getIdentity(), threshold, true);
+    if (r.hit) {
+      r.point = fromBt(tb * toBt(r.point));
+    } else if (touch && threshold >= 0) {
+      // GJK/EPA can miss a graze that the exact test sees: count it as touching.
+      r.hit = true;
+      r.distance = 0.0;
+      r.point = fromBt(ta * toBt(q[0]));
+    }
+    keepDeepest(best, r);
+    return false;
+  });
+  return best;
 }
 
 // Signed distance of a geometry to a plane geometry (negative below the plane).
@@ -538,37 +578,6 @@ PairResult againstPlane(const Geom& g, const btTransform& tg, const Geom& plane,
   return r;
 }
 
-// Counts the crossings of a ray with a mesh's triangles, and the nearest crossing.
-struct CrossingCounter : public btTriangleRaycastCallback {
-  CrossingCounter(const btVector3& from, const btVector3& to) : btTriangleRaycastCallback(from, to) {}
-  btScalar reportHit(const btVector3&, btScalar fraction, int, int) override {
-    ++crossings;
-    nearest = std::min(nearest, fraction);
-    return 1.0;  // keep every crossing
-  }
-  int crossings = 0;
-  btScalar nearest = 1.0;
-};
-
-// Whether a point (mesh frame) lies inside a closed mesh, by the parity of a ray's crossings;
-// `depth` gets the distance to the nearest crossing.
-bool insideClosedMesh(const Geom& mesh, const btVector3& p, double& depth) {
-  btVector3 lo, hi;
-  mesh.shape->getAabb(btTransform::getIdentity(), lo, hi);
-  for (int k = 0; k < 3; ++k)
-    if (p[k] < lo[k] || p[k] > hi[k]) return false;
-  // An irrational-looking direction, so that the ray almost surely misses edges and vertices.
-  const btVector3 dir = btVector3(0.8137, 0.4392, 0.3806).normalized();
-  const btScalar reach = (hi - lo).length() * 2 + 1;
-  const btVector3 to = p + dir * reach;
-  CrossingCounter counter(p, to);
-  // performRaycast is not declared const but only reads the tree, so sharing is safe.
-  const_cast<btBvhTriangleMeshShape*>(static_cast<const btBvhTriangleMeshShape*>(mesh.shape.get()))
-      ->performRaycast(&counter, p, to);
-  depth = counter.nearest * reach;
-  return counter.crossings % 2 == 1;
-}
-
 // A point on a geometry's surface (or inside it), in the world.
 btVector3 somePoint(const Geom& g, const btTransform& t) {
   if (g.kind == Geom::Kind::Convex)
@@ -589,7 +598,7 @@ PairResult containment(const Geom& a, const btTransform& ta, const Geom& b, cons
   double depth = 0.0;
   auto inside = [&](const Geom& outer, const btTransform& to, const btVector3& world_point) {
     if (outer.kind == Geom::Kind::Concave)
-      return outer.closed && insideClosedMesh(outer, to.inverse()(world_point), depth);
+      return outer.closed && outer.bvh->contains(fromBt(to.invXform(world_point)), depth);
     if (outer.kind == Geom::Kind::Convex) return insideConvex(outer, to, world_point);
     return false;
   };

@@ -1,6 +1,8 @@
 // Internal: Bullet shapes built from mbm shapes, and the narrow-phase pair tests.
 #pragma once
 
+#include "mesh_bvh.h"
+
 #include <mbm/geometry.h>
 #include <mbm/math.h>
 
@@ -16,12 +18,14 @@ namespace mbm::detail {
 struct Geom {
   enum class Kind { Convex, Concave, Plane };
   Kind kind = Kind::Convex;
+  /// Convex: the Bullet shape. Null for Concave (the tree `bvh` stands for it) and Plane.
   std::unique_ptr<btCollisionShape> shape;
-  // Concave meshes: the data Bullet's mesh interface points into.
+  // Concave meshes: the mesh, its triangles (3 vertex indices each) and vertices (x, y, z
+  // each), and the triangle tree every pair test with the mesh descends.
   std::shared_ptr<const Mesh> mesh;
   std::vector<int> indices;
   std::vector<btScalar> vertices;
-  std::unique_ptr<btTriangleIndexVertexArray> mesh_interface;
+  std::shared_ptr<const MeshBvh> bvh;
   /// A closed concave mesh has an inside: a shape wholly within it collides too, which
   /// triangle tests alone cannot see.
   bool closed = false;
@@ -57,6 +61,14 @@ struct PairResult {
 /// signed distance is below it. With `deepest` false the answer is only yes or no: the test
 /// stops at the first hit and computes no penetration depth. With true it returns the
 /// deepest contact and its depth. Performs no heap allocation.
+///
+/// Concave meshes go through their MeshBvh: mesh vs mesh by the exact triangle-triangle test
+/// (triangle distance below a positive threshold), convex vs mesh by the convex's oriented
+/// bounds, then an exact test per triangle (box: separating axes, sphere: nearest point,
+/// others: GJK). Depths (`deepest`) are per triangle, Bullet's GJK/EPA between the convex (or
+/// the other mesh's triangle) and the deepest triangle: for two meshes an estimate that can
+/// be well below the true penetration depth of the volumes (two crossing triangles are
+/// separated by a short move), but never a miss where the boolean test finds a hit.
 PairResult testPair(const Geom& a, const btTransform& ta, const Geom& b, const btTransform& tb,
                     double threshold, bool deepest);
 
