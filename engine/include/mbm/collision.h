@@ -30,8 +30,10 @@ struct CollisionOptions {
   bool check_world = true;  // robot vs world objects
 };
 
-/// A colliding pair: bodies are link names or object ids. depth > 0 is the penetration
-/// depth (m); with padding, depth >= 0 is how far inside the padding the pair is.
+/// A colliding pair: bodies are link names or object ids. depth is minus the signed distance
+/// (m): > 0 is a penetration depth; with padding, a pair closer than the padding but apart has
+/// a depth in [-padding, 0]. For two concave meshes it is an estimate, possibly below the true
+/// penetration depth of the solids.
 struct Contact {
   std::string body_a;
   std::string body_b;
