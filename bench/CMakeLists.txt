@@ -36,3 +36,13 @@ if(TARGET test_integration)
   target_link_libraries(test_integration PRIVATE mbm_fcl_baseline)
   target_compile_definitions(test_integration PRIVATE MBM_HAVE_FCL_BASELINE=1)
 endif()
+
+# Planning times with mbm's checker and the FCL baseline, and the runner's throughput.
+add_executable(planning_bench planning_bench.cpp fcl_planning.cpp)
+target_link_libraries(planning_bench PRIVATE mbm_fcl_baseline mbm_benchmark mbm_planning benchmark::benchmark)
+target_compile_definitions(planning_bench PRIVATE
+  MBM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  MBM_GIT_REVISION="${mbm_git_revision}"
+  MBM_VERSION="${PROJECT_VERSION}"
+  MBM_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+mbm_target_options(planning_bench)

@@ -285,9 +285,13 @@ struct ResultsDatabase::Impl {
     // opened read-only by PlannerArena) holds every finished run; a transaction cut short
     // leaves a hot journal beside it that the next open rolls back. WAL would keep committed
     // runs in a -wal file until a checkpoint, and readers need the -shm file writable.
-    // The cost (a few fsyncs per run) is nothing next to a planning run.
+    // synchronous=OFF: no fsync per commit. Planning runs of a few milliseconds made the
+    // fsyncs the bottleneck (two workers queued on them). A killed process (Ctrl-C, kill -9)
+    // still leaves a consistent file holding every committed run: its writes are in the OS's
+    // cache and the journal makes each transaction atomic; only a power loss or an OS crash
+    // during the benchmark could lose or damage recent runs.
     exec("PRAGMA journal_mode = DELETE");  // also the first read: fails on a non-database
-    exec("PRAGMA synchronous = FULL");
+    exec("PRAGMA synchronous = OFF");
     exec("PRAGMA foreign_keys = ON");
     transaction([&] {
       exec(kSchema);
