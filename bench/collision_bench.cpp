@@ -12,6 +12,7 @@
 // arm_with_torso) and UR5 (box_ur5, manipulator) cases check 2 000 states once, for reference.
 // The last case, Collision/Ratios, divides the figures of the cases run before it. Needs
 // ../shared (or $MBM_SHARED); the cases skip with a message without it.
+#include "bench_common.h"
 #include "fcl_checker.h"
 
 #include <benchmark/benchmark.h>
@@ -54,27 +55,9 @@ const char* const kFetchScene = "problems/box_fetch/scene0001.yaml";
 const char* const kUr5 = "robots/ur5.yaml";
 const char* const kUr5Scene = "problems/box_ur5/scene0001.yaml";
 
-fs::path sharedDir() {
-  if (const char* env = std::getenv("MBM_SHARED"); env && *env) return env;
-  return fs::path(MBM_SOURCE_DIR).parent_path() / "shared";
-}
-
-/// The CPU model from /proc/cpuinfo ("unknown" elsewhere).
-std::string cpuModel() {
-  std::ifstream in("/proc/cpuinfo");
-  for (std::string line; std::getline(in, line);)
-    if (line.rfind("model name", 0) == 0) {
-      const auto colon = line.find(':');
-      if (colon != std::string::npos) return line.substr(line.find_first_not_of(' ', colon + 1));
-    }
-  return "unknown";
-}
-
-std::string hostName() {
-  char name[256] = {};
-  if (gethostname(name, sizeof(name) - 1) != 0) return "unknown";
-  return name;
-}
+using bench::cpuModel;
+using bench::hostName;
+using bench::sharedDir;
 
 /// One robot in a scene with its pre-drawn states.
 struct RobotCase {

@@ -26,6 +26,7 @@
 // without the set-up before them and the logs after). Runner/Speedup divides them.
 // With --benchmark_repetitions every ratio uses each case's best repetition (lowest mean time).
 // Needs ../shared (or $MBM_SHARED); the cases skip with a message without it.
+#include "bench_common.h"
 #include "fcl_planning.h"
 
 #include <benchmark/benchmark.h>
@@ -73,27 +74,9 @@ constexpr double kValidationFraction = 0.0005;  // PlanningOptions' default
 const char* const kRobot = "packages/motion_bench_maker/configs/robots/panda.yaml";
 const char* const kDatasets[] = {"box_panda", "bookshelf_small_panda", "table_pick_panda"};
 
-fs::path sharedDir() {
-  if (const char* env = std::getenv("MBM_SHARED"); env && *env) return env;
-  return fs::path(MBM_SOURCE_DIR).parent_path() / "shared";
-}
-
-/// The CPU model from /proc/cpuinfo ("unknown" elsewhere).
-std::string cpuModel() {
-  std::ifstream in("/proc/cpuinfo");
-  for (std::string line; std::getline(in, line);)
-    if (line.rfind("model name", 0) == 0) {
-      const auto colon = line.find(':');
-      if (colon != std::string::npos) return line.substr(line.find_first_not_of(' ', colon + 1));
-    }
-  return "unknown";
-}
-
-std::string hostName() {
-  char name[256] = {};
-  if (gethostname(name, sizeof(name) - 1) != 0) return "unknown";
-  return name;
-}
+using bench::cpuModel;
+using bench::hostName;
+using bench::sharedDir;
 
 struct Problem {
   std::string name;  // e.g. "box_panda/0001"

@@ -1,0 +1,37 @@
+// Small helpers shared by the benchmark programs: where ../shared is, and machine facts for
+// the figures' context.
+#pragma once
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace mbm::bench {
+
+/// ../shared beside the source tree, or $MBM_SHARED.
+inline std::filesystem::path sharedDir() {
+  if (const char* env = std::getenv("MBM_SHARED"); env && *env) return env;
+  return std::filesystem::path(MBM_SOURCE_DIR).parent_path() / "shared";
+}
+
+/// The CPU model from /proc/cpuinfo ("unknown" elsewhere).
+inline std::string cpuModel() {
+  std::ifstream in("/proc/cpuinfo");
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("model name", 0) == 0) {
+      const auto colon = line.find(':');
+      if (colon != std::string::npos) return line.substr(line.find_first_not_of(' ', colon + 1));
+    }
+  return "unknown";
+}
+
+inline std::string hostName() {
+  char name[256] = {};
+  if (gethostname(name, sizeof(name) - 1) != 0) return "unknown";
+  return name;
+}
+
+}  // namespace mbm::bench
