@@ -197,6 +197,15 @@ void fclCase(benchmark::State& st, const std::string& name, const RobotCase& rob
   timeChecks(st, name, robot, [&](KinematicState& s) { return fcl.isValid(s); });
 }
 
+// Forward kinematics alone (the part of every check that does not depend on the shapes).
+void kinematicsCase(benchmark::State& st, const std::string& name, const RobotCase& robot) {
+  if (unavailable(st, robot)) return;
+  timeChecks(st, name, robot, [&](KinematicState& s) {
+    forwardKinematics(*robot.model, s);
+    return true;
+  });
+}
+
 void ratios(benchmark::State& st) {
   const auto& f = figures();
   const char* needed[] = {"BulletMesh", "BulletPrimitive", "FclMesh"};
@@ -235,6 +244,9 @@ void registerAll() {
   })->Iterations(panda);
   benchmark::RegisterBenchmark("Collision/BulletPrimitive", [](benchmark::State& st) {
     bulletCase(st, "BulletPrimitive", builtinPanda());
+  })->Iterations(panda);
+  benchmark::RegisterBenchmark("Collision/Kinematics", [](benchmark::State& st) {
+    kinematicsCase(st, "Kinematics", builtinPanda());
   })->Iterations(panda);
   benchmark::RegisterBenchmark("Collision/FclMesh", [](benchmark::State& st) {
     fclCase(st, "FclMesh", realPanda());

@@ -2,7 +2,8 @@
 #include <mbm/error.h>
 #include <mbm/log.h>
 
-#include "shapes.h"
+#include "primitive_tests.h"
+#include "world_impl.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,67 +13,9 @@
 namespace mbm {
 
 using detail::Geom;
-
-/// A body: a robot link, an attached object (moves with a link) or a world object.
-struct Body {
-  std::string name;
-  int link = -1;  // robot link it moves with; -1 for world objects
-  bool attached = false;
-  std::vector<std::string> touch_links;  // attached objects only
-};
-
-struct GeomRef {
-  std::unique_ptr<Geom> geom;
-  int body = -1;
-};
-
-/// An oriented bounding box: the shape's local bounds, posed in the world.
-struct Obb {
-  Vec3 center = Vec3::Zero();
-  Mat3 axes = Mat3::Identity();
-  Vec3 half = Vec3::Zero();
-};
-
-/// A robot body (link or attached object) with its geometries [first, last) in robot_geoms
-/// and a bounding sphere in its link's frame, tested before any of its geometries.
-struct RobotBody {
-  int body = -1;
-  int link = -1;
-  int first = 0, last = 0;
-  Vec3 sphere_center = Vec3::Zero();
-  double sphere_radius = 0.0;
-};
-
-/// A world object with its geometries [first, last) in world_geoms and their union's bounds.
-struct WorldBody {
-  int body = -1;
-  int first = 0, last = 0;
-  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();  // infinite for planes
-};
-
-struct BodyPair {
-  int a = -1;  // index into robot_bodies
-  int b = -1;  // index into robot_bodies (self pairs) or world_bodies
-};
-
-class CollisionWorldImpl {
- public:
-  RobotModelPtr model;
-  CollisionOptions options;
-  std::vector<Body> bodies;
-  std::vector<GeomRef> robot_geoms;  // poses relative to their link, grouped by body
-  std::vector<GeomRef> world_geoms;  // poses in the world, grouped by body
-  std::vector<RobotBody> robot_bodies;
-  std::vector<WorldBody> world_bodies;
-  std::vector<btTransform> world_transforms;
-  std::vector<Vec3> world_lo, world_hi;  // per world geometry (planes: infinite)
-  std::vector<Obb> world_obb;            // per world geometry (planes: unused)
-  std::vector<BodyPair> self_pairs;
-  std::vector<BodyPair> world_pairs;            // grouped by robot body, in order
-  std::vector<int> world_pairs_begin;            // per robot body: its first world pair
-  Vec3 world_lo_all = Vec3::Zero(), world_hi_all = Vec3::Zero();  // bounds of every world object
-  std::size_t self_geom_pairs = 0, world_geom_pairs = 0;
-};
+using detail::obbOverlap;
+using detail::sphereReachesBox;
+using detail::Obb;
 
 namespace {
 
@@ -268,6 +211,7 @@ std::shared_ptr<const CollisionWorld> CollisionWorld::create(RobotModelPtr model
     }
   }
   w.world_pairs_begin.push_back(static_cast<int>(w.world_pairs.size()));
+  w.primitive_path = detail::PrimitivePath::build(w);
   return world;
 }
 
@@ -277,6 +221,7 @@ const RobotModelPtr& CollisionWorld::modelPtr() const { return impl_->model; }
 const CollisionOptions& CollisionWorld::options() const { return impl_->options; }
 std::size_t CollisionWorld::selfPairCount() const { return impl_->self_geom_pairs; }
 std::size_t CollisionWorld::worldPairCount() const { return impl_->world_geom_pairs; }
+bool CollisionWorld::usesPrimitivePath() const { return impl_->primitive_path != nullptr; }
 
 std::vector<std::string> CollisionWorld::describeShapes() const {
   std::vector<std::string> out;
@@ -299,6 +244,7 @@ struct CollisionContext::Scratch {
   std::vector<Obb> obb;
   std::vector<Vec3> sphere;  // per robot body: bounding sphere centre in the world
   std::uint64_t now = 0;
+  detail::PrimitiveScratch primitive;  // the primitive fast path's, when the world has one
 };
 
 CollisionContext::CollisionContext(CollisionWorldPtr world)
@@ -310,6 +256,7 @@ CollisionContext::CollisionContext(CollisionWorldPtr world)
   scratch_->hi.resize(n);
   scratch_->obb.resize(n);
   scratch_->sphere.resize(world_->impl().robot_bodies.size());
+  if (const auto* path = world_->impl().primitive_path.get()) path->initScratch(scratch_->primitive);
 }
 
 CollisionContext::~CollisionContext() = default;
@@ -317,44 +264,9 @@ CollisionContext::CollisionContext(CollisionContext&&) noexcept = default;
 
 namespace {
 
-// Separating-axis test of two oriented boxes (Gottschalk et al., OBBTree): false when some
-// axis separates them.
-bool obbOverlap(const Obb& a, const Obb& b) {
-  const Mat3 R = a.axes.transpose() * b.axes;
-  const Vec3 t = a.axes.transpose() * (b.center - a.center);
-  const Mat3 AR = R.cwiseAbs() + Mat3::Constant(1e-12);
-  const Vec3& ha = a.half;
-  const Vec3& hb = b.half;
-  for (int i = 0; i < 3; ++i)
-    if (std::abs(t[i]) > ha[i] + hb.dot(AR.row(i))) return false;
-  for (int j = 0; j < 3; ++j)
-    if (std::abs(t.dot(R.col(j))) > ha.dot(AR.col(j)) + hb[j]) return false;
-  for (int i = 0; i < 3; ++i) {
-    const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
-    for (int j = 0; j < 3; ++j) {
-      const int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
-      const double ra = ha[i1] * AR(i2, j) + ha[i2] * AR(i1, j);
-      const double rb = hb[j1] * AR(i, j2) + hb[j2] * AR(i, j1);
-      if (std::abs(t[i2] * R(i1, j) - t[i1] * R(i2, j)) > ra + rb) return false;
-    }
-  }
-  return true;
-}
-
 inline bool overlap(const Vec3& alo, const Vec3& ahi, const Vec3& blo, const Vec3& bhi) {
   return alo.x() <= bhi.x() && blo.x() <= ahi.x() && alo.y() <= bhi.y() && blo.y() <= ahi.y() &&
          alo.z() <= bhi.z() && blo.z() <= ahi.z();
-}
-
-// Whether a sphere reaches a box (infinite boxes always).
-inline bool sphereReachesBox(const Vec3& c, double r, const Vec3& lo, const Vec3& hi) {
-  double d2 = 0.0;
-  for (int k = 0; k < 3; ++k) {
-    const double below = lo[k] - c[k], above = c[k] - hi[k];
-    const double d = below > 0 ? below : (above > 0 ? above : 0.0);
-    d2 += d * d;
-  }
-  return d2 <= r * r;
 }
 
 // The pair walk shared by yes/no checks and contact listing: `visit(geom a, transform a,
@@ -452,6 +364,7 @@ bool CollisionContext::isValid(KinematicState& state) {
 
 bool CollisionContext::inCollision(const KinematicState& state) {
   ++checks_;
+  if (const auto* path = world_->impl().primitive_path.get()) return path->inCollision(state, scratch_->primitive);
   const double pad = world_->impl().options.padding;
   PairWalker walker(world_->impl(), state, *scratch_);
   return walker.walk([pad](const Geom& a, const btTransform& ta, const Geom& b, const btTransform& tb, int, int) {

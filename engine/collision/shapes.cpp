@@ -1,5 +1,7 @@
 #include "shapes.h"
 
+#include "boolean_gjk.h"
+
 #include <mbm/error.h>
 
 #include <BulletCollision/NarrowPhaseCollision/btGjkEpaPenetrationDepthSolver.h>
@@ -206,6 +208,9 @@ std::unique_ptr<Geom> makeCapsule(double radius, double length, const Pose& loca
   g->local = local;
   g->shape = std::make_unique<btCapsuleShapeZ>(radius, length);
   g->description = "capsule";
+  g->primitive = Geom::Primitive::Capsule;
+  g->radius = radius;
+  g->half_length = length / 2;
   setBounds(*g);
   return g;
 }
@@ -220,17 +225,24 @@ std::unique_ptr<Geom> makeGeom(const Shape& shape, const Pose& local) {
       s->setMargin(0);
       g->shape.reset(s);
       g->description = "box";
+      g->primitive = Geom::Primitive::Box;
+      g->half = Vec3(d.at(0) / 2, d.at(1) / 2, d.at(2) / 2);
       break;
     }
     case Shape::Type::Sphere:
       g->shape = std::make_unique<btSphereShape>(d.at(0));  // a point with margin = radius
       g->description = "sphere";
+      g->primitive = Geom::Primitive::Sphere;
+      g->radius = d.at(0);
       break;
     case Shape::Type::Cylinder: {
       auto* s = new btCylinderShapeZ(btVector3(d.at(1), d.at(1), d.at(0) / 2));
       s->setMargin(0);
       g->shape.reset(s);
       g->description = "cylinder";
+      g->primitive = Geom::Primitive::Cylinder;
+      g->radius = d.at(1);
+      g->half_length = d.at(0) / 2;
       break;
     }
     case Shape::Type::Cone: {
@@ -273,134 +285,26 @@ class OverlapOnly : public btConvexPenetrationDepthSolver {
   }
 };
 
-// Boolean GJK: do the two convex shapes (each with its margin, and A grown by `inflate`)
-// intersect? Works on the Minkowski difference A - B and stops as soon as a support point
-// proves a separating plane or a simplex encloses the origin, which for a yes/no question is
-// several times cheaper than computing the distance. Returns false in `resolved` when it ran
-// out of iterations (near-degenerate touching cases); the caller then asks Bullet's GJK.
-class BooleanGjk {
- public:
-  BooleanGjk(const btConvexShape* a, const btTransform& ta, const btConvexShape* b,
-             const btTransform& tb, double inflate)
-      : a_(a), b_(b), ta_(ta), tb_(tb), inflate_(inflate) {}
-
-  bool intersect(bool& resolved) {
-    resolved = true;
-    btVector3 d = tb_.getOrigin() - ta_.getOrigin();
-    if (d.length2() < 1e-18) d.setValue(1, 0, 0);
-    btVector3 p = support(d);
-    simplex_[0] = p;
-    n_ = 1;
-    d = -p;
-    for (int iter = 0; iter < 64; ++iter) {
-      if (d.length2() < 1e-24) return true;  // the origin lies on the simplex: touching
-      p = support(d);
-      if (p.dot(d) < 0) return false;  // nothing of A - B reaches past the origin along d
-      simplex_[n_++] = p;
-      if (evolve(d)) return true;
-    }
-    resolved = false;
-    return false;
-  }
-
- private:
-  btVector3 support(const btVector3& d) const {
-    const btVector3 la = a_->localGetSupportVertexNonVirtual(d * ta_.getBasis());
-    const btVector3 lb = b_->localGetSupportVertexNonVirtual(-d * tb_.getBasis());
-    btVector3 s = ta_(la) - tb_(lb);
-    if (inflate_ > 0) s += d.normalized() * inflate_;
+// Boolean GJK (boolean_gjk.h) on two Bullet convex shapes, each with its margin, A grown by
+// `inflate`.
+bool booleanGjk(const btConvexShape* a, const btTransform& ta, const btConvexShape* b, const btTransform& tb,
+                double inflate, bool& resolved) {
+  auto support = [&](const btVector3& d) {
+    const btVector3 la = a->localGetSupportVertexNonVirtual(d * ta.getBasis());
+    const btVector3 lb = b->localGetSupportVertexNonVirtual(-d * tb.getBasis());
+    btVector3 s = ta(la) - tb(lb);
+    if (inflate > 0) s += d.normalized() * inflate;
     return s;
-  }
-
-  // Reduces the simplex (newest point last) to the feature nearest the origin and picks the
-  // next search direction; true when the origin is enclosed.
-  bool evolve(btVector3& d) {
-    const btVector3 a = simplex_[n_ - 1];
-    const btVector3 ao = -a;
-    if (n_ == 2) {
-      const btVector3 ab = simplex_[0] - a;
-      if (ab.dot(ao) > 0) {
-        d = ab.cross(ao).cross(ab);
-      } else {
-        simplex_[0] = a;
-        n_ = 1;
-        d = ao;
-      }
-      return false;
-    }
-    if (n_ == 3) return triangle(d);
-    // Tetrahedron a (newest), b, c, dd: test the three faces that contain a.
-    const btVector3 b = simplex_[2], c = simplex_[1], e = simplex_[0];
-    const btVector3 ab = b - a, ac = c - a, ae = e - a;
-    btVector3 abc = ab.cross(ac), ace = ac.cross(ae), aeb = ae.cross(ab);
-    // Orient each face normal away from the opposite vertex.
-    if (abc.dot(ae) > 0) abc = -abc;
-    if (ace.dot(ab) > 0) ace = -ace;
-    if (aeb.dot(ac) > 0) aeb = -aeb;
-    if (abc.dot(ao) > 0) {
-      simplex_[0] = c, simplex_[1] = b, simplex_[2] = a, n_ = 3;
-      return triangle(d);
-    }
-    if (ace.dot(ao) > 0) {
-      simplex_[0] = e, simplex_[1] = c, simplex_[2] = a, n_ = 3;
-      return triangle(d);
-    }
-    if (aeb.dot(ao) > 0) {
-      simplex_[0] = b, simplex_[1] = e, simplex_[2] = a, n_ = 3;
-      return triangle(d);
-    }
-    return true;
-  }
-
-  bool triangle(btVector3& d) {
-    const btVector3 a = simplex_[2], b = simplex_[1], c = simplex_[0];
-    const btVector3 ab = b - a, ac = c - a, ao = -a;
-    const btVector3 abc = ab.cross(ac);
-    if (abc.cross(ac).dot(ao) > 0) {
-      if (ac.dot(ao) > 0) {
-        simplex_[0] = c, simplex_[1] = a, n_ = 2;
-        d = ac.cross(ao).cross(ac);
-        return false;
-      }
-      return edgeAB(a, b, ab, ao, d);
-    }
-    if (ab.cross(abc).dot(ao) > 0) return edgeAB(a, b, ab, ao, d);
-    if (abc.dot(ao) > 0) {
-      d = abc;
-    } else {  // keep the winding consistent: origin on the other side
-      simplex_[0] = b, simplex_[1] = c;
-      d = -abc;
-    }
-    return false;
-  }
-
-  bool edgeAB(const btVector3& a, const btVector3& b, const btVector3& ab, const btVector3& ao,
-              btVector3& d) {
-    if (ab.dot(ao) > 0) {
-      simplex_[0] = b, simplex_[1] = a, n_ = 2;
-      d = ab.cross(ao).cross(ab);
-    } else {
-      simplex_[0] = a, n_ = 1;
-      d = ao;
-    }
-    return false;
-  }
-
-  const btConvexShape* a_;
-  const btConvexShape* b_;
-  const btTransform& ta_;
-  const btTransform& tb_;
-  double inflate_;
-  btVector3 simplex_[4];
-  int n_ = 0;
-};
+  };
+  BooleanGjk<btVector3, decltype(support)> gjk(support, tb.getOrigin() - ta.getOrigin(), btVector3(1, 0, 0));
+  return gjk.intersect(resolved);
+}
 
 PairResult convexConvex(const btConvexShape* a, const btTransform& ta, const btConvexShape* b,
                         const btTransform& tb, double threshold, bool need_depth) {
   if (!need_depth && threshold >= 0) {
     bool resolved = false;
-    BooleanGjk gjk(a, ta, b, tb, threshold);
-    const bool hit = gjk.intersect(resolved);
+    const bool hit = booleanGjk(a, ta, b, tb, threshold, resolved);
     if (resolved) {
       PairResult r;
       r.hit = hit;

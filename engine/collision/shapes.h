@@ -38,6 +38,13 @@ struct Geom {
   Vec3 aabb_center = Vec3::Zero();
   Vec3 aabb_half = Vec3::Zero();
   std::string description;  // "box", "hull(42)", "mesh(1200 triangles)", ...
+  /// What the primitive fast path (primitive_path.h) needs: the shape's kind and size in its
+  /// own frame. Capsules and cylinders run along z; None for hulls, meshes, cones and planes.
+  enum class Primitive { Sphere, Capsule, Box, Cylinder, None };
+  Primitive primitive = Primitive::None;
+  double radius = 0.0;       // sphere, capsule, cylinder
+  double half_length = 0.0;  // capsule (of its segment), cylinder
+  Vec3 half = Vec3::Zero();  // box: half extents
 };
 
 /// Builds a Geom from a shape. Meshes are convex hulls when the mesh is convex (closed and

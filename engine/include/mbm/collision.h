@@ -1,4 +1,4 @@
-// Collision checking with Bullet's narrow phase.
+// Collision checking: Bullet's narrow phase, and analytic tests for worlds of primitives.
 //
 //   auto world = CollisionWorld::create(model, scene);   // once per scene; immutable, shared
 //   CollisionContext ctx(world);                         // one per thread
@@ -10,7 +10,9 @@
 // hulls, and concave meshes (checked by comparing the hull's volume with the mesh's) stay
 // exact triangle meshes under a bounding-volume tree, so a hull never reports a collision the
 // real mesh does not have. Robot-robot pairs disabled in the SRDF or allowed by the scene's
-// allowed collision matrix are never tested.
+// allowed collision matrix are never tested. When every robot and world geometry is a sphere,
+// capsule, box or cylinder, yes/no checks skip Bullet: exact segment and box tests, bounds for
+// cylinders with GJK between them, a grid of distance bounds around the world (same answers).
 #pragma once
 
 #include <mbm/kinematics.h>
@@ -28,6 +30,10 @@ struct CollisionOptions {
   double padding = 0.0;
   bool check_self = true;   // robot vs robot (and attached objects)
   bool check_world = true;  // robot vs world objects
+  /// Yes/no checks (isValid, inCollision) of worlds whose geometry is all spheres, capsules,
+  /// boxes and cylinders take a fast path of analytic tests with the same answers (up to
+  /// rounding). Off: always the general Bullet path (for cross-checks and timing).
+  bool primitive_fast_path = true;
 };
 
 /// A colliding pair: bodies are link names or object ids. depth is minus the signed distance
@@ -61,6 +67,9 @@ class CollisionWorld {
   std::size_t worldPairCount() const;
   /// How each robot link's meshes were turned into shapes, e.g. "panda_link1: hull(128)".
   std::vector<std::string> describeShapes() const;
+  /// Whether yes/no checks take the primitive fast path (CollisionOptions::primitive_fast_path
+  /// on and every geometry a sphere, capsule, box or cylinder).
+  bool usesPrimitivePath() const;
 
   const CollisionWorldImpl& impl() const { return *impl_; }
 

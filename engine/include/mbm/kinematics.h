@@ -7,12 +7,16 @@
 #include <mbm/robot_model.h>
 
 #include <Eigen/StdVector>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace mbm {
 
 struct RobotStateMsg;
+namespace detail {
+struct FkProgram;  // forward kinematics steps precomputed from the model (kinematics.cpp)
+}
 
 /// Mutable per-thread data: variable values, the root (virtual joint) pose and the world
 /// pose of every link after forwardKinematics().
@@ -62,6 +66,8 @@ class KinematicState {
   Pose root_pose_ = Pose::Identity();
   std::vector<Pose, Eigen::aligned_allocator<Pose>> link_poses_;
   std::vector<double> joint_values_;  // effective value per joint (mimic applied)
+  std::shared_ptr<const detail::FkProgram> fk_;  // shared by copies; immutable
+  std::vector<double> trig_;  // forward kinematics scratch: sine and cosine per joint
 };
 
 /// Computes the world pose of every link from the state's positions and root pose. Mimic

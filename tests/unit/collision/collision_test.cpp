@@ -1,5 +1,6 @@
 // Collision checking: primitive pairs against analytic distances, concave meshes, capsule
-// fusion, ACM and SRDF filtering, attached objects, padding, threads, no allocation.
+// fusion, ACM and SRDF filtering, attached objects, padding, threads, no allocation (the
+// general path with the real Panda, the primitive fast path with the built-in one).
 #include "alloc_counter.h"
 #include "fixture.h"
 
@@ -256,37 +257,31 @@ TEST_F(RealPanda, FoldedPoseSelfCollides) {
   }
 }
 
-TEST_F(RealPanda, ChecksAllocateNothingAndThreadsAgree) {
-  CollisionContext ctx(CollisionWorld::create(model_, PlanningScene{}));
-  auto world = CollisionWorld::create(model_, PlanningScene{});
-  const GroupModel& arm = model_->group("panda_arm");
+// 2000 random panda_arm states: checked without allocating, and with the same answers on two
+// threads at once.
+void expectChecksAllocateNothingAndThreadsAgree(const RobotModelPtr& model, const CollisionWorldPtr& world,
+                                                std::uint64_t seed) {
+  const GroupModel& arm = model->group("panda_arm");
   std::vector<std::vector<double>> states;
-  Rng rng(5);
+  Rng rng(seed);
   for (int i = 0; i < 2000; ++i) {
     std::vector<double> q;
-    for (int j : arm.active_joints) q.push_back(rng.uniform(model_->joint(j).lower, model_->joint(j).upper));
+    for (int j : arm.active_joints) q.push_back(rng.uniform(model->joint(j).lower, model->joint(j).upper));
     states.push_back(q);
   }
   auto run = [&](std::vector<char>& out) {
     CollisionContext c(world);
-    KinematicState s(model_);
+    KinematicState s(model);
+    out.reserve(states.size());
+    const long before = test::allocationCount();
     for (const auto& q : states) {
       s.setGroupPositions(arm, q.data());
       out.push_back(c.isValid(s) ? 1 : 0);
     }
+    return test::allocationCount() - before;
   };
   std::vector<char> single, t1, t2;
-  single.reserve(states.size());
-  {
-    CollisionContext c(world);
-    KinematicState s(model_);
-    const long before = test::allocationCount();
-    for (const auto& q : states) {
-      s.setGroupPositions(arm, q.data());
-      single.push_back(c.isValid(s) ? 1 : 0);
-    }
-    EXPECT_EQ(test::allocationCount() - before, 0) << "collision checks allocated";
-  }
+  EXPECT_EQ(run(single), 0) << "collision checks allocated";
   std::thread a([&] { run(t1); }), b([&] { run(t2); });
   a.join();
   b.join();
@@ -295,6 +290,18 @@ TEST_F(RealPanda, ChecksAllocateNothingAndThreadsAgree) {
   const auto valid = std::count(single.begin(), single.end(), 1);
   EXPECT_GT(valid, 100);
   EXPECT_LT(valid, 1900);
+}
+
+TEST_F(RealPanda, ChecksAllocateNothingAndThreadsAgree) {
+  expectChecksAllocateNothingAndThreadsAgree(model_, CollisionWorld::create(model_, PlanningScene{}), 5);
+}
+
+TEST(BuiltinPanda, FastPathChecksAllocateNothingAndThreadsAgree) {
+  ResourceResolver resolver;
+  auto model = loadRobot("panda", resolver);
+  auto world = CollisionWorld::create(model, loadPlanningScene(test::sourceDir() / "assets/scenes/box.yaml", resolver));
+  ASSERT_TRUE(world->usesPrimitivePath());
+  expectChecksAllocateNothingAndThreadsAgree(model, world, 6);
 }
 
 }  // namespace

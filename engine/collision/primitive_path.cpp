@@ -1,0 +1,424 @@
+#include "primitive_path.h"
+
+#include "boolean_gjk.h"
+#include "primitive_tests.h"
+#include "world_impl.h"
+
+#include <mbm/kinematics.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace mbm::detail {
+
+namespace {
+
+constexpr int kSphere = static_cast<int>(Geom::Primitive::Sphere);
+constexpr int kCapsule = static_cast<int>(Geom::Primitive::Capsule);
+constexpr int kBox = static_cast<int>(Geom::Primitive::Box);
+constexpr int kCylinder = static_cast<int>(Geom::Primitive::Cylinder);
+
+inline double sq(double x) { return x * x; }
+
+// The segment of half length hl along the z axis of a primitive at centre c, rotation R.
+inline void axisSegment(const Vec3& c, const Mat3& R, double hl, Vec3& p0, Vec3& p1) {
+  const Vec3 e = hl * R.col(2);
+  p0 = c - e;
+  p1 = c + e;
+}
+
+// Whether segment p0-p1 grown by r reaches the box (centre cb, axes Rb, half extents h).
+inline bool segmentReachesBox(const Vec3& p0, const Vec3& p1, double r, const Vec3& cb, const Mat3& Rb,
+                              const Vec3& h) {
+  const Vec3 a = Rb.transpose() * (p0 - cb), b = Rb.transpose() * (p1 - cb);
+  for (int k = 0; k < 3; ++k)
+    if (std::min(a[k], b[k]) > h[k] + r || std::max(a[k], b[k]) < -h[k] - r) return false;
+  return segmentBoxDistanceSquared(a, b, h) <= r * r;
+}
+
+inline bool segmentsWithin(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1, double reach) {
+  return segmentSegmentDistanceSquared(p0, p1, q0, q1) <= reach * reach;
+}
+
+// Bullet's answer for a pair the boolean GJK below leaves unsettled (grazing contacts).
+bool bulletHit(const PrimGeom& a, const Vec3& ca, const Mat3& Ra, const PrimGeom& b, const Vec3& cb,
+               const Mat3& Rb, double pad, std::uint64_t& fallbacks) {
+  ++fallbacks;
+  Pose pa = Pose::Identity(), pb = Pose::Identity();
+  pa.linear() = Ra;
+  pa.translation() = ca;
+  pb.linear() = Rb;
+  pb.translation() = cb;
+  return testPair(*a.geom, toBt(pa), *b.geom, toBt(pb), pad, false).hit;
+}
+
+// The point of a primitive's core (sphere: its centre, capsule: its segment; boxes and
+// cylinders are their own core) furthest along world direction d.
+inline Vec3 coreSupport(const PrimGeom& g, const Vec3& c, const Mat3& R, const Vec3& d) {
+  if (g.kind == kSphere) return c;
+  const Vec3 l = R.transpose() * d;
+  const double z = l.z() >= 0 ? g.half_length : -g.half_length;
+  if (g.kind == kCapsule) return c + z * R.col(2);
+  if (g.kind == kBox)
+    return c + R * Vec3(l.x() >= 0 ? g.half.x() : -g.half.x(), l.y() >= 0 ? g.half.y() : -g.half.y(),
+                        l.z() >= 0 ? g.half.z() : -g.half.z());
+  const double radial = std::sqrt(l.x() * l.x() + l.y() * l.y());
+  if (radial <= 1e-300) return c + z * R.col(2);
+  const double k = g.radius / radial;
+  return c + R * Vec3(k * l.x(), k * l.y(), z);
+}
+
+inline double coreRadius(const PrimGeom& g) { return g.kind <= kCapsule ? g.radius : 0.0; }
+
+// Boolean GJK on the analytic support mappings; Bullet when it does not settle.
+bool gjkHit(const PrimGeom& a, const Vec3& ca, const Mat3& Ra, const PrimGeom& b, const Vec3& cb,
+            const Mat3& Rb, double pad, std::uint64_t& fallbacks) {
+  const double inflate = coreRadius(a) + coreRadius(b) + pad;
+  auto support = [&](const Vec3& d) {
+    Vec3 s = coreSupport(a, ca, Ra, d) - coreSupport(b, cb, Rb, -d);
+    if (inflate > 0) s += d.normalized() * inflate;
+    return s;
+  };
+  bool resolved = false;
+  BooleanGjk<Vec3, decltype(support)> gjk(support, cb - ca, Vec3::UnitX());
+  const bool hit = gjk.intersect(resolved);
+  return resolved ? hit : bulletHit(a, ca, Ra, b, cb, Rb, pad, fallbacks);
+}
+
+// A cylinder's axes turned by 45 degrees about its own: its box turned so lies around it too,
+// and the two boxes leave only 5 % of the area of a cross-section outside the cylinder.
+inline Mat3 turned(const Mat3& R) {
+  constexpr double k = 0.70710678118654752440;
+  Mat3 T;
+  T.col(0) = k * (R.col(0) + R.col(1));
+  T.col(1) = k * (R.col(1) - R.col(0));
+  T.col(2) = R.col(2);
+  return T;
+}
+
+// b is a cylinder; a any primitive. The cylinder lies inside the capsule on its axis with its
+// radius and inside its box and that box turned about the axis; it holds the capsule of radius
+// min(r, hl) on the shortened axis and the square prism of half width r / sqrt(2). Those
+// decide most pairs: the rest go to GJK.
+bool cylinderHit(const PrimGeom& a, const Vec3& ca, const Mat3& Ra, const PrimGeom& b, const Vec3& cb,
+                 const Mat3& Rb, double pad, std::uint64_t& fallbacks) {
+  constexpr double kInnerSquare = 0.70710678118654752440;
+  Vec3 q0, q1, qi0, qi1;
+  axisSegment(cb, Rb, b.half_length, q0, q1);
+  const double rb_in = std::min(b.radius, b.half_length);
+  axisSegment(cb, Rb, b.half_length - rb_in, qi0, qi1);
+  const Vec3 grown = b.half + Vec3::Constant(pad);
+  const Vec3 b_inner(kInnerSquare * b.radius, kInnerSquare * b.radius, b.half_length);
+  if (a.kind <= kCapsule) {
+    Vec3 p0, p1;
+    axisSegment(ca, Ra, a.kind == kCapsule ? a.half_length : 0.0, p0, p1);
+    const double reach = a.radius + pad;
+    if (!segmentsWithin(p0, p1, q0, q1, reach + b.radius)) return false;
+    if (!segmentReachesBox(p0, p1, reach, cb, Rb, b.half)) return false;
+    if (!segmentReachesBox(p0, p1, reach, cb, turned(Rb), b.half)) return false;
+    if (segmentsWithin(p0, p1, qi0, qi1, reach + rb_in)) return true;
+    if (segmentReachesBox(p0, p1, reach, cb, Rb, b_inner)) return true;
+  } else if (a.kind == kBox) {
+    if (!segmentReachesBox(q0, q1, b.radius + pad, ca, Ra, a.half)) return false;
+    if (!boxesOverlap(ca, Ra, a.half, cb, Rb, grown)) return false;
+    if (!boxesOverlap(ca, Ra, a.half, cb, turned(Rb), grown)) return false;
+    if (segmentReachesBox(qi0, qi1, rb_in + pad, ca, Ra, a.half)) return true;
+    if (pad <= 0 && boxesOverlap(ca, Ra, a.half, cb, Rb, b_inner)) return true;
+  } else {
+    Vec3 p0, p1, pi0, pi1;
+    axisSegment(ca, Ra, a.half_length, p0, p1);
+    if (!segmentsWithin(p0, p1, q0, q1, a.radius + b.radius + pad)) return false;
+    const Mat3 Ta = turned(Ra), Tb = turned(Rb);
+    if (!boxesOverlap(ca, Ra, a.half, cb, Rb, grown) || !boxesOverlap(ca, Ta, a.half, cb, Rb, grown) ||
+        !boxesOverlap(ca, Ra, a.half, cb, Tb, grown) || !boxesOverlap(ca, Ta, a.half, cb, Tb, grown))
+      return false;
+    const double ra_in = std::min(a.radius, a.half_length);
+    axisSegment(ca, Ra, a.half_length - ra_in, pi0, pi1);
+    if (segmentsWithin(pi0, pi1, qi0, qi1, ra_in + rb_in + pad)) return true;
+    const Vec3 a_inner(kInnerSquare * a.radius, kInnerSquare * a.radius, a.half_length);
+    if (pad <= 0 && boxesOverlap(ca, Ra, a_inner, cb, Rb, b_inner)) return true;
+  }
+  return gjkHit(a, ca, Ra, b, cb, Rb, pad, fallbacks);
+}
+
+// Exact unsigned distance from a world point to a world primitive (0 inside).
+double pointDistance(const PrimGeom& g, const Vec3& p) {
+  const Vec3 q = g.rot.transpose() * (p - g.pos);
+  double d = 0.0;
+  switch (g.kind) {
+    case kSphere:
+      d = q.norm() - g.radius;
+      break;
+    case kCapsule:
+      d = std::hypot(std::hypot(q.x(), q.y()), std::max(std::abs(q.z()) - g.half_length, 0.0)) - g.radius;
+      break;
+    case kBox:
+      d = std::sqrt(pointBoxDistanceSquared(q, g.half));
+      break;
+    default:
+      d = pointCylinderDistance(q, g.radius, g.half_length);
+      break;
+  }
+  return std::max(d, 0.0);
+}
+
+}  // namespace
+
+/// Lower bounds of the distance to the world's geometry on a grid of cells around it: a
+/// sphere whose centre lies in a cell reaches no world geometry when its radius plus its
+/// centre's distance from the cell's centre is below the bound stored for the cell (the
+/// distance to a set changes no faster than the point moves).
+struct PrimitivePath::Grid {
+  static constexpr int kMaxCells = 32;  // per axis: at most 32^3 floats (128 KiB)
+  Vec3 origin = Vec3::Zero();
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();  // bounds of all world geometry
+  double cell = 1.0, inv_cell = 1.0;
+  int n[3] = {1, 1, 1};
+  std::vector<float> bound;  // per cell, x slowest: distance from its centre, rounded down
+
+  /// False when the sphere (c, r) certainly reaches no world geometry.
+  bool reaches(const Vec3& c, double r) const {
+    const Vec3 u = (c - origin) * inv_cell;
+    if (!(u.x() >= 0 && u.y() >= 0 && u.z() >= 0 && u.x() < n[0] && u.y() < n[1] && u.z() < n[2]))
+      return sphereReachesBox(c, r, lo, hi);
+    const int i = static_cast<int>(u.x()), j = static_cast<int>(u.y()), k = static_cast<int>(u.z());
+    const double d = bound[static_cast<std::size_t>((i * n[1] + j) * n[2] + k)];
+    if (d <= r) return true;
+    const Vec3 centre = origin + cell * Vec3(i + 0.5, j + 0.5, k + 0.5);
+    return (c - centre).squaredNorm() >= sq(d - r);
+  }
+};
+
+PrimitivePath::PrimitivePath() = default;
+PrimitivePath::~PrimitivePath() = default;
+
+PrimGeom PrimitivePath::describe(const Geom& g) {
+  PrimGeom p;
+  p.geom = &g;
+  p.kind = static_cast<int>(g.primitive);
+  p.rot = g.local.linear();
+  p.pos = g.local.translation();
+  p.rotated = !p.rot.isIdentity(0.0);
+  p.radius = g.radius;
+  p.half_length = g.half_length;
+  switch (g.primitive) {
+    case Geom::Primitive::Sphere:
+      p.half = Vec3::Constant(g.radius);
+      p.bound = g.radius;
+      break;
+    case Geom::Primitive::Capsule:
+      p.half = Vec3(g.radius, g.radius, g.half_length + g.radius);
+      p.bound = g.half_length + g.radius;
+      break;
+    case Geom::Primitive::Box:
+      p.half = g.half;
+      p.bound = g.half.norm();
+      break;
+    case Geom::Primitive::Cylinder:
+      p.half = Vec3(g.radius, g.radius, g.half_length);
+      p.bound = std::hypot(g.radius, g.half_length);
+      break;
+    case Geom::Primitive::None:
+      break;
+  }
+  return p;
+}
+
+std::unique_ptr<const PrimitivePath> PrimitivePath::build(const CollisionWorldImpl& w) {
+  if (!w.options.primitive_fast_path) return nullptr;
+  for (const auto& g : w.robot_geoms)
+    if (g.geom->primitive == Geom::Primitive::None) return nullptr;
+  for (const auto& g : w.world_geoms)
+    if (g.geom->primitive == Geom::Primitive::None) return nullptr;
+
+  std::unique_ptr<PrimitivePath> path(new PrimitivePath());
+  PrimitivePath& p = *path;
+  p.w_ = &w;
+  p.pad_ = w.options.padding;
+  p.robot_.resize(w.robot_geoms.size());
+  double max_body = 0.0;
+  for (const RobotBody& rb : w.robot_bodies) {
+    // Bounding sphere of the geometries' bounding spheres (often tighter than the general
+    // path's sphere around their boxes).
+    Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    for (int g = rb.first; g < rb.last; ++g) {
+      PrimGeom& pg = p.robot_[static_cast<std::size_t>(g)];
+      pg = describe(*w.robot_geoms[static_cast<std::size_t>(g)].geom);
+      pg.link = rb.link;
+      lo = lo.cwiseMin(pg.pos - Vec3::Constant(pg.bound));
+      hi = hi.cwiseMax(pg.pos + Vec3::Constant(pg.bound));
+    }
+    RobotBodyBound bb;
+    bb.centre = 0.5 * (lo + hi);
+    for (int g = rb.first; g < rb.last; ++g) {
+      const PrimGeom& pg = p.robot_[static_cast<std::size_t>(g)];
+      bb.radius = std::max(bb.radius, (pg.pos - bb.centre).norm() + pg.bound);
+    }
+    if (bb.radius > rb.sphere_radius) {  // the general path's sphere is the tighter one
+      bb.centre = rb.sphere_center;
+      bb.radius = rb.sphere_radius;
+    }
+    max_body = std::max(max_body, bb.radius);
+    p.body_bound_.push_back(bb);
+  }
+  for (const auto& g : w.world_geoms) p.world_.push_back(describe(*g.geom));
+
+  if (!p.world_.empty()) {
+    auto grid = std::make_unique<Grid>();
+    Grid& G = *grid;
+    G.lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+    G.hi = -G.lo;
+    for (const PrimGeom& g : p.world_) {
+      const Vec3 h = g.rot.cwiseAbs() * g.half;
+      G.lo = G.lo.cwiseMin(g.pos - h);
+      G.hi = G.hi.cwiseMax(g.pos + h);
+    }
+    // Spheres farther than the margin from the world's bounds are culled by those bounds.
+    const double margin = max_body + p.pad_ + 1e-3;
+    const Vec3 extent = (G.hi - G.lo) + Vec3::Constant(2 * margin);
+    G.cell = extent.maxCoeff() / Grid::kMaxCells;
+    G.inv_cell = 1.0 / G.cell;
+    for (int k = 0; k < 3; ++k) G.n[k] = std::clamp(static_cast<int>(std::ceil(extent[k] / G.cell)), 1, Grid::kMaxCells);
+    G.origin = G.lo - Vec3::Constant(margin);
+    G.bound.resize(static_cast<std::size_t>(G.n[0] * G.n[1] * G.n[2]));
+    for (int i = 0; i < G.n[0]; ++i)
+      for (int j = 0; j < G.n[1]; ++j)
+        for (int k = 0; k < G.n[2]; ++k) {
+          const Vec3 c = G.origin + G.cell * Vec3(i + 0.5, j + 0.5, k + 0.5);
+          double d = std::numeric_limits<double>::infinity();
+          for (const PrimGeom& g : p.world_) d = std::min(d, pointDistance(g, c));
+          // Rounded down, less a margin for the rounding of the checks' own arithmetic.
+          d = std::max(d * (1 - 1e-9) - 1e-9, 0.0);
+          float f = static_cast<float>(d);
+          if (static_cast<double>(f) > d) f = std::nextafter(f, 0.0f);
+          G.bound[static_cast<std::size_t>((i * G.n[1] + j) * G.n[2] + k)] = f;
+        }
+    p.grid_ = std::move(grid);
+  }
+  return path;
+}
+
+void PrimitivePath::initScratch(PrimitiveScratch& s) const {
+  s.centre_stamp.assign(robot_.size(), 0);
+  s.pose_stamp.assign(robot_.size(), 0);
+  s.centre.assign(robot_.size(), Vec3::Zero());
+  s.rot.assign(robot_.size(), Mat3::Identity());
+  s.body_centre.assign(body_bound_.size(), Vec3::Zero());
+}
+
+bool PrimitivePath::pairHit(const PrimGeom& a, const Vec3& ca, const Mat3& Ra, const PrimGeom& b, const Vec3& cb,
+                            const Mat3& Rb, double pad, std::uint64_t& fallbacks) {
+  if (a.kind > b.kind) return pairHit(b, cb, Rb, a, ca, Ra, pad, fallbacks);
+  switch (b.kind) {
+    case kSphere:
+      return (ca - cb).squaredNorm() <= sq(a.radius + b.radius + pad);
+    case kCapsule: {
+      Vec3 p0, p1, q0, q1;
+      axisSegment(ca, Ra, a.kind == kCapsule ? a.half_length : 0.0, p0, p1);
+      axisSegment(cb, Rb, b.half_length, q0, q1);
+      return segmentsWithin(p0, p1, q0, q1, a.radius + b.radius + pad);
+    }
+    case kBox: {
+      if (a.kind <= kCapsule) {
+        Vec3 p0, p1;
+        axisSegment(ca, Ra, a.kind == kCapsule ? a.half_length : 0.0, p0, p1);
+        return segmentReachesBox(p0, p1, a.radius + pad, cb, Rb, b.half);
+      }
+      // Two boxes: exact without padding; with it, the grown box is a bound and the box
+      // itself holds less than the padded box.
+      if (!boxesOverlap(ca, Ra, a.half + Vec3::Constant(pad), cb, Rb, b.half)) return false;
+      if (pad <= 0 || boxesOverlap(ca, Ra, a.half, cb, Rb, b.half)) return true;
+      return gjkHit(a, ca, Ra, b, cb, Rb, pad, fallbacks);
+    }
+    default:
+      return cylinderHit(a, ca, Ra, b, cb, Rb, pad, fallbacks);
+  }
+}
+
+bool PrimitivePath::inCollision(const KinematicState& state, PrimitiveScratch& s) const {
+  const CollisionWorldImpl& w = *w_;
+  const std::uint64_t now = ++s.now;
+  const double pad = pad_;
+  for (std::size_t b = 0; b < body_bound_.size(); ++b)
+    s.body_centre[b] = state.linkPose(w.robot_bodies[b].link) * body_bound_[b].centre;
+  // World centre and rotation of robot geometry g, computed once per check when first asked.
+  auto centre = [&](int g) -> const Vec3& {
+    const auto i = static_cast<std::size_t>(g);
+    if (s.centre_stamp[i] != now) {
+      s.centre_stamp[i] = now;
+      const Pose& L = state.linkPose(robot_[i].link);
+      s.centre[i].noalias() = L.linear() * robot_[i].pos;
+      s.centre[i] += L.translation();
+    }
+    return s.centre[i];
+  };
+  auto rotation = [&](int g) -> const Mat3& {
+    const auto i = static_cast<std::size_t>(g);
+    if (s.pose_stamp[i] != now) {
+      s.pose_stamp[i] = now;
+      const Pose& L = state.linkPose(robot_[i].link);
+      if (robot_[i].rotated)
+        s.rot[i].noalias() = L.linear() * robot_[i].rot;
+      else
+        s.rot[i] = L.linear();
+    }
+    return s.rot[i];
+  };
+
+  if (w.options.check_world && grid_) {
+    const Grid& grid = *grid_;
+    for (std::size_t body = 0; body < body_bound_.size(); ++body) {
+      if (!grid.reaches(s.body_centre[body], body_bound_[body].radius + pad)) continue;
+      const RobotBody& rb = w.robot_bodies[body];
+      for (int g = rb.first; g < rb.last; ++g) {
+        const PrimGeom& pg = robot_[static_cast<std::size_t>(g)];
+        const Vec3& c = centre(g);
+        const double reach = pg.bound + pad;
+        if (!grid.reaches(c, reach)) continue;
+        for (int pi = w.world_pairs_begin[body]; pi < w.world_pairs_begin[body + 1]; ++pi) {
+          const WorldBody& wb = w.world_bodies[static_cast<std::size_t>(w.world_pairs[static_cast<std::size_t>(pi)].b)];
+          if (!sphereReachesBox(c, reach, wb.lo, wb.hi)) continue;
+          for (int og = wb.first; og < wb.last; ++og) {
+            const PrimGeom& o = world_[static_cast<std::size_t>(og)];
+            if (pointBoxDistanceSquared(o.rot.transpose() * (c - o.pos), o.half) > reach * reach) continue;
+            if (pairHit(pg, c, rotation(g), o, o.pos, o.rot, pad, s.fallbacks)) return true;
+          }
+        }
+      }
+    }
+  }
+  if (w.options.check_self) {
+    for (const BodyPair& bp : w.self_pairs) {
+      const auto ia = static_cast<std::size_t>(bp.a), ib = static_cast<std::size_t>(bp.b);
+      const Vec3& sa = s.body_centre[ia];
+      const Vec3& sb = s.body_centre[ib];
+      const double rb_reach = body_bound_[ib].radius + pad;
+      if ((sa - sb).squaredNorm() > sq(body_bound_[ia].radius + rb_reach)) continue;
+      const RobotBody& ra = w.robot_bodies[ia];
+      const RobotBody& rb = w.robot_bodies[ib];
+      for (int ga = ra.first; ga < ra.last; ++ga) {
+        const PrimGeom& pa = robot_[static_cast<std::size_t>(ga)];
+        const Vec3& ca = centre(ga);
+        if ((ca - sb).squaredNorm() > sq(pa.bound + rb_reach)) continue;
+        for (int gb = rb.first; gb < rb.last; ++gb) {
+          const PrimGeom& pb = robot_[static_cast<std::size_t>(gb)];
+          const Vec3& cb = centre(gb);
+          if ((ca - cb).squaredNorm() > sq(pa.bound + pb.bound + pad)) continue;
+          const Mat3& Ra = rotation(ga);
+          const Mat3& Rb = rotation(gb);
+          // A box against the other's bounding sphere: tighter than two spheres, cheaper than
+          // the pair test.
+          if (pb.kind == kBox && pointBoxDistanceSquared(Rb.transpose() * (ca - cb), pb.half) > sq(pa.bound + pad))
+            continue;
+          if (pa.kind == kBox && pointBoxDistanceSquared(Ra.transpose() * (cb - ca), pa.half) > sq(pb.bound + pad))
+            continue;
+          if (pairHit(pa, ca, Ra, pb, cb, Rb, pad, s.fallbacks)) return true;
+        }
+      }
+    }
+  }
+  return false;
+}
+
+}  // namespace mbm::detail
