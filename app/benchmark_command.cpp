@@ -1,25 +1,24 @@
 // mbm benchmark: every problem of a dataset x planner x run; PlannerArena database, OMPL
 // logs and a CSV.
 #include "commands.h"
+#include "progress.h"
 
 #include <mbm/benchmark.h>
 #include <mbm/error.h>
 #include <mbm/log.h>
-
-#include <unistd.h>
+#include <mbm/problem_config.h>
 
 #include <atomic>
-#include <csignal>
+#include <optional>
 
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
 namespace mbm::app {
 
 namespace {
 
-std::atomic<bool> g_stop{false};
-extern "C" void onInterrupt(int) { g_stop = true; }
 
 struct BenchmarkCli {
   std::string dataset, robot, planners, config, out;
@@ -53,14 +52,6 @@ std::vector<std::string> splitPlanners(const std::string& s) {
   return out;
 }
 
-std::string formatDuration(double s) {
-  char buf[32];
-  if (s < 60) std::snprintf(buf, sizeof buf, "%.0fs", s);
-  else if (s < 3600) std::snprintf(buf, sizeof buf, "%dm%02ds", static_cast<int>(s) / 60, static_cast<int>(s) % 60);
-  else std::snprintf(buf, sizeof buf, "%dh%02dm", static_cast<int>(s) / 3600, (static_cast<int>(s) % 3600) / 60);
-  return buf;
-}
-
 }  // namespace
 
 CommandRun addBenchmarkCommand(CLI::App& app, const GlobalOptions& global) {
@@ -72,11 +63,13 @@ CommandRun addBenchmarkCommand(CLI::App& app, const GlobalOptions& global) {
       "Writes DIR/results.db (PlannerArena), DIR/logs/*.log (OMPL benchmark logs) and DIR/summary.csv.\n"
       "An interrupted benchmark continues with --resume (finished runs are kept and skipped).");
   cmd->add_option("dataset", o->dataset, "Dataset folder")->required();
-  cmd->add_option("--robot", o->robot, "Robot description YAML, URDF, or a built-in robot name")->required();
+  cmd->add_option("--robot", o->robot,
+                  "Robot description YAML, URDF, or a built-in robot name (default: the dataset's config.yaml)");
   cmd->add_option("--planners", o->planners,
-                  "Comma-separated planners: OMPL types, config names from --config, with :param=value")
-      ->required();
-  cmd->add_option("--config", o->config, "MoveIt ompl_planning.yaml with planner_configs");
+                  "Comma-separated planners: OMPL types, config names from --config, with :param=value "
+                  "(default: the dataset's verification planner, else RRTConnect)");
+  cmd->add_option("--config", o->config,
+                  "MoveIt ompl_planning.yaml with planner_configs (default: the dataset's ompl_config)");
   cmd->add_option("--runs", o->runs, "Runs per problem and planner")->capture_default_str();
   cmd->add_option("--timeout", o->timeout, "Seconds per run")->capture_default_str();
   cmd->add_option("-j,--jobs", o->jobs, "Worker threads (default: one per core)");
@@ -84,48 +77,52 @@ CommandRun addBenchmarkCommand(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("--segment-fraction", o->segment_fraction, "Motion checking resolution")->capture_default_str();
   cmd->add_flag("--no-simplify", o->no_simplify, "Skip path simplification");
   cmd->add_flag("--resume", o->resume, "Continue the benchmark in --out, skipping finished runs");
-  cmd->add_option("--out", o->out, "Output folder")->required();
+  cmd->add_option("--out", o->out, "Output folder (default: DATASET/benchmark-N, the first N not taken)");
   return [o, &global]() {
     const ResourceResolver resolver = makeResolver(global);
-    const RobotModelPtr model = loadRobot(o->robot, resolver, false);
-    const PlannerRegistry registry =
-        o->config.empty() ? PlannerRegistry() : PlannerRegistry::fromYaml(resolver.resolve(o->config));
+    // A generated dataset's manifest gives what the command line leaves out.
+    const auto manifest = loadDatasetManifest(o->dataset, resolver);
+    std::string robot = o->robot;
+    if (robot.empty()) {
+      if (!manifest)
+        throw InputError("--robot", "", "required: " + o->dataset + " has no config.yaml naming its robot");
+      robot = manifest->robot;
+    }
+    const RobotModelPtr model = loadRobot(robot, resolver, false);
+    std::filesystem::path config = o->config.empty() ? std::filesystem::path() : resolver.resolve(o->config);
+    if (config.empty() && manifest) config = manifest->ompl_file;
+    const PlannerRegistry registry = config.empty() ? PlannerRegistry() : PlannerRegistry::fromYaml(config);
+    std::string planners = o->planners;
+    if (planners.empty()) planners = manifest && !manifest->planner.empty() ? manifest->planner : "RRTConnect";
+    std::filesystem::path out = o->out;
+    if (out.empty()) {
+      // The first free benchmark-N; with --resume the last one taken.
+      auto folder = [&](int n) { return std::filesystem::path(o->dataset) / ("benchmark-" + std::to_string(n)); };
+      int n = 1;
+      while (std::filesystem::exists(folder(n))) ++n;
+      out = folder(o->resume && n > 1 ? n - 1 : n);
+    }
     BenchmarkOptions opts;
-    for (const std::string& spec : splitPlanners(o->planners)) opts.planners.push_back(registry.resolve(spec));
+    for (const std::string& spec : splitPlanners(planners)) opts.planners.push_back(registry.resolve(spec));
     opts.runs = o->runs;
     opts.timeout = o->timeout;
     opts.threads = o->jobs;
     opts.seed = o->seed;
     opts.segment_fraction = o->segment_fraction;
     opts.simplify = !o->no_simplify;
-    opts.out_dir = o->out;
+    opts.out_dir = out;
     opts.resume = o->resume;
     opts.robot_name = model->name();
     const auto problems = loadBenchmarkProblems(model, o->dataset, resolver);
-    const bool tty = isatty(fileno(stderr));
-    std::size_t last_line = 0;
+    ProgressLine line("runs");
     opts.on_progress = [&](const BenchmarkProgress& p) {
-      const double frac = p.total ? static_cast<double>(p.done) / static_cast<double>(p.total) : 1.0;
-      const double eta = p.done ? p.elapsed / static_cast<double>(p.done) * static_cast<double>(p.total - p.done) : 0.0;
-      if (tty) {
-        const int width = 30, filled = static_cast<int>(frac * width);
-        std::fprintf(stderr, "\r[%.*s%*s] %zu/%zu runs, %zu solved, ETA %s   ", filled,
-                     "##############################", width - filled, "", p.done, p.total, p.solved,
-                     formatDuration(eta).c_str());
-        if (p.done == p.total) std::fprintf(stderr, "\n");
-      } else if (p.done == p.total || p.done >= last_line + std::max<std::size_t>(1, p.total / 20)) {
-        last_line = p.done;
-        std::fprintf(stderr, "%zu/%zu runs, %zu solved, elapsed %s, ETA %s\n", p.done, p.total, p.solved,
-                     formatDuration(p.elapsed).c_str(), formatDuration(eta).c_str());
-      }
+      line.update(p.done, p.total, p.elapsed, std::to_string(p.solved) + " solved");
     };
-    opts.stop = &g_stop;
     // Ctrl-C: finish cleanly (outputs for the finished runs), so --resume can continue.
-    std::signal(SIGINT, onInterrupt);
-    std::signal(SIGTERM, onInterrupt);
+    std::optional<InterruptGuard> guard(std::in_place);
+    opts.stop = guard->flag();
     const BenchmarkSummary s = runBenchmark(problems, opts);
-    std::signal(SIGINT, SIG_DFL);
-    std::signal(SIGTERM, SIG_DFL);
+    guard.reset();
     std::printf("%zu problems x %zu planners x %d runs: %zu runs done (%zu solved), %zu already recorded\n",
                 problems.size(), opts.planners.size(), opts.runs, s.progress.done, s.progress.solved,
                 s.progress.skipped);

@@ -23,6 +23,7 @@ using CommandRun = std::function<int()>;
 CommandRun addCheckCommand(CLI::App& app, const GlobalOptions& global);
 CommandRun addPlanCommand(CLI::App& app, const GlobalOptions& global);
 CommandRun addBenchmarkCommand(CLI::App& app, const GlobalOptions& global);
+CommandRun addGenerateCommand(CLI::App& app, const GlobalOptions& global);
 
 /// The resolver for package:// URIs: --packages folders first, then $MBM_PACKAGE_PATH.
 ResourceResolver makeResolver(const GlobalOptions& global);

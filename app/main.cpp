@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   };
   add(mbm::app::addCheckCommand);
   add(mbm::app::addPlanCommand);
+  add(mbm::app::addGenerateCommand);
   add(mbm::app::addBenchmarkCommand);
 
   try {

@@ -61,3 +61,7 @@ if(NOT MBM_GIT_REVISION)
   set(MBM_GIT_REVISION unknown)
 endif()
 target_compile_definitions(mbm_benchmark PRIVATE MBM_VERSION="${PROJECT_VERSION}" MBM_GIT_REVISION="${MBM_GIT_REVISION}")
+
+# Dataset generation. It writes the manifest with the scene component's YAML helpers.
+mbm_component(generate DEPS mbm_planning PRIVATE_DEPS yaml-cpp)
+target_include_directories(mbm_generate PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/scene)

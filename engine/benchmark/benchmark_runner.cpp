@@ -19,6 +19,7 @@
 #include <ctime>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <sstream>
 #include <thread>
@@ -147,18 +148,14 @@ RunRecord runOnce(const PlanningProblem& problem, const PlannerConfig& config, c
   RunRecord rec;
   rec.run_index = task.run;
   solved_out = false;
-  PlanningContext ctx(problem, config, o.segment_fraction, task.seed);
-  og::SimpleSetup& ss = ctx.simpleSetup();
-  const ob::PlannerPtr& planner = ctx.planner();
-  const auto& progress_fns = planner->getPlannerProgressProperties();
-
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
   auto seconds = [&] { return std::chrono::duration<double>(clock::now() - t0).count(); };
   double next_sample = o.progress_interval;
+  const ob::Planner::PlannerProgressProperties* progress_fns = nullptr;
   auto sample = [&](double at) {
     std::vector<std::string> values;
-    for (const auto& [key, fn] : progress_fns) values.push_back(fn());
+    for (const auto& [key, fn] : *progress_fns) values.push_back(fn());
     values.push_back(num(at));
     rec.progress.push_back(std::move(values));
   };
@@ -166,35 +163,63 @@ RunRecord runOnce(const PlanningProblem& problem, const PlannerConfig& config, c
   // sampling progress there needs no second thread and no locking.
   ob::PlannerTerminationCondition ptc([&] {
     const double now = seconds();
-    if (!progress_fns.empty() && now >= next_sample) {
+    if (!progress_fns->empty() && now >= next_sample) {
       sample(now);
       next_sample += o.progress_interval;
     }
     return now >= o.timeout || (o.stop && o.stop->load());
   });
 
+  // As `mbm plan` does: a path that fails re-validation came from motions checked too
+  // coarsely, so the run plans again at half the resolution with the time it has left. The
+  // run's time is the time to a valid path; the other properties describe the last attempt.
+  std::unique_ptr<PlanningContext> ctx_ptr;
   ob::PlannerStatus status = ob::PlannerStatus::UNKNOWN;
   double time = 0.0;
-  if (!ctx.startValid()) {
-    status = ob::PlannerStatus::INVALID_START;
-  } else if (!ctx.goalValid()) {
-    status = ob::PlannerStatus::INVALID_GOAL;
-  } else {
+  double fraction = o.segment_fraction;
+  std::size_t earlier_checks = 0;
+  unsigned attempts = 0;
+  bool revalidated = false;
+  for (;;) {
+    if (ctx_ptr) earlier_checks += ctx_ptr->collisionChecks();
+    ctx_ptr = std::make_unique<PlanningContext>(problem, config, fraction,
+                                                attempts == 0 ? task.seed : deriveSeed(task.seed, attempts));
+    ++attempts;
+    PlanningContext& c = *ctx_ptr;
+    progress_fns = &c.planner()->getPlannerProgressProperties();
+    if (!c.startValid()) {
+      status = ob::PlannerStatus::INVALID_START;
+      break;
+    }
+    if (!c.goalValid()) {
+      status = ob::PlannerStatus::INVALID_GOAL;
+      break;
+    }
     try {
-      status = ss.solve(ptc);
+      status = c.simpleSetup().solve(ptc);
     } catch (const std::exception& e) {
       status = ob::PlannerStatus::CRASH;
       warn("planner " + config.name + " crashed on " + problem.name() + ": " + e.what());
     }
     time = seconds();
+    og::SimpleSetup& s = c.simpleSetup();
+    revalidated = s.haveExactSolutionPath() &&
+                  pathValid(problem, c.states(s.getSolutionPath()), o.validation_fraction);
+    if (!s.haveExactSolutionPath() || revalidated || fraction <= o.validation_fraction || time >= o.timeout ||
+        (o.stop && o.stop->load()))
+      break;
+    fraction = std::max(fraction / 2, o.validation_fraction);
   }
+  PlanningContext& ctx = *ctx_ptr;
+  og::SimpleSetup& ss = ctx.simpleSetup();
+  const ob::PlannerPtr& planner = ctx.planner();
   const bool exact = ss.haveExactSolutionPath();
   add(rec, "time", "REAL", num(time));
   add(rec, "memory", "REAL", num(residentMb()));
   add(rec, "status", "ENUM", std::to_string(static_cast<int>(static_cast<ob::PlannerStatus::StatusType>(status))));
   add(rec, "valid segment fraction", "REAL",
       num(ctx.spaceInformation()->getMotionValidator()->getValidMotionFraction()));
-  bool revalidated = false;
+  add(rec, "planning attempts", "INTEGER", std::to_string(attempts));
   if (ss.haveSolutionPath()) {
     og::PathGeometric& path = ss.getSolutionPath();
     auto strictCheck = [&] {
@@ -212,7 +237,6 @@ RunRecord runOnce(const PlanningProblem& problem, const PlannerConfig& config, c
     add(rec, "solution segments", "INTEGER", std::to_string(path.getStateCount() - 1));
     add(rec, "correct solution", "BOOLEAN", path.check() ? "1" : "0");
     add(rec, "correct solution strict", "BOOLEAN", strictCheck() ? "1" : "0");
-    revalidated = exact && pathValid(problem, ctx.states(path), o.validation_fraction);
     if (o.simplify) {
       const auto s0 = clock::now();
       ss.getPathSimplifier()->simplify(path, 1.0);
@@ -238,7 +262,7 @@ RunRecord runOnce(const PlanningProblem& problem, const PlannerConfig& config, c
     if (space == std::string::npos) continue;
     add(rec, key.substr(0, space), key.substr(space + 1), value);
   }
-  add(rec, "collision checks", "INTEGER", std::to_string(ctx.collisionChecks()));
+  add(rec, "collision checks", "INTEGER", std::to_string(earlier_checks + ctx.collisionChecks()));
   return rec;
 }
 

@@ -32,17 +32,19 @@ inline double beyond(double e, double tol) {
 // Errors of one target in the world frame (position, rotation vector) beyond `shrink` times
 // the tolerance; pos_err/rot_err measure what lies beyond the full tolerance. Steps aim inside
 // the tolerance (shrink < 1) so that they end within it rather than on its boundary. The
-// tolerance boxes are in the target frame: errors are measured there and rotated back.
+// tolerance boxes are in the target frame (position: position_axes when set): errors are
+// measured there and rotated back.
 void targetError(const Pose& tip, const IkTarget& t, Eigen::Ref<Eigen::Matrix<double, 6, 1>> e,
                  double& pos_err, double& rot_err, double shrink = 1.0) {
   const Mat3& R = t.pose.linear();
-  const Vec3 dp_local = R.transpose() * (t.pose.translation() - tip.translation());
+  const Mat3& P = t.position_axes ? *t.position_axes : R;
+  const Vec3 dp_local = P.transpose() * (t.pose.translation() - tip.translation());
   Vec3 p_beyond, p_step;
   for (int k = 0; k < 3; ++k) {
     p_beyond[k] = beyond(dp_local[k], t.position_tolerance[k]);
     p_step[k] = beyond(dp_local[k], shrink * t.position_tolerance[k]);
   }
-  e.head<3>() = R * p_step;
+  e.head<3>() = P * p_step;
   pos_err = p_beyond.norm();
   if (t.position_only) {
     e.tail<3>().setZero();

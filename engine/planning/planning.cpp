@@ -71,6 +71,7 @@ std::vector<IkTarget> poseTargets(const RobotModel& model, const MotionPlanReque
     t.offset = makePose(pc.target_point_offset, Quat::Identity());
     Pose region = pc.region_poses.empty() ? Pose::Identity() : pc.region_poses.front();
     t.pose = frame(pc.frame_id) * region;
+    t.position_axes = t.pose.linear();  // the region box's axes, whatever the orientation goal
     t.position_tolerance = Vec3::Constant(1e-4);
     if (!pc.region.empty()) {
       const Shape& r = pc.region.front();
@@ -127,7 +128,7 @@ std::shared_ptr<const PlanningProblem> PlanningProblem::create(RobotModelPtr mod
   p->model_ = model;
   p->request_ = request;
   p->group_ = &model->group(request.group_name);
-  p->world_ = CollisionWorld::create(model, scene, options);
+  p->world_ = CollisionWorld::create(model, withStartAttachments(scene, request), options);
   KinematicState state(model);
   applyStartState(scene, request, state, name.empty() ? "request" : name);
   p->start_ = state.positions();
@@ -401,7 +402,9 @@ PlanResult planOnce(const PlanningProblem& problem, const PlannerConfig& config,
       result.collision_checks = ctx.collisionChecks();
       return result;
     }
-    const ob::PlannerStatus st = ss.solve(timeout);
+    // A condition checked when the planner asks (OMPL's solve(double) polls from a second
+    // thread and can lose up to a millisecond per run).
+    const ob::PlannerStatus st = ss.solve(ob::timedPlannerTerminationCondition(timeout));
     result.plan_time = ss.getLastPlanComputationTime();
     if (st == ob::PlannerStatus::APPROXIMATE_SOLUTION) {
       result.status = PlanStatus::Approximate;
@@ -413,7 +416,18 @@ PlanResult planOnce(const PlanningProblem& problem, const PlannerConfig& config,
     } else {
       og::PathGeometric& path = ss.getSolutionPath();
       og::PathGeometric raw(path);
-      if (options.simplify) {
+      if (options.simplify && options.seeded_simplify) {
+        const ompl::time::point t0 = ompl::time::now();
+        Rng rng(deriveSeed(seed, 0x73696d70ULL));
+        const std::vector<VecX> shorter = shortcutPath(problem, ctx.states(path), segment_fraction, rng);
+        path.clear();
+        ob::ScopedState<> s(ctx.spaceInformation());
+        for (const VecX& q : shorter) {
+          toState(q, s.get());
+          path.append(s.get());
+        }
+        result.simplify_time = ompl::time::seconds(ompl::time::now() - t0);
+      } else if (options.simplify) {
         const ompl::time::point t0 = ompl::time::now();
         ss.getPathSimplifier()->simplify(path, options.simplify_timeout);
         result.simplify_time = ompl::time::seconds(ompl::time::now() - t0);
@@ -469,39 +483,129 @@ PlanResult plan(const PlanningProblem& problem, const PlannerConfig& config, con
   return total;
 }
 
+namespace {
+
+// Validity of group states and of the straight motions between them (interpolated at a
+// fraction of the space's extent, continuous joints the short way round).
+class PathChecker {
+ public:
+  PathChecker(const PlanningProblem& problem, double fraction)
+      : problem_(problem), space_(*problem.model(), problem.group()), ctx_(problem.world()),
+        state_(problem.model()), step_(std::max(fraction * space_.getMaximumExtent(), 1e-6)),
+        sa_(space_.allocState()), sb_(space_.allocState()), sm_(space_.allocState()),
+        q_(static_cast<Eigen::Index>(problem.group().active_joints.size())) {
+    state_.setPositions(problem.startState());
+  }
+  ~PathChecker() {
+    space_.freeState(sa_);
+    space_.freeState(sb_);
+    space_.freeState(sm_);
+  }
+  PathChecker(const PathChecker&) = delete;
+  PathChecker& operator=(const PathChecker&) = delete;
+
+  bool valid(const VecX& q) {
+    state_.setGroupPositions(problem_.group(), q.data());
+    return withinBounds(*problem_.model(), problem_.group(), state_.positions(), 1e-6) && ctx_.isValid(state_);
+  }
+  double distance(const VecX& a, const VecX& b) {
+    toState(a, sa_);
+    toState(b, sb_);
+    return space_.distance(sa_, sb_);
+  }
+  VecX interpolate(const VecX& a, const VecX& b, double t) {
+    toState(a, sa_);
+    toState(b, sb_);
+    space_.interpolate(sa_, sb_, t, sm_);
+    return fromState(sm_, static_cast<std::size_t>(q_.size()));
+  }
+  /// The motion from a to b, a excluded (its validity is the caller's).
+  bool motionValid(const VecX& a, const VecX& b) {
+    toState(a, sa_);
+    toState(b, sb_);
+    const int n = static_cast<int>(std::ceil(space_.distance(sa_, sb_) / step_));
+    if (n == 0) return valid(b);
+    for (int i = 1; i <= n; ++i) {
+      space_.interpolate(sa_, sb_, static_cast<double>(i) / n, sm_);
+      const double* x = sm_->as<ob::RealVectorStateSpace::StateType>()->values;
+      for (Eigen::Index k = 0; k < q_.size(); ++k) q_[k] = x[k];
+      if (!valid(q_)) return false;
+    }
+    return true;
+  }
+
+ private:
+  const PlanningProblem& problem_;
+  GroupStateSpace space_;
+  CollisionContext ctx_;
+  KinematicState state_;
+  double step_;
+  ob::State *sa_, *sb_, *sm_;
+  VecX q_;
+};
+
+double pathLength(PathChecker& checker, const std::vector<VecX>& path) {
+  double l = 0.0;
+  for (std::size_t k = 1; k < path.size(); ++k) l += checker.distance(path[k - 1], path[k]);
+  return l;
+}
+
+// Drops every state that a straight motion can skip: from each kept state, jump to the
+// farthest later state reachable directly. Deterministic.
+std::vector<VecX> reduceVertices(PathChecker& checker, const std::vector<VecX>& path) {
+  if (path.size() <= 2) return path;
+  std::vector<VecX> out{path.front()};
+  std::size_t i = 0;
+  while (i + 1 < path.size()) {
+    std::size_t j = path.size() - 1;
+    while (j > i + 1 && !checker.motionValid(path[i], path[j])) --j;
+    out.push_back(path[j]);
+    i = j;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<VecX> shortcutPath(const PlanningProblem& problem, const std::vector<VecX>& path, double fraction,
+                               Rng& rng, int rounds) {
+  if (path.size() <= 2) return path;
+  PathChecker checker(problem, fraction);
+  std::vector<VecX> p = reduceVertices(checker, path);
+  for (int r = 0; r < rounds && p.size() >= 2; ++r) {
+    // Two points along the path (segment index + fraction); connect them if that is valid
+    // and shorter than the path between them.
+    const std::size_t segs = p.size() - 1;
+    std::size_t s1 = static_cast<std::size_t>(rng.below(segs)), s2 = static_cast<std::size_t>(rng.below(segs));
+    double t1 = rng.uniform01(), t2 = rng.uniform01();
+    if (s1 > s2 || (s1 == s2 && t1 > t2)) {
+      std::swap(s1, s2);
+      std::swap(t1, t2);
+    }
+    if (s1 == s2) continue;  // within one straight segment: nothing to gain
+    const VecX a = checker.interpolate(p[s1], p[s1 + 1], t1);
+    const VecX b = checker.interpolate(p[s2], p[s2 + 1], t2);
+    double along = checker.distance(a, p[s1 + 1]) + checker.distance(p[s2], b);
+    for (std::size_t k = s1 + 1; k < s2; ++k) along += checker.distance(p[k], p[k + 1]);
+    if (checker.distance(a, b) >= along - 1e-9) continue;
+    if (!checker.valid(a) || !checker.motionValid(a, b)) continue;
+    std::vector<VecX> q(p.begin(), p.begin() + static_cast<std::ptrdiff_t>(s1) + 1);
+    q.push_back(a);
+    q.push_back(b);
+    q.insert(q.end(), p.begin() + static_cast<std::ptrdiff_t>(s2) + 1, p.end());
+    p = std::move(q);
+  }
+  p = reduceVertices(checker, p);
+  return pathLength(checker, p) <= pathLength(checker, path) ? p : path;
+}
+
 bool pathValid(const PlanningProblem& problem, const std::vector<VecX>& path, double fraction) {
   if (path.empty()) return false;
-  GroupStateSpace space(*problem.model(), problem.group());
-  const double step = std::max(fraction * space.getMaximumExtent(), 1e-6);
-  CollisionContext ctx(problem.world());
-  KinematicState state(problem.model());
-  state.setPositions(problem.startState());
-  const GroupModel& g = problem.group();
-  const RobotModel& model = *problem.model();
-  auto valid = [&](const VecX& q) {
-    state.setGroupPositions(g, q.data());
-    return withinBounds(model, g, state.positions(), 1e-6) && ctx.isValid(state);
-  };
-  if (!valid(path.front())) return false;
-  auto* sa = space.allocState();
-  auto* sb = space.allocState();
-  auto* sm = space.allocState();
-  bool ok = true;
-  for (std::size_t k = 1; k < path.size() && ok; ++k) {
-    toState(path[k - 1], sa);
-    toState(path[k], sb);
-    const double d = space.distance(sa, sb);
-    const int n = static_cast<int>(std::ceil(d / step));
-    for (int i = 1; i <= n && ok; ++i) {
-      space.interpolate(sa, sb, static_cast<double>(i) / n, sm);
-      ok = valid(fromState(sm, g.active_joints.size()));
-    }
-    if (n == 0) ok = valid(path[k]);
-  }
-  space.freeState(sa);
-  space.freeState(sb);
-  space.freeState(sm);
-  return ok;
+  PathChecker checker(problem, fraction);
+  if (!checker.valid(path.front())) return false;
+  for (std::size_t k = 1; k < path.size(); ++k)
+    if (!checker.motionValid(path[k - 1], path[k])) return false;
+  return true;
 }
 
 // ---- Trajectory files -----------------------------------------------------------------------

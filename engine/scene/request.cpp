@@ -6,6 +6,8 @@
 #include <mbm/paths.h>
 #include <mbm/request.h>
 
+#include <algorithm>
+
 namespace mbm {
 
 namespace {
@@ -276,6 +278,27 @@ std::string motionPlanRequestToYaml(const MotionPlanRequest& request) {
 
 void saveMotionPlanRequest(const MotionPlanRequest& request, const std::filesystem::path& file) {
   writeFileAtomic(file, motionPlanRequestToYaml(request));
+}
+
+PlanningScene withStartAttachments(const PlanningScene& scene, const MotionPlanRequest& request) {
+  if (request.start_state.attached.empty()) return scene;
+  PlanningScene out = scene;
+  for (const AttachedObject& a : request.start_state.attached) {
+    AttachedObject att = a;
+    auto it = std::find_if(out.objects.begin(), out.objects.end(),
+                           [&](const CollisionObject& o) { return o.id == a.object.id; });
+    if (it != out.objects.end()) {
+      // As MoveIt does: an attached object without shapes takes the world object's.
+      if (att.object.shapes.empty()) att.object = *it;
+      out.objects.erase(it);
+    }
+    auto& list = out.robot_state.attached;
+    list.erase(std::remove_if(list.begin(), list.end(),
+                              [&](const AttachedObject& o) { return o.object.id == a.object.id; }),
+               list.end());
+    list.push_back(std::move(att));
+  }
+  return out;
 }
 
 }  // namespace mbm

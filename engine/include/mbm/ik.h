@@ -11,6 +11,7 @@
 #include <mbm/kinematics.h>
 #include <mbm/rng.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,8 +22,11 @@ struct IkTarget {
   int link = -1;
   Pose offset = Pose::Identity();  // tip frame in the link frame (e.g. an end-effector offset)
   Pose pose = Pose::Identity();    // desired tip frame in the world
-  /// Per-axis position tolerance (m), in the target frame: |error_i| <= tol_i.
+  /// Per-axis position tolerance (m): |error_i| <= tol_i along the axes of `position_axes`.
   Vec3 position_tolerance = Vec3::Constant(1e-4);
+  /// Axes of the position tolerance box in the world (a MoveIt box region's orientation, or
+  /// the world axes for the original generator's queries); unset: the target frame's axes.
+  std::optional<Mat3> position_axes;
   /// Orientation tolerance (rad) on each axis of the rotation error (as rotation-vector
   /// components in the target frame); a negative value frees that axis.
   Vec3 orientation_tolerance = Vec3::Constant(1e-3);

@@ -7,6 +7,7 @@
 
 #include <mbm/collision.h>
 #include <mbm/request.h>
+#include <mbm/rng.h>
 #include <mbm/scene.h>
 
 #include <cstdint>
@@ -129,6 +130,10 @@ struct PlanningOptions {
   double validation_fraction = 0.0005;
   bool simplify = true;
   double simplify_timeout = 1.0;  // seconds, at most
+  /// Simplify with mbm's shortcutting drawn from the run's seed (shortcutPath) instead of
+  /// OMPL's simplifier, whose random choices come from OMPL's process-wide seed generator:
+  /// the path then depends on the seed only, whatever else runs (dataset generation).
+  bool seeded_simplify = false;
   /// Interpolate the final path to at least this many states (0: leave as is).
   unsigned interpolate_states = 0;
   std::uint64_t seed = 1;
@@ -169,6 +174,12 @@ PlanResult plan(const PlanningProblem& problem, const PlannerConfig& config,
 /// Checks a path (group values) of a problem: every segment, interpolated at
 /// `fraction` of the space's extent, must be collision-free and within bounds.
 bool pathValid(const PlanningProblem& problem, const std::vector<VecX>& path, double fraction);
+
+/// Shortens a valid path (group values): drops states a straight motion can skip, then
+/// `rounds` random shortcuts between points along the path drawn from `rng`, each kept when
+/// valid at `fraction` of the space's extent and shorter. Deterministic for an rng state.
+std::vector<VecX> shortcutPath(const PlanningProblem& problem, const std::vector<VecX>& path, double fraction,
+                               Rng& rng, int rounds = 100);
 
 /// A joint-space path as moveit_msgs/RobotTrajectory YAML (the original's pathNNNN.yaml):
 /// joint_trajectory with joint_names and points (positions, time_from_start in seconds).

@@ -80,6 +80,10 @@ MotionPlanRequest loadMotionPlanRequest(const std::filesystem::path& file,
                                         const ResourceResolver& resolver);
 MotionPlanRequest parseMotionPlanRequest(const std::string& text, const std::string& name,
                                          const ResourceResolver& resolver);
+/// The scene as a request sees it: objects attached in the request's start state are moved
+/// from the world (if there) onto their links, as MoveIt does. Returns a copy.
+PlanningScene withStartAttachments(const PlanningScene& scene, const MotionPlanRequest& request);
+
 std::string motionPlanRequestToYaml(const MotionPlanRequest& request);
 void saveMotionPlanRequest(const MotionPlanRequest& request, const std::filesystem::path& file);
 

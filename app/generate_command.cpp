@@ -1,0 +1,143 @@
+// mbm generate: a dataset folder from a problem config (the original's configs/problems/*.yaml).
+#include "commands.h"
+#include "progress.h"
+
+#include <mbm/benchmark.h>
+#include <mbm/error.h>
+#include <mbm/generator.h>
+#include <mbm/log.h>
+
+#include <nlohmann/json.hpp>
+
+#include <atomic>
+#include <optional>
+#include <cstdio>
+#include <memory>
+
+namespace mbm::app {
+
+namespace {
+
+
+struct GenerateCli {
+  std::string config, out, robot, planner = "RRTConnect";
+  int samples = 0;
+  std::uint64_t seed = 1;
+  unsigned jobs = 0;
+  bool no_verify = false;
+  double timeout = 10.0;
+  int max_tries = 500;
+  bool json = false;
+};
+
+std::string failuresText(const std::map<std::string, std::size_t>& m) {
+  if (m.empty()) return "none";
+  std::string s;
+  for (const auto& [k, v] : m) s += (s.empty() ? "" : ", ") + k + " " + std::to_string(v);
+  return s;
+}
+
+}  // namespace
+
+CommandRun addGenerateCommand(CLI::App& app, const GlobalOptions& global) {
+  auto o = std::make_shared<GenerateCli>();
+  CLI::App* cmd = app.add_subcommand(
+      "generate",
+      "Generate a dataset from a problem config (robot, scene, variation, queries).\n"
+      "  mbm generate CONFIG.yaml --out DIR [--samples N] [--seed K] [-j J] [--no-verify]\n"
+      "Writes DIR/sceneNNNN.yaml, requestNNNN.yaml, pathNNNN.yaml (verified) and DIR/config.yaml, the\n"
+      "manifest `mbm benchmark DIR` reads. Problem i depends on the seed and i only: the same seed gives\n"
+      "the same files whatever -j. Run again to continue an interrupted dataset (finished problems are kept).");
+  cmd->add_option("config", o->config, "Problem config YAML (the original's configs/problems/*.yaml)")->required();
+  cmd->add_option("--out", o->out, "Dataset folder")->required();
+  cmd->add_option("--samples", o->samples, "Number of problems (default: the config's samples)");
+  cmd->add_option("--seed", o->seed, "Seed")->capture_default_str();
+  cmd->add_option("-j,--jobs", o->jobs, "Worker threads (default: one per core)");
+  cmd->add_option("--robot", o->robot,
+                  "Robot description YAML, URDF or built-in robot name, instead of the config's robot_description "
+                  "(e.g. a flattened URDF where the original names a .xacro)");
+  cmd->add_flag("--no-verify", o->no_verify, "Do not check that a planner solves each problem");
+  cmd->add_option("--planner", o->planner, "Verification planner (a type or a config of the config's ompl_config)")
+      ->capture_default_str();
+  cmd->add_option("--timeout", o->timeout, "Seconds per verification")->capture_default_str();
+  cmd->add_option("--max-tries", o->max_tries, "Attempts per problem before giving up on it")->capture_default_str();
+  cmd->add_flag("--json", o->json, "Print the per-stage counts as JSON on stdout");
+  return [o, &global]() {
+    const ResourceResolver resolver = makeResolver(global);
+    const ProblemConfig config = loadProblemConfig(o->config, resolver, o->robot);
+    GeneratorOptions gopts;
+    gopts.verify = !o->no_verify;
+    gopts.planner = o->planner;
+    gopts.planner_timeout = o->timeout;
+    gopts.max_tries = o->max_tries;
+    const auto generator = ProblemGenerator::create(config, resolver, gopts);
+    GenerateOptions opts;
+    opts.samples = o->samples;
+    if (o->samples < 0) throw InputError("--samples", "", "expected a positive number of problems");
+    opts.seed = o->seed;
+    opts.threads = o->jobs;
+    opts.out_dir = o->out;
+    opts.robot = config.robot_file.empty() ? config.robot_description : config.robot_file.string();
+    opts.version = versionString();
+    ProgressLine line("problems");
+    opts.on_progress = [&](const GenerateProgress& p) {
+      line.update(p.done, p.total, p.elapsed, p.failed ? std::to_string(p.failed) + " given up" : "");
+    };
+    std::optional<InterruptGuard> guard(std::in_place);
+    opts.stop = guard->flag();
+    const GenerationSummary s = generateDataset(*generator, opts, resolver);
+    guard.reset();
+    const GenerationStats& st = s.stats;
+    if (o->json) {
+      nlohmann::json j;
+      j["problems"] = st.problems;
+      j["skipped"] = s.progress.skipped;
+      j["failed"] = s.failed;
+      j["attempts"] = st.attempts;
+      j["scene_failures"] = st.scene_failures;
+      j["start_collisions"] = st.start_collisions;
+      j["start_ik_failures"] = st.start_ik_failures;
+      j["goal_ik_failures"] = st.goal_ik_failures;
+      j["planner_failures"] = st.planner_failures;
+      j["ik_solves"] = st.ik_solves;
+      j["ik_successes"] = st.ik_successes;
+      j["ik_only_colliding"] = st.ik_only_colliding;
+      j["ik_seconds"] = st.ik_seconds;
+      j["sample_seconds"] = st.sample_seconds;
+      j["plan_seconds"] = st.plan_seconds;
+      j["seconds"] = s.seconds;
+      j["out"] = o->out;
+      std::printf("%s\n", j.dump(2).c_str());
+    } else {
+      std::printf("%zu problems made in %s (%zu already there), %zu given up\n", st.problems,
+                  formatDuration(s.seconds).c_str(), s.progress.skipped, s.failed.size());
+      std::printf("  attempts (scene samples): %zu\n", st.attempts);
+      if (st.scene_failures) std::printf("  scenes without a collision-free configuration: %zu\n", st.scene_failures);
+      if (st.start_collisions) std::printf("  default start state in collision: %zu\n", st.start_collisions);
+      std::printf("  start IK failures: %s\n  goal IK failures: %s\n", failuresText(st.start_ik_failures).c_str(),
+                  failuresText(st.goal_ik_failures).c_str());
+      if (gopts.verify) std::printf("  planner failures (%s, %gs): %zu\n", o->planner.c_str(), o->timeout, st.planner_failures);
+      const double rate = st.ik_solves ? 100.0 * static_cast<double>(st.ik_successes) / static_cast<double>(st.ik_solves) : 0.0;
+      std::printf("  IK: %zu solves, %.0f%% solved, %.1f ms per solve; %zu failures found only colliding solutions\n",
+                  st.ik_solves, rate, st.ik_solves ? 1000.0 * st.ik_seconds / static_cast<double>(st.ik_solves) : 0.0,
+                  st.ik_only_colliding);
+      std::printf("  time (all workers): scenes %.1fs, IK %.1fs, verification %.1fs\n", st.sample_seconds, st.ik_seconds,
+                  st.plan_seconds);
+      std::printf("  dataset: %s\n", o->out.c_str());
+    }
+    if (s.interrupted) {
+      std::fprintf(stderr, "mbm: interrupted; run the same command again to continue\n");
+      return 130;
+    }
+    if (!s.failed.empty()) {
+      std::string list;
+      for (int i : s.failed) list += (list.empty() ? "" : ", ") + std::to_string(i);
+      std::fprintf(stderr, "mbm: gave up on problem(s) %s after %d attempts each (see the failure counts)\n",
+                   list.c_str(), o->max_tries);
+      return 1;
+    }
+    return 0;
+  };
+}
+
+}  // namespace mbm::app

@@ -1,0 +1,466 @@
+#include <mbm/error.h>
+#include <mbm/generator.h>
+#include <mbm/log.h>
+#include <mbm/paths.h>
+#include <mbm/problem_check.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <mutex>
+#include <set>
+#include <thread>
+
+namespace mbm {
+
+void GenerationStats::add(const GenerationStats& o) {
+  problems += o.problems;
+  attempts += o.attempts;
+  scene_failures += o.scene_failures;
+  start_collisions += o.start_collisions;
+  for (const auto& [k, v] : o.start_ik_failures) start_ik_failures[k] += v;
+  for (const auto& [k, v] : o.goal_ik_failures) goal_ik_failures[k] += v;
+  planner_failures += o.planner_failures;
+  ik_solves += o.ik_solves;
+  ik_successes += o.ik_successes;
+  ik_only_colliding += o.ik_only_colliding;
+  ik_seconds += o.ik_seconds;
+  sample_seconds += o.sample_seconds;
+  plan_seconds += o.plan_seconds;
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// Every ordered choice of k distinct queries (by name), in name order: the original's
+// permutations of its (sorted) query map, first k of each.
+void orderedChoices(const std::vector<ObjectQuery>& all, std::size_t k, Query& prefix, std::vector<bool>& used,
+                    std::vector<Query>& out) {
+  if (prefix.size() == k) {
+    out.push_back(prefix);
+    return;
+  }
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (used[i]) continue;
+    used[i] = true;
+    prefix.push_back(all[i]);
+    orderedChoices(all, k, prefix, used, out);
+    prefix.pop_back();
+    used[i] = false;
+  }
+}
+
+// Queries for k end-effectors from object queries: with `dependent` the same object query for
+// every end-effector, otherwise distinct ones. Duplicate names keep the last (as the original's map).
+std::vector<Query> makeQueries(const std::vector<ObjectQuery>& object_queries, std::size_t k, bool dependent) {
+  std::map<std::string, ObjectQuery> by_name;
+  for (const ObjectQuery& q : object_queries) by_name[q.name()] = q;
+  std::vector<ObjectQuery> unique;
+  for (const auto& [n, q] : by_name) unique.push_back(q);
+  std::vector<Query> out;
+  if (dependent) {
+    for (const ObjectQuery& q : unique) out.push_back(Query(k, q));
+  } else {
+    Query prefix;
+    std::vector<bool> used(unique.size(), false);
+    orderedChoices(unique, k, prefix, used, out);
+  }
+  return out;
+}
+
+RobotStateMsg stateMessage(const RobotModel& model, const VecX& positions) {
+  RobotStateMsg m;
+  for (int v = 0; v < model.variableCount(); ++v) {
+    m.joint_names.push_back(model.variableName(v));
+    m.joint_positions.push_back(positions[v]);
+  }
+  if (model.virtualJoint().type != "fixed" && !model.virtualJoint().child_link.empty()) {
+    m.multi_dof_names.push_back(model.virtualJoint().name);
+    m.multi_dof_transforms.push_back(Pose::Identity());
+  }
+  return m;
+}
+
+// The SRDF's disabled pairs as an allowed collision matrix over the links with geometry (what
+// MoveIt writes into a scene, so that the original's tools read the same pairs back).
+AllowedCollisionMatrix srdfMatrix(const RobotModel& model) {
+  std::vector<std::pair<std::string, int>> links;
+  for (std::size_t i = 0; i < model.links().size(); ++i)
+    if (!model.links()[i].collision.empty()) links.emplace_back(model.links()[i].name, static_cast<int>(i));
+  std::sort(links.begin(), links.end());
+  AllowedCollisionMatrix acm;
+  for (const auto& l : links) acm.names.push_back(l.first);
+  acm.entries.assign(links.size(), std::vector<bool>(links.size(), false));
+  for (std::size_t i = 0; i < links.size(); ++i)
+    for (std::size_t j = 0; j < links.size(); ++j)
+      if (i != j) acm.entries[i][j] = model.collisionDisabled(links[i].second, links[j].second);
+  return acm;
+}
+
+std::string numbered(const char* stem, int index, const char* ext) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%s%04d%s", stem, index, ext);
+  return buf;
+}
+
+}  // namespace
+
+std::shared_ptr<const ProblemGenerator> ProblemGenerator::create(const ProblemConfig& config,
+                                                                 const ResourceResolver& resolver,
+                                                                 const GeneratorOptions& options) {
+  auto g = std::make_shared<ProblemGenerator>();
+  g->config_ = config;
+  g->options_ = options;
+  const std::string cfg = config.file.string();
+  if (options.max_tries <= 0) throw InputError("--max-tries", "", "expected a positive number of attempts");
+  if (options.planner_timeout <= 0) throw InputError("--timeout", "", "expected a positive number of seconds");
+  g->model_ = loadRobot(config.robot_file.empty() ? config.robot_description : config.robot_file.string(), resolver,
+                        false);
+  const RobotModel& model = *g->model_;
+  g->group_ = model.findGroup(config.planning_group);
+  if (!g->group_) {
+    std::string known;
+    for (const GroupModel& gm : model.groups()) known += (known.empty() ? "" : ", ") + gm.name;
+    throw InputError(cfg, "planning_group",
+                     "unknown group '" + config.planning_group + "' of robot " + model.name() + " (it has: " + known + ")");
+  }
+  if (config.ee_offset_list) {
+    for (std::size_t i = 0; i < config.ee_offsets.size(); ++i) {
+      const int l = model.linkIndex(config.ee_offsets[i].tip);
+      if (l < 0)
+        throw InputError(cfg, "ee_offset[" + std::to_string(i) + "].ee_tip",
+                         "unknown link '" + config.ee_offsets[i].tip + "' of robot " + model.name());
+      g->tips_.push_back(l);
+    }
+  } else {
+    if (g->group_->tips.size() != 1) {
+      std::string tips;
+      for (int t : g->group_->tips) tips += (tips.empty() ? "" : ", ") + model.link(t).name;
+      throw InputError(cfg, "ee_offset",
+                       "group '" + g->group_->name + "' has " + std::to_string(g->group_->tips.size()) + " tips (" + tips +
+                           "): give ee_offset as a list with an ee_tip for each");
+    }
+    g->tips_ = g->group_->tips;
+  }
+  for (int t : g->tips_) {
+    if (std::find(g->group_->links.begin(), g->group_->links.end(), t) == g->group_->links.end()) {
+      // A tip outside the group is fine if the group moves it (a fixed child of the chain tip).
+      int l = t;
+      bool moved = false;
+      while (l >= 0 && !moved) {
+        moved = std::find(g->group_->links.begin(), g->group_->links.end(), l) != g->group_->links.end();
+        l = model.link(l).parent_link;
+      }
+      if (!moved)
+        throw InputError(cfg, "ee_offset", "tip link '" + model.link(t).name + "' is not moved by group '" +
+                                               g->group_->name + "'");
+    }
+    std::string touch = model.link(t).name;
+    g->touch_links_.push_back(touch);
+  }
+
+  g->sampler_ = std::make_unique<SceneSampler>(SceneSampler::load(config, resolver, g->model_));
+  const QuerySet qs = loadQueries(config.queries_file);
+  const PlanningScene nominal = g->sampler_->nominal();
+  for (const auto* list : {&qs.start, &qs.goal})
+    for (const ObjectQuery& q : *list)
+      if (!nominal.findObject(q.object)) {
+        std::string known;
+        for (const CollisionObject& o : nominal.objects) known += (known.empty() ? "" : ", ") + o.id;
+        throw InputError(config.queries_file.string(), q.field,
+                         "unknown object '" + q.object + "' (the scene " + config.scene + " has: " + known + ")");
+      }
+  const std::size_t k = g->tips_.size();
+  const bool dependent = config.ee_dependency || k == 1;
+  g->goal_queries_ = makeQueries(qs.goal, k, dependent);
+  if (g->goal_queries_.empty())
+    throw InputError(config.queries_file.string(), "goal_queries",
+                     "too few distinct goal queries for " + std::to_string(k) + " end-effectors");
+  if (!qs.start.empty()) {
+    g->start_queries_ = makeQueries(qs.start, k, dependent);
+    if (g->start_queries_.empty())
+      throw InputError(config.queries_file.string(), "start_queries",
+                       "too few distinct start queries for " + std::to_string(k) + " end-effectors");
+    for (std::size_t s = 0; s < g->start_queries_.size(); ++s)
+      for (std::size_t q = 0; q < g->goal_queries_.size(); ++q)
+        if (queryName(g->start_queries_[s]) != queryName(g->goal_queries_[q])) g->pairs_.emplace_back(s, q);
+    if (g->pairs_.empty())
+      throw InputError(config.queries_file.string(), "start_queries",
+                       "no start query differs from a goal query: no problem can be made");
+  }
+  for (const Query& q : g->start_queries_)
+    for (std::size_t i = 0; i < q.size(); ++i)
+      if (q[i].attached && config.scene_is_urdf)
+        throw InputError(config.queries_file.string(), q[i].field, "objects of a URDF scene cannot be attached");
+
+  const PlannerRegistry registry = PlannerRegistry::fromYaml(config.ompl_file);
+  g->planner_ = registry.resolve(options.planner);
+  KinematicState state(g->model_);
+  state.setToDefault();
+  g->default_state_ = state.positions();
+  return g;
+}
+
+std::vector<IkTarget> ProblemGenerator::targets(const Query& query, const PlanningScene& scene) const {
+  std::vector<IkTarget> out;
+  for (std::size_t i = 0; i < query.size(); ++i) {
+    const ObjectQuery& q = query[i];
+    const CollisionObject* o = scene.findObject(q.object);
+    MBM_ASSERT(o != nullptr);
+    IkTarget t;
+    t.link = tips_[i];
+    t.pose = objectPose(*o) * q.offset * config_.ee_offsets[std::min(i, config_.ee_offsets.size() - 1)].offset.inverse();
+    t.position_tolerance = q.position_tolerance / 2;  // a box of these side lengths
+    t.position_axes = Mat3::Identity();               // axis-aligned, as the original's region
+    t.orientation_tolerance = q.orientation_tolerance;
+    out.push_back(t);
+  }
+  return out;
+}
+
+GeneratedProblem ProblemGenerator::generate(int index, std::uint64_t seed) const {
+  GeneratedProblem out;
+  out.index = index;
+  GenerationStats& st = out.stats;
+  const RobotModel& model = *model_;
+  const std::uint64_t problem_seed = deriveSeed(seed, static_cast<std::uint64_t>(index));
+  const AllowedCollisionMatrix acm = srdfMatrix(model);
+  IkOptions ik;
+  ik.timeout = 1e9;  // attempts only: a time budget would make results depend on the machine
+  ik.max_attempts = options_.ik_attempts;
+  for (int attempt = 0; attempt < options_.max_tries; ++attempt) {
+    Rng rng(deriveSeed(problem_seed, static_cast<std::uint64_t>(attempt)));
+    ++st.attempts;
+    auto t0 = Clock::now();
+    bool scene_ok = true;
+    PlanningScene scene = sampler_->sample(rng, scene_ok);
+    if (!scene_ok) {
+      ++st.scene_failures;
+      st.sample_seconds += since(t0);
+      continue;
+    }
+    scene.robot_model_name = model.name();
+    scene.robot_state = stateMessage(model, default_state_);
+    scene.acm = acm;
+    CollisionWorldPtr world = CollisionWorld::create(model_, scene);
+    st.sample_seconds += since(t0);
+
+    const Query* start_query = nullptr;
+    const Query* goal_query = nullptr;
+    if (!pairs_.empty()) {
+      const auto& [s, g] = pairs_[static_cast<std::size_t>(rng.below(pairs_.size()))];
+      start_query = &start_queries_[s];
+      goal_query = &goal_queries_[g];
+    } else {
+      goal_query = &goal_queries_[static_cast<std::size_t>(rng.below(goal_queries_.size()))];
+    }
+
+    KinematicState state(model_);
+    state.setPositions(default_state_);
+    CollisionContext ctx(world);
+    auto solve = [&](const Query& q, CollisionContext& c, std::map<std::string, std::size_t>& failures) {
+      const IkResult r = solveIk(model, *group_, state, targets(q, scene), &c, rng, ik);
+      ++st.ik_solves;
+      st.ik_seconds += r.seconds;
+      if (r.solved()) {
+        ++st.ik_successes;
+        return true;
+      }
+      if (r.status == IkStatus::OnlyColliding) ++st.ik_only_colliding;
+      ++failures[queryName(q)];
+      return false;
+    };
+    if (start_query) {
+      if (!solve(*start_query, ctx, st.start_ik_failures)) continue;
+    } else if (!ctx.isValid(state)) {
+      ++st.start_collisions;
+      continue;
+    }
+    MotionPlanRequest request;
+    request.group_name = group_->name;
+    request.planner_id = planner_.name;
+    request.allowed_planning_time = 60;
+    request.num_planning_attempts = 2;
+    request.start_state = stateMessage(model, state.positions());
+
+    // Objects grasped at the start ride on their end-effector from there on.
+    CollisionWorldPtr goal_world = world;
+    if (start_query) {
+      forwardKinematics(model, state);
+      for (std::size_t i = 0; i < start_query->size(); ++i) {
+        const ObjectQuery& q = (*start_query)[i];
+        if (!q.attached) continue;
+        const CollisionObject* o = scene.findObject(q.object);
+        MBM_ASSERT(o != nullptr);
+        AttachedObject a;
+        a.link_name = model.link(tips_[i]).name;
+        a.touch_links = {touch_links_[i]};
+        a.object.id = o->id;
+        a.object.frame_id = a.link_name;
+        a.object.shapes = o->shapes;
+        const Pose to_link = state.linkPose(tips_[i]).inverse() * o->pose;
+        for (const Pose& p : o->shape_poses) a.object.shape_poses.push_back(to_link * p);
+        request.start_state.attached.push_back(std::move(a));
+      }
+      if (!request.start_state.attached.empty())
+        goal_world = CollisionWorld::create(model_, withStartAttachments(scene, request));
+    }
+    CollisionContext goal_ctx(goal_world);
+    if (!solve(*goal_query, goal_ctx, st.goal_ik_failures)) continue;
+    Constraints goal;
+    const VecX q_goal = state.groupPositions(*group_);
+    const auto names = groupJointNames(model, *group_);
+    for (std::size_t j = 0; j < names.size(); ++j) {
+      JointConstraint c;
+      c.joint_name = names[j];
+      c.position = q_goal[static_cast<Eigen::Index>(j)];
+      goal.joint_constraints.push_back(c);
+    }
+    request.goal_constraints.push_back(goal);
+
+    if (options_.verify) {
+      t0 = Clock::now();
+      const PlanningProblemPtr problem = PlanningProblem::create(model_, scene, request);
+      PlanningOptions po;
+      po.timeout = options_.planner_timeout;
+      po.seed = rng.next();
+      po.seeded_simplify = true;
+      const PlanResult r = plan(*problem, planner_, po);
+      st.plan_seconds += since(t0);
+      if (!r.solved()) {
+        ++st.planner_failures;
+        continue;
+      }
+      out.path = r.path;
+    }
+    out.ok = true;
+    out.scene = std::move(scene);
+    out.request = std::move(request);
+    st.problems = 1;
+    return out;
+  }
+  return out;
+}
+
+void saveGeneratedProblem(const GeneratedProblem& p, const ProblemGenerator& generator, const std::filesystem::path& dir) {
+  MBM_ASSERT(p.ok);
+  savePlanningScene(p.scene, dir / numbered("scene", p.index, ".yaml"));
+  if (!p.path.empty())
+    saveTrajectory(groupJointNames(*generator.model(), generator.group()), p.path, dir / numbered("path", p.index, ".yaml"));
+  saveMotionPlanRequest(p.request, dir / numbered("request", p.index, ".yaml"));  // last: marks it done
+}
+
+namespace {
+
+GenerationRecord makeRecord(const ProblemGenerator& g, const GenerateOptions& o, int samples) {
+  GenerationRecord r;
+  r.present = true;
+  r.version = o.version;
+  r.source_config = std::filesystem::absolute(g.config().file).lexically_normal().string();
+  r.robot = o.robot;
+  r.robot_name = g.model()->name();
+  r.seed = o.seed;
+  r.samples = samples;
+  r.verify = g.options().verify;
+  r.planner = g.options().verify ? g.options().planner : "";
+  r.planner_timeout = g.options().verify ? g.options().planner_timeout : 0.0;
+  r.max_tries = g.options().max_tries;
+  return r;
+}
+
+// The manifest's text without what may change between sessions of one dataset (the number of
+// problems asked for, mbm's version): equal keys mean the folder's problems can be kept.
+std::string settingsKey(ProblemConfig c, GenerationRecord r) {
+  c.samples = 0;
+  r.samples = 0;
+  r.version.clear();
+  return problemConfigToYaml(c, r);
+}
+
+}  // namespace
+
+GenerationSummary generateDataset(const ProblemGenerator& generator, const GenerateOptions& options,
+                                  const ResourceResolver& resolver) {
+  const auto t_start = Clock::now();
+  GenerationSummary summary;
+  const int samples = options.samples > 0 ? options.samples : generator.config().samples;
+  if (samples <= 0) throw InputError("--samples", "", "expected a positive number of problems");
+  const std::filesystem::path& dir = options.out_dir;
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw InputError(dir.string(), "", "cannot create the output folder: " + ec.message());
+
+  ProblemConfig manifest_config = generator.config();
+  manifest_config.samples = samples;
+  const GenerationRecord record = makeRecord(generator, options, samples);
+  const std::filesystem::path manifest = dir / "config.yaml";
+  if (std::filesystem::exists(manifest)) {
+    const ProblemConfig old = loadProblemConfig(manifest, resolver);
+    if (!old.generation.present || settingsKey(old, old.generation) != settingsKey(manifest_config, record))
+      throw InputError(manifest.string(), "",
+                       "the folder holds a dataset generated with other settings (config, robot, seed or "
+                       "verification); choose another --out or remove the folder");
+  }
+  writeFileAtomic(manifest, problemConfigToYaml(manifest_config, record));
+  summary.manifest = manifest;
+
+  std::vector<int> todo;
+  for (int i = 1; i <= samples; ++i) {
+    const bool done = std::filesystem::exists(dir / numbered("request", i, ".yaml")) &&
+                      std::filesystem::exists(dir / numbered("scene", i, ".yaml")) &&
+                      (!generator.options().verify || std::filesystem::exists(dir / numbered("path", i, ".yaml")));
+    if (done) ++summary.progress.skipped;
+    else todo.push_back(i);
+  }
+  summary.progress.total = todo.size();
+  std::mutex mutex;
+  std::size_t next = 0;
+  auto report = [&] {
+    summary.progress.elapsed = since(t_start);
+    if (options.on_progress) options.on_progress(summary.progress);
+  };
+  report();
+  unsigned threads = options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency());
+  threads = std::min<unsigned>(threads, static_cast<unsigned>(std::max<std::size_t>(1, todo.size())));
+  std::exception_ptr error;
+  auto worker = [&] {
+    for (;;) {
+      int index;
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (next >= todo.size() || error || (options.stop && *options.stop)) return;
+        index = todo[next++];
+      }
+      try {
+        GeneratedProblem p = generator.generate(index, options.seed);
+        if (p.ok) saveGeneratedProblem(p, generator, dir);
+        std::lock_guard<std::mutex> lock(mutex);
+        summary.stats.add(p.stats);
+        ++summary.progress.done;
+        if (!p.ok) {
+          ++summary.progress.failed;
+          summary.failed.push_back(index);
+        }
+        report();
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!error) error = std::current_exception();
+        return;
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+  std::sort(summary.failed.begin(), summary.failed.end());
+  summary.interrupted = options.stop && *options.stop && summary.progress.done < summary.progress.total;
+  summary.seconds = since(t_start);
+  return summary;
+}
+
+}  // namespace mbm

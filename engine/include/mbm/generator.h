@@ -1,0 +1,171 @@
+// Dataset generation: sampled scenes, robot-agnostic queries grounded to a robot through
+// collision-aware IK, optional verification by a planner, and the dataset folder.
+//
+//   ProblemConfig config = loadProblemConfig("box_panda.yaml", resolver);
+//   auto gen = ProblemGenerator::create(config, resolver, {});
+//   GeneratedProblem p = gen->generate(3, seed);     // problem 3: depends on (seed, 3) only
+//   GenerationSummary s = generateDataset(*gen, options);   // the whole folder, in parallel
+#pragma once
+
+#include <mbm/ik.h>
+#include <mbm/planning.h>
+#include <mbm/problem_config.h>
+#include <mbm/scene_sampler.h>
+
+#include <atomic>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace mbm {
+
+/// One object query of a queries YAML: a pose relative to an object (offset) with tolerances.
+struct ObjectQuery {
+  std::string object;
+  std::string tag;
+  Pose offset = Pose::Identity();
+  /// Full side lengths (m) of the box, axis-aligned in the world, the tip may end in (the
+  /// original's IK region), centred on the offset pose.
+  Vec3 position_tolerance = Vec3::Constant(0.01);
+  /// Per-axis orientation tolerance (rad).
+  Vec3 orientation_tolerance = Vec3::Constant(0.01);
+  bool attached = false;  // the object is grasped: it moves with the end-effector afterwards
+  std::string field;      // where it was read, e.g. "goal_queries[0].objects[2]" (messages)
+  std::string name() const { return object + "_" + tag; }
+};
+
+/// The start and goal object queries of a queries YAML (start may be empty: the robot's
+/// default state is the start). One entry per object of each `objects` list.
+struct QuerySet {
+  std::vector<ObjectQuery> start;
+  std::vector<ObjectQuery> goal;
+};
+/// Throws InputError for missing fields, wrong types, negative tolerances.
+QuerySet loadQueries(const std::filesystem::path& file);
+
+/// A query for every end-effector at once: element i is end-effector i's object query.
+using Query = std::vector<ObjectQuery>;
+std::string queryName(const Query& q);
+
+/// Counts per stage, summed over attempts.
+struct GenerationStats {
+  std::size_t problems = 0;          // problems made
+  std::size_t attempts = 0;          // scene samples drawn (one per attempt)
+  std::size_t scene_failures = 0;    // articulated scenes with no collision-free configuration
+  std::size_t start_collisions = 0;  // the default start state collides in the sampled scene
+  std::map<std::string, std::size_t> start_ik_failures;  // by query name
+  std::map<std::string, std::size_t> goal_ik_failures;   // by query name
+  std::size_t planner_failures = 0;  // verification found no valid path in time
+  std::size_t ik_solves = 0, ik_successes = 0;
+  std::size_t ik_only_colliding = 0;  // failures where every solution within tolerance collided
+  double ik_seconds = 0.0;      // time in IK
+  double sample_seconds = 0.0;  // sampling scenes and building collision worlds
+  double plan_seconds = 0.0;    // verification
+  void add(const GenerationStats& o);
+};
+
+struct GeneratorOptions {
+  bool verify = true;
+  std::string planner = "RRTConnect";  // a spec for the config's PlannerRegistry
+  double planner_timeout = 10.0;       // seconds per verification
+  int max_tries = 500;                 // attempts per problem before giving up on it
+  int ik_attempts = 200;               // IK restarts per query (no time budget: determinism)
+};
+
+struct GeneratedProblem {
+  bool ok = false;
+  int index = 0;
+  PlanningScene scene;
+  MotionPlanRequest request;
+  std::vector<VecX> path;  // verified path, group values (empty without verification)
+  GenerationStats stats;
+};
+
+/// A config ready to generate from: robot, sampler, queries grounded to end-effectors.
+/// Immutable; generate() is thread-safe.
+class ProblemGenerator {
+ public:
+  /// Throws InputError for bad configs: unknown group or tip links, query objects the scene
+  /// lacks, too few queries for the end-effectors, unknown planner.
+  static std::shared_ptr<const ProblemGenerator> create(const ProblemConfig& config,
+                                                        const ResourceResolver& resolver,
+                                                        const GeneratorOptions& options);
+  /// Problem `index`: up to max_tries attempts, attempt t drawing from deriveSeed(seed,
+  /// index, t). The same (seed, index) gives the same problem whatever else runs (as long as
+  /// verification finishes within its timeout).
+  GeneratedProblem generate(int index, std::uint64_t seed) const;
+
+  const ProblemConfig& config() const { return config_; }
+  const GeneratorOptions& options() const { return options_; }
+  const RobotModelPtr& model() const { return model_; }
+  const GroupModel& group() const { return *group_; }
+  const std::vector<int>& tips() const { return tips_; }
+  const SceneSampler& sampler() const { return *sampler_; }
+  /// Start and goal queries, one ObjectQuery per end-effector each.
+  const std::vector<Query>& startQueries() const { return start_queries_; }
+  const std::vector<Query>& goalQueries() const { return goal_queries_; }
+  /// The IK targets of a query in a scene (tip i at object pose * offset * ee_offset^-1).
+  std::vector<IkTarget> targets(const Query& query, const PlanningScene& scene) const;
+  /// The robot state every problem without start queries starts from.
+  const VecX& defaultState() const { return default_state_; }
+
+ private:
+  ProblemConfig config_;
+  GeneratorOptions options_;
+  RobotModelPtr model_;
+  const GroupModel* group_ = nullptr;
+  std::vector<int> tips_;
+  std::unique_ptr<SceneSampler> sampler_;
+  std::vector<Query> start_queries_, goal_queries_;
+  std::vector<std::pair<std::size_t, std::size_t>> pairs_;  // (start, goal) with different names
+  PlannerConfig planner_;
+  VecX default_state_;
+  std::vector<std::string> touch_links_;  // links an attached object may touch, per tip
+};
+
+struct GenerateProgress {
+  std::size_t done = 0;     // problems finished this session (made or given up)
+  std::size_t total = 0;    // problems to make this session
+  std::size_t skipped = 0;  // already in the folder (resume)
+  std::size_t failed = 0;   // given up after max_tries
+  double elapsed = 0.0;
+};
+
+struct GenerateOptions {
+  int samples = 0;  // problems 1..samples; 0: the config's samples
+  std::uint64_t seed = 1;
+  unsigned threads = 0;  // 0: one per core
+  std::filesystem::path out_dir;
+  std::string robot;    // as resolved, for the manifest
+  std::string version;  // mbm's version, for the manifest
+  std::function<void(const GenerateProgress&)> on_progress;
+  const std::atomic<bool>* stop = nullptr;  // stop early (Ctrl-C): finished problems are kept
+};
+
+struct GenerationSummary {
+  GenerateProgress progress;
+  GenerationStats stats;  // this session's problems
+  std::vector<int> failed;  // indices given up on
+  bool interrupted = false;
+  double seconds = 0.0;
+  std::filesystem::path manifest;
+};
+
+/// Generates problems 1..samples into out_dir: sceneNNNN.yaml, requestNNNN.yaml and (verified)
+/// pathNNNN.yaml per problem, each file written atomically, the request last; config.yaml
+/// (the manifest) first. Problems already in the folder are kept and skipped when the
+/// manifest there matches (same config, robot, seed and verification); a folder generated
+/// with other settings is an InputError.
+/// `resolver` reads an existing manifest.
+GenerationSummary generateDataset(const ProblemGenerator& generator, const GenerateOptions& options,
+                                  const ResourceResolver& resolver);
+
+/// Writes one problem's files (scene, path, then request) into `dir`, numbered `index`.
+void saveGeneratedProblem(const GeneratedProblem& problem, const ProblemGenerator& generator,
+                          const std::filesystem::path& dir);
+
+}  // namespace mbm
