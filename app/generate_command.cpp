@@ -20,13 +20,14 @@ namespace {
 
 
 struct GenerateCli {
-  std::string config, out, robot, planner = "RRTConnect";
+  std::string config, out, robot, planner;
   int samples = 0;
   std::uint64_t seed = 1;
   unsigned jobs = 0;
   bool no_verify = false;
   double timeout = 10.0;
   int max_tries = 500;
+  double ik_approximate = 0.05;
   bool json = false;
 };
 
@@ -57,10 +58,15 @@ CommandRun addGenerateCommand(CLI::App& app, const GlobalOptions& global) {
                   "Robot description YAML, URDF or built-in robot name, instead of the config's robot_description "
                   "(e.g. a flattened URDF where the original names a .xacro)");
   cmd->add_flag("--no-verify", o->no_verify, "Do not check that a planner solves each problem");
-  cmd->add_option("--planner", o->planner, "Verification planner (a type or a config of the config's ompl_config)")
-      ->capture_default_str();
+  cmd->add_option("--planner", o->planner,
+                  "Verification planner: an OMPL type or a config of the ompl_config (default: its "
+                  "RRTConnectkConfigDefault if there is one, else RRTConnect)");
   cmd->add_option("--timeout", o->timeout, "Seconds per verification")->capture_default_str();
   cmd->add_option("--max-tries", o->max_tries, "Attempts per problem before giving up on it")->capture_default_str();
+  cmd->add_option("--ik-approximate", o->ik_approximate,
+                  "Several end-effectors: accept IK states this close to the query tolerances (m + rad per tip) "
+                  "when none meets them all; 0: exact only")
+      ->capture_default_str();
   cmd->add_flag("--json", o->json, "Print the per-stage counts as JSON on stdout");
   return [o, &global]() {
     const ResourceResolver resolver = makeResolver(global);
@@ -70,7 +76,15 @@ CommandRun addGenerateCommand(CLI::App& app, const GlobalOptions& global) {
     gopts.planner = o->planner;
     gopts.planner_timeout = o->timeout;
     gopts.max_tries = o->max_tries;
-    const auto generator = ProblemGenerator::create(config, resolver, gopts);
+    gopts.multi_tip_approximate = o->ik_approximate;
+    std::shared_ptr<const ProblemGenerator> generator;
+    try {
+      generator = ProblemGenerator::create(config, resolver, gopts);
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      if (what.find("xacro") == std::string::npos || !o->robot.empty()) throw;
+      throw InputError(what + " (or give mbm generate --robot ROBOT.yaml naming flattened files)");
+    }
     GenerateOptions opts;
     opts.samples = o->samples;
     if (o->samples < 0) throw InputError("--samples", "", "expected a positive number of problems");
@@ -102,6 +116,7 @@ CommandRun addGenerateCommand(CLI::App& app, const GlobalOptions& global) {
       j["ik_solves"] = st.ik_solves;
       j["ik_successes"] = st.ik_successes;
       j["ik_only_colliding"] = st.ik_only_colliding;
+      j["ik_approximate"] = st.ik_approximate;
       j["ik_seconds"] = st.ik_seconds;
       j["sample_seconds"] = st.sample_seconds;
       j["plan_seconds"] = st.plan_seconds;
@@ -116,11 +131,12 @@ CommandRun addGenerateCommand(CLI::App& app, const GlobalOptions& global) {
       if (st.start_collisions) std::printf("  default start state in collision: %zu\n", st.start_collisions);
       std::printf("  start IK failures: %s\n  goal IK failures: %s\n", failuresText(st.start_ik_failures).c_str(),
                   failuresText(st.goal_ik_failures).c_str());
-      if (gopts.verify) std::printf("  planner failures (%s, %gs): %zu\n", o->planner.c_str(), o->timeout, st.planner_failures);
+      if (gopts.verify) std::printf("  planner failures (%s, %gs): %zu\n", generator->planner().name.c_str(), o->timeout, st.planner_failures);
       const double rate = st.ik_solves ? 100.0 * static_cast<double>(st.ik_successes) / static_cast<double>(st.ik_solves) : 0.0;
-      std::printf("  IK: %zu solves, %.0f%% solved, %.1f ms per solve; %zu failures found only colliding solutions\n",
-                  st.ik_solves, rate, st.ik_solves ? 1000.0 * st.ik_seconds / static_cast<double>(st.ik_solves) : 0.0,
-                  st.ik_only_colliding);
+      std::printf("  IK: %zu solves, %.0f%% solved (%zu approximately), %.1f ms per solve; %zu failures found only "
+                  "colliding solutions\n",
+                  st.ik_solves, rate, st.ik_approximate,
+                  st.ik_solves ? 1000.0 * st.ik_seconds / static_cast<double>(st.ik_solves) : 0.0, st.ik_only_colliding);
       std::printf("  time (all workers): scenes %.1fs, IK %.1fs, verification %.1fs\n", st.sample_seconds, st.ik_seconds,
                   st.plan_seconds);
       std::printf("  dataset: %s\n", o->out.c_str());

@@ -25,6 +25,7 @@ void GenerationStats::add(const GenerationStats& o) {
   ik_solves += o.ik_solves;
   ik_successes += o.ik_successes;
   ik_only_colliding += o.ik_only_colliding;
+  ik_approximate += o.ik_approximate;
   ik_seconds += o.ik_seconds;
   sample_seconds += o.sample_seconds;
   plan_seconds += o.plan_seconds;
@@ -116,6 +117,7 @@ std::shared_ptr<const ProblemGenerator> ProblemGenerator::create(const ProblemCo
   g->options_ = options;
   const std::string cfg = config.file.string();
   if (options.max_tries <= 0) throw InputError("--max-tries", "", "expected a positive number of attempts");
+  if (options.multi_tip_approximate < 0) throw InputError("--ik-approximate", "", "expected a distance >= 0");
   if (options.planner_timeout <= 0) throw InputError("--timeout", "", "expected a positive number of seconds");
   g->model_ = loadRobot(config.robot_file.empty() ? config.robot_description : config.robot_file.string(), resolver,
                         false);
@@ -197,7 +199,10 @@ std::shared_ptr<const ProblemGenerator> ProblemGenerator::create(const ProblemCo
         throw InputError(config.queries_file.string(), q[i].field, "objects of a URDF scene cannot be attached");
 
   const PlannerRegistry registry = PlannerRegistry::fromYaml(config.ompl_file);
-  g->planner_ = registry.resolve(options.planner);
+  std::string spec = options.planner;
+  if (spec.empty()) spec = registry.knows("RRTConnectkConfigDefault") ? "RRTConnectkConfigDefault" : "RRTConnect";
+  g->planner_ = registry.resolve(spec);
+  g->options_.planner = spec;
   KinematicState state(g->model_);
   state.setToDefault();
   g->default_state_ = state.positions();
@@ -231,6 +236,7 @@ GeneratedProblem ProblemGenerator::generate(int index, std::uint64_t seed) const
   IkOptions ik;
   ik.timeout = 1e9;  // attempts only: a time budget would make results depend on the machine
   ik.max_attempts = options_.ik_attempts;
+  if (tips_.size() > 1) ik.approximate_distance = options_.multi_tip_approximate;
   for (int attempt = 0; attempt < options_.max_tries; ++attempt) {
     Rng rng(deriveSeed(problem_seed, static_cast<std::uint64_t>(attempt)));
     ++st.attempts;
@@ -265,8 +271,9 @@ GeneratedProblem ProblemGenerator::generate(int index, std::uint64_t seed) const
       const IkResult r = solveIk(model, *group_, state, targets(q, scene), &c, rng, ik);
       ++st.ik_solves;
       st.ik_seconds += r.seconds;
-      if (r.solved()) {
+      if (r.usable()) {
         ++st.ik_successes;
+        if (r.status == IkStatus::Approximate) ++st.ik_approximate;
         return true;
       }
       if (r.status == IkStatus::OnlyColliding) ++st.ik_only_colliding;

@@ -29,7 +29,8 @@ Pose readConfigPose(const Yaml& node) {
   }
   if (ori.defined()) {
     const auto q = ori.asDoubles(4);
-    if (q[0] == 0 && q[1] == 0 && q[2] == 0 && q[3] == 0) ori.fail("expected a unit quaternion [x, y, z, w], got zeros");
+    if (q[0] == 0 && q[1] == 0 && q[2] == 0 && q[3] == 0)  // the original's box_shadowhand.yaml has one
+      warn(ori.file() + ": " + ori.field() + ": a zero quaternion; taken as the identity rotation");
     p.linear() = quatFromXYZW(q[0], q[1], q[2], q[3]).toRotationMatrix();
   }
   return p;

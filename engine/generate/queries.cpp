@@ -2,6 +2,8 @@
 #include <mbm/generator.h>
 #include <mbm/yaml.h>
 
+#include <algorithm>
+
 namespace mbm {
 
 namespace {
@@ -73,6 +75,9 @@ QuerySet loadQueries(const std::filesystem::path& file) {
 }
 
 std::string queryName(const Query& q) {
+  // Every end-effector on the same object query (a hand's fingertips): name it once.
+  if (!q.empty() && std::all_of(q.begin(), q.end(), [&](const ObjectQuery& o) { return o.name() == q.front().name(); }))
+    return q.front().name();
   std::string n;
   for (const ObjectQuery& o : q) n += (n.empty() ? "" : "+") + o.name();
   return n;

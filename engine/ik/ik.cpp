@@ -12,6 +12,7 @@ std::string to_string(IkStatus status) {
     case IkStatus::Solved: return "solved";
     case IkStatus::OnlyColliding: return "only colliding solutions";
     case IkStatus::NoSolution: return "no solution";
+    case IkStatus::Approximate: return "approximate solution";
   }
   return "unknown";
 }
@@ -88,6 +89,9 @@ IkResult solveIk(const RobotModel& model, const GroupModel& group, KinematicStat
   const VecX seed = state.groupPositions(group);
   result.position_error = result.orientation_error = std::numeric_limits<double>::infinity();
   bool found_colliding = false;
+  VecX best_approx, attempt_best_q(n);
+  double best_approx_error = std::numeric_limits<double>::infinity();
+  double best_approx_p = 0.0, best_approx_r = 0.0;
   auto elapsed = [&] { return std::chrono::duration<double>(clock::now() - t0).count(); };
 
   for (int attempt = 0; attempt < options.max_attempts; ++attempt) {
@@ -101,16 +105,23 @@ IkResult solveIk(const RobotModel& model, const GroupModel& group, KinematicStat
         q[i] = rng.uniform(j.lower, j.upper);
       }
     }
+    bool met = false;
+    double attempt_best = std::numeric_limits<double>::infinity();  // closest iterate (approximations)
     for (int it = 0; it < options.max_iterations; ++it) {
       ++result.iterations;
       state.setGroupPositions(group, q.data());
       forwardKinematics(model, state);
-      double worst_p = 0.0, worst_r = 0.0;
+      double worst_p = 0.0, worst_r = 0.0, worst_sum = 0.0;
       for (std::size_t k = 0; k < targets.size(); ++k) {
         double p, r;
         targetError(tipPose(state, targets[k]), targets[k], e.segment<6>(static_cast<Eigen::Index>(6 * k)), p, r, 0.5);
         worst_p = std::max(worst_p, p);
         worst_r = std::max(worst_r, r);
+        worst_sum = std::max(worst_sum, p + r);
+      }
+      if (options.approximate_distance > 0 && worst_sum < attempt_best) {
+        attempt_best = worst_sum;
+        attempt_best_q = q;
       }
       if (worst_p + worst_r < result.position_error + result.orientation_error) {
         result.position_error = worst_p;
@@ -126,6 +137,7 @@ IkResult solveIk(const RobotModel& model, const GroupModel& group, KinematicStat
           return result;
         }
         found_colliding = true;
+        met = true;
         break;  // a colliding solution: restart elsewhere
       }
       for (std::size_t k = 0; k < targets.size(); ++k) {
@@ -151,6 +163,39 @@ IkResult solveIk(const RobotModel& model, const GroupModel& group, KinematicStat
         }
       }
     }
+    // The attempt's end state, if it is the closest acceptable approximation so far.
+    if (!met && options.approximate_distance > 0 && attempt_best <= options.approximate_distance &&
+        attempt_best < best_approx_error) {
+      state.setGroupPositions(group, attempt_best_q.data());
+      forwardKinematics(model, state);
+      double worst = 0.0, wp = 0.0, wr = 0.0;
+      for (const IkTarget& t : targets) {
+        Eigen::Matrix<double, 6, 1> unused;
+        double p, r;
+        targetError(tipPose(state, t), t, unused, p, r);
+        worst = std::max(worst, p + r);
+        wp = std::max(wp, p);
+        wr = std::max(wr, r);
+      }
+      const bool check = options.check_collisions && collision;
+      if (worst <= options.approximate_distance && worst < best_approx_error &&
+          (!check || !collision->inCollision(state))) {
+        best_approx = attempt_best_q;
+        best_approx_error = worst;
+        best_approx_p = wp;
+        best_approx_r = wr;
+      }
+    }
+  }
+  if (best_approx.size() > 0) {
+    state.setGroupPositions(group, best_approx.data());
+    forwardKinematics(model, state);
+    result.status = IkStatus::Approximate;
+    result.q = best_approx;
+    result.position_error = best_approx_p;
+    result.orientation_error = best_approx_r;
+    result.seconds = elapsed();
+    return result;
   }
   // Leave the state as it came.
   state.setGroupPositions(group, seed.data());

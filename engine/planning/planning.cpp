@@ -550,15 +550,16 @@ double pathLength(PathChecker& checker, const std::vector<VecX>& path) {
   return l;
 }
 
-// Drops every state that a straight motion can skip: from each kept state, jump to the
-// farthest later state reachable directly. Deterministic.
+// Drops states that a straight motion can skip: from each kept state, go on to later states
+// while the direct motion to them is valid (one failing check per kept state, so linear in
+// the path's length). Deterministic.
 std::vector<VecX> reduceVertices(PathChecker& checker, const std::vector<VecX>& path) {
   if (path.size() <= 2) return path;
   std::vector<VecX> out{path.front()};
   std::size_t i = 0;
   while (i + 1 < path.size()) {
-    std::size_t j = path.size() - 1;
-    while (j > i + 1 && !checker.motionValid(path[i], path[j])) --j;
+    std::size_t j = i + 1;
+    while (j + 1 < path.size() && checker.motionValid(path[i], path[j + 1])) ++j;
     out.push_back(path[j]);
     i = j;
   }

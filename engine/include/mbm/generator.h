@@ -62,6 +62,7 @@ struct GenerationStats {
   std::size_t planner_failures = 0;  // verification found no valid path in time
   std::size_t ik_solves = 0, ik_successes = 0;
   std::size_t ik_only_colliding = 0;  // failures where every solution within tolerance collided
+  std::size_t ik_approximate = 0;     // multi-tip solutions accepted within multi_tip_approximate
   double ik_seconds = 0.0;      // time in IK
   double sample_seconds = 0.0;  // sampling scenes and building collision worlds
   double plan_seconds = 0.0;    // verification
@@ -70,10 +71,16 @@ struct GenerationStats {
 
 struct GeneratorOptions {
   bool verify = true;
-  std::string planner = "RRTConnect";  // a spec for the config's PlannerRegistry
+  /// A spec for the config's PlannerRegistry; empty: its RRTConnectkConfigDefault if it has
+  /// one (the original's choice), else RRTConnect with OMPL's defaults.
+  std::string planner;
   double planner_timeout = 10.0;       // seconds per verification
   int max_tries = 500;                 // attempts per problem before giving up on it
   int ik_attempts = 200;               // IK restarts per query (no time budget: determinism)
+  /// Queries with several end-effectors accept the closest IK state within this distance of
+  /// the tolerances (m + rad per tip, see IkOptions::approximate_distance) when none meets
+  /// them all, as the original does (0.05). 0: exact only. Single end-effectors: always exact.
+  double multi_tip_approximate = 0.05;
 };
 
 struct GeneratedProblem {
@@ -104,6 +111,8 @@ class ProblemGenerator {
   const RobotModelPtr& model() const { return model_; }
   const GroupModel& group() const { return *group_; }
   const std::vector<int>& tips() const { return tips_; }
+  /// The verification planner as resolved.
+  const PlannerConfig& planner() const { return planner_; }
   const SceneSampler& sampler() const { return *sampler_; }
   /// Start and goal queries, one ObjectQuery per end-effector each.
   const std::vector<Query>& startQueries() const { return start_queries_; }

@@ -40,12 +40,19 @@ struct IkOptions {
   double damping = 1e-2;       // lambda of the damped least squares step
   double max_step = 0.3;       // rad (or m) per joint and iteration
   bool check_collisions = true;  // reject colliding solutions (needs a context)
+  /// When no attempt meets every tolerance: accept the collision-free end state of an attempt
+  /// whose every tip lies within this distance beyond its tolerances (metres of position
+  /// error plus radians of orientation error), the best such one (status Approximate). 0: off.
+  /// The original MotionBenchMaker accepts such solutions (0.05) for several tips at once,
+  /// whose full poses often cannot all be met (a hand's five fingertips).
+  double approximate_distance = 0.0;
 };
 
 enum class IkStatus {
   Solved,        // within tolerance and, when checked, collision-free
   OnlyColliding, // solutions within tolerance were found, but every one collides
   NoSolution,    // no solution within tolerance in the budget
+  Approximate,   // none within tolerance; one within IkOptions::approximate_distance of it
 };
 std::string to_string(IkStatus status);
 
@@ -55,9 +62,11 @@ struct IkResult {
   int attempts = 0;
   int iterations = 0;
   double seconds = 0.0;
-  double position_error = 0.0;     // m, largest over tips, of the best attempt
-  double orientation_error = 0.0;  // rad, largest over tips, of the best attempt
+  double position_error = 0.0;     // m beyond tolerance, largest over tips, of the best attempt
+  double orientation_error = 0.0;  // rad beyond tolerance, largest over tips, of the best attempt
   bool solved() const { return status == IkStatus::Solved; }
+  /// Solved, or Approximate (q holds the state then too).
+  bool usable() const { return status == IkStatus::Solved || status == IkStatus::Approximate; }
 };
 
 /// Solves for the group's joints so that every target is met. `state` gives the first

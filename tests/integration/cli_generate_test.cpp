@@ -1,0 +1,153 @@
+// End-to-end: `mbm generate` on the original's problem configs, then `mbm check --dataset` and
+// `mbm benchmark DIR` (robot, planner config and output folder from the dataset's manifest);
+// every original Panda config makes at least 10 problems; bad input is one error line.
+#include "cli_runner.h"
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <sstream>
+
+namespace mbm {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using test::CliRun;
+using test::mbmRun;
+using test::quote;
+
+fs::path problems() { return test::sharedDir() / "packages/motion_bench_maker/configs/problems"; }
+fs::path realPanda() { return test::sharedDir() / "packages/motion_bench_maker/configs/robots/panda.yaml"; }
+
+class CliGenerate : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    tmp_ = fs::temp_directory_path() / ("mbm_cli_generate_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(tmp_);
+    fs::create_directories(tmp_);
+  }
+  void TearDown() override { fs::remove_all(tmp_); }
+  fs::path tmp_;
+};
+
+nlohmann::json parse(const CliRun& r) {
+  try {
+    return nlohmann::json::parse(r.out);
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "not JSON: " << e.what() << "\n" << r.out << "\n" << r.err;
+    return {};
+  }
+}
+
+// The "done when": 20 problems of box_panda with seed 1, all valid, all solved.
+TEST_F(CliGenerate, BoxPandaThenCheckThenBenchmark) {
+  MBM_REQUIRE_SHARED();
+  const fs::path g = tmp_ / "g";
+  CliRun r = mbmRun("generate " + quote(problems() / "box_panda.yaml") + " --out " + quote(g) + " --samples 20 --seed 1");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("20 problems made"));
+  for (int i = 1; i <= 20; ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "%04d.yaml", i);
+    EXPECT_TRUE(fs::exists(g / ("scene" + std::string(name)))) << name;
+    EXPECT_TRUE(fs::exists(g / ("request" + std::string(name)))) << name;
+    EXPECT_TRUE(fs::exists(g / ("path" + std::string(name)))) << name;
+  }
+  ASSERT_TRUE(fs::exists(g / "config.yaml"));
+
+  r = mbmRun("check --robot " + quote(realPanda()) + " --dataset " + quote(g) + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = parse(r);
+  EXPECT_EQ(j["problems"], 20);
+  EXPECT_EQ(j["start_valid"], 20);
+  EXPECT_EQ(j["goal_valid"], 20);
+  EXPECT_TRUE(j["invalid"].empty());
+
+  // No --robot, no --config, no --out: the manifest says which robot and planner configs.
+  r = mbmRun("benchmark " + quote(g) + " --planners RRTConnect --runs 1");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("20 runs done (20 solved)"));
+  EXPECT_TRUE(fs::exists(g / "benchmark-1/results.db"));
+  // The dataset's verification planner is the default; a second run goes to benchmark-2.
+  r = mbmRun("benchmark " + quote(g) + " --runs 1");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("x 1 planners"));
+  EXPECT_TRUE(fs::exists(g / "benchmark-2/summary.csv"));
+  std::ifstream csv(g / "benchmark-2/summary.csv");
+  std::stringstream text;
+  text << csv.rdbuf();
+  EXPECT_THAT(text.str(), HasSubstr("RRTConnectkConfigDefault"));
+}
+
+TEST_F(CliGenerate, SameSeedSameBytesWhateverTheJobs) {
+  MBM_REQUIRE_SHARED();
+  const std::string config = quote(problems() / "table_pick_panda.yaml");
+  ASSERT_EQ(mbmRun("generate " + config + " --out " + quote(tmp_ / "a") + " --samples 6 -j 1").status, 0);
+  const CliRun r = mbmRun("generate " + config + " --out " + quote(tmp_ / "b") + " --samples 6 -j 2");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const CliRun diff = test::shellRun("diff -r " + quote(tmp_ / "a") + " " + quote(tmp_ / "b"));
+  EXPECT_EQ(diff.status, 0) << diff.out;
+}
+
+class CliGeneratePanda : public CliGenerate, public ::testing::WithParamInterface<std::string> {};
+
+TEST_P(CliGeneratePanda, MakesTenValidProblems) {
+  MBM_REQUIRE_SHARED();
+  const fs::path out = tmp_ / GetParam();
+  CliRun r = mbmRun("generate " + quote(problems() / (GetParam() + ".yaml")) + " --out " + quote(out) +
+                    " --samples 10 -j 2 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = parse(r);
+  EXPECT_EQ(j["problems"], 10);
+  EXPECT_TRUE(j["failed"].empty());
+  r = mbmRun("check --robot " + quote(realPanda()) + " --dataset " + quote(out) + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json c = parse(r);
+  EXPECT_EQ(c["start_valid"], 10);
+  EXPECT_EQ(c["goal_valid"], 10);
+}
+
+INSTANTIATE_TEST_SUITE_P(Original, CliGeneratePanda,
+                         ::testing::Values("bookshelf_small_panda", "bookshelf_tall_panda", "bookshelf_thin_panda",
+                                           "box_panda", "cage_panda", "kitchen_panda", "table_bars_panda",
+                                           "table_pick_panda", "table_under_pick_panda"));
+
+TEST_F(CliGenerate, BadInput) {
+  MBM_REQUIRE_SHARED();
+  const std::string box = quote(problems() / "box_panda.yaml");
+  test::expectCliError(mbmRun("generate " + quote(tmp_ / "nope.yaml") + " --out " + quote(tmp_ / "o")),
+                       {"nope.yaml"});
+  test::expectCliError(mbmRun("generate " + box + " --out " + quote(tmp_ / "o") + " --samples -3"), {"--samples"});
+  test::expectCliError(mbmRun("generate " + box + " --out " + quote(tmp_ / "o") + " --planner NoSuchPlanner"),
+                       {"NoSuchPlanner"});
+  // The original's UR5 description names a .xacro: the error says what to do.
+  test::expectCliError(mbmRun("generate " + quote(problems() / "box_ur5.yaml") + " --out " + quote(tmp_ / "u")),
+                       {"xacro", "--robot"});
+  // A folder generated with another seed is not overwritten.
+  ASSERT_EQ(mbmRun("generate " + box + " --out " + quote(tmp_ / "s") + " --samples 1 --seed 1 --no-verify").status, 0);
+  test::expectCliError(mbmRun("generate " + box + " --out " + quote(tmp_ / "s") + " --samples 1 --seed 2 --no-verify"),
+                       {"config.yaml", "other settings"});
+  // A dataset without a manifest needs --robot.
+  fs::create_directories(tmp_ / "plain");
+  fs::copy(test::sharedDir() / "problems/box_panda/scene0001.yaml", tmp_ / "plain/scene0001.yaml");
+  fs::copy(test::sharedDir() / "problems/box_panda/request0001.yaml", tmp_ / "plain/request0001.yaml");
+  test::expectCliError(mbmRun("benchmark " + quote(tmp_ / "plain") + " --runs 1"), {"--robot", "config.yaml"});
+}
+
+TEST_F(CliGenerate, UrFiveWithAFlattenedDescription) {
+  MBM_REQUIRE_SHARED();
+  const CliRun r = mbmRun("generate " + quote(problems() / "box_ur5.yaml") + " --robot " +
+                          quote(test::sharedDir() / "robots/ur5.yaml") + " --out " + quote(tmp_ / "u") +
+                          " --samples 3 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(parse(r)["problems"], 3);
+  const CliRun c = mbmRun("check --robot " + quote(test::sharedDir() / "robots/ur5.yaml") + " --dataset " +
+                          quote(tmp_ / "u") + " --json");
+  ASSERT_EQ(c.status, 0) << c.err;
+  EXPECT_EQ(parse(c)["goal_valid"], 3);
+}
+
+}  // namespace
+}  // namespace mbm
