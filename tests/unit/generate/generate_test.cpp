@@ -539,5 +539,29 @@ TEST(Generator, AttachedObjectsRideOnTheEndEffector) {
   setWarningsEnabled(true);
 }
 
+TEST(Generator, BuiltinBoxConfigNeedsNothingOutsideTheProject) {
+  // No package path at all: package://mbm/... is the project's own data.
+  setWarningsEnabled(false);
+  const ResourceResolver r;
+  const ProblemConfig c = loadProblemConfig(test::sourceDir() / "configs/problems/box_panda.yaml", r);
+  const auto g = ProblemGenerator::create(c, r, {});
+  EXPECT_EQ(g->model()->name(), "panda");
+  EXPECT_EQ(g->planner().name, "RRTConnectkConfigDefault");
+  GenerateOptions o;
+  o.samples = 5;
+  o.out_dir = tempDir("builtin");
+  const GenerationSummary s = generateDataset(*g, o, r);
+  EXPECT_EQ(s.stats.problems, 5u);
+  for (int i = 1; i <= 5; ++i) {
+    const std::string n = "000" + std::to_string(i) + ".yaml";
+    const PlanningScene scene = loadPlanningScene(o.out_dir / ("scene" + n), r);
+    const MotionPlanRequest request = loadMotionPlanRequest(o.out_dir / ("request" + n), r);
+    const ProblemCheck check = checkProblem(g->model(), scene, request);
+    EXPECT_TRUE(check.start.valid && check.goal.valid) << n;
+  }
+  fs::remove_all(o.out_dir);
+  setWarningsEnabled(true);
+}
+
 }  // namespace
 }  // namespace mbm
