@@ -45,7 +45,8 @@ StateCheck checkState(CollisionContext& ctx, KinematicState& state) {
 ProblemCheck checkProblem(const RobotModelPtr& model, const PlanningScene& scene,
                           const MotionPlanRequest& request, const CollisionOptions& options) {
   ProblemCheck out;
-  CollisionContext ctx(CollisionWorld::create(model, scene, options));
+  // Objects the request's start state holds ride on their links (as MoveIt reads it).
+  CollisionContext ctx(CollisionWorld::create(model, withStartAttachments(scene, request), options));
   KinematicState state(model);
   applyStartState(scene, request, state);
   out.start = checkState(ctx, state);

@@ -136,6 +136,37 @@ TEST_F(CliGenerate, BadInput) {
   test::expectCliError(mbmRun("benchmark " + quote(tmp_ / "plain") + " --runs 1"), {"--robot", "config.yaml"});
 }
 
+int countFiles(const fs::path& dir, const std::string& stem) {
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(dir)) n += e.path().filename().string().rfind(stem, 0) == 0;
+  return n;
+}
+
+TEST_F(CliGenerate, InterruptedRunKeepsFinishedProblemsAndContinues) {
+  MBM_REQUIRE_SHARED();
+  const fs::path out = tmp_ / "i";
+  const std::string cmd = "generate " + quote(problems() / "box_panda.yaml") + " --out " + quote(out) + " -j 2";
+  // Ctrl-C after a second: exit 130, every problem begun is finished, none is half-written.
+  const CliRun r = test::shellRun("(MBM_PACKAGE_PATH=" + quote(test::sharedDir() / "packages") + " " +
+                                  quote(test::cliPath()) + " " + cmd + " --samples 400 & pid=$!; sleep 1.5; "
+                                  "kill -INT $pid; wait $pid; echo status=$?)");
+  EXPECT_THAT(r.out, HasSubstr("status=130")) << r.out << r.err;
+  EXPECT_THAT(r.err, HasSubstr("interrupted"));
+  const int done = countFiles(out, "request");
+  EXPECT_GT(done, 0);
+  EXPECT_LT(done, 400);
+  EXPECT_EQ(countFiles(out, "scene"), done);
+  EXPECT_EQ(countFiles(out, "path"), done);
+  for (const auto& e : fs::directory_iterator(out)) EXPECT_EQ(e.path().extension(), ".yaml") << e.path();  // no temporaries
+  // The same command with a few more samples keeps them and adds the rest.
+  const CliRun again = mbmRun(cmd + " --samples " + std::to_string(done + 3) + " --json");
+  ASSERT_EQ(again.status, 0) << again.err;
+  const nlohmann::json j = parse(again);
+  EXPECT_EQ(j["skipped"], done);
+  EXPECT_EQ(j["problems"], 3);
+  EXPECT_EQ(countFiles(out, "request"), done + 3);
+}
+
 TEST_F(CliGenerate, UrFiveWithAFlattenedDescription) {
   MBM_REQUIRE_SHARED();
   const CliRun r = mbmRun("generate " + quote(problems() / "box_ur5.yaml") + " --robot " +

@@ -333,7 +333,7 @@ TEST(ProblemConfig, BadConfigsAreClearErrors) {
 // goal queries. Returns the index of the query that matches, -1 if none.
 int checkGenerated(const ProblemGenerator& g, const GeneratedProblem& p) {
   const RobotModelPtr& model = g.model();
-  const ProblemCheck check = checkProblem(model, withStartAttachments(p.scene, p.request), p.request);
+  const ProblemCheck check = checkProblem(model, p.scene, p.request);
   EXPECT_TRUE(check.start.valid) << "problem " << p.index << " start collides";
   EXPECT_TRUE(check.goal.checked && check.goal.valid) << "problem " << p.index << " goal collides";
   KinematicState state(model);
