@@ -24,6 +24,7 @@ CommandRun addCheckCommand(CLI::App& app, const GlobalOptions& global);
 CommandRun addPlanCommand(CLI::App& app, const GlobalOptions& global);
 CommandRun addBenchmarkCommand(CLI::App& app, const GlobalOptions& global);
 CommandRun addGenerateCommand(CLI::App& app, const GlobalOptions& global);
+CommandRun addRobotCommand(CLI::App& app, const GlobalOptions& global);
 
 /// The resolver for package:// URIs: --packages folders first, then $MBM_PACKAGE_PATH.
 ResourceResolver makeResolver(const GlobalOptions& global);

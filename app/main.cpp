@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   add(mbm::app::addPlanCommand);
   add(mbm::app::addGenerateCommand);
   add(mbm::app::addBenchmarkCommand);
+  add(mbm::app::addRobotCommand);
 
   try {
     app.parse(argc, argv);

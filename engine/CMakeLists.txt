@@ -40,7 +40,7 @@ mbm_component(model DEPS mbm_core PRIVATE_DEPS urdfdom::urdfdom_model tinyxml2::
 
 mbm_component(scene DEPS mbm_model)
 
-mbm_component(fit DEPS mbm_core)
+mbm_component(fit DEPS mbm_model)
 
 # Bullet in double precision (Debian ships float and float64 builds side by side).
 mbm_component(collision DEPS mbm_scene PRIVATE_DEPS PkgConfig::BULLET)

@@ -224,7 +224,10 @@ void RobotModelBuilder::buildTree(const urdf::ModelInterface& urdf) {
             jm.lower = j->limits->lower;
             jm.upper = j->limits->upper;
           }
-          if (j->limits) jm.max_velocity = j->limits->velocity;
+          if (j->limits) {
+            jm.max_velocity = j->limits->velocity;
+            jm.max_effort = j->limits->effort;
+          }
           if (jm.type != JointModel::Type::Fixed && jm.lower > jm.upper)
             throw InputError(urdf_name_, field + ".limit", "lower limit above upper limit");
           if (jm.type != JointModel::Type::Fixed) {
@@ -308,6 +311,9 @@ void RobotModelBuilder::parseSrdf(const std::string& text, const std::string& na
   };
   std::map<std::string, RawGroup> raw;
   std::vector<std::string> order;
+  // MoveIt's passive joints (top level; some SRDFs, the Panda's, put them inside a group).
+  for (const auto* pj = robot->FirstChildElement("passive_joint"); pj; pj = pj->NextSiblingElement("passive_joint"))
+    m.joints_[static_cast<std::size_t>(needJoint(attr(pj, "name"), "passive_joint"))].passive = true;
   for (const auto* g = robot->FirstChildElement("group"); g; g = g->NextSiblingElement("group")) {
     const std::string gname = attr(g, "name");
     const std::string field = "group '" + gname + "'";

@@ -34,6 +34,7 @@ struct JointModel {
   double lower = 0.0;
   double upper = 0.0;
   double max_velocity = 0.0;      // rad/s or m/s; 0 when unknown
+  double max_effort = 0.0;        // N m or N, the URDF's <limit effort>; 0 when unknown
   double max_acceleration = 0.0;  // 0 when unknown
   /// Index of this joint's value in KinematicState::positions(), -1 for fixed joints.
   int variable = -1;

@@ -1,0 +1,108 @@
+// mbm robot fit-primitives: a mesh robot as a robot of primitive collision shapes.
+#include "commands.h"
+
+#include <mbm/error.h>
+#include <mbm/paths.h>
+#include <mbm/robot_fit.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <memory>
+
+namespace mbm::app {
+
+namespace {
+
+struct FitCli {
+  std::string robot, srdf, out, name;
+  double grow = 0.001;
+  int max_pieces = 4;
+  bool no_visuals = false;
+  bool json = false;
+};
+
+std::string shapesOf(const LinkFit& l) {
+  if (l.kept) return "kept (primitives)";
+  std::string s;
+  for (const Primitive& p : l.primitives) s += (s.empty() ? "" : "+") + primitiveName(p);
+  return s;
+}
+
+}  // namespace
+
+CommandRun addRobotCommand(CLI::App& app, const GlobalOptions& global) {
+  CLI::App* robot = app.add_subcommand("robot", "Robot model tools");
+  robot->require_subcommand(1);
+  auto o = std::make_shared<FitCli>();
+  CLI::App* fit = robot->add_subcommand(
+      "fit-primitives",
+      "Turn a mesh robot into a robot of primitive collision shapes.\n"
+      "  mbm robot fit-primitives ROBOT.urdf [--srdf ROBOT.srdf] --out DIR [--name NAME]\n"
+      "Each link's collision meshes are enclosed by up to --max-pieces capsules, cylinders, boxes or spheres of\n"
+      "small volume, grown by --grow; kinematics, groups and disabled pairs are kept. Writes DIR/NAME.urdf,\n"
+      "NAME.srdf, joint_limits.yaml, kinematics.yaml and NAME.yaml (a robot description for --robot), and\n"
+      "reports per link the shapes, the margin (how far they stand off the mesh at worst) and the volume\n"
+      "ratio to the mesh's convex hull.");
+  fit->add_option("robot", o->robot, "URDF, robot description YAML, or built-in robot name")->required();
+  fit->add_option("--srdf", o->srdf, "SRDF for a URDF (default: one of the same name beside it, if any)");
+  fit->add_option("--out", o->out, "Output folder")->required();
+  fit->add_option("--name", o->name, "File names and robot description name (default: the robot's name)");
+  fit->add_option("--grow", o->grow, "Growth of every primitive after fitting (m)")->capture_default_str();
+  fit->add_flag("--no-visuals", o->no_visuals, "Write no visual geometry (default: the primitives in the link colours)");
+  fit->add_option("--max-pieces", o->max_pieces, "Primitives per link at most (cut where that is clearly smaller)")
+      ->capture_default_str();
+  fit->add_flag("--json", o->json, "Print the per-link report as JSON");
+  return [o, &global]() {
+    if (o->grow < 0) throw InputError("--grow", "", "expected a distance >= 0");
+    const ResourceResolver resolver = makeResolver(global);
+    RobotModelPtr model;
+    if (!o->srdf.empty()) {
+      RobotDescription d;
+      d.urdf = resolver.resolve(o->robot);
+      d.srdf = resolver.resolve(o->srdf);
+      model = RobotModel::load(d, resolver, true);
+    } else {
+      model = loadRobot(o->robot, resolver, true);
+    }
+    RobotFitOptions options;
+    options.grow = o->grow;
+    options.primitive_visuals = !o->no_visuals;
+    if (o->max_pieces < 1) throw InputError("--max-pieces", "", "expected at least 1");
+    options.max_pieces = o->max_pieces;
+    const RobotFit fit = fitRobotPrimitives(*model, options);
+    const std::string name = o->name.empty() ? model->name() : o->name;
+    const auto yaml = writeFittedRobot(*model, fit, options, o->out, name,
+                                       "written by mbm robot fit-primitives from " + o->robot);
+    double volume = 0, hull = 0;
+    if (o->json) {
+      nlohmann::json j;
+      j["description"] = yaml.string();
+      for (const LinkFit& l : fit.links) {
+        if (l.primitives.empty() && !l.kept) continue;
+        j["links"].push_back({{"link", l.link}, {"shapes", shapesOf(l)}, {"vertices", l.vertices},
+                              {"margin", l.margin}, {"volume", l.volume}, {"hull_volume", l.hull_volume},
+                              {"volume_ratio", l.volumeRatio()}});
+      }
+      std::printf("%s\n", j.dump(2).c_str());
+      return 0;
+    }
+    std::printf("%-32s %-24s %9s %11s %12s\n", "link", "shapes", "vertices", "margin mm", "volume/hull");
+    for (const LinkFit& l : fit.links) {
+      if (l.primitives.empty() && !l.kept) continue;
+      if (l.kept) {
+        std::printf("%-32s %-24s\n", l.link.c_str(), shapesOf(l).c_str());
+        continue;
+      }
+      volume += l.volume;
+      hull += l.hull_volume;
+      std::printf("%-32s %-24s %9zu %11.1f %12.2f\n", l.link.c_str(), shapesOf(l).c_str(), l.vertices, 1000 * l.margin,
+                  l.volumeRatio());
+    }
+    if (hull > 0) std::printf("all fitted links: volume / hull volume %.2f\n", volume / hull);
+    std::printf("robot description: %s\n", yaml.c_str());
+    return 0;
+  };
+}
+
+}  // namespace mbm::app

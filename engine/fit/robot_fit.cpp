@@ -1,0 +1,528 @@
+#include <mbm/error.h>
+#include <mbm/paths.h>
+#include <mbm/robot_fit.h>
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace mbm {
+
+namespace {
+
+// ---- numbers ---------------------------------------------------------------------------------
+
+// Shortest text that reads back as exactly v.
+std::string exact(double v) {
+  if (v == 0.0) return "0";
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+// v rounded to a multiple of `step`, upwards (dimensions: rounding must not shrink a shape).
+double roundUp(double v, double step) { return std::ceil(v / step - 1e-9) * step; }
+double roundNear(double v, double step) {
+  const double r = std::round(v / step) * step;
+  return r == 0.0 ? 0.0 : r;  // no "-0"
+}
+
+// Primitive numbers: 1e-6 m (the grow margin of ~1 mm covers the rounding by far).
+constexpr double kStep = 1e-6;
+std::string num(double v) {
+  std::ostringstream s;
+  s.precision(12);
+  s << roundNear(v, kStep);
+  return s.str();
+}
+std::string dim(double v) {
+  std::ostringstream s;
+  s.precision(12);
+  s << roundUp(v, kStep);
+  return s.str();
+}
+
+std::string xyz(const Vec3& v, std::string (*f)(double)) { return f(v.x()) + " " + f(v.y()) + " " + f(v.z()); }
+
+std::string originExact(const Pose& p) {
+  const Vec3 rpy = rpyFromRotation(p.linear());
+  return "<origin xyz=\"" + xyz(p.translation(), exact) + "\" rpy=\"" + xyz(rpy, exact) + "\"/>";
+}
+std::string originRounded(const Pose& p) {
+  const Vec3 rpy = rpyFromRotation(p.linear());
+  return "<origin xyz=\"" + xyz(p.translation(), num) + "\" rpy=\"" + xyz(rpy, num) + "\"/>";
+}
+
+std::string escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '&') o += "&amp;";
+    else if (c == '<') o += "&lt;";
+    else if (c == '>') o += "&gt;";
+    else if (c == '"') o += "&quot;";
+    else o += c;
+  }
+  return o;
+}
+
+// ---- geometry ----------------------------------------------------------------------------------
+
+void grow(Primitive& p, double g) {
+  std::visit(
+      [g](auto& s) {
+        using T = std::decay_t<decltype(s)>;
+        if constexpr (std::is_same_v<T, Sphere>) s.radius += g;
+        else if constexpr (std::is_same_v<T, Capsule>) s.radius += g;
+        else if constexpr (std::is_same_v<T, Cylinder>) {
+          s.radius += g;
+          s.length += 2 * g;
+        } else {
+          s.size += Vec3::Constant(2 * g);
+        }
+      },
+      p);
+}
+
+// Points on the surface of a shape given in the link frame (meshes: their vertices; other
+// shapes: a dense sampling, so their hull is within ~0.5 mm of the shape for robot sizes).
+void shapePoints(const LinkGeometry& g, std::vector<Vec3>& out) {
+  const Shape& s = g.shape;
+  const auto add = [&](const Vec3& p) { out.push_back(g.origin * p); };
+  const int n = 48;
+  switch (s.type) {
+    case Shape::Type::Mesh:
+      for (const Vec3& v : s.mesh->vertices) add(v);
+      break;
+    case Shape::Type::Box: {
+      const Vec3 h(s.dimensions[0] / 2, s.dimensions[1] / 2, s.dimensions[2] / 2);
+      for (int i = 0; i < 8; ++i) add(Vec3(i & 1 ? h.x() : -h.x(), i & 2 ? h.y() : -h.y(), i & 4 ? h.z() : -h.z()));
+      break;
+    }
+    case Shape::Type::Sphere: {
+      const double r = s.dimensions[0];
+      for (int i = 0; i <= n; ++i)
+        for (int j = 0; j < 2 * n; ++j) {
+          const double th = M_PI * i / n, ph = M_PI * j / n;
+          add(r * Vec3(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)));
+        }
+      break;
+    }
+    case Shape::Type::Cylinder:
+    case Shape::Type::Cone: {
+      const double h = s.dimensions[0] / 2, r = s.dimensions[1];
+      for (int j = 0; j < 4 * n; ++j) {
+        const double ph = M_PI * j / (2 * n);
+        add(Vec3(r * std::cos(ph), r * std::sin(ph), -h));
+        if (s.type == Shape::Type::Cylinder) add(Vec3(r * std::cos(ph), r * std::sin(ph), h));
+      }
+      if (s.type == Shape::Type::Cone) add(Vec3(0, 0, h));
+      break;
+    }
+    case Shape::Type::Plane: break;
+  }
+}
+
+// Points on a primitive's surface (in the link frame), for the margin estimate.
+std::vector<Vec3> surfaceSamples(const Primitive& p) {
+  std::vector<Vec3> out;
+  const int n = 24;
+  std::visit(
+      [&](const auto& s) {
+        using T = std::decay_t<decltype(s)>;
+        if constexpr (std::is_same_v<T, Box>) {
+          for (int f = 0; f < 6; ++f)
+            for (int i = 0; i <= n; ++i)
+              for (int j = 0; j <= n; ++j) {
+                Vec3 q;
+                const int a = f / 2;
+                q[a] = (f % 2 ? 0.5 : -0.5) * s.size[a];
+                q[(a + 1) % 3] = (static_cast<double>(i) / n - 0.5) * s.size[(a + 1) % 3];
+                q[(a + 2) % 3] = (static_cast<double>(j) / n - 0.5) * s.size[(a + 2) % 3];
+                out.push_back(s.pose * q);
+              }
+        } else {
+          double r = 0, half = 0;
+          bool caps = false;
+          if constexpr (std::is_same_v<T, Sphere>) r = s.radius;
+          else if constexpr (std::is_same_v<T, Capsule>) {
+            r = s.radius;
+            half = s.length / 2;
+            caps = true;
+          } else {
+            r = s.radius;
+            half = s.length / 2;
+          }
+          for (int i = 0; i <= n; ++i)
+            for (int j = 0; j < 2 * n; ++j) {
+              const double ph = M_PI * j / n;
+              const Vec3 ring(r * std::cos(ph), r * std::sin(ph), 0);
+              if constexpr (std::is_same_v<T, Sphere>) {
+                const double th = M_PI * i / n;
+                out.push_back(s.pose * Vec3(r * std::sin(th) * std::cos(ph), r * std::sin(th) * std::sin(ph), r * std::cos(th)));
+              } else {
+                out.push_back(s.pose * (ring + Vec3(0, 0, -half + 2 * half * i / n)));  // the side
+                if (caps) {
+                  const double th = M_PI / 2 * i / n;  // hemispheres
+                  const Vec3 d(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th));
+                  out.push_back(s.pose * (Vec3(0, 0, half) + r * d));
+                  out.push_back(s.pose * (Vec3(0, 0, -half) - r * d));
+                } else {
+                  out.push_back(s.pose * Vec3(ring.x() * i / n, ring.y() * i / n, half));  // the discs
+                  out.push_back(s.pose * Vec3(ring.x() * i / n, ring.y() * i / n, -half));
+                }
+              }
+            }
+        }
+      },
+      p);
+  return out;
+}
+
+// Distance from p to a convex hull, from outside (0 inside): the largest signed distance to
+// its face planes (exact where the nearest feature is a face, a lower bound otherwise).
+double hullDistance(const ConvexHull& hull, const Vec3& p) {
+  double d = 0.0;
+  for (const auto& t : hull.triangles) {
+    const Vec3& a = hull.vertices[static_cast<std::size_t>(t[0])];
+    const Vec3 n = (hull.vertices[static_cast<std::size_t>(t[1])] - a).cross(hull.vertices[static_cast<std::size_t>(t[2])] - a);
+    const double len = n.norm();
+    if (len < 1e-15) continue;
+    d = std::max(d, n.dot(p - a) / len);
+  }
+  return d;
+}
+
+// The principal axes of a point set (unit, largest spread first).
+std::array<Vec3, 3> principalAxes(const std::vector<Vec3>& pts) {
+  Vec3 mean = Vec3::Zero();
+  for (const Vec3& p : pts) mean += p;
+  mean /= static_cast<double>(pts.size());
+  Mat3 c = Mat3::Zero();
+  for (const Vec3& p : pts) c += (p - mean) * (p - mean).transpose();
+  Eigen::SelfAdjointEigenSolver<Mat3> es(c);
+  return {es.eigenvectors().col(2), es.eigenvectors().col(1), es.eigenvectors().col(0)};
+}
+
+// Primitives enclosing the hull of `points`: one, or (greedily) the best cut into two pieces
+// whose primitives are clearly smaller, each piece cut again while pieces remain.
+std::vector<Primitive> fitPieces(const std::vector<Vec3>& points, int pieces, const FitOptions& options) {
+  FitOptions single = options;
+  single.allow_split = false;
+  PrimitiveFit one = fitBest(points, single);
+  if (pieces < 2) return one.primitives;
+  const ConvexHull hull = convexHull(points);
+  if (hull.triangles.empty()) return one.primitives;
+  const double best = options.split_gain * one.volume;
+  double best_rank = std::numeric_limits<double>::infinity();
+  std::vector<Vec3> best_a, best_b;
+  std::vector<Vec3> axes{Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()};  // links follow their frames
+  for (const Vec3& a : principalAxes(hull.vertices))
+    if (std::abs(a.cwiseAbs().maxCoeff() - 1.0) > 1e-6) axes.push_back(a);
+  for (const Vec3& axis : axes) {
+    double lo = 1e300, hi = -1e300;
+    for (const Vec3& v : hull.vertices) {
+      lo = std::min(lo, axis.dot(v));
+      hi = std::max(hi, axis.dot(v));
+    }
+    if (hi - lo < 1e-6) continue;
+    for (double f : options.split_fractions) {
+      const double at = lo + f * (hi - lo);
+      std::vector<Vec3> a = clipHull(hull, axis, at), b = clipHull(hull, -axis, -at);
+      if (a.size() < 4 || b.size() < 4) continue;
+      // Cuts are ranked by cheap fits along the cut axis; the best one is fitted fully below.
+      auto along = [&](const std::vector<Vec3>& side) {
+        return std::min(volume(fitBoxAlong(side, axis)), std::min(volume(fitCylinderAlong(side, axis)),
+                                                                   volume(fitCapsuleAlong(side, axis))));
+      };
+      const double v = along(a) + along(b);
+      if (v < best_rank) {
+        best_rank = v;
+        best_a = std::move(a);
+        best_b = std::move(b);
+      }
+    }
+  }
+  if (best_a.empty()) return one.primitives;
+  if (fitBest(best_a, single).volume + fitBest(best_b, single).volume >= best) return one.primitives;
+  // Pieces left for each side: the larger side (by the extent of its points) gets the extra one.
+  const int left = pieces - 2;
+  std::vector<Primitive> out = fitPieces(best_a, 1 + (left + 1) / 2, options);
+  const std::vector<Primitive> rest = fitPieces(best_b, 1 + left / 2, options);
+  out.insert(out.end(), rest.begin(), rest.end());
+  return out;
+}
+
+}  // namespace
+
+RobotFit fitRobotPrimitives(const RobotModel& model, const RobotFitOptions& options) {
+  RobotFit fit;
+  for (const LinkModel& link : model.links()) {
+    LinkFit lf;
+    lf.link = link.name;
+    if (link.collision.empty()) {
+      fit.links.push_back(std::move(lf));
+      continue;
+    }
+    const bool all_primitive = std::all_of(link.collision.begin(), link.collision.end(),
+                                           [](const LinkGeometry& g) { return g.shape.type != Shape::Type::Mesh; });
+    if (all_primitive) {
+      lf.kept = true;
+      lf.kept_geometry = link.collision;
+      fit.links.push_back(std::move(lf));
+      continue;
+    }
+    std::vector<Vec3> points;
+    for (const LinkGeometry& g : link.collision) shapePoints(g, points);
+    lf.vertices = points.size();
+    const ConvexHull hull = convexHull(points);
+    lf.hull_volume = volume(hull);
+    lf.primitives = fitPieces(points, std::max(1, options.max_pieces), options.fit);
+    for (Primitive& p : lf.primitives) grow(p, options.grow);
+    lf.volume = totalVolume(lf.primitives);
+    // Margin: over the union's surface (samples inside another primitive are not surface).
+    for (std::size_t i = 0; i < lf.primitives.size(); ++i)
+      for (const Vec3& s : surfaceSamples(lf.primitives[i])) {
+        bool covered = false;
+        for (std::size_t j = 0; j < lf.primitives.size() && !covered; ++j) {
+          if (j != i) covered = inside(s, lf.primitives[j], -1e-9);
+        }
+        if (!covered && !hull.triangles.empty()) lf.margin = std::max(lf.margin, hullDistance(hull, s));
+      }
+    fit.links.push_back(std::move(lf));
+  }
+  return fit;
+}
+
+namespace {
+
+std::string colourOf(const LinkModel& link) {
+  std::array<float, 4> c{0.7f, 0.7f, 0.7f, 1.0f};
+  if (!link.visual.empty()) c = link.visual.front().rgba;
+  std::ostringstream s;
+  s.precision(4);
+  s << c[0] << " " << c[1] << " " << c[2] << " " << c[3];
+  return s.str();
+}
+
+// The URDF elements of one fitted primitive (a capsule: cylinder + two end spheres).
+void writePrimitive(std::ostringstream& o, const Primitive& p, const char* tag, const std::string& material) {
+  auto element = [&](const Pose& pose, const std::string& geometry) {
+    o << "    <" << tag << ">\n      " << originRounded(pose) << "\n      <geometry>" << geometry << "</geometry>\n";
+    if (!material.empty()) o << "      " << material << "\n";
+    o << "    </" << tag << ">\n";
+  };
+  std::visit(
+      [&](const auto& s) {
+        using T = std::decay_t<decltype(s)>;
+        if constexpr (std::is_same_v<T, Sphere>) {
+          element(s.pose, "<sphere radius=\"" + dim(s.radius) + "\"/>");
+        } else if constexpr (std::is_same_v<T, Box>) {
+          element(s.pose, "<box size=\"" + xyz(s.size, dim) + "\"/>");
+        } else if constexpr (std::is_same_v<T, Cylinder>) {
+          element(s.pose, "<cylinder length=\"" + dim(s.length) + "\" radius=\"" + dim(s.radius) + "\"/>");
+        } else {
+          // The end spheres sit exactly on the written cylinder's cap centres.
+          const double length = roundUp(s.length, kStep), radius = roundUp(s.radius, kStep);
+          Pose rounded = s.pose;
+          rounded.translation() = Vec3(roundNear(s.pose.translation().x(), kStep), roundNear(s.pose.translation().y(), kStep),
+                                       roundNear(s.pose.translation().z(), kStep));
+          const Vec3 rpy = rpyFromRotation(s.pose.linear());
+          rounded.linear() = rotationFromRPY(roundNear(rpy.x(), kStep), roundNear(rpy.y(), kStep), roundNear(rpy.z(), kStep));
+          element(rounded, "<cylinder length=\"" + dim(length) + "\" radius=\"" + dim(radius) + "\"/>");
+          for (double sgn : {-1.0, 1.0}) {
+            Pose end = Pose::Identity();
+            end.translation() = rounded * Vec3(0, 0, sgn * length / 2);
+            o << "    <" << tag << ">\n      <origin xyz=\"" << xyz(end.translation(), exact)
+              << "\" rpy=\"0 0 0\"/>\n      <geometry><sphere radius=\"" << dim(radius) << "\"/></geometry>\n";
+            if (!material.empty()) o << "      " << material << "\n";
+            o << "    </" << tag << ">\n";
+          }
+        }
+      },
+      p);
+}
+
+void writeKept(std::ostringstream& o, const LinkGeometry& g, const char* tag, const std::string& material) {
+  const Shape& s = g.shape;
+  std::string geometry;
+  switch (s.type) {
+    case Shape::Type::Box:
+      geometry = "<box size=\"" + exact(s.dimensions[0]) + " " + exact(s.dimensions[1]) + " " + exact(s.dimensions[2]) + "\"/>";
+      break;
+    case Shape::Type::Sphere: geometry = "<sphere radius=\"" + exact(s.dimensions[0]) + "\"/>"; break;
+    case Shape::Type::Cylinder:
+      geometry = "<cylinder length=\"" + exact(s.dimensions[0]) + "\" radius=\"" + exact(s.dimensions[1]) + "\"/>";
+      break;
+    default: return;  // cones and planes have no URDF form
+  }
+  o << "    <" << tag << ">\n      " << originExact(g.origin) << "\n      <geometry>" << geometry << "</geometry>\n";
+  if (!material.empty()) o << "      " << material << "\n";
+  o << "    </" << tag << ">\n";
+}
+
+const char* jointType(JointModel::Type t) {
+  switch (t) {
+    case JointModel::Type::Revolute: return "revolute";
+    case JointModel::Type::Continuous: return "continuous";
+    case JointModel::Type::Prismatic: return "prismatic";
+    case JointModel::Type::Fixed: return "fixed";
+  }
+  return "fixed";
+}
+
+std::string commentBlock(const std::string& comment) {
+  if (comment.empty()) return "";
+  std::string c = comment;
+  for (std::size_t at = c.find("--"); at != std::string::npos; at = c.find("--")) c.replace(at, 2, "- -");
+  return "<!-- " + c + " -->\n";
+}
+
+}  // namespace
+
+std::string fittedUrdf(const RobotModel& model, const RobotFit& fit, const RobotFitOptions& options,
+                       const std::string& comment) {
+  MBM_ASSERT(fit.links.size() == model.links().size());
+  std::ostringstream o;
+  o << "<?xml version=\"1.0\"?>\n" << commentBlock(comment) << "<robot name=\"" << escape(model.name()) << "\">\n";
+  for (std::size_t i = 0; i < model.links().size(); ++i) {
+    const LinkModel& link = model.links()[i];
+    const LinkFit& lf = fit.links[i];
+    o << "  <link name=\"" << escape(link.name) << "\">\n";
+    const std::string material =
+        "<material name=\"" + escape(link.name) + "_colour\"><color rgba=\"" + colourOf(link) + "\"/></material>";
+    for (const char* tag : {"visual", "collision"}) {
+      const bool visual = tag[0] == 'v';
+      if (visual && !options.primitive_visuals) continue;
+      for (const LinkGeometry& g : lf.kept_geometry) writeKept(o, g, tag, visual ? material : "");
+      for (const Primitive& p : lf.primitives) writePrimitive(o, p, tag, visual ? material : "");
+    }
+    o << "  </link>\n";
+  }
+  for (const JointModel& j : model.joints()) {
+    o << "  <joint name=\"" << escape(j.name) << "\" type=\"" << jointType(j.type) << "\">\n";
+    o << "    <parent link=\"" << escape(model.link(j.parent_link).name) << "\"/>\n";
+    o << "    <child link=\"" << escape(model.link(j.child_link).name) << "\"/>\n";
+    o << "    " << originExact(j.origin) << "\n";
+    if (j.type != JointModel::Type::Fixed) {
+      o << "    <axis xyz=\"" << xyz(j.axis, exact) << "\"/>\n";
+      o << "    <limit";
+      if (j.type != JointModel::Type::Continuous) o << " lower=\"" << exact(j.lower) << "\" upper=\"" << exact(j.upper) << "\"";
+      o << " effort=\"" << exact(j.max_effort) << "\" velocity=\"" << exact(j.max_velocity) << "\"/>\n";
+      if (j.mimic_source >= 0)
+        o << "    <mimic joint=\"" << escape(model.joint(j.mimic_source).name) << "\" multiplier=\""
+          << exact(j.mimic_multiplier) << "\" offset=\"" << exact(j.mimic_offset) << "\"/>\n";
+    }
+    o << "  </joint>\n";
+  }
+  o << "</robot>\n";
+  return o.str();
+}
+
+std::string modelSrdf(const RobotModel& model, const std::string& comment) {
+  std::ostringstream o;
+  o << "<?xml version=\"1.0\"?>\n" << commentBlock(comment) << "<robot name=\"" << escape(model.name()) << "\">\n";
+  const VirtualJoint& vj = model.virtualJoint();
+  if (!vj.child_link.empty())
+    o << "  <virtual_joint name=\"" << escape(vj.name) << "\" type=\"" << escape(vj.type) << "\" parent_frame=\""
+      << escape(vj.parent_frame) << "\" child_link=\"" << escape(vj.child_link) << "\"/>\n";
+  for (const GroupModel& g : model.groups()) {
+    o << "  <group name=\"" << escape(g.name) << "\">\n";
+    if (!g.subgroups.empty()) {
+      std::set<int> covered;
+      for (const std::string& sub : g.subgroups) {
+        o << "    <group name=\"" << escape(sub) << "\"/>\n";
+        if (const GroupModel* s = model.findGroup(sub)) covered.insert(s->joints.begin(), s->joints.end());
+      }
+      for (int j : g.joints)
+        if (!covered.count(j)) o << "    <joint name=\"" << escape(model.joint(j).name) << "\"/>\n";
+    } else if (!g.chain_base.empty() && g.tips.size() == 1) {
+      o << "    <chain base_link=\"" << escape(g.chain_base) << "\" tip_link=\"" << escape(model.link(g.tips[0]).name)
+        << "\"/>\n";
+    } else {
+      for (int l : g.links) o << "    <link name=\"" << escape(model.link(l).name) << "\"/>\n";
+      for (int j : g.joints) o << "    <joint name=\"" << escape(model.joint(j).name) << "\"/>\n";
+    }
+    o << "  </group>\n";
+  }
+  for (const GroupState& s : model.groupStates()) {
+    o << "  <group_state name=\"" << escape(s.name) << "\" group=\"" << escape(s.group) << "\">\n";
+    for (const auto& [joint, value] : s.values)
+      o << "    <joint name=\"" << escape(joint) << "\" value=\"" << exact(value) << "\"/>\n";
+    o << "  </group_state>\n";
+  }
+  for (const EndEffector& e : model.endEffectors()) {
+    o << "  <end_effector name=\"" << escape(e.name) << "\" parent_link=\"" << escape(e.parent_link) << "\" group=\""
+      << escape(e.group) << "\"";
+    if (!e.parent_group.empty()) o << " parent_group=\"" << escape(e.parent_group) << "\"";
+    o << "/>\n";
+  }
+  for (const JointModel& j : model.joints())
+    if (j.passive) o << "  <passive_joint name=\"" << escape(j.name) << "\"/>\n";
+  for (const auto& [a, b] : model.disabledCollisions())
+    o << "  <disable_collisions link1=\"" << escape(model.link(a).name) << "\" link2=\"" << escape(model.link(b).name)
+      << "\" reason=\"Never\"/>\n";
+  o << "</robot>\n";
+  return o.str();
+}
+
+std::filesystem::path writeFittedRobot(const RobotModel& model, const RobotFit& fit, const RobotFitOptions& options,
+                                       const std::filesystem::path& dir, const std::string& name,
+                                       const std::string& comment) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw InputError(dir.string(), "", "cannot create the output folder: " + ec.message());
+  writeFileAtomic(dir / (name + ".urdf"), fittedUrdf(model, fit, options, comment));
+  writeFileAtomic(dir / (name + ".srdf"), modelSrdf(model, comment));
+
+  std::ostringstream limits;
+  limits << "# Joint limits of " << model.name() << " (MoveIt's joint_limits.yaml); positions are in the URDF.\n";
+  limits << "joint_limits:\n";
+  for (const JointModel& j : model.joints()) {
+    if (j.type == JointModel::Type::Fixed) continue;
+    limits << "  " << j.name << ":\n";
+    limits << "    has_velocity_limits: " << (j.max_velocity > 0 ? "true" : "false") << "\n";
+    limits << "    max_velocity: " << exact(j.max_velocity) << "\n";
+    limits << "    has_acceleration_limits: " << (j.max_acceleration > 0 ? "true" : "false") << "\n";
+    limits << "    max_acceleration: " << exact(j.max_acceleration) << "\n";
+  }
+  writeFileAtomic(dir / "joint_limits.yaml", limits.str());
+
+  const bool kinematics = !model.kinematicsConfig().empty();
+  if (kinematics) {
+    std::ostringstream k;
+    k << "# Kinematics solver settings per group (MoveIt's kinematics.yaml), as the source robot had them.\n";
+    for (const auto& [group, settings] : model.kinematicsConfig()) {
+      k << group << ":\n";
+      for (const auto& [key, value] : settings) k << "  " << key << ": " << value << "\n";
+    }
+    writeFileAtomic(dir / "kinematics.yaml", k.str());
+  }
+
+  std::ostringstream d;
+  d << "# " << name << ": robot description in the original MotionBenchMaker's format";
+  if (!comment.empty()) d << " (" << comment << ")";
+  d << ".\n";
+  d << "urdf: " << name << ".urdf\nsrdf: " << name << ".srdf\n";
+  if (kinematics) d << "kinematics: kinematics.yaml\n";
+  d << "limits: joint_limits.yaml\n";
+  const auto& state = model.description().default_state;
+  if (!state.empty()) {
+    d << "robot_state:\n  joint_state:\n    name: [";
+    for (std::size_t i = 0; i < state.size(); ++i) d << (i ? ", " : "") << state[i].first;
+    d << "]\n    position: [";
+    for (std::size_t i = 0; i < state.size(); ++i) d << (i ? ", " : "") << exact(state[i].second);
+    d << "]\n";
+  }
+  const auto yaml = dir / (name + ".yaml");
+  writeFileAtomic(yaml, d.str());
+  return yaml;
+}
+
+}  // namespace mbm

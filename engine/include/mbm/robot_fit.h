@@ -1,0 +1,74 @@
+// A mesh robot turned into a robot of primitive collision shapes (`mbm robot fit-primitives`):
+// each link's collision meshes are enclosed by one or two primitives (capsules, cylinders,
+// boxes, spheres) of small volume, grown by a margin; the kinematics, groups and disabled
+// pairs are written back unchanged as a new URDF + SRDF + robot description YAML.
+//
+//   RobotModelPtr real = loadRobot("fetch.yaml", resolver);
+//   RobotFit fit = fitRobotPrimitives(*real, {});
+//   writeFittedRobot(*real, fit, "assets/robots/fetch", "fetch");
+#pragma once
+
+#include <mbm/primitive_fit.h>
+#include <mbm/robot_model.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace mbm {
+
+struct RobotFitOptions {
+  RobotFitOptions() { fit.split_gain = 0.85; }
+  /// Fitting of each piece (FitOptions::split_gain: a cut must save 15 % of the volume).
+  FitOptions fit;
+  /// Pieces per link at most: a link is cut in two by a plane across an axis of its hull when
+  /// the two pieces' primitives are clearly smaller (fit.split_gain) than one, then each piece
+  /// again, up to this many pieces (1: one primitive per link).
+  int max_pieces = 4;
+  /// Every primitive grows by this much in every direction (m) after fitting, so that the
+  /// written (rounded) shapes still enclose every vertex.
+  double grow = 0.001;
+  /// Visual geometry of the written robot: the fitted primitives in the link's colour (true),
+  /// or no visuals (false).
+  bool primitive_visuals = true;
+};
+
+/// What one link became.
+struct LinkFit {
+  std::string link;
+  std::vector<Primitive> primitives;  // in the link frame; empty: the link has no collision geometry
+  bool kept = false;                  // the link's collision geometry was primitives already: kept as is
+  std::vector<LinkGeometry> kept_geometry;
+  std::size_t vertices = 0;   // collision mesh vertices enclosed
+  double hull_volume = 0.0;   // volume of the convex hull of those vertices (m^3)
+  double volume = 0.0;        // sum of the primitives' volumes (m^3)
+  /// Largest distance from a point of the primitives' surface to the hull (m, sampled): how far
+  /// the primitives stand off the mesh at worst.
+  double margin = 0.0;
+  double volumeRatio() const { return hull_volume > 0 ? volume / hull_volume : 0.0; }
+};
+
+struct RobotFit {
+  std::vector<LinkFit> links;  // one per link of the model, in model order
+};
+
+/// Fits every link with collision meshes (primitive collision geometry is kept). Deterministic.
+RobotFit fitRobotPrimitives(const RobotModel& model, const RobotFitOptions& options = {});
+
+/// A URDF of the model's links and joints (names, frames, axes, limits, mimic joints) with the
+/// fitted collision geometry (a capsule as a cylinder with a sphere on each end cap, which mbm
+/// reads back as one capsule). `comment` goes into the file's header.
+std::string fittedUrdf(const RobotModel& model, const RobotFit& fit, const RobotFitOptions& options,
+                       const std::string& comment);
+/// An SRDF of the model's semantics: virtual joint, groups (chains, subgroups, links and
+/// joints), group states, end-effectors, passive joints and disabled collision pairs.
+std::string modelSrdf(const RobotModel& model, const std::string& comment);
+
+/// Writes DIR/NAME.urdf, NAME.srdf, joint_limits.yaml, kinematics.yaml (when the model has
+/// solver settings) and NAME.yaml (the original's robot description format, naming the others
+/// relative to itself), each atomically. Returns the description YAML's path.
+std::filesystem::path writeFittedRobot(const RobotModel& model, const RobotFit& fit, const RobotFitOptions& options,
+                                       const std::filesystem::path& dir, const std::string& name,
+                                       const std::string& comment);
+
+}  // namespace mbm
