@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
 namespace mbm::app {
@@ -73,7 +74,7 @@ CommandRun addRobotCommand(CLI::App& app, const GlobalOptions& global) {
     const RobotFit fit = fitRobotPrimitives(*model, options);
     const std::string name = o->name.empty() ? model->name() : o->name;
     const auto yaml = writeFittedRobot(*model, fit, options, o->out, name,
-                                       "written by mbm robot fit-primitives from " + o->robot);
+                                       "written by mbm robot fit-primitives from " + std::filesystem::path(o->robot).filename().string());
     double volume = 0, hull = 0;
     if (o->json) {
       nlohmann::json j;

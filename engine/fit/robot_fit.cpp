@@ -8,6 +8,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <map>
 #include <set>
@@ -51,8 +52,33 @@ std::string dim(double v) {
 
 std::string xyz(const Vec3& v, std::string (*f)(double)) { return f(v.x()) + " " + f(v.y()) + " " + f(v.z()); }
 
+// Roll, pitch, yaw that give R to round-off: rpyFromRotation, then Gauss-Newton steps on the
+// rotation error (near pitch = +-pi/2 the closed form alone loses digits).
+Vec3 exactRpy(const Mat3& R) {
+  Vec3 rpy = rpyFromRotation(R);
+  auto error = [&](const Vec3& a) {
+    const Eigen::AngleAxisd e(rotationFromRPY(a.x(), a.y(), a.z()).transpose() * R);
+    return Vec3(e.axis() * e.angle());
+  };
+  for (int it = 0; it < 20; ++it) {
+    const Vec3 e = error(rpy);
+    if (e.norm() < 1e-16) break;
+    Mat3 J;
+    for (int k = 0; k < 3; ++k) {
+      Vec3 d = rpy;
+      d[k] += 1e-7;
+      J.col(k) = (e - error(d)) / 1e-7;
+    }
+    const Vec3 step = J.completeOrthogonalDecomposition().solve(e);
+    const Vec3 next = rpy + step;
+    if (error(next).norm() >= e.norm()) break;
+    rpy = next;
+  }
+  return rpy;
+}
+
 std::string originExact(const Pose& p) {
-  const Vec3 rpy = rpyFromRotation(p.linear());
+  const Vec3 rpy = exactRpy(p.linear());
   return "<origin xyz=\"" + xyz(p.translation(), exact) + "\" rpy=\"" + xyz(rpy, exact) + "\"/>";
 }
 std::string originRounded(const Pose& p) {
@@ -210,18 +236,67 @@ std::array<Vec3, 3> principalAxes(const std::vector<Vec3>& pts) {
   return {es.eigenvectors().col(2), es.eigenvectors().col(1), es.eigenvectors().col(0)};
 }
 
-// Primitives enclosing the hull of `points`: one, or (greedily) the best cut into two pieces
-// whose primitives are clearly smaller, each piece cut again while pieces remain.
-std::vector<Primitive> fitPieces(const std::vector<Vec3>& points, int pieces, const FitOptions& options) {
+// A link's collision surface in the link frame: triangles where it came from meshes, loose
+// points (samples of other shapes) otherwise.
+struct Cloud {
+  std::vector<Vec3> points;                  // every point, triangle corners included
+  std::vector<std::array<std::size_t, 3>> triangles;
+  std::vector<Vec3> loose;                   // points not on a triangle
+};
+
+// The part of a cloud with n . x <= offset: triangles clipped by the plane (so the cut's
+// outline is in it: the primitives of both parts together cover the whole solid).
+Cloud clip(const Cloud& c, const Vec3& n, double offset) {
+  Cloud out;
+  // Kept corners are shared between triangles (one copy each); crossing points are new.
+  std::vector<std::size_t> kept(c.points.size(), SIZE_MAX);
+  auto corner = [&](std::size_t i) {
+    if (kept[i] == SIZE_MAX) {
+      kept[i] = out.points.size();
+      out.points.push_back(c.points[i]);
+    }
+    return kept[i];
+  };
+  auto crossing = [&](const Vec3& p) {
+    out.points.push_back(p);
+    return out.points.size() - 1;
+  };
+  for (const auto& t : c.triangles) {
+    std::array<std::size_t, 4> poly{};
+    std::size_t m = 0;  // Sutherland-Hodgman against one plane: at most 4 corners
+    for (int k = 0; k < 3; ++k) {
+      const std::size_t i = t[static_cast<std::size_t>(k)], j = t[static_cast<std::size_t>((k + 1) % 3)];
+      const Vec3& p = c.points[i];
+      const Vec3& q = c.points[j];
+      const double dp = n.dot(p) - offset, dq = n.dot(q) - offset;
+      if (dp <= 0) poly[m++] = corner(i);
+      if ((dp < 0 && dq > 0) || (dp > 0 && dq < 0)) poly[m++] = crossing(p + (q - p) * (dp / (dp - dq)));
+    }
+    if (m < 3) {
+      for (std::size_t k = 0; k < m; ++k) out.loose.push_back(out.points[poly[k]]);
+      continue;
+    }
+    for (std::size_t k = 2; k < m; ++k) out.triangles.push_back({poly[0], poly[k - 1], poly[k]});
+  }
+  for (const Vec3& p : c.loose)
+    if (n.dot(p) <= offset) out.loose.push_back(p), out.points.push_back(p);
+  return out;
+}
+
+// Primitives enclosing a link's surface: one, or (greedily) the best cut into two parts
+// whose primitives are clearly smaller, each part cut again while pieces remain. Cuts follow
+// the surface, not its hull, so concave links (a torso with a notch) get pieces that follow
+// the notch.
+std::vector<Primitive> fitPieces(const Cloud& cloud, int pieces, const FitOptions& options) {
   FitOptions single = options;
   single.allow_split = false;
-  PrimitiveFit one = fitBest(points, single);
+  PrimitiveFit one = fitBest(cloud.points, single);
   if (pieces < 2) return one.primitives;
-  const ConvexHull hull = convexHull(points);
+  const ConvexHull hull = convexHull(cloud.points);
   if (hull.triangles.empty()) return one.primitives;
   const double best = options.split_gain * one.volume;
   double best_rank = std::numeric_limits<double>::infinity();
-  std::vector<Vec3> best_a, best_b;
+  Cloud best_a, best_b;
   std::vector<Vec3> axes{Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()};  // links follow their frames
   for (const Vec3& a : principalAxes(hull.vertices))
     if (std::abs(a.cwiseAbs().maxCoeff() - 1.0) > 1e-6) axes.push_back(a);
@@ -234,14 +309,15 @@ std::vector<Primitive> fitPieces(const std::vector<Vec3>& points, int pieces, co
     if (hi - lo < 1e-6) continue;
     for (double f : options.split_fractions) {
       const double at = lo + f * (hi - lo);
-      std::vector<Vec3> a = clipHull(hull, axis, at), b = clipHull(hull, -axis, -at);
-      if (a.size() < 4 || b.size() < 4) continue;
+      Cloud a = clip(cloud, axis, at), b = clip(cloud, -axis, -at);
+      if (a.points.size() < 4 || b.points.size() < 4) continue;
       // Cuts are ranked by cheap fits along the cut axis; the best one is fitted fully below.
       auto along = [&](const std::vector<Vec3>& side) {
-        return std::min(volume(fitBoxAlong(side, axis)), std::min(volume(fitCylinderAlong(side, axis)),
-                                                                   volume(fitCapsuleAlong(side, axis))));
+        const std::vector<Vec3> h = convexHull(side).vertices;  // once for the three fits
+        return std::min(volume(fitBoxAlong(h, axis)),
+                        std::min(volume(fitCylinderAlong(h, axis)), volume(fitCapsuleAlong(h, axis))));
       };
-      const double v = along(a) + along(b);
+      const double v = along(a.points) + along(b.points);
       if (v < best_rank) {
         best_rank = v;
         best_a = std::move(a);
@@ -249,9 +325,9 @@ std::vector<Primitive> fitPieces(const std::vector<Vec3>& points, int pieces, co
       }
     }
   }
-  if (best_a.empty()) return one.primitives;
-  if (fitBest(best_a, single).volume + fitBest(best_b, single).volume >= best) return one.primitives;
-  // Pieces left for each side: the larger side (by the extent of its points) gets the extra one.
+  if (best_a.points.empty()) return one.primitives;
+  if (fitBest(best_a.points, single).volume + fitBest(best_b.points, single).volume >= best) return one.primitives;
+  // Pieces left for each part: the first gets the odd one.
   const int left = pieces - 2;
   std::vector<Primitive> out = fitPieces(best_a, 1 + (left + 1) / 2, options);
   const std::vector<Primitive> rest = fitPieces(best_b, 1 + left / 2, options);
@@ -278,12 +354,24 @@ RobotFit fitRobotPrimitives(const RobotModel& model, const RobotFitOptions& opti
       fit.links.push_back(std::move(lf));
       continue;
     }
-    std::vector<Vec3> points;
-    for (const LinkGeometry& g : link.collision) shapePoints(g, points);
+    Cloud cloud;
+    for (const LinkGeometry& g : link.collision) {
+      if (g.shape.type == Shape::Type::Mesh) {
+        const std::size_t base = cloud.points.size();
+        for (const Vec3& v : g.shape.mesh->vertices) cloud.points.push_back(g.origin * v);
+        for (const auto& t : g.shape.mesh->triangles) cloud.triangles.push_back({base + t[0], base + t[1], base + t[2]});
+      } else {
+        std::vector<Vec3> pts;
+        shapePoints(g, pts);
+        cloud.loose.insert(cloud.loose.end(), pts.begin(), pts.end());
+        cloud.points.insert(cloud.points.end(), pts.begin(), pts.end());
+      }
+    }
+    const std::vector<Vec3>& points = cloud.points;
     lf.vertices = points.size();
     const ConvexHull hull = convexHull(points);
     lf.hull_volume = volume(hull);
-    lf.primitives = fitPieces(points, std::max(1, options.max_pieces), options.fit);
+    lf.primitives = fitPieces(cloud, std::max(1, options.max_pieces), options.fit);
     for (Primitive& p : lf.primitives) grow(p, options.grow);
     lf.volume = totalVolume(lf.primitives);
     // Margin: over the union's surface (samples inside another primitive are not surface).

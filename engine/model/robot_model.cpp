@@ -312,8 +312,13 @@ void RobotModelBuilder::parseSrdf(const std::string& text, const std::string& na
   std::map<std::string, RawGroup> raw;
   std::vector<std::string> order;
   // MoveIt's passive joints (top level; some SRDFs, the Panda's, put them inside a group).
-  for (const auto* pj = robot->FirstChildElement("passive_joint"); pj; pj = pj->NextSiblingElement("passive_joint"))
-    m.joints_[static_cast<std::size_t>(needJoint(attr(pj, "name"), "passive_joint"))].passive = true;
+  for (const auto* pj = robot->FirstChildElement("passive_joint"); pj; pj = pj->NextSiblingElement("passive_joint")) {
+    const std::string joint = attr(pj, "name");
+    const int j = m.jointIndex(joint);
+    if (j >= 0) m.joints_[static_cast<std::size_t>(j)].passive = true;
+    else if (joint != m.virtual_joint_.name)  // a passive virtual joint changes nothing here
+      warn(name + ": passive_joint: unknown joint '" + joint + "', ignored");
+  }
   for (const auto* g = robot->FirstChildElement("group"); g; g = g->NextSiblingElement("group")) {
     const std::string gname = attr(g, "name");
     const std::string field = "group '" + gname + "'";
