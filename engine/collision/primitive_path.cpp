@@ -179,14 +179,14 @@ struct PrimitivePath::Grid {
 
   /// False when the sphere (c, r) certainly reaches no world geometry.
   bool reaches(const Vec3& c, double r) const {
+    // Non-short-circuit operators: the answers at random states are unpredictable branches.
     const Vec3 u = (c - origin) * inv_cell;
-    if (!(u.x() >= 0 && u.y() >= 0 && u.z() >= 0 && u.x() < n[0] && u.y() < n[1] && u.z() < n[2]))
+    if (!((u.x() >= 0) & (u.y() >= 0) & (u.z() >= 0) & (u.x() < n[0]) & (u.y() < n[1]) & (u.z() < n[2])))
       return sphereReachesBox(c, r, lo, hi);
     const int i = static_cast<int>(u.x()), j = static_cast<int>(u.y()), k = static_cast<int>(u.z());
     const double d = bound[static_cast<std::size_t>((i * n[1] + j) * n[2] + k)];
-    if (d <= r) return true;
     const Vec3 centre = origin + cell * Vec3(i + 0.5, j + 0.5, k + 0.5);
-    return (c - centre).squaredNorm() >= sq(d - r);
+    return (d <= r) | ((c - centre).squaredNorm() >= sq(d - r));
   }
 };
 
@@ -261,8 +261,16 @@ std::unique_ptr<const PrimitivePath> PrimitivePath::build(const CollisionWorldIm
     }
     max_body = std::max(max_body, bb.radius);
     p.body_bound_.push_back(bb);
+    p.body_link_.push_back(rb.link);
   }
   for (const auto& g : w.world_geoms) p.world_.push_back(describe(*g.geom));
+  for (const BodyPair& bp : w.self_pairs) {
+    const double reach = p.body_bound_[static_cast<std::size_t>(bp.a)].radius +
+                         p.body_bound_[static_cast<std::size_t>(bp.b)].radius + p.pad_;
+    p.self_reach2_.push_back(reach * reach);
+    p.self_a_.push_back(bp.a);
+    p.self_b_.push_back(bp.b);
+  }
 
   if (!p.world_.empty()) {
     auto grid = std::make_unique<Grid>();
@@ -300,11 +308,11 @@ std::unique_ptr<const PrimitivePath> PrimitivePath::build(const CollisionWorldIm
 }
 
 void PrimitivePath::initScratch(PrimitiveScratch& s) const {
-  s.centre_stamp.assign(robot_.size(), 0);
   s.pose_stamp.assign(robot_.size(), 0);
   s.centre.assign(robot_.size(), Vec3::Zero());
   s.rot.assign(robot_.size(), Mat3::Identity());
   s.body_centre.assign(body_bound_.size(), Vec3::Zero());
+  s.body_xyz.assign(3 * body_bound_.size(), 0.0);
 }
 
 bool PrimitivePath::pairHit(const PrimGeom& a, const Vec3& ca, const Mat3& Ra, const PrimGeom& b, const Vec3& cb,
@@ -340,19 +348,40 @@ bool PrimitivePath::inCollision(const KinematicState& state, PrimitiveScratch& s
   const CollisionWorldImpl& w = *w_;
   const std::uint64_t now = ++s.now;
   const double pad = pad_;
-  for (std::size_t b = 0; b < body_bound_.size(); ++b)
-    s.body_centre[b] = state.linkPose(w.robot_bodies[b].link) * body_bound_[b].centre;
-  // World centre and rotation of robot geometry g, computed once per check when first asked.
-  auto centre = [&](int g) -> const Vec3& {
-    const auto i = static_cast<std::size_t>(g);
-    if (s.centre_stamp[i] != now) {
-      s.centre_stamp[i] = now;
-      const Pose& L = state.linkPose(robot_[i].link);
-      s.centre[i].noalias() = L.linear() * robot_[i].pos;
-      s.centre[i] += L.translation();
+  const std::size_t bodies = body_bound_.size();
+  // Centres of the body spheres and of the geometries: plain loops over raw arrays (through
+  // the vectors, the compiler reloads every size and pointer after each store).
+  const Pose* poses = state.linkPoses().data();
+  double* bx = s.body_xyz.data();  // body centres as x, y, z arrays, for the pair masks
+  double* by = bx + bodies;
+  double* bz = by + bodies;
+  Vec3* body_centre = s.body_centre.data();
+  const RobotBodyBound* bound = body_bound_.data();
+  const int* body_link = body_link_.data();
+  for (std::size_t b = 0; b < bodies; ++b) {
+    const double* M = poses[body_link[b]].matrix().data();
+    const Vec3& c = bound[b].centre;
+    const double x = M[0] * c.x() + M[4] * c.y() + M[8] * c.z() + M[12];
+    const double y = M[1] * c.x() + M[5] * c.y() + M[9] * c.z() + M[13];
+    const double z = M[2] * c.x() + M[6] * c.y() + M[10] * c.z() + M[14];
+    body_centre[b] = Vec3(x, y, z);
+    bx[b] = x;
+    by[b] = y;
+    bz[b] = z;
+  }
+  {
+    const std::size_t n = robot_.size();
+    const PrimGeom* rg = robot_.data();
+    Vec3* centre = s.centre.data();
+    for (std::size_t g = 0; g < n; ++g) {
+      const double* M = poses[rg[g].link].matrix().data();
+      const Vec3& c = rg[g].pos;
+      centre[g] = Vec3(M[0] * c.x() + M[4] * c.y() + M[8] * c.z() + M[12],
+                       M[1] * c.x() + M[5] * c.y() + M[9] * c.z() + M[13],
+                       M[2] * c.x() + M[6] * c.y() + M[10] * c.z() + M[14]);
     }
-    return s.centre[i];
-  };
+  }
+  // World rotation of robot geometry g, computed once per check when first asked.
   auto rotation = [&](int g) -> const Mat3& {
     const auto i = static_cast<std::size_t>(g);
     if (s.pose_stamp[i] != now) {
@@ -365,55 +394,74 @@ bool PrimitivePath::inCollision(const KinematicState& state, PrimitiveScratch& s
     }
     return s.rot[i];
   };
+  // The first culling test of every body (world) or body pair (self) runs without branches
+  // into a mask, 64 at a time; only the survivors are visited.
+  auto survivors = [](std::size_t first, std::size_t count, auto&& test) {
+    std::uint64_t mask = 0;
+    for (std::size_t k = 0; k < count; ++k) mask |= static_cast<std::uint64_t>(test(first + k)) << k;
+    return mask;
+  };
 
   if (w.options.check_world && grid_) {
     const Grid& grid = *grid_;
-    for (std::size_t body = 0; body < body_bound_.size(); ++body) {
-      if (!grid.reaches(s.body_centre[body], body_bound_[body].radius + pad)) continue;
-      const RobotBody& rb = w.robot_bodies[body];
-      for (int g = rb.first; g < rb.last; ++g) {
-        const PrimGeom& pg = robot_[static_cast<std::size_t>(g)];
-        const Vec3& c = centre(g);
-        const double reach = pg.bound + pad;
-        if (!grid.reaches(c, reach)) continue;
-        for (int pi = w.world_pairs_begin[body]; pi < w.world_pairs_begin[body + 1]; ++pi) {
-          const WorldBody& wb = w.world_bodies[static_cast<std::size_t>(w.world_pairs[static_cast<std::size_t>(pi)].b)];
-          if (!sphereReachesBox(c, reach, wb.lo, wb.hi)) continue;
-          for (int og = wb.first; og < wb.last; ++og) {
-            const PrimGeom& o = world_[static_cast<std::size_t>(og)];
-            if (pointBoxDistanceSquared(o.rot.transpose() * (c - o.pos), o.half) > reach * reach) continue;
-            if (pairHit(pg, c, rotation(g), o, o.pos, o.rot, pad, s.fallbacks)) return true;
+    for (std::size_t first = 0; first < bodies; first += 64) {
+      std::uint64_t mask = survivors(first, std::min<std::size_t>(64, bodies - first), [&](std::size_t b) {
+        return grid.reaches(s.body_centre[b], body_bound_[b].radius + pad);
+      });
+      for (; mask != 0; mask &= mask - 1) {
+        const std::size_t body = first + static_cast<std::size_t>(__builtin_ctzll(mask));
+        const RobotBody& rb = w.robot_bodies[body];
+        for (int g = rb.first; g < rb.last; ++g) {
+          const PrimGeom& pg = robot_[static_cast<std::size_t>(g)];
+          const Vec3& c = s.centre[static_cast<std::size_t>(g)];
+          const double reach = pg.bound + pad;
+          if (!grid.reaches(c, reach)) continue;
+          for (int pi = w.world_pairs_begin[body]; pi < w.world_pairs_begin[body + 1]; ++pi) {
+            const WorldBody& wb = w.world_bodies[static_cast<std::size_t>(w.world_pairs[static_cast<std::size_t>(pi)].b)];
+            if (!sphereReachesBox(c, reach, wb.lo, wb.hi)) continue;
+            for (int og = wb.first; og < wb.last; ++og) {
+              const PrimGeom& o = world_[static_cast<std::size_t>(og)];
+              if (pointBoxDistanceSquared(o.rot.transpose() * (c - o.pos), o.half) > reach * reach) continue;
+              if (pairHit(pg, c, rotation(g), o, o.pos, o.rot, pad, s.fallbacks)) return true;
+            }
           }
         }
       }
     }
   }
   if (w.options.check_self) {
-    for (const BodyPair& bp : w.self_pairs) {
-      const auto ia = static_cast<std::size_t>(bp.a), ib = static_cast<std::size_t>(bp.b);
-      const Vec3& sa = s.body_centre[ia];
-      const Vec3& sb = s.body_centre[ib];
-      const double rb_reach = body_bound_[ib].radius + pad;
-      if ((sa - sb).squaredNorm() > sq(body_bound_[ia].radius + rb_reach)) continue;
-      const RobotBody& ra = w.robot_bodies[ia];
-      const RobotBody& rb = w.robot_bodies[ib];
-      for (int ga = ra.first; ga < ra.last; ++ga) {
-        const PrimGeom& pa = robot_[static_cast<std::size_t>(ga)];
-        const Vec3& ca = centre(ga);
-        if ((ca - sb).squaredNorm() > sq(pa.bound + rb_reach)) continue;
-        for (int gb = rb.first; gb < rb.last; ++gb) {
-          const PrimGeom& pb = robot_[static_cast<std::size_t>(gb)];
-          const Vec3& cb = centre(gb);
-          if ((ca - cb).squaredNorm() > sq(pa.bound + pb.bound + pad)) continue;
-          const Mat3& Ra = rotation(ga);
-          const Mat3& Rb = rotation(gb);
-          // A box against the other's bounding sphere: tighter than two spheres, cheaper than
-          // the pair test.
-          if (pb.kind == kBox && pointBoxDistanceSquared(Rb.transpose() * (ca - cb), pb.half) > sq(pa.bound + pad))
-            continue;
-          if (pa.kind == kBox && pointBoxDistanceSquared(Ra.transpose() * (cb - ca), pa.half) > sq(pb.bound + pad))
-            continue;
-          if (pairHit(pa, ca, Ra, pb, cb, Rb, pad, s.fallbacks)) return true;
+    const std::size_t pairs = w.self_pairs.size();
+    for (std::size_t first = 0; first < pairs; first += 64) {
+      std::uint64_t mask = survivors(first, std::min<std::size_t>(64, pairs - first), [&](std::size_t p) {
+        const auto a = static_cast<std::size_t>(self_a_[p]), b = static_cast<std::size_t>(self_b_[p]);
+        const double dx = bx[a] - bx[b], dy = by[a] - by[b], dz = bz[a] - bz[b];
+        return dx * dx + dy * dy + dz * dz <= self_reach2_[p];
+      });
+      for (; mask != 0; mask &= mask - 1) {
+        const BodyPair& bp = w.self_pairs[first + static_cast<std::size_t>(__builtin_ctzll(mask))];
+        const auto ia = static_cast<std::size_t>(bp.a), ib = static_cast<std::size_t>(bp.b);
+        const Vec3& sb = s.body_centre[ib];
+        const double rb_reach = body_bound_[ib].radius + pad;
+        const RobotBody& ra = w.robot_bodies[ia];
+        const RobotBody& rb = w.robot_bodies[ib];
+        for (int ga = ra.first; ga < ra.last; ++ga) {
+          const PrimGeom& pa = robot_[static_cast<std::size_t>(ga)];
+          const Vec3& ca = s.centre[static_cast<std::size_t>(ga)];
+          if ((ca - sb).squaredNorm() > sq(pa.bound + rb_reach)) continue;
+          for (int gb = rb.first; gb < rb.last; ++gb) {
+            const PrimGeom& pb = robot_[static_cast<std::size_t>(gb)];
+            const Vec3& cb = s.centre[static_cast<std::size_t>(gb)];
+            if ((ca - cb).squaredNorm() > sq(pa.bound + pb.bound + pad)) continue;
+            const Mat3& Ra = rotation(ga);
+            const Mat3& Rb = rotation(gb);
+            // A box, or a cylinder's box, against the other's bounding sphere: tighter than two
+            // spheres, cheaper than the pair test.
+            if (pb.kind >= kBox && pointBoxDistanceSquared(Rb.transpose() * (ca - cb), pb.half) > sq(pa.bound + pad))
+              continue;
+            if (pa.kind >= kBox && pointBoxDistanceSquared(Ra.transpose() * (cb - ca), pa.half) > sq(pb.bound + pad))
+              continue;
+            if (pairHit(pa, ca, Ra, pb, cb, Rb, pad, s.fallbacks)) return true;
+          }
         }
       }
     }

@@ -42,10 +42,11 @@ struct PrimGeom {
 
 /// Per-thread scratch of the fast path (part of CollisionContext's scratch).
 struct PrimitiveScratch {
-  std::vector<std::uint64_t> centre_stamp, pose_stamp;  // per robot geometry: check number
+  std::vector<std::uint64_t> pose_stamp;  // per robot geometry: check number of rot
   std::vector<Vec3> centre;  // world centre of each robot geometry
   std::vector<Mat3> rot;     // world rotation of each robot geometry
   std::vector<Vec3> body_centre;  // world centre of each robot body's bounding sphere
+  std::vector<double> body_xyz;   // the same as x, y and z arrays (3 x bodies)
   std::uint64_t now = 0;
   std::uint64_t fallbacks = 0;  // pairs left to Bullet's GJK (tests and profiling)
 };
@@ -81,6 +82,9 @@ class PrimitivePath {
   std::vector<PrimGeom> robot_;
   std::vector<PrimGeom> world_;
   std::vector<RobotBodyBound> body_bound_;
+  std::vector<int> body_link_;  // per robot body: its link
+  std::vector<double> self_reach2_;  // per self pair: squared reach of the two body spheres
+  std::vector<int> self_a_, self_b_;  // per self pair: its robot bodies
   std::unique_ptr<const Grid> grid_;  // null without world geometry
 };
 

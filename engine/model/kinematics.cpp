@@ -173,10 +173,13 @@ struct detail::FkProgram {
     int row[3][3] = {};
     double value[3][3] = {};
   };
-  std::vector<Step> steps;  // per joint, in the model's joint order
+  std::vector<Step> steps;     // per joint, in the model's joint order
+  std::vector<int> revolute;   // the joints that turn about a frame axis: they need sin, cos
 
   explicit FkProgram(const RobotModel& model) {
     for (const JointModel& j : model.joints()) {
+      if ((j.type == JointModel::Type::Revolute || j.type == JointModel::Type::Continuous) && j.axis_index >= 0)
+        revolute.push_back(static_cast<int>(steps.size()));
       Step st;
       st.parent = j.parent_link;
       st.child = j.child_link;
@@ -221,7 +224,6 @@ void forwardKinematics(const RobotModel& model, KinematicState& state) {
   auto& trig = state.trig_;
   // First the joint values and every revolute joint's sine and cosine: independent of each
   // other, unlike the chain of poses below, so they overlap in the pipeline.
-  bool far = false;
   for (std::size_t i = 0; i < joints.size(); ++i) {
     const JointModel& j = joints[i];
     double q = 0.0;
@@ -235,19 +237,21 @@ void forwardKinematics(const RobotModel& model, KinematicState& state) {
       }
     }
     state.joint_values_[i] = q;
-    trig[2 * i] = j.axis_sign * q;
-    far |= !(std::abs(q) < 1e5);
   }
-  for (std::size_t i = 0; i < joints.size(); ++i) {
-    const double x = trig[2 * i];
-    sinCos(std::abs(x) < 1e5 ? x : 0.0, trig[2 * i], trig[2 * i + 1]);
+  bool far = false;
+  for (const int i : state.fk_->revolute) {
+    const auto k = static_cast<std::size_t>(i);
+    const double x = joints[k].axis_sign * state.joint_values_[k];
+    far |= !(std::abs(x) < 1e5);
+    sinCos(std::abs(x) < 1e5 ? x : 0.0, trig[2 * k], trig[2 * k + 1]);
   }
   if (far)  // angles the reduction above does not cover
-    for (std::size_t i = 0; i < joints.size(); ++i) {
-      const double x = joints[i].axis_sign * state.joint_values_[i];
+    for (const int i : state.fk_->revolute) {
+      const auto k = static_cast<std::size_t>(i);
+      const double x = joints[k].axis_sign * state.joint_values_[k];
       if (!(std::abs(x) < 1e5)) {
-        trig[2 * i] = std::sin(x);
-        trig[2 * i + 1] = std::cos(x);
+        trig[2 * k] = std::sin(x);
+        trig[2 * k + 1] = std::cos(x);
       }
     }
   poses[0] = state.root_pose_;
