@@ -28,13 +28,20 @@ class BooleanGjk {
     for (int iter = 0; iter < 64; ++iter) {
       if (d.dot(d) < 1e-24) return true;  // the origin lies on the simplex: touching
       p = support_(d);
-      if (p.dot(d) < 0) return false;  // nothing of A - B reaches past the origin along d
+      if (p.dot(d) < 0) {  // nothing of A - B reaches past the origin along d
+        separating_ = d;
+        return false;
+      }
       simplex_[n_++] = p;
       if (evolve(d)) return true;
     }
     resolved = false;
     return false;
   }
+
+  /// After intersect() returned false (resolved): a direction d along which every point of A
+  /// lies below every point of B (a . d < b . d): a separating axis.
+  const V& separatingDirection() const { return separating_; }
 
  private:
   // Reduces the simplex (newest point last) to the feature nearest the origin and picks the
@@ -112,7 +119,7 @@ class BooleanGjk {
   }
 
   const Support& support_;
-  V start_, first_;
+  V start_, first_, separating_;
   V simplex_[4];
   int n_ = 0;
 };

@@ -73,7 +73,7 @@ inline double coreRadius(const PrimGeom& g) { return g.kind <= kCapsule ? g.radi
 
 // Boolean GJK on the analytic support mappings; Bullet when it does not settle.
 bool gjkHit(const PrimGeom& a, const Vec3& ca, const Mat3& Ra, const PrimGeom& b, const Vec3& cb,
-            const Mat3& Rb, double pad, std::uint64_t& fallbacks) {
+            const Mat3& Rb, double pad, std::uint64_t& fallbacks, Vec3* axis) {
   const double inflate = coreRadius(a) + coreRadius(b) + pad;
   auto support = [&](const Vec3& d) {
     Vec3 s = coreSupport(a, ca, Ra, d) - coreSupport(b, cb, Rb, -d);
@@ -83,6 +83,7 @@ bool gjkHit(const PrimGeom& a, const Vec3& ca, const Mat3& Ra, const PrimGeom& b
   bool resolved = false;
   BooleanGjk<Vec3, decltype(support)> gjk(support, cb - ca, Vec3::UnitX());
   const bool hit = gjk.intersect(resolved);
+  if (resolved && !hit && axis) *axis = Ra.transpose() * gjk.separatingDirection();
   return resolved ? hit : bulletHit(a, ca, Ra, b, cb, Rb, pad, fallbacks);
 }
 
@@ -97,13 +98,37 @@ inline Mat3 turned(const Mat3& R) {
   return T;
 }
 
+// Half the extent along n (any length) of a primitive about its centre.
+inline double extent(const PrimGeom& g, const Mat3& R, const Vec3& n) {
+  const double z = n.dot(R.col(2));
+  switch (g.kind) {
+    case kSphere:
+      return g.radius * n.norm();
+    case kCapsule:
+      return g.half_length * std::abs(z) + g.radius * n.norm();
+    case kCylinder:
+      return g.half_length * std::abs(z) + g.radius * std::sqrt(std::max(n.squaredNorm() - z * z, 0.0));
+    default:
+      return g.half.x() * std::abs(n.dot(R.col(0))) + g.half.y() * std::abs(n.dot(R.col(1))) + g.half.z() * std::abs(z);
+  }
+}
+
+// Whether axis n (any length) separates two primitives with room for the padding.
+inline bool apartAlong(const PrimGeom& a, const Mat3& Ra, const PrimGeom& b, const Mat3& Rb, const Vec3& d,
+                       const Vec3& n, double pad) {
+  return std::abs(n.dot(d)) > extent(a, Ra, n) + extent(b, Rb, n) + (pad > 0 ? pad * n.norm() : 0.0);
+}
+
 // b is a cylinder; a any primitive. The cylinder lies inside the capsule on its axis with its
 // radius and inside its box and that box turned about the axis; it holds the capsule of radius
 // min(r, hl) on the shortened axis and the square prism of half width r / sqrt(2). Those
 // decide most pairs: the rest go to GJK.
 bool cylinderHit(const PrimGeom& a, const Vec3& ca, const Mat3& Ra, const PrimGeom& b, const Vec3& cb,
-                 const Mat3& Rb, double pad, std::uint64_t& fallbacks) {
+                 const Mat3& Rb, double pad, std::uint64_t& fallbacks, Vec3* axis) {
   constexpr double kInnerSquare = 0.70710678118654752440;
+  // The axis that last separated this pair (in a's frame), when the caller keeps one: pairs
+  // that stay close without touching are usually apart along it again.
+  if (axis && apartAlong(a, Ra, b, Rb, cb - ca, Ra * *axis, pad)) return false;
   Vec3 q0, q1, qi0, qi1;
   axisSegment(cb, Rb, b.half_length, q0, q1);
   const double rb_in = std::min(b.radius, b.half_length);
@@ -139,7 +164,7 @@ bool cylinderHit(const PrimGeom& a, const Vec3& ca, const Mat3& Ra, const PrimGe
     const Vec3 a_inner(kInnerSquare * a.radius, kInnerSquare * a.radius, a.half_length);
     if (pad <= 0 && boxesOverlap(ca, Ra, a_inner, cb, Rb, b_inner)) return true;
   }
-  return gjkHit(a, ca, Ra, b, cb, Rb, pad, fallbacks);
+  return gjkHit(a, ca, Ra, b, cb, Rb, pad, fallbacks, axis);
 }
 
 // Exact unsigned distance from a world point to a world primitive (0 inside).
@@ -264,13 +289,41 @@ std::unique_ptr<const PrimitivePath> PrimitivePath::build(const CollisionWorldIm
     p.body_link_.push_back(rb.link);
   }
   for (const auto& g : w.world_geoms) p.world_.push_back(describe(*g.geom));
-  for (const BodyPair& bp : w.self_pairs) {
+  // Self pairs nearest in the kinematic tree first: they collide most often, and a colliding
+  // state's check ends at its first hit (the order changes no answer).
+  const RobotModel& model = *w.model;
+  auto joints_between = [&](int la, int lb) {
+    auto depth = [&](int l) {
+      int d = 0;
+      for (; l > 0; l = model.link(l).parent_link) ++d;
+      return d;
+    };
+    int da = depth(la), db = depth(lb), n = 0;
+    for (; da > db; --da, ++n) la = model.link(la).parent_link;
+    for (; db > da; --db, ++n) lb = model.link(lb).parent_link;
+    for (; la != lb; n += 2) {
+      la = model.link(la).parent_link;
+      lb = model.link(lb).parent_link;
+    }
+    return n;
+  };
+  std::vector<BodyPair> self_pairs = w.self_pairs;
+  std::stable_sort(self_pairs.begin(), self_pairs.end(), [&](const BodyPair& x, const BodyPair& y) {
+    auto link = [&](int body) { return w.robot_bodies[static_cast<std::size_t>(body)].link; };
+    return joints_between(link(x.a), link(x.b)) < joints_between(link(y.a), link(y.b));
+  });
+  for (const BodyPair& bp : self_pairs) {
     const double reach = p.body_bound_[static_cast<std::size_t>(bp.a)].radius +
                          p.body_bound_[static_cast<std::size_t>(bp.b)].radius + p.pad_;
     p.self_reach2_.push_back(reach * reach);
     p.self_a_.push_back(bp.a);
     p.self_b_.push_back(bp.b);
+    p.self_offset_.push_back(p.self_geom_pairs_);
+    const RobotBody& ra = w.robot_bodies[static_cast<std::size_t>(bp.a)];
+    const RobotBody& rb = w.robot_bodies[static_cast<std::size_t>(bp.b)];
+    p.self_geom_pairs_ += (ra.last - ra.first) * (rb.last - rb.first);
   }
+
 
   if (!p.world_.empty()) {
     auto grid = std::make_unique<Grid>();
@@ -313,11 +366,13 @@ void PrimitivePath::initScratch(PrimitiveScratch& s) const {
   s.rot.assign(robot_.size(), Mat3::Identity());
   s.body_centre.assign(body_bound_.size(), Vec3::Zero());
   s.body_xyz.assign(3 * body_bound_.size(), 0.0);
+  s.body_stamp.assign(body_bound_.size(), 0);
+  s.axes.assign(static_cast<std::size_t>(self_geom_pairs_), Vec3::UnitX());
 }
 
 bool PrimitivePath::pairHit(const PrimGeom& a, const Vec3& ca, const Mat3& Ra, const PrimGeom& b, const Vec3& cb,
-                            const Mat3& Rb, double pad, std::uint64_t& fallbacks) {
-  if (a.kind > b.kind) return pairHit(b, cb, Rb, a, ca, Ra, pad, fallbacks);
+                            const Mat3& Rb, double pad, std::uint64_t& fallbacks, Vec3* axis) {
+  if (a.kind > b.kind) return pairHit(b, cb, Rb, a, ca, Ra, pad, fallbacks, axis);
   switch (b.kind) {
     case kSphere:
       return (ca - cb).squaredNorm() <= sq(a.radius + b.radius + pad);
@@ -337,10 +392,10 @@ bool PrimitivePath::pairHit(const PrimGeom& a, const Vec3& ca, const Mat3& Ra, c
       // itself holds less than the padded box.
       if (!boxesOverlap(ca, Ra, a.half + Vec3::Constant(pad), cb, Rb, b.half)) return false;
       if (pad <= 0 || boxesOverlap(ca, Ra, a.half, cb, Rb, b.half)) return true;
-      return gjkHit(a, ca, Ra, b, cb, Rb, pad, fallbacks);
+      return gjkHit(a, ca, Ra, b, cb, Rb, pad, fallbacks, nullptr);
     }
     default:
-      return cylinderHit(a, ca, Ra, b, cb, Rb, pad, fallbacks);
+      return cylinderHit(a, ca, Ra, b, cb, Rb, pad, fallbacks, axis);
   }
 }
 
@@ -369,18 +424,22 @@ bool PrimitivePath::inCollision(const KinematicState& state, PrimitiveScratch& s
     by[b] = y;
     bz[b] = z;
   }
-  {
-    const std::size_t n = robot_.size();
-    const PrimGeom* rg = robot_.data();
-    Vec3* centre = s.centre.data();
-    for (std::size_t g = 0; g < n; ++g) {
+  // The geometries' centres, per body when it first survives a culling test.
+  const PrimGeom* rg = robot_.data();
+  Vec3* centre = s.centre.data();
+  std::uint64_t* body_stamp = s.body_stamp.data();
+  auto centres = [&](std::size_t body) {
+    if (body_stamp[body] == now) return;
+    body_stamp[body] = now;
+    const RobotBody& rb = w.robot_bodies[body];
+    for (auto g = static_cast<std::size_t>(rb.first); g < static_cast<std::size_t>(rb.last); ++g) {
       const double* M = poses[rg[g].link].matrix().data();
       const Vec3& c = rg[g].pos;
       centre[g] = Vec3(M[0] * c.x() + M[4] * c.y() + M[8] * c.z() + M[12],
                        M[1] * c.x() + M[5] * c.y() + M[9] * c.z() + M[13],
                        M[2] * c.x() + M[6] * c.y() + M[10] * c.z() + M[14]);
     }
-  }
+  };
   // World rotation of robot geometry g, computed once per check when first asked.
   auto rotation = [&](int g) -> const Mat3& {
     const auto i = static_cast<std::size_t>(g);
@@ -410,6 +469,7 @@ bool PrimitivePath::inCollision(const KinematicState& state, PrimitiveScratch& s
       });
       for (; mask != 0; mask &= mask - 1) {
         const std::size_t body = first + static_cast<std::size_t>(__builtin_ctzll(mask));
+        centres(body);
         const RobotBody& rb = w.robot_bodies[body];
         for (int g = rb.first; g < rb.last; ++g) {
           const PrimGeom& pg = robot_[static_cast<std::size_t>(g)];
@@ -430,7 +490,7 @@ bool PrimitivePath::inCollision(const KinematicState& state, PrimitiveScratch& s
     }
   }
   if (w.options.check_self) {
-    const std::size_t pairs = w.self_pairs.size();
+    const std::size_t pairs = self_a_.size();
     for (std::size_t first = 0; first < pairs; first += 64) {
       std::uint64_t mask = survivors(first, std::min<std::size_t>(64, pairs - first), [&](std::size_t p) {
         const auto a = static_cast<std::size_t>(self_a_[p]), b = static_cast<std::size_t>(self_b_[p]);
@@ -438,12 +498,15 @@ bool PrimitivePath::inCollision(const KinematicState& state, PrimitiveScratch& s
         return dx * dx + dy * dy + dz * dz <= self_reach2_[p];
       });
       for (; mask != 0; mask &= mask - 1) {
-        const BodyPair& bp = w.self_pairs[first + static_cast<std::size_t>(__builtin_ctzll(mask))];
-        const auto ia = static_cast<std::size_t>(bp.a), ib = static_cast<std::size_t>(bp.b);
+        const std::size_t pair = first + static_cast<std::size_t>(__builtin_ctzll(mask));
+        const auto ia = static_cast<std::size_t>(self_a_[pair]), ib = static_cast<std::size_t>(self_b_[pair]);
+        centres(ia);
+        centres(ib);
         const Vec3& sb = s.body_centre[ib];
         const double rb_reach = body_bound_[ib].radius + pad;
         const RobotBody& ra = w.robot_bodies[ia];
         const RobotBody& rb = w.robot_bodies[ib];
+        const int nb = rb.last - rb.first;
         for (int ga = ra.first; ga < ra.last; ++ga) {
           const PrimGeom& pa = robot_[static_cast<std::size_t>(ga)];
           const Vec3& ca = s.centre[static_cast<std::size_t>(ga)];
@@ -460,7 +523,8 @@ bool PrimitivePath::inCollision(const KinematicState& state, PrimitiveScratch& s
               continue;
             if (pa.kind >= kBox && pointBoxDistanceSquared(Ra.transpose() * (cb - ca), pa.half) > sq(pb.bound + pad))
               continue;
-            if (pairHit(pa, ca, Ra, pb, cb, Rb, pad, s.fallbacks)) return true;
+            Vec3* axis = &s.axes[static_cast<std::size_t>(self_offset_[pair] + (ga - ra.first) * nb + (gb - rb.first))];
+            if (pairHit(pa, ca, Ra, pb, cb, Rb, pad, s.fallbacks, axis)) return true;
           }
         }
       }

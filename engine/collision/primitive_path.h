@@ -43,10 +43,12 @@ struct PrimGeom {
 /// Per-thread scratch of the fast path (part of CollisionContext's scratch).
 struct PrimitiveScratch {
   std::vector<std::uint64_t> pose_stamp;  // per robot geometry: check number of rot
+  std::vector<std::uint64_t> body_stamp;  // per robot body: check number of its geometries' centres
   std::vector<Vec3> centre;  // world centre of each robot geometry
   std::vector<Mat3> rot;     // world rotation of each robot geometry
   std::vector<Vec3> body_centre;  // world centre of each robot body's bounding sphere
   std::vector<double> body_xyz;   // the same as x, y and z arrays (3 x bodies)
+  std::vector<Vec3> axes;  // per geometry pair of the self pairs: the last separating axis
   std::uint64_t now = 0;
   std::uint64_t fallbacks = 0;  // pairs left to Bullet's GJK (tests and profiling)
 };
@@ -63,8 +65,10 @@ class PrimitivePath {
 
   /// Whether two posed primitives are closer than `pad` (exact; cylinders may ask Bullet).
   /// Exposed for tests.
+  /// `axis`, when given, is the pair's last separating axis in a's frame (tried first and
+  /// updated; any non-zero start will do): it changes the work, never the answer.
   static bool pairHit(const PrimGeom& a, const Vec3& ca, const Mat3& Ra, const PrimGeom& b, const Vec3& cb,
-                      const Mat3& Rb, double pad, std::uint64_t& fallbacks);
+                      const Mat3& Rb, double pad, std::uint64_t& fallbacks, Vec3* axis = nullptr);
   /// A PrimGeom for a primitive Geom (kind None: not one).
   static PrimGeom describe(const Geom& g);
 
@@ -85,6 +89,8 @@ class PrimitivePath {
   std::vector<int> body_link_;  // per robot body: its link
   std::vector<double> self_reach2_;  // per self pair: squared reach of the two body spheres
   std::vector<int> self_a_, self_b_;  // per self pair: its robot bodies
+  std::vector<int> self_offset_;       // per self pair: its first slot in PrimitiveScratch::axes
+  int self_geom_pairs_ = 0;
   std::unique_ptr<const Grid> grid_;  // null without world geometry
 };
 
