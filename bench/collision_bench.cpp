@@ -10,7 +10,10 @@
 // counters give the mean, median, 90th percentile and maximum per check, the mean over the checks that
 // found the state free (those test every pair) and the share of free states. Fetch (box_fetch,
 // arm_with_torso) and UR5 (box_ur5, manipulator) cases check 2 000 states once, for reference.
-// The last case, Collision/Ratios, divides the figures of the cases run before it. Needs
+// BulletPrimitive takes the primitive fast path (primitive_path.h); BulletPrimitiveGeneral
+// checks the same with it turned off. Collision/Kinematics times forward kinematics alone
+// (built-in Panda), the part every check shares. The last case, Collision/Ratios, divides the figures of the cases run before it
+// (with repetitions, each case's best). Needs
 // ../shared (or $MBM_SHARED); the cases skip with a message without it.
 #include "bench_common.h"
 #include "fcl_checker.h"
@@ -168,7 +171,10 @@ void timeChecks(benchmark::State& st, const std::string& name, const RobotCase& 
   f.free_mean_ns = valid > 0 ? valid_sum / static_cast<double>(valid) : 0.0;
   auto p90 = ns.begin() + static_cast<std::ptrdiff_t>(ns.size() * 9 / 10);
   std::nth_element(ns.begin(), p90, ns.end());
-  figures()[name] = f;
+  // With repetitions, the ratios take each case's best (lowest mean) repetition: on this
+  // shared machine the others carry the load of whatever else ran.
+  auto it = figures().find(name);
+  if (it == figures().end() || f.mean_ns < it->second.mean_ns) figures()[name] = f;
   st.counters["mean_ns"] = f.mean_ns;
   st.counters["median_ns"] = f.median_ns;
   st.counters["p90_ns"] = *p90;
@@ -188,6 +194,15 @@ bool unavailable(benchmark::State& st, const RobotCase& robot) {
 void bulletCase(benchmark::State& st, const std::string& name, const RobotCase& robot) {
   if (unavailable(st, robot)) return;
   CollisionContext ctx(robot.world);
+  timeChecks(st, name, robot, [&](KinematicState& s) { return ctx.isValid(s); });
+}
+
+// The same robot and scene with the primitive fast path turned off: Bullet for every pair.
+void bulletGeneralCase(benchmark::State& st, const std::string& name, const RobotCase& robot) {
+  if (unavailable(st, robot)) return;
+  CollisionOptions options;
+  options.primitive_fast_path = false;
+  CollisionContext ctx(CollisionWorld::create(robot.model, robot.scene, options));
   timeChecks(st, name, robot, [&](KinematicState& s) { return ctx.isValid(s); });
 }
 
@@ -244,6 +259,9 @@ void registerAll() {
   })->Iterations(panda);
   benchmark::RegisterBenchmark("Collision/BulletPrimitive", [](benchmark::State& st) {
     bulletCase(st, "BulletPrimitive", builtinPanda());
+  })->Iterations(panda);
+  benchmark::RegisterBenchmark("Collision/BulletPrimitiveGeneral", [](benchmark::State& st) {
+    bulletGeneralCase(st, "BulletPrimitiveGeneral", builtinPanda());
   })->Iterations(panda);
   benchmark::RegisterBenchmark("Collision/Kinematics", [](benchmark::State& st) {
     kinematicsCase(st, "Kinematics", builtinPanda());

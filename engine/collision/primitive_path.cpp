@@ -176,7 +176,7 @@ double pointDistance(const PrimGeom& g, const Vec3& p) {
       d = q.norm() - g.radius;
       break;
     case kCapsule:
-      d = std::hypot(std::hypot(q.x(), q.y()), std::max(std::abs(q.z()) - g.half_length, 0.0)) - g.radius;
+      d = std::sqrt(q.x() * q.x() + q.y() * q.y() + sq(std::max(std::abs(q.z()) - g.half_length, 0.0))) - g.radius;
       break;
     case kBox:
       d = std::sqrt(pointBoxDistanceSquared(q, g.half));

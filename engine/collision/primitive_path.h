@@ -3,11 +3,15 @@
 // When every robot and world geometry is a sphere, capsule, box or cylinder, a check needs
 // neither Bullet nor per-geometry transforms: spheres and capsules are segments with a radius,
 // tested exactly against each other (segment-segment distance) and against boxes
-// (segment-box distance); boxes against boxes by separating axes. A cylinder lies between
-// two capsules (the one around it, the one inside it) and inside its box: those decide most
-// pairs, and Bullet's GJK the rest. World geometry is culled through a grid of distance lower
-// bounds built once, robot geometry through bounding spheres. The answers are the general
-// path's (exact up to rounding); contacts() and worldDistance() keep using the general path.
+// (segment-box distance); boxes against boxes by separating axes. A cylinder lies inside the
+// capsule around its axis, its box and that box turned 45 degrees about the axis, and holds a
+// shorter capsule and a square prism: those decide most pairs, a boolean GJK on analytic
+// support mappings the rest (Bullet only if GJK does not settle). Each self geometry pair
+// keeps its last separating axis in the per-thread scratch and tries it first. World geometry
+// is culled through a grid of distance lower bounds built once, robot geometry through body
+// and geometry bounding spheres, the first culling tests run branch-free into bit masks. The
+// answers are the general path's (exact up to rounding); contacts() and worldDistance() keep
+// using the general path.
 #pragma once
 
 #include <mbm/math.h>

@@ -112,10 +112,12 @@ inline double segmentBoxDistanceSquared(const Vec3& a, const Vec3& b, const Vec3
 }
 
 /// Signed distance from p to a cylinder of radius r and half length hl along z, centred at
-/// the origin (negative inside).
+/// the origin (negative inside). Plain square roots, not std::hypot (several times slower):
+/// the distance grid evaluates it for every cell.
 inline double pointCylinderDistance(const Vec3& p, double r, double hl) {
-  const double dr = std::hypot(p.x(), p.y()) - r, dz = std::abs(p.z()) - hl;
-  return std::hypot(std::max(dr, 0.0), std::max(dz, 0.0)) + std::min(std::max(dr, dz), 0.0);
+  const double dr = std::sqrt(p.x() * p.x() + p.y() * p.y()) - r, dz = std::abs(p.z()) - hl;
+  const double er = std::max(dr, 0.0), ez = std::max(dz, 0.0);
+  return std::sqrt(er * er + ez * ez) + std::min(std::max(dr, dz), 0.0);
 }
 
 }  // namespace mbm::detail
