@@ -195,7 +195,7 @@ double pointDistance(const PrimGeom& g, const Vec3& p) {
 /// centre's distance from the cell's centre is below the bound stored for the cell (the
 /// distance to a set changes no faster than the point moves).
 struct PrimitivePath::Grid {
-  static constexpr int kMaxCells = 32;  // per axis: at most 32^3 floats (128 KiB)
+  static constexpr int kMaxCells = 24;  // per axis: at most 24^3 floats (54 KiB)
   Vec3 origin = Vec3::Zero();
   Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();  // bounds of all world geometry
   double cell = 1.0, inv_cell = 1.0;
@@ -330,8 +330,11 @@ std::unique_ptr<const PrimitivePath> PrimitivePath::build(const CollisionWorldIm
     Grid& G = *grid;
     G.lo = Vec3::Constant(std::numeric_limits<double>::infinity());
     G.hi = -G.lo;
+    std::vector<Vec3> box_lo, box_hi;  // each world geometry's bounds
     for (const PrimGeom& g : p.world_) {
       const Vec3 h = g.rot.cwiseAbs() * g.half;
+      box_lo.push_back(g.pos - h);
+      box_hi.push_back(g.pos + h);
       G.lo = G.lo.cwiseMin(g.pos - h);
       G.hi = G.hi.cwiseMax(g.pos + h);
     }
@@ -348,7 +351,11 @@ std::unique_ptr<const PrimitivePath> PrimitivePath::build(const CollisionWorldIm
         for (int k = 0; k < G.n[2]; ++k) {
           const Vec3 c = G.origin + G.cell * Vec3(i + 0.5, j + 0.5, k + 0.5);
           double d = std::numeric_limits<double>::infinity();
-          for (const PrimGeom& g : p.world_) d = std::min(d, pointDistance(g, c));
+          for (std::size_t k = 0; k < p.world_.size(); ++k) {
+            // A geometry whose bounds are farther than the nearest so far cannot be nearer.
+            const Vec3 out = (box_lo[k] - c).cwiseMax(c - box_hi[k]).cwiseMax(0.0);
+            if (out.squaredNorm() < d * d) d = std::min(d, pointDistance(p.world_[k], c));
+          }
           // Rounded down, less a margin for the rounding of the checks' own arithmetic.
           d = std::max(d * (1 - 1e-9) - 1e-9, 0.0);
           float f = static_cast<float>(d);
