@@ -73,7 +73,7 @@ inline double coreRadius(const PrimGeom& g) { return g.kind <= kCapsule ? g.radi
 
 // Boolean GJK on the analytic support mappings; Bullet when it does not settle.
 bool gjkHit(const PrimGeom& a, const Vec3& ca, const Mat3& Ra, const PrimGeom& b, const Vec3& cb,
-            const Mat3& Rb, double pad, std::uint64_t& fallbacks) {
+            const Mat3& Rb, double pad, std::uint64_t& fallbacks, Vec3* axis) {
   const double inflate = coreRadius(a) + coreRadius(b) + pad;
   auto support = [&](const Vec3& d) {
     Vec3 s = coreSupport(a, ca, Ra, d) - coreSupport(b, cb, Rb, -d);
@@ -83,6 +83,7 @@ bool gjkHit(const PrimGeom& a, const Vec3& ca, const Mat3& Ra, const PrimGeom& b
   bool resolved = false;
   BooleanGjk<Vec3, decltype(support)> gjk(support, cb - ca, Vec3::UnitX());
   const bool hit = gjk.intersect(resolved);
+  if (resolved && !hit && axis) *axis = Ra.transpose() * gjk.separatingDirection();
   return resolved ? hit : bulletHit(a, ca, Ra, b, cb, Rb, pad, fallbacks);
 }
 
@@ -97,13 +98,37 @@ inline Mat3 turned(const Mat3& R) {
   return T;
 }
 
+// Half the extent along n (any length) of a primitive about its centre.
+inline double extent(const PrimGeom& g, const Mat3& R, const Vec3& n) {
+  const double z = n.dot(R.col(2));
+  switch (g.kind) {
+    case kSphere:
+      return g.radius * n.norm();
+    case kCapsule:
+      return g.half_length * std::abs(z) + g.radius * n.norm();
+    case kCylinder:
+      return g.half_length * std::abs(z) + g.radius * std::sqrt(std::max(n.squaredNorm() - z * z, 0.0));
+    default:
+      return g.half.x() * std::abs(n.dot(R.col(0))) + g.half.y() * std::abs(n.dot(R.col(1))) + g.half.z() * std::abs(z);
+  }
+}
+
+// Whether axis n (any length) separates two primitives with room for the padding.
+inline bool apartAlong(const PrimGeom& a, const Mat3& Ra, const PrimGeom& b, const Mat3& Rb, const Vec3& d,
+                       const Vec3& n, double pad) {
+  return std::abs(n.dot(d)) > extent(a, Ra, n) + extent(b, Rb, n) + (pad > 0 ? pad * n.norm() : 0.0);
+}
+
 // b is a cylinder; a any primitive. The cylinder lies inside the capsule on its axis with its
 // radius and inside its box and that box turned about the axis; it holds the capsule of radius
 // min(r, hl) on the shortened axis and the square prism of half width r / sqrt(2). Those
 // decide most pairs: the rest go to GJK.
 bool cylinderHit(const PrimGeom& a, const Vec3& ca, const Mat3& Ra, const PrimGeom& b, const Vec3& cb,
-                 const Mat3& Rb, double pad, std::uint64_t& fallbacks) {
+                 const Mat3& Rb, double pad, std::uint64_t& fallbacks, Vec3* axis) {
   constexpr double kInnerSquare = 0.70710678118654752440;
+  // The axis that last separated this pair (in a's frame), when the caller keeps one: pairs
+  // that stay close without touching are usually apart along it again.
+  if (axis && apartAlong(a, Ra, b, Rb, cb - ca, Ra * *axis, pad)) return false;
   Vec3 q0, q1, qi0, qi1;
   axisSegment(cb, Rb, b.half_length, q0, q1);
   const double rb_in = std::min(b.radius, b.half_length);
@@ -139,7 +164,7 @@ bool cylinderHit(const PrimGeom& a, const Vec3& ca, const Mat3& Ra, const PrimGe
     const Vec3 a_inner(kInnerSquare * a.radius, kInnerSquare * a.radius, a.half_length);
     if (pad <= 0 && boxesOverlap(ca, Ra, a_inner, cb, Rb, b_inner)) return true;
   }
-  return gjkHit(a, ca, Ra, b, cb, Rb, pad, fallbacks);
+  return gjkHit(a, ca, Ra, b, cb, Rb, pad, fallbacks, axis);
 }
 
 // Exact unsigned distance from a world point to a world primitive (0 inside).
@@ -151,7 +176,7 @@ double pointDistance(const PrimGeom& g, const Vec3& p) {
       d = q.norm() - g.radius;
       break;
     case kCapsule:
-      d = std::hypot(std::hypot(q.x(), q.y()), std::max(std::abs(q.z()) - g.half_length, 0.0)) - g.radius;
+      d = std::sqrt(q.x() * q.x() + q.y() * q.y() + sq(std::max(std::abs(q.z()) - g.half_length, 0.0))) - g.radius;
       break;
     case kBox:
       d = std::sqrt(pointBoxDistanceSquared(q, g.half));
@@ -170,7 +195,7 @@ double pointDistance(const PrimGeom& g, const Vec3& p) {
 /// centre's distance from the cell's centre is below the bound stored for the cell (the
 /// distance to a set changes no faster than the point moves).
 struct PrimitivePath::Grid {
-  static constexpr int kMaxCells = 32;  // per axis: at most 32^3 floats (128 KiB)
+  static constexpr int kMaxCells = 24;  // per axis: at most 24^3 floats (54 KiB)
   Vec3 origin = Vec3::Zero();
   Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();  // bounds of all world geometry
   double cell = 1.0, inv_cell = 1.0;
@@ -179,14 +204,14 @@ struct PrimitivePath::Grid {
 
   /// False when the sphere (c, r) certainly reaches no world geometry.
   bool reaches(const Vec3& c, double r) const {
+    // Non-short-circuit operators: the answers at random states are unpredictable branches.
     const Vec3 u = (c - origin) * inv_cell;
-    if (!(u.x() >= 0 && u.y() >= 0 && u.z() >= 0 && u.x() < n[0] && u.y() < n[1] && u.z() < n[2]))
+    if (!((u.x() >= 0) & (u.y() >= 0) & (u.z() >= 0) & (u.x() < n[0]) & (u.y() < n[1]) & (u.z() < n[2])))
       return sphereReachesBox(c, r, lo, hi);
     const int i = static_cast<int>(u.x()), j = static_cast<int>(u.y()), k = static_cast<int>(u.z());
     const double d = bound[static_cast<std::size_t>((i * n[1] + j) * n[2] + k)];
-    if (d <= r) return true;
     const Vec3 centre = origin + cell * Vec3(i + 0.5, j + 0.5, k + 0.5);
-    return (c - centre).squaredNorm() >= sq(d - r);
+    return (d <= r) | ((c - centre).squaredNorm() >= sq(d - r));
   }
 };
 
@@ -261,16 +286,55 @@ std::unique_ptr<const PrimitivePath> PrimitivePath::build(const CollisionWorldIm
     }
     max_body = std::max(max_body, bb.radius);
     p.body_bound_.push_back(bb);
+    p.body_link_.push_back(rb.link);
   }
   for (const auto& g : w.world_geoms) p.world_.push_back(describe(*g.geom));
+  // Self pairs nearest in the kinematic tree first: they collide most often, and a colliding
+  // state's check ends at its first hit (the order changes no answer).
+  const RobotModel& model = *w.model;
+  auto joints_between = [&](int la, int lb) {
+    auto depth = [&](int l) {
+      int d = 0;
+      for (; l > 0; l = model.link(l).parent_link) ++d;
+      return d;
+    };
+    int da = depth(la), db = depth(lb), n = 0;
+    for (; da > db; --da, ++n) la = model.link(la).parent_link;
+    for (; db > da; --db, ++n) lb = model.link(lb).parent_link;
+    for (; la != lb; n += 2) {
+      la = model.link(la).parent_link;
+      lb = model.link(lb).parent_link;
+    }
+    return n;
+  };
+  std::vector<BodyPair> self_pairs = w.self_pairs;
+  std::stable_sort(self_pairs.begin(), self_pairs.end(), [&](const BodyPair& x, const BodyPair& y) {
+    auto link = [&](int body) { return w.robot_bodies[static_cast<std::size_t>(body)].link; };
+    return joints_between(link(x.a), link(x.b)) < joints_between(link(y.a), link(y.b));
+  });
+  for (const BodyPair& bp : self_pairs) {
+    const double reach = p.body_bound_[static_cast<std::size_t>(bp.a)].radius +
+                         p.body_bound_[static_cast<std::size_t>(bp.b)].radius + p.pad_;
+    p.self_reach2_.push_back(reach * reach);
+    p.self_a_.push_back(bp.a);
+    p.self_b_.push_back(bp.b);
+    p.self_offset_.push_back(p.self_geom_pairs_);
+    const RobotBody& ra = w.robot_bodies[static_cast<std::size_t>(bp.a)];
+    const RobotBody& rb = w.robot_bodies[static_cast<std::size_t>(bp.b)];
+    p.self_geom_pairs_ += (ra.last - ra.first) * (rb.last - rb.first);
+  }
+
 
   if (!p.world_.empty()) {
     auto grid = std::make_unique<Grid>();
     Grid& G = *grid;
     G.lo = Vec3::Constant(std::numeric_limits<double>::infinity());
     G.hi = -G.lo;
+    std::vector<Vec3> box_lo, box_hi;  // each world geometry's bounds
     for (const PrimGeom& g : p.world_) {
       const Vec3 h = g.rot.cwiseAbs() * g.half;
+      box_lo.push_back(g.pos - h);
+      box_hi.push_back(g.pos + h);
       G.lo = G.lo.cwiseMin(g.pos - h);
       G.hi = G.hi.cwiseMax(g.pos + h);
     }
@@ -287,7 +351,11 @@ std::unique_ptr<const PrimitivePath> PrimitivePath::build(const CollisionWorldIm
         for (int k = 0; k < G.n[2]; ++k) {
           const Vec3 c = G.origin + G.cell * Vec3(i + 0.5, j + 0.5, k + 0.5);
           double d = std::numeric_limits<double>::infinity();
-          for (const PrimGeom& g : p.world_) d = std::min(d, pointDistance(g, c));
+          for (std::size_t k = 0; k < p.world_.size(); ++k) {
+            // A geometry whose bounds are farther than the nearest so far cannot be nearer.
+            const Vec3 out = (box_lo[k] - c).cwiseMax(c - box_hi[k]).cwiseMax(0.0);
+            if (out.squaredNorm() < d * d) d = std::min(d, pointDistance(p.world_[k], c));
+          }
           // Rounded down, less a margin for the rounding of the checks' own arithmetic.
           d = std::max(d * (1 - 1e-9) - 1e-9, 0.0);
           float f = static_cast<float>(d);
@@ -300,16 +368,18 @@ std::unique_ptr<const PrimitivePath> PrimitivePath::build(const CollisionWorldIm
 }
 
 void PrimitivePath::initScratch(PrimitiveScratch& s) const {
-  s.centre_stamp.assign(robot_.size(), 0);
   s.pose_stamp.assign(robot_.size(), 0);
   s.centre.assign(robot_.size(), Vec3::Zero());
   s.rot.assign(robot_.size(), Mat3::Identity());
   s.body_centre.assign(body_bound_.size(), Vec3::Zero());
+  s.body_xyz.assign(3 * body_bound_.size(), 0.0);
+  s.body_stamp.assign(body_bound_.size(), 0);
+  s.axes.assign(static_cast<std::size_t>(self_geom_pairs_), Vec3::UnitX());
 }
 
 bool PrimitivePath::pairHit(const PrimGeom& a, const Vec3& ca, const Mat3& Ra, const PrimGeom& b, const Vec3& cb,
-                            const Mat3& Rb, double pad, std::uint64_t& fallbacks) {
-  if (a.kind > b.kind) return pairHit(b, cb, Rb, a, ca, Ra, pad, fallbacks);
+                            const Mat3& Rb, double pad, std::uint64_t& fallbacks, Vec3* axis) {
+  if (a.kind > b.kind) return pairHit(b, cb, Rb, a, ca, Ra, pad, fallbacks, axis);
   switch (b.kind) {
     case kSphere:
       return (ca - cb).squaredNorm() <= sq(a.radius + b.radius + pad);
@@ -329,10 +399,10 @@ bool PrimitivePath::pairHit(const PrimGeom& a, const Vec3& ca, const Mat3& Ra, c
       // itself holds less than the padded box.
       if (!boxesOverlap(ca, Ra, a.half + Vec3::Constant(pad), cb, Rb, b.half)) return false;
       if (pad <= 0 || boxesOverlap(ca, Ra, a.half, cb, Rb, b.half)) return true;
-      return gjkHit(a, ca, Ra, b, cb, Rb, pad, fallbacks);
+      return gjkHit(a, ca, Ra, b, cb, Rb, pad, fallbacks, nullptr);
     }
     default:
-      return cylinderHit(a, ca, Ra, b, cb, Rb, pad, fallbacks);
+      return cylinderHit(a, ca, Ra, b, cb, Rb, pad, fallbacks, axis);
   }
 }
 
@@ -340,19 +410,44 @@ bool PrimitivePath::inCollision(const KinematicState& state, PrimitiveScratch& s
   const CollisionWorldImpl& w = *w_;
   const std::uint64_t now = ++s.now;
   const double pad = pad_;
-  for (std::size_t b = 0; b < body_bound_.size(); ++b)
-    s.body_centre[b] = state.linkPose(w.robot_bodies[b].link) * body_bound_[b].centre;
-  // World centre and rotation of robot geometry g, computed once per check when first asked.
-  auto centre = [&](int g) -> const Vec3& {
-    const auto i = static_cast<std::size_t>(g);
-    if (s.centre_stamp[i] != now) {
-      s.centre_stamp[i] = now;
-      const Pose& L = state.linkPose(robot_[i].link);
-      s.centre[i].noalias() = L.linear() * robot_[i].pos;
-      s.centre[i] += L.translation();
+  const std::size_t bodies = body_bound_.size();
+  // Centres of the body spheres and of the geometries: plain loops over raw arrays (through
+  // the vectors, the compiler reloads every size and pointer after each store).
+  const Pose* poses = state.linkPoses().data();
+  double* bx = s.body_xyz.data();  // body centres as x, y, z arrays, for the pair masks
+  double* by = bx + bodies;
+  double* bz = by + bodies;
+  Vec3* body_centre = s.body_centre.data();
+  const RobotBodyBound* bound = body_bound_.data();
+  const int* body_link = body_link_.data();
+  for (std::size_t b = 0; b < bodies; ++b) {
+    const double* M = poses[body_link[b]].matrix().data();
+    const Vec3& c = bound[b].centre;
+    const double x = M[0] * c.x() + M[4] * c.y() + M[8] * c.z() + M[12];
+    const double y = M[1] * c.x() + M[5] * c.y() + M[9] * c.z() + M[13];
+    const double z = M[2] * c.x() + M[6] * c.y() + M[10] * c.z() + M[14];
+    body_centre[b] = Vec3(x, y, z);
+    bx[b] = x;
+    by[b] = y;
+    bz[b] = z;
+  }
+  // The geometries' centres, per body when it first survives a culling test.
+  const PrimGeom* rg = robot_.data();
+  Vec3* centre = s.centre.data();
+  std::uint64_t* body_stamp = s.body_stamp.data();
+  auto centres = [&](std::size_t body) {
+    if (body_stamp[body] == now) return;
+    body_stamp[body] = now;
+    const RobotBody& rb = w.robot_bodies[body];
+    for (auto g = static_cast<std::size_t>(rb.first); g < static_cast<std::size_t>(rb.last); ++g) {
+      const double* M = poses[rg[g].link].matrix().data();
+      const Vec3& c = rg[g].pos;
+      centre[g] = Vec3(M[0] * c.x() + M[4] * c.y() + M[8] * c.z() + M[12],
+                       M[1] * c.x() + M[5] * c.y() + M[9] * c.z() + M[13],
+                       M[2] * c.x() + M[6] * c.y() + M[10] * c.z() + M[14]);
     }
-    return s.centre[i];
   };
+  // World rotation of robot geometry g, computed once per check when first asked.
   auto rotation = [&](int g) -> const Mat3& {
     const auto i = static_cast<std::size_t>(g);
     if (s.pose_stamp[i] != now) {
@@ -365,55 +460,79 @@ bool PrimitivePath::inCollision(const KinematicState& state, PrimitiveScratch& s
     }
     return s.rot[i];
   };
+  // The first culling test of every body (world) or body pair (self) runs without branches
+  // into a mask, 64 at a time; only the survivors are visited.
+  auto survivors = [](std::size_t first, std::size_t count, auto&& test) {
+    std::uint64_t mask = 0;
+    for (std::size_t k = 0; k < count; ++k) mask |= static_cast<std::uint64_t>(test(first + k)) << k;
+    return mask;
+  };
 
   if (w.options.check_world && grid_) {
     const Grid& grid = *grid_;
-    for (std::size_t body = 0; body < body_bound_.size(); ++body) {
-      if (!grid.reaches(s.body_centre[body], body_bound_[body].radius + pad)) continue;
-      const RobotBody& rb = w.robot_bodies[body];
-      for (int g = rb.first; g < rb.last; ++g) {
-        const PrimGeom& pg = robot_[static_cast<std::size_t>(g)];
-        const Vec3& c = centre(g);
-        const double reach = pg.bound + pad;
-        if (!grid.reaches(c, reach)) continue;
-        for (int pi = w.world_pairs_begin[body]; pi < w.world_pairs_begin[body + 1]; ++pi) {
-          const WorldBody& wb = w.world_bodies[static_cast<std::size_t>(w.world_pairs[static_cast<std::size_t>(pi)].b)];
-          if (!sphereReachesBox(c, reach, wb.lo, wb.hi)) continue;
-          for (int og = wb.first; og < wb.last; ++og) {
-            const PrimGeom& o = world_[static_cast<std::size_t>(og)];
-            if (pointBoxDistanceSquared(o.rot.transpose() * (c - o.pos), o.half) > reach * reach) continue;
-            if (pairHit(pg, c, rotation(g), o, o.pos, o.rot, pad, s.fallbacks)) return true;
+    for (std::size_t first = 0; first < bodies; first += 64) {
+      std::uint64_t mask = survivors(first, std::min<std::size_t>(64, bodies - first), [&](std::size_t b) {
+        return grid.reaches(s.body_centre[b], body_bound_[b].radius + pad);
+      });
+      for (; mask != 0; mask &= mask - 1) {
+        const std::size_t body = first + static_cast<std::size_t>(__builtin_ctzll(mask));
+        centres(body);
+        const RobotBody& rb = w.robot_bodies[body];
+        for (int g = rb.first; g < rb.last; ++g) {
+          const PrimGeom& pg = robot_[static_cast<std::size_t>(g)];
+          const Vec3& c = s.centre[static_cast<std::size_t>(g)];
+          const double reach = pg.bound + pad;
+          if (!grid.reaches(c, reach)) continue;
+          for (int pi = w.world_pairs_begin[body]; pi < w.world_pairs_begin[body + 1]; ++pi) {
+            const WorldBody& wb = w.world_bodies[static_cast<std::size_t>(w.world_pairs[static_cast<std::size_t>(pi)].b)];
+            if (!sphereReachesBox(c, reach, wb.lo, wb.hi)) continue;
+            for (int og = wb.first; og < wb.last; ++og) {
+              const PrimGeom& o = world_[static_cast<std::size_t>(og)];
+              if (pointBoxDistanceSquared(o.rot.transpose() * (c - o.pos), o.half) > reach * reach) continue;
+              if (pairHit(pg, c, rotation(g), o, o.pos, o.rot, pad, s.fallbacks)) return true;
+            }
           }
         }
       }
     }
   }
   if (w.options.check_self) {
-    for (const BodyPair& bp : w.self_pairs) {
-      const auto ia = static_cast<std::size_t>(bp.a), ib = static_cast<std::size_t>(bp.b);
-      const Vec3& sa = s.body_centre[ia];
-      const Vec3& sb = s.body_centre[ib];
-      const double rb_reach = body_bound_[ib].radius + pad;
-      if ((sa - sb).squaredNorm() > sq(body_bound_[ia].radius + rb_reach)) continue;
-      const RobotBody& ra = w.robot_bodies[ia];
-      const RobotBody& rb = w.robot_bodies[ib];
-      for (int ga = ra.first; ga < ra.last; ++ga) {
-        const PrimGeom& pa = robot_[static_cast<std::size_t>(ga)];
-        const Vec3& ca = centre(ga);
-        if ((ca - sb).squaredNorm() > sq(pa.bound + rb_reach)) continue;
-        for (int gb = rb.first; gb < rb.last; ++gb) {
-          const PrimGeom& pb = robot_[static_cast<std::size_t>(gb)];
-          const Vec3& cb = centre(gb);
-          if ((ca - cb).squaredNorm() > sq(pa.bound + pb.bound + pad)) continue;
-          const Mat3& Ra = rotation(ga);
-          const Mat3& Rb = rotation(gb);
-          // A box against the other's bounding sphere: tighter than two spheres, cheaper than
-          // the pair test.
-          if (pb.kind == kBox && pointBoxDistanceSquared(Rb.transpose() * (ca - cb), pb.half) > sq(pa.bound + pad))
-            continue;
-          if (pa.kind == kBox && pointBoxDistanceSquared(Ra.transpose() * (cb - ca), pa.half) > sq(pb.bound + pad))
-            continue;
-          if (pairHit(pa, ca, Ra, pb, cb, Rb, pad, s.fallbacks)) return true;
+    const std::size_t pairs = self_a_.size();
+    for (std::size_t first = 0; first < pairs; first += 64) {
+      std::uint64_t mask = survivors(first, std::min<std::size_t>(64, pairs - first), [&](std::size_t p) {
+        const auto a = static_cast<std::size_t>(self_a_[p]), b = static_cast<std::size_t>(self_b_[p]);
+        const double dx = bx[a] - bx[b], dy = by[a] - by[b], dz = bz[a] - bz[b];
+        return dx * dx + dy * dy + dz * dz <= self_reach2_[p];
+      });
+      for (; mask != 0; mask &= mask - 1) {
+        const std::size_t pair = first + static_cast<std::size_t>(__builtin_ctzll(mask));
+        const auto ia = static_cast<std::size_t>(self_a_[pair]), ib = static_cast<std::size_t>(self_b_[pair]);
+        centres(ia);
+        centres(ib);
+        const Vec3& sb = s.body_centre[ib];
+        const double rb_reach = body_bound_[ib].radius + pad;
+        const RobotBody& ra = w.robot_bodies[ia];
+        const RobotBody& rb = w.robot_bodies[ib];
+        const int nb = rb.last - rb.first;
+        for (int ga = ra.first; ga < ra.last; ++ga) {
+          const PrimGeom& pa = robot_[static_cast<std::size_t>(ga)];
+          const Vec3& ca = s.centre[static_cast<std::size_t>(ga)];
+          if ((ca - sb).squaredNorm() > sq(pa.bound + rb_reach)) continue;
+          for (int gb = rb.first; gb < rb.last; ++gb) {
+            const PrimGeom& pb = robot_[static_cast<std::size_t>(gb)];
+            const Vec3& cb = s.centre[static_cast<std::size_t>(gb)];
+            if ((ca - cb).squaredNorm() > sq(pa.bound + pb.bound + pad)) continue;
+            const Mat3& Ra = rotation(ga);
+            const Mat3& Rb = rotation(gb);
+            // A box, or a cylinder's box, against the other's bounding sphere: tighter than two
+            // spheres, cheaper than the pair test.
+            if (pb.kind >= kBox && pointBoxDistanceSquared(Rb.transpose() * (ca - cb), pb.half) > sq(pa.bound + pad))
+              continue;
+            if (pa.kind >= kBox && pointBoxDistanceSquared(Ra.transpose() * (cb - ca), pa.half) > sq(pb.bound + pad))
+              continue;
+            Vec3* axis = &s.axes[static_cast<std::size_t>(self_offset_[pair] + (ga - ra.first) * nb + (gb - rb.first))];
+            if (pairHit(pa, ca, Ra, pb, cb, Rb, pad, s.fallbacks, axis)) return true;
+          }
         }
       }
     }

@@ -3,11 +3,15 @@
 // When every robot and world geometry is a sphere, capsule, box or cylinder, a check needs
 // neither Bullet nor per-geometry transforms: spheres and capsules are segments with a radius,
 // tested exactly against each other (segment-segment distance) and against boxes
-// (segment-box distance); boxes against boxes by separating axes. A cylinder lies between
-// two capsules (the one around it, the one inside it) and inside its box: those decide most
-// pairs, and Bullet's GJK the rest. World geometry is culled through a grid of distance lower
-// bounds built once, robot geometry through bounding spheres. The answers are the general
-// path's (exact up to rounding); contacts() and worldDistance() keep using the general path.
+// (segment-box distance); boxes against boxes by separating axes. A cylinder lies inside the
+// capsule around its axis, its box and that box turned 45 degrees about the axis, and holds a
+// shorter capsule and a square prism: those decide most pairs, a boolean GJK on analytic
+// support mappings the rest (Bullet only if GJK does not settle). Each self geometry pair
+// keeps its last separating axis in the per-thread scratch and tries it first. World geometry
+// is culled through a grid of distance lower bounds built once, robot geometry through body
+// and geometry bounding spheres, the first culling tests run branch-free into bit masks. The
+// answers are the general path's (exact up to rounding); contacts() and worldDistance() keep
+// using the general path.
 #pragma once
 
 #include <mbm/math.h>
@@ -42,10 +46,13 @@ struct PrimGeom {
 
 /// Per-thread scratch of the fast path (part of CollisionContext's scratch).
 struct PrimitiveScratch {
-  std::vector<std::uint64_t> centre_stamp, pose_stamp;  // per robot geometry: check number
+  std::vector<std::uint64_t> pose_stamp;  // per robot geometry: check number of rot
+  std::vector<std::uint64_t> body_stamp;  // per robot body: check number of its geometries' centres
   std::vector<Vec3> centre;  // world centre of each robot geometry
   std::vector<Mat3> rot;     // world rotation of each robot geometry
   std::vector<Vec3> body_centre;  // world centre of each robot body's bounding sphere
+  std::vector<double> body_xyz;   // the same as x, y and z arrays (3 x bodies)
+  std::vector<Vec3> axes;  // per geometry pair of the self pairs: the last separating axis
   std::uint64_t now = 0;
   std::uint64_t fallbacks = 0;  // pairs left to Bullet's GJK (tests and profiling)
 };
@@ -62,8 +69,10 @@ class PrimitivePath {
 
   /// Whether two posed primitives are closer than `pad` (exact; cylinders may ask Bullet).
   /// Exposed for tests.
+  /// `axis`, when given, is the pair's last separating axis in a's frame (tried first and
+  /// updated; any non-zero start will do): it changes the work, never the answer.
   static bool pairHit(const PrimGeom& a, const Vec3& ca, const Mat3& Ra, const PrimGeom& b, const Vec3& cb,
-                      const Mat3& Rb, double pad, std::uint64_t& fallbacks);
+                      const Mat3& Rb, double pad, std::uint64_t& fallbacks, Vec3* axis = nullptr);
   /// A PrimGeom for a primitive Geom (kind None: not one).
   static PrimGeom describe(const Geom& g);
 
@@ -81,6 +90,11 @@ class PrimitivePath {
   std::vector<PrimGeom> robot_;
   std::vector<PrimGeom> world_;
   std::vector<RobotBodyBound> body_bound_;
+  std::vector<int> body_link_;  // per robot body: its link
+  std::vector<double> self_reach2_;  // per self pair: squared reach of the two body spheres
+  std::vector<int> self_a_, self_b_;  // per self pair: its robot bodies
+  std::vector<int> self_offset_;       // per self pair: its first slot in PrimitiveScratch::axes
+  int self_geom_pairs_ = 0;
   std::unique_ptr<const Grid> grid_;  // null without world geometry
 };
 
