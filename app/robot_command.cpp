@@ -1,7 +1,9 @@
 // mbm robot fit-primitives: a mesh robot as a robot of primitive collision shapes.
 #include "commands.h"
 
+#include <mbm/collision.h>
 #include <mbm/error.h>
+#include <mbm/kinematics.h>
 #include <mbm/paths.h>
 #include <mbm/robot_fit.h>
 
@@ -19,6 +21,7 @@ struct FitCli {
   std::string robot, srdf, out, name;
   double grow = 0.001;
   int max_pieces = 4;
+  double split_gain = 0.85;
   bool no_visuals = false;
   bool json = false;
 };
@@ -50,6 +53,9 @@ CommandRun addRobotCommand(CLI::App& app, const GlobalOptions& global) {
   fit->add_option("--out", o->out, "Output folder")->required();
   fit->add_option("--name", o->name, "File names and robot description name (default: the robot's name)");
   fit->add_option("--grow", o->grow, "Growth of every primitive after fitting (m)")->capture_default_str();
+  fit->add_option("--split-gain", o->split_gain,
+                  "A cut is kept when its pieces' volume is below this fraction of one primitive's")
+      ->capture_default_str();
   fit->add_flag("--no-visuals", o->no_visuals, "Write no visual geometry (default: the primitives in the link colours)");
   fit->add_option("--max-pieces", o->max_pieces, "Primitives per link at most (cut where that is clearly smaller)")
       ->capture_default_str();
@@ -71,7 +77,35 @@ CommandRun addRobotCommand(CLI::App& app, const GlobalOptions& global) {
     options.primitive_visuals = !o->no_visuals;
     if (o->max_pieces < 1) throw InputError("--max-pieces", "", "expected at least 1");
     options.max_pieces = o->max_pieces;
-    const RobotFit fit = fitRobotPrimitives(*model, options);
+    if (!(o->split_gain > 0 && o->split_gain <= 1)) throw InputError("--split-gain", "", "expected a fraction in (0, 1]");
+    options.fit.split_gain = o->split_gain;
+    RobotFit fit = fitRobotPrimitives(*model, options);
+    // Parent and child links whose primitives touch at the default state (their meshes do
+    // not): disable them, as MoveIt's setup assistant disables adjacent links.
+    {
+      const RobotModelPtr fitted = RobotModel::fromStrings(fittedUrdf(*model, fit, options, ""), modelSrdf(*model, ""),
+                                                           resolver, "fitted.urdf");
+      KinematicState state(fitted);
+      state.setPositions(VecX::Map(model->defaultPositions().data(), static_cast<Eigen::Index>(model->defaultPositions().size())));
+      forwardKinematics(*fitted, state);
+      CollisionOptions self;
+      self.check_world = false;
+      CollisionContext ctx(CollisionWorld::create(fitted, PlanningScene{}, self));
+      std::vector<Contact> contacts;
+      ctx.contacts(state, contacts);
+      for (const Contact& c : contacts) {
+        const int a = fitted->linkIndex(c.body_a), b = fitted->linkIndex(c.body_b);
+        if (a < 0 || b < 0) continue;
+        if (fitted->link(a).parent_link == b || fitted->link(b).parent_link == a) {
+          fit.adjacent_disabled.emplace_back(c.body_a, c.body_b);
+          std::fprintf(stderr, "mbm: note: %s and %s (parent and child) touch at the default state: disabled\n",
+                       c.body_a.c_str(), c.body_b.c_str());
+        } else {
+          std::fprintf(stderr, "mbm: warning: %s and %s touch at the default state (not adjacent: kept)\n",
+                       c.body_a.c_str(), c.body_b.c_str());
+        }
+      }
+    }
     const std::string name = o->name.empty() ? model->name() : o->name;
     const auto yaml = writeFittedRobot(*model, fit, options, o->out, name,
                                        "written by mbm robot fit-primitives from " + std::filesystem::path(o->robot).filename().string());

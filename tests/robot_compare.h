@@ -39,9 +39,9 @@ inline std::size_t compareFitted(const RobotModel& real, const RobotModel& fitte
     if (k < 0) continue;
     const JointModel& f = fitted.joint(k);
     EXPECT_EQ(static_cast<int>(f.type), static_cast<int>(j.type)) << j.name;
-    EXPECT_EQ(f.lower, j.lower) << j.name;
-    EXPECT_EQ(f.upper, j.upper) << j.name;
-    if (j.type != JointModel::Type::Fixed) {
+    if (j.type != JointModel::Type::Fixed) {  // fixed joints' limits mean nothing
+      EXPECT_EQ(f.lower, j.lower) << j.name;
+      EXPECT_EQ(f.upper, j.upper) << j.name;
       EXPECT_EQ(f.max_velocity, j.max_velocity) << j.name;
     }
     EXPECT_EQ(f.passive, j.passive) << j.name;
@@ -87,7 +87,15 @@ inline std::size_t compareFitted(const RobotModel& real, const RobotModel& fitte
     EXPECT_EQ(names(fitted, h->links, true), names(real, g.links, true)) << g.name;
     EXPECT_EQ(names(fitted, h->tips, true), names(real, g.tips, true)) << g.name;
   }
-  EXPECT_EQ(fitted.disabledCollisions().size(), real.disabledCollisions().size());
+  // Every real disabled pair; extra ones only between a parent and its child (primitives of
+  // adjacent links that touch where the meshes do not, as MoveIt disables adjacent links).
+  for (const auto& [x, y] : fitted.disabledCollisions()) {
+    const int rx = real.linkIndex(fitted.link(x).name), ry = real.linkIndex(fitted.link(y).name);
+    if (!real.collisionDisabled(rx, ry)) {
+      EXPECT_TRUE(fitted.link(x).parent_link == y || fitted.link(y).parent_link == x)
+          << "extra disabled pair " << fitted.link(x).name << " " << fitted.link(y).name;
+    }
+  }
   for (const auto& [x, y] : real.disabledCollisions())
     EXPECT_TRUE(fitted.collisionDisabled(fitted.linkIndex(real.link(x).name), fitted.linkIndex(real.link(y).name)))
         << real.link(x).name << " " << real.link(y).name;

@@ -513,7 +513,8 @@ std::string fittedUrdf(const RobotModel& model, const RobotFit& fit, const Robot
   return o.str();
 }
 
-std::string modelSrdf(const RobotModel& model, const std::string& comment) {
+std::string modelSrdf(const RobotModel& model, const std::string& comment,
+                      const std::vector<std::pair<std::string, std::string>>& adjacent) {
   std::ostringstream o;
   o << "<?xml version=\"1.0\"?>\n" << commentBlock(comment) << "<robot name=\"" << escape(model.name()) << "\">\n";
   const VirtualJoint& vj = model.virtualJoint();
@@ -556,6 +557,8 @@ std::string modelSrdf(const RobotModel& model, const std::string& comment) {
   for (const auto& [a, b] : model.disabledCollisions())
     o << "  <disable_collisions link1=\"" << escape(model.link(a).name) << "\" link2=\"" << escape(model.link(b).name)
       << "\" reason=\"Never\"/>\n";
+  for (const auto& [a, b] : adjacent)
+    o << "  <disable_collisions link1=\"" << escape(a) << "\" link2=\"" << escape(b) << "\" reason=\"Adjacent\"/>\n";
   o << "</robot>\n";
   return o.str();
 }
@@ -567,7 +570,7 @@ std::filesystem::path writeFittedRobot(const RobotModel& model, const RobotFit& 
   std::filesystem::create_directories(dir, ec);
   if (ec) throw InputError(dir.string(), "", "cannot create the output folder: " + ec.message());
   writeFileAtomic(dir / (name + ".urdf"), fittedUrdf(model, fit, options, comment));
-  writeFileAtomic(dir / (name + ".srdf"), modelSrdf(model, comment));
+  writeFileAtomic(dir / (name + ".srdf"), modelSrdf(model, comment, fit.adjacent_disabled));
 
   std::ostringstream limits;
   limits << "# Joint limits of " << model.name() << " (MoveIt's joint_limits.yaml); positions are in the URDF.\n";

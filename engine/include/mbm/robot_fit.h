@@ -50,6 +50,10 @@ struct LinkFit {
 
 struct RobotFit {
   std::vector<LinkFit> links;  // one per link of the model, in model order
+  /// Parent-child link pairs whose primitives touch at the default state although their
+  /// meshes do not: disabled as MoveIt's setup assistant disables adjacent links (the SRDF
+  /// gets them with reason "Adjacent"). Filled by the caller (it needs collision checking).
+  std::vector<std::pair<std::string, std::string>> adjacent_disabled;
 };
 
 /// Fits every link with collision meshes (primitive collision geometry is kept). Deterministic.
@@ -62,7 +66,9 @@ std::string fittedUrdf(const RobotModel& model, const RobotFit& fit, const Robot
                        const std::string& comment);
 /// An SRDF of the model's semantics: virtual joint, groups (chains, subgroups, links and
 /// joints), group states, end-effectors, passive joints and disabled collision pairs.
-std::string modelSrdf(const RobotModel& model, const std::string& comment);
+/// `adjacent`: extra disabled pairs (RobotFit::adjacent_disabled).
+std::string modelSrdf(const RobotModel& model, const std::string& comment,
+                      const std::vector<std::pair<std::string, std::string>>& adjacent = {});
 
 /// Writes DIR/NAME.urdf, NAME.srdf, joint_limits.yaml, kinematics.yaml (when the model has
 /// solver settings) and NAME.yaml (the original's robot description format, naming the others
