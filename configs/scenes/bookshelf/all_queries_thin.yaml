@@ -1,0 +1,14 @@
+# Goal queries on the thin bookshelf, every can, in the original's queries format: a side grasp
+# from the front. The grasp frame stands 0.2 m in front of the can's centre (-x, towards the
+# robot) and 5 cm above it, its x axis pointing at the can; the tip must end within a 1 cm cube
+# (full side lengths, world axes) and 0.01 rad of it. No start queries: the robot starts from
+# its default state. As in the original, Can10 (front, top compartment) is not among them.
+goal_queries:
+  - objects: ["Can1", "Can2", "Can3", "Can4", "Can5", "Can6", "Can7", "Can8", "Can9"]
+    tag: "Front"
+    offset:
+      position: [-0.2, 0.0, 0.05]
+      orientation: [0, 0, 0, 1]
+      position_tol: [0.01, 0.01, 0.01]
+      orientation_tol: [0.01, 0.01, 0.01]
+    attached: "False"

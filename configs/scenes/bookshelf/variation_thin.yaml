@@ -1,0 +1,12 @@
+# Variation of the thin bookshelf (the original's variation format; mbm samples the type as
+# written). The whole scene ("World", about the robot's base) moves up to 0.1 m in x and y
+# and turns up to 1.57 rad about the vertical; each can slides on its own along its board
+# (y), up to 0.2 m either way: it stays in its half of the divided shelf.
+- names: ["World"]
+  position: [0.1, 0.1, 0]
+  orientation: [0, 0, 1.57]
+  type: "uniform"
+- names: ["Can1", "Can2", "Can3", "Can4", "Can5", "Can6", "Can7", "Can8", "Can9", "Can10"]
+  position: [0, 0.2, 0]
+  orientation: [0, 0, 0]
+  type: "uniform"
