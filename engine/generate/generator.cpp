@@ -206,6 +206,7 @@ std::shared_ptr<const ProblemGenerator> ProblemGenerator::create(const ProblemCo
   KinematicState state(g->model_);
   state.setToDefault();
   g->default_state_ = state.positions();
+  g->acm_ = srdfMatrix(model);
   return g;
 }
 
@@ -232,7 +233,6 @@ GeneratedProblem ProblemGenerator::generate(int index, std::uint64_t seed) const
   GenerationStats& st = out.stats;
   const RobotModel& model = *model_;
   const std::uint64_t problem_seed = deriveSeed(seed, static_cast<std::uint64_t>(index));
-  const AllowedCollisionMatrix acm = srdfMatrix(model);
   IkOptions ik;
   ik.timeout = 1e9;  // attempts only: a time budget would make results depend on the machine
   ik.max_attempts = options_.ik_attempts;
@@ -250,7 +250,7 @@ GeneratedProblem ProblemGenerator::generate(int index, std::uint64_t seed) const
     }
     scene.robot_model_name = model.name();
     scene.robot_state = stateMessage(model, default_state_);
-    scene.acm = acm;
+    scene.acm = acm_;
     CollisionWorldPtr world = CollisionWorld::create(model_, scene);
     st.sample_seconds += since(t0);
 

@@ -133,6 +133,7 @@ class ProblemGenerator {
   std::vector<std::pair<std::size_t, std::size_t>> pairs_;  // (start, goal) with different names
   PlannerConfig planner_;
   VecX default_state_;
+  AllowedCollisionMatrix acm_;  // the SRDF's disabled pairs, written into every scene
   std::vector<std::string> touch_links_;  // links an attached object may touch, per tip
 };
 
