@@ -1,0 +1,16 @@
+# bookshelf_small_ur5: the original MotionBenchMaker's bookshelf_small_ur5 problem for mbm's built-in UR5 + Robotiq in mbm's
+# built-in environment; base and end-effector offsets are the original config's.
+robot_description: package://mbm/assets/robots/ur5/ur5.yaml
+ompl_config: package://mbm/configs/ompl/ompl_planning_ur5.yaml
+scene: package://mbm/configs/scenes/bookshelf/scene_small.yaml
+queries: package://mbm/configs/scenes/bookshelf/easy_queries_small.yaml
+variation: package://mbm/configs/scenes/bookshelf/variation_small.yaml
+sensors: package://mbm/configs/scenes/bookshelf/sensors_small.yaml
+planning_group: manipulator
+samples: 100
+base_offset:
+  position: [0, 0, -0.75]
+  orientation: [0, 0, 0, 1]
+ee_offset:
+  position: [0, 0, 0]
+  orientation: [0, 0, 0, 1]
