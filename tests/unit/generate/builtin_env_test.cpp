@@ -35,13 +35,16 @@ TEST(BuiltinConfigs, EveryConfigLoadsWithNothingOutsideTheProject) {
     SCOPED_TRACE(e.path().filename().string());
     const ProblemConfig c = loadProblemConfig(e.path(), r);
     EXPECT_TRUE(fs::exists(c.sensors_file));
-    EXPECT_EQ(c.robot_file, test::sourceDir() / "assets/robots/panda/panda.yaml");
+    // The robot named in the file name, built in: NAME_panda.yaml -> assets/robots/panda/panda.yaml.
+    const std::string stem = e.path().stem().string(), robot = stem.substr(stem.rfind('_') + 1);
+    EXPECT_EQ(c.robot_file, test::sourceDir() / "assets/robots" / robot / (robot + ".yaml"));
     // Query objects and variation names exist in the scene (create() throws otherwise).
     const auto g = ProblemGenerator::create(c, r, o);
     EXPECT_FALSE(g->goalQueries().empty());
     ++n;
   }
-  EXPECT_EQ(n, 9);  // bookshelf small/tall/thin, box, cage, kitchen, table bars, pick, under-pick
+  EXPECT_GE(n, 9);  // the Panda's nine (bookshelf small/tall/thin, box, cage, kitchen, table bars, pick,
+                    // under-pick) and the other built-in robots' (configs/README.md)
   setWarningsEnabled(true);
 }
 
