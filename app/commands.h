@@ -25,6 +25,8 @@ CommandRun addPlanCommand(CLI::App& app, const GlobalOptions& global);
 CommandRun addBenchmarkCommand(CLI::App& app, const GlobalOptions& global);
 CommandRun addGenerateCommand(CLI::App& app, const GlobalOptions& global);
 CommandRun addRobotCommand(CLI::App& app, const GlobalOptions& global);
+CommandRun addSuiteCommand(CLI::App& app, const GlobalOptions& global);
+CommandRun addDemoCommand(CLI::App& app, const GlobalOptions& global);
 
 /// The resolver for package:// URIs: --packages folders first, then $MBM_PACKAGE_PATH.
 ResourceResolver makeResolver(const GlobalOptions& global);

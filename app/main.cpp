@@ -26,6 +26,8 @@ int main(int argc, char** argv) {
   add(mbm::app::addGenerateCommand);
   add(mbm::app::addBenchmarkCommand);
   add(mbm::app::addRobotCommand);
+  add(mbm::app::addSuiteCommand);
+  add(mbm::app::addDemoCommand);
 
   try {
     app.parse(argc, argv);

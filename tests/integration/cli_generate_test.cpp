@@ -182,3 +182,57 @@ TEST_F(CliGenerate, UrFiveWithAFlattenedDescription) {
 
 }  // namespace
 }  // namespace mbm
+
+namespace mbm {
+namespace {
+
+class CliSuite : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    tmp_ = std::filesystem::temp_directory_path() /
+           ("mbm_cli_suite_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::remove_all(tmp_);
+  }
+  void TearDown() override { std::filesystem::remove_all(tmp_); }
+  std::filesystem::path tmp_;
+};
+
+// No MBM_PACKAGE_PATH anywhere here: built-ins only.
+test::CliRun mbmBuiltin(const std::string& args) {
+  return test::shellRun("env -u MBM_PACKAGE_PATH " + test::quote(test::cliPath()) + " " + args);
+}
+
+TEST_F(CliSuite, ListGenerateSkip) {
+  const std::string out = " --out " + test::quote(tmp_);
+  test::CliRun r = mbmBuiltin("suite list" + out);
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* d : {"box_panda", "kitchen_panda", "cage_baxter", "bookshelf_small_ur5", "kitchen_shadowhand"})
+    EXPECT_THAT(r.out, ::testing::HasSubstr(d));
+  EXPECT_THAT(r.out, ::testing::HasSubstr("missing"));
+  r = mbmBuiltin("suite generate --robots panda,baxter --scenes table_pick --samples 2 -j 2" + out);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_THAT(r.out, ::testing::HasSubstr("[2/2] table_pick_panda: generating 2 problems"));
+  EXPECT_EQ(test::shellRun("ls " + test::quote(tmp_ / "table_pick_baxter") + " | grep -c request").out, "2\n");
+  r = mbmBuiltin("suite list --scenes table_pick --samples 2" + out);
+  EXPECT_THAT(r.out, ::testing::ContainsRegex("table_pick_panda +panda +table_pick +7  complete"));
+  r = mbmBuiltin("suite generate --robots panda --scenes table_pick --samples 2" + out);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_THAT(r.out, ::testing::HasSubstr("table_pick_panda: complete, skipped"));
+  r = mbmBuiltin("suite list --samples 3 --scenes table_pick" + out);
+  EXPECT_THAT(r.out, ::testing::HasSubstr("partial (2/3)"));
+  test::expectCliError(mbmBuiltin("suite list --robots nobody" + out), {"--robots", "nobody", "panda"});
+  test::expectCliError(mbmBuiltin("suite list --scenes moon" + out), {"--scenes", "moon", "bookshelf_small"});
+}
+
+TEST_F(CliSuite, DemoRunsOnBuiltinsOnly) {
+  const test::CliRun r = mbmBuiltin("demo --out " + test::quote(tmp_));
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_THAT(r.out, ::testing::HasSubstr("10 problems made"));
+  EXPECT_THAT(r.out, ::testing::HasSubstr("90 runs"));
+  EXPECT_TRUE(std::filesystem::exists(tmp_ / "results-1/results.db"));
+  EXPECT_TRUE(std::filesystem::exists(tmp_ / "box_panda/config.yaml"));
+}
+
+}  // namespace
+}  // namespace mbm
