@@ -366,8 +366,8 @@ GenerationRecord makeRecord(const ProblemGenerator& g, const GenerateOptions& o,
   GenerationRecord r;
   r.present = true;
   r.version = o.version;
-  r.source_config = std::filesystem::absolute(g.config().file).lexically_normal().string();
-  r.robot = o.robot;
+  r.source_config = portablePath(g.config().file);
+  r.robot = o.robot.find("://") == std::string::npos && std::filesystem::exists(o.robot) ? portablePath(o.robot) : o.robot;
   r.robot_name = g.model()->name();
   r.seed = o.seed;
   r.samples = samples;

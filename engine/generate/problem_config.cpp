@@ -60,15 +60,28 @@ void resolveField(const Yaml& doc, const char* key, const ResourceResolver& reso
   }
 }
 
-// A path as the manifest writes it: URIs kept, relative paths made absolute.
+// A path as the manifest writes it: URIs kept, other paths as portablePath().
 std::string portable(const std::string& uri, const std::filesystem::path& resolved) {
   if (uri.rfind("package://", 0) == 0 || uri.rfind("file://", 0) == 0) return uri;
-  if (std::filesystem::path(uri).is_absolute()) return uri;
   if (resolved.empty()) return uri;  // a built-in robot name
-  return std::filesystem::absolute(resolved).lexically_normal().string();
+  return portablePath(resolved);
 }
 
 }  // namespace
+
+std::string portablePath(const std::filesystem::path& file) {
+  namespace fs = std::filesystem;
+  const fs::path abs = fs::absolute(file).lexically_normal();
+  std::error_code ec;
+  const fs::path root = fs::weakly_canonical(builtinAssetsDir().parent_path(), ec);
+  const fs::path real = fs::weakly_canonical(abs, ec);
+  if (!root.empty() && !real.empty()) {
+    const fs::path rel = real.lexically_relative(root);
+    if (!rel.empty() && *rel.begin() != ".." && (*rel.begin() == "assets" || *rel.begin() == "configs"))
+      return "package://mbm/" + rel.generic_string();
+  }
+  return abs.string();
+}
 
 ProblemConfig loadProblemConfig(const std::filesystem::path& file, const ResourceResolver& resolver,
                                 const std::string& robot_override) {
@@ -205,6 +218,7 @@ std::optional<DatasetManifest> loadDatasetManifest(const std::filesystem::path& 
   const Yaml robot = doc["mbm"].defined() ? doc["mbm"]["robot"] : Yaml();
   if (robot.defined() && !robot.asString().empty()) {
     m.robot = robot.asString();
+    if (m.robot.find("://") != std::string::npos) m.robot = resolver.resolve(m.robot, file).string();
   } else {
     const std::string uri = doc.required("robot_description", "a robot description file").asString();
     m.robot = resolver.resolve(uri, file).string();

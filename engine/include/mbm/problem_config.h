@@ -82,6 +82,10 @@ ProblemConfig loadProblemConfig(const std::filesystem::path& file, const Resourc
 /// paths are written absolute, so the text reads the same from any folder.
 std::string problemConfigToYaml(const ProblemConfig& config, const GenerationRecord& record);
 
+/// A file as a manifest records it: `package://mbm/...` for mbm's own data (so that a dataset
+/// of built-ins reads the same on any machine), else the absolute path.
+std::string portablePath(const std::filesystem::path& file);
+
 /// What `mbm benchmark DIR` needs from a dataset's manifest (DIR/config.yaml).
 struct DatasetManifest {
   std::filesystem::path file;
