@@ -1,0 +1,34 @@
+workspace_parameters:
+  min_corner: [-1, -1, -1]
+  max_corner: [1, 1, 1]
+start_state:
+  joint_state:
+    name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1, panda_finger_joint2]
+    position: [0.21446239497891886, 1.8326, 0.9204482046409468, -1.502371054629633, 2.4724412989512725, 2.0380387031844753, -0.04539330491560172, 0.065, 0.065]
+  multi_dof_joint_state:
+    joint_names: [virtual_joint]
+    transforms: [{translation: [0, 0, 0], rotation: [0, 0, 0, 1]}]
+    twist: []
+    wrench: []
+goal_constraints:
+  - joint_constraints:
+      - joint_name: panda_joint1
+        position: -1.6061435746513868
+      - joint_name: panda_joint2
+        position: -0.6775337175005213
+      - joint_name: panda_joint3
+        position: 2.5657506109968473
+      - joint_name: panda_joint4
+        position: -1.5446811421181277
+      - joint_name: panda_joint5
+        position: -2.8878702759990893
+      - joint_name: panda_joint6
+        position: 2.6068364063440397
+      - joint_name: panda_joint7
+        position: 0.920098012331905
+planner_id: RRTConnectkConfigDefault
+group_name: panda_arm
+num_planning_attempts: 2
+allowed_planning_time: 60
+max_velocity_scaling_factor: 0
+max_acceleration_scaling_factor: 0
