@@ -35,5 +35,29 @@ INSTANTIATE_TEST_SUITE_P(Configs, BuiltinRobotConfig,
                                            "kitchen_baxter", "kitchen_shadowhand", "table_pick_baxter",
                                            "table_under_pick_baxter"));
 
+// The committed sample (datasets/): every folder's manifest names a built-in robot through
+// package://mbm/... and every problem's start and goal are valid with it.
+TEST(CommittedDatasets, AreValidWithTheirManifestsRobot) {
+  setWarningsEnabled(false);
+  const ResourceResolver r;
+  int datasets = 0;
+  for (const auto& e : std::filesystem::directory_iterator(test::sourceDir() / "datasets")) {
+    if (!e.is_directory()) continue;
+    SCOPED_TRACE(e.path().filename().string());
+    const auto manifest = loadDatasetManifest(e.path(), r);
+    ASSERT_TRUE(manifest.has_value());
+    EXPECT_FALSE(manifest->ompl_file.empty());
+    const RobotModelPtr model = loadRobot(manifest->robot, r, false);
+    for (const ProblemFiles& f : listProblems(e.path())) {
+      const ProblemCheck c =
+          checkProblem(model, loadPlanningScene(f.scene, r), loadMotionPlanRequest(f.request, r));
+      EXPECT_TRUE(c.start.valid && c.goal.valid) << f.name;
+    }
+    ++datasets;
+  }
+  EXPECT_GE(datasets, 21);
+  setWarningsEnabled(true);
+}
+
 }  // namespace
 }  // namespace mbm
