@@ -22,6 +22,7 @@ struct FitCli {
   double grow = 0.001;
   int max_pieces = 4;
   double split_gain = 0.85;
+  std::string shapes = "capsule,cylinder,box,sphere";
   bool no_visuals = false;
   bool json = false;
 };
@@ -56,6 +57,8 @@ CommandRun addRobotCommand(CLI::App& app, const GlobalOptions& global) {
   fit->add_option("--split-gain", o->split_gain,
                   "A cut is kept when its pieces' volume is below this fraction of one primitive's")
       ->capture_default_str();
+  fit->add_option("--shapes", o->shapes, "Primitive types to fit (rounded ones sweep closer to round links)")
+      ->capture_default_str();
   fit->add_flag("--no-visuals", o->no_visuals, "Write no visual geometry (default: the primitives in the link colours)");
   fit->add_option("--max-pieces", o->max_pieces, "Primitives per link at most (cut where that is clearly smaller)")
       ->capture_default_str();
@@ -79,6 +82,13 @@ CommandRun addRobotCommand(CLI::App& app, const GlobalOptions& global) {
     options.max_pieces = o->max_pieces;
     if (!(o->split_gain > 0 && o->split_gain <= 1)) throw InputError("--split-gain", "", "expected a fraction in (0, 1]");
     options.fit.split_gain = o->split_gain;
+    const std::string& t = o->shapes;
+    options.fit.allow_capsule = t.find("capsule") != std::string::npos;
+    options.fit.allow_cylinder = t.find("cylinder") != std::string::npos;
+    options.fit.allow_box = t.find("box") != std::string::npos;
+    options.fit.allow_sphere = t.find("sphere") != std::string::npos;
+    if (!options.fit.allow_capsule && !options.fit.allow_cylinder && !options.fit.allow_box && !options.fit.allow_sphere)
+      throw InputError("--shapes", "", "expected some of capsule, cylinder, box, sphere; got '" + t + "'");
     RobotFit fit = fitRobotPrimitives(*model, options);
     // Parent and child links whose primitives touch at the default state (their meshes do
     // not): disable them, as MoveIt's setup assistant disables adjacent links.
