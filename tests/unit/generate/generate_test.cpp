@@ -51,23 +51,33 @@ Moments moments(const std::vector<double>& x) {
   return m;
 }
 
+// n transforms drawn from a variation whose only rotation is a yaw: their x, y, z and yaw.
+struct Draws {
+  std::vector<double> x, y, z, yaw;
+  double max_tilt = 0.0;  // largest deviation of the rotated z axis from z (0 for yaw only)
+};
+Draws drawYawOnly(const Variation& v, std::uint64_t seed, int n) {
+  Rng rng(seed);
+  Draws d;
+  for (int i = 0; i < n; ++i) {
+    const Pose t = sampleVariation(v, rng);
+    d.x.push_back(t.translation().x());
+    d.y.push_back(t.translation().y());
+    d.z.push_back(t.translation().z());
+    d.max_tilt = std::max(d.max_tilt, std::abs(t.linear()(2, 2) - 1.0));
+    d.yaw.push_back(std::atan2(t.linear()(1, 0), t.linear()(0, 0)));  // R = Rz(yaw)
+  }
+  return d;
+}
+
 TEST(Variation, UniformStaysWithinBoundsAndSpreadsEvenly) {
   Variation v;
   v.names = {"World"};
   v.position = Vec3(0.1, 0.2, 0.0);
   v.orientation = Vec3(0.0, 0.0, 1.5);
-  Rng rng(7);
-  const int n = 40000;
-  std::vector<double> x, y, z, yaw;
-  for (int i = 0; i < n; ++i) {
-    const Pose t = sampleVariation(v, rng);
-    x.push_back(t.translation().x());
-    y.push_back(t.translation().y());
-    z.push_back(t.translation().z());
-    // Only yaw varies: R = Rz(yaw).
-    EXPECT_NEAR(t.linear()(2, 2), 1.0, 1e-12);
-    yaw.push_back(std::atan2(t.linear()(1, 0), t.linear()(0, 0)));
-  }
+  const Draws d = drawYawOnly(v, 7, 40000);
+  EXPECT_LE(d.max_tilt, 1e-12);  // only yaw varies
+  const auto &x = d.x, &y = d.y, &z = d.z, &yaw = d.yaw;
   const Moments mx = moments(x), my = moments(y), mz = moments(z), myaw = moments(yaw);
   EXPECT_GE(mx.lo, -0.1);
   EXPECT_LE(mx.hi, 0.1);
@@ -111,16 +121,9 @@ TEST(Variation, GaussianHasTheGivenDeviations) {
   v.type = Variation::Type::Gaussian;
   v.position = Vec3(0.05, 0.1, 0.02);
   v.orientation = Vec3(0.0, 0.0, 0.3);
-  Rng rng(9);
   const int n = 40000;
-  std::vector<double> x, y, z, yaw;
-  for (int i = 0; i < n; ++i) {
-    const Pose t = sampleVariation(v, rng);
-    x.push_back(t.translation().x());
-    y.push_back(t.translation().y());
-    z.push_back(t.translation().z());
-    yaw.push_back(std::atan2(t.linear()(1, 0), t.linear()(0, 0)));
-  }
+  const Draws d = drawYawOnly(v, 9, n);
+  const auto &x = d.x, &y = d.y, &z = d.z, &yaw = d.yaw;
   // The sample variance of n normal draws has a relative standard error sqrt(2 / n) = 0.7 %:
   // 3 % is more than four standard errors.
   for (auto [data, sigma] : {std::pair{&x, 0.05}, {&y, 0.1}, {&z, 0.02}, {&yaw, 0.3}}) {
