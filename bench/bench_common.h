@@ -2,6 +2,7 @@
 // the figures' context.
 #pragma once
 
+#include <benchmark/benchmark.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -32,6 +33,16 @@ inline std::string hostName() {
   char name[256] = {};
   if (gethostname(name, sizeof(name) - 1) != 0) return "unknown";
   return name;
+}
+
+/// The context lines every benchmark program records: mbm's version, revision and build type
+/// (compile definitions from bench/CMakeLists.txt), the host and the CPU.
+inline void addCommonContext() {
+  benchmark::AddCustomContext("mbm_version", MBM_VERSION);
+  benchmark::AddCustomContext("mbm_git_revision", MBM_GIT_REVISION);
+  benchmark::AddCustomContext("mbm_build_type", MBM_BUILD_TYPE);
+  benchmark::AddCustomContext("host", hostName());
+  benchmark::AddCustomContext("cpu_model", cpuModel());
 }
 
 }  // namespace mbm::bench

@@ -58,8 +58,6 @@ const char* const kFetchScene = "problems/box_fetch/scene0001.yaml";
 const char* const kUr5 = "robots/ur5.yaml";
 const char* const kUr5Scene = "problems/box_ur5/scene0001.yaml";
 
-using bench::cpuModel;
-using bench::hostName;
 using bench::sharedDir;
 
 /// One robot in a scene with its pre-drawn states.
@@ -293,11 +291,7 @@ void registerAll() {
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::AddCustomContext("mbm_version", MBM_VERSION);
-  benchmark::AddCustomContext("mbm_git_revision", MBM_GIT_REVISION);
-  benchmark::AddCustomContext("mbm_build_type", MBM_BUILD_TYPE);
-  benchmark::AddCustomContext("host", mbm::hostName());
-  benchmark::AddCustomContext("cpu_model", mbm::cpuModel());
+  mbm::bench::addCommonContext();
   benchmark::AddCustomContext("scene", mbm::kScene);
   benchmark::AddCustomContext("group", mbm::kGroup);
   benchmark::AddCustomContext("seed", std::to_string(mbm::kSeed));

@@ -74,8 +74,6 @@ constexpr double kValidationFraction = 0.0005;  // PlanningOptions' default
 const char* const kRobot = "packages/motion_bench_maker/configs/robots/panda.yaml";
 const char* const kDatasets[] = {"box_panda", "bookshelf_small_panda", "table_pick_panda"};
 
-using bench::cpuModel;
-using bench::hostName;
 using bench::sharedDir;
 
 struct Problem {
@@ -413,11 +411,7 @@ void registerAll() {
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::AddCustomContext("mbm_version", MBM_VERSION);
-  benchmark::AddCustomContext("mbm_git_revision", MBM_GIT_REVISION);
-  benchmark::AddCustomContext("mbm_build_type", MBM_BUILD_TYPE);
-  benchmark::AddCustomContext("host", mbm::hostName());
-  benchmark::AddCustomContext("cpu_model", mbm::cpuModel());
+  mbm::bench::addCommonContext();
   benchmark::AddCustomContext("ompl", mbm::versionString());
   benchmark::AddCustomContext("robot", mbm::kRobot);
   benchmark::AddCustomContext("problems", "box_panda, bookshelf_small_panda, table_pick_panda");
