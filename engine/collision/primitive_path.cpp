@@ -2,6 +2,7 @@
 
 #include "boolean_gjk.h"
 #include "primitive_tests.h"
+#include "self_table.h"
 #include "world_impl.h"
 
 #include <mbm/kinematics.h>
@@ -322,6 +323,16 @@ std::unique_ptr<const PrimitivePath> PrimitivePath::build(const CollisionWorldIm
     const RobotBody& ra = w.robot_bodies[static_cast<std::size_t>(bp.a)];
     const RobotBody& rb = w.robot_bodies[static_cast<std::size_t>(bp.b)];
     p.self_geom_pairs_ += (ra.last - ra.first) * (rb.last - rb.first);
+    std::shared_ptr<const SelfTable> table;
+    if (!w.bodies[static_cast<std::size_t>(ra.body)].attached && !w.bodies[static_cast<std::size_t>(rb.body)].attached) {
+      auto geoms = [&](const RobotBody& r) {
+        std::vector<const PrimGeom*> g;
+        for (int k = r.first; k < r.last; ++k) g.push_back(&p.robot_[static_cast<std::size_t>(k)]);
+        return g;
+      };
+      table = selfTable(w, ra.link, rb.link, geoms(ra), geoms(rb), p.pad_);
+    }
+    p.self_table_.push_back(std::move(table));
   }
 
 
@@ -497,6 +508,7 @@ bool PrimitivePath::inCollision(const KinematicState& state, PrimitiveScratch& s
     }
   }
   if (w.options.check_self) {
+    const double* q = state.positions().data();
     const std::size_t pairs = self_a_.size();
     for (std::size_t first = 0; first < pairs; first += 64) {
       std::uint64_t mask = survivors(first, std::min<std::size_t>(64, pairs - first), [&](std::size_t p) {
@@ -506,6 +518,9 @@ bool PrimitivePath::inCollision(const KinematicState& state, PrimitiveScratch& s
       });
       for (; mask != 0; mask &= mask - 1) {
         const std::size_t pair = first + static_cast<std::size_t>(__builtin_ctzll(mask));
+        const SelfTable* table = self_table_[pair].get();
+        const int cell = table ? table->cell(q) : -1;
+        if (cell >= 0 && table->clears(table->geom_pairs, cell)) continue;
         const auto ia = static_cast<std::size_t>(self_a_[pair]), ib = static_cast<std::size_t>(self_b_[pair]);
         centres(ia);
         centres(ib);
@@ -519,6 +534,7 @@ bool PrimitivePath::inCollision(const KinematicState& state, PrimitiveScratch& s
           const Vec3& ca = s.centre[static_cast<std::size_t>(ga)];
           if ((ca - sb).squaredNorm() > sq(pa.bound + rb_reach)) continue;
           for (int gb = rb.first; gb < rb.last; ++gb) {
+            if (cell >= 0 && table->clears((ga - ra.first) * nb + (gb - rb.first), cell)) continue;
             const PrimGeom& pb = robot_[static_cast<std::size_t>(gb)];
             const Vec3& cb = s.centre[static_cast<std::size_t>(gb)];
             if ((ca - cb).squaredNorm() > sq(pa.bound + pb.bound + pad)) continue;

@@ -9,7 +9,8 @@
 // support mappings the rest (Bullet only if GJK does not settle). Each self geometry pair
 // keeps its last separating axis in the per-thread scratch and tries it first. World geometry
 // is culled through a grid of distance lower bounds built once, robot geometry through body
-// and geometry bounding spheres, the first culling tests run branch-free into bit masks. The
+// and geometry bounding spheres, the first culling tests run branch-free into bit masks, and
+// self pairs through configuration-space tables of the joints between them (self_table.h). The
 // answers are the general path's (exact up to rounding); contacts() and worldDistance() keep
 // using the general path.
 #pragma once
@@ -28,6 +29,7 @@ class KinematicState;
 namespace mbm::detail {
 
 struct Geom;
+struct SelfTable;
 
 /// A primitive geometry as the fast path stores it: pose in its frame (link frame for robot
 /// geometry, world for world geometry) and size.
@@ -94,6 +96,7 @@ class PrimitivePath {
   std::vector<double> self_reach2_;  // per self pair: squared reach of the two body spheres
   std::vector<int> self_a_, self_b_;  // per self pair: its robot bodies
   std::vector<int> self_offset_;       // per self pair: its first slot in PrimitiveScratch::axes
+  std::vector<std::shared_ptr<const SelfTable>> self_table_;  // per self pair, may be null
   int self_geom_pairs_ = 0;
   std::unique_ptr<const Grid> grid_;  // null without world geometry
 };

@@ -4,8 +4,15 @@
 #include <mbm/scene.h>
 
 #include <cmath>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 namespace mbm {
+
+namespace detail {
+std::size_t turningJoints(const FkProgram& program);  // below, after FkProgram
+}
 
 KinematicState::KinematicState(RobotModelPtr model) : model_(std::move(model)) {
   MBM_ASSERT(model_ != nullptr);
@@ -13,6 +20,7 @@ KinematicState::KinematicState(RobotModelPtr model) : model_(std::move(model)) {
   joint_values_.assign(model_->joints().size(), 0.0);
   fk_ = std::make_shared<const detail::FkProgram>(*model_);
   trig_.assign(2 * model_->joints().size(), 0.0);
+  angles_.assign(3 * detail::turningJoints(*fk_), 0.0);
   setToDefault();
 }
 
@@ -159,30 +167,95 @@ inline void sinCos(double x, double& s, double& c) {
   c = v[(n & 1) ^ 1] * (1.0 - static_cast<double>((n + 1) & 2));
 }
 
+#ifdef __SSE2__
+// sinCos of two angles at once, with SSE2 (part of every x86-64): the same operations in the
+// same order as sinCos, so the same bits.
+inline void sinCos2(const double* x, double* s, double* c) {
+  const __m128d vx = _mm_loadu_pd(x);
+  const __m128d sign = _mm_set1_pd(-0.0);
+  const __m128d half = _mm_or_pd(_mm_and_pd(vx, sign), _mm_set1_pd(0.5));  // copysign(0.5, x)
+  const __m128i n = _mm_cvttpd_epi32(_mm_add_pd(_mm_mul_pd(vx, _mm_set1_pd(6.36619772367581382433e-01)), half));
+  const __m128d k = _mm_cvtepi32_pd(n);
+  const __m128d r = _mm_sub_pd(_mm_sub_pd(vx, _mm_mul_pd(k, _mm_set1_pd(1.57079632673412561417e+00))),
+                               _mm_mul_pd(k, _mm_set1_pd(6.07710050650619224932e-11)));
+  const __m128d z = _mm_mul_pd(r, r);
+  auto mul = [](__m128d a, __m128d b) { return _mm_mul_pd(a, b); };
+  auto add = [](__m128d a, double b) { return _mm_add_pd(a, _mm_set1_pd(b)); };
+  auto cst = [](double v) { return _mm_set1_pd(v); };
+  // sr = r + r * z * (S1 + z * (S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)))))
+  __m128d ps = add(mul(z, cst(1.58969099521155010221e-10)), -2.50507602534068634195e-08);
+  ps = add(mul(z, ps), 2.75573137070700676789e-06);
+  ps = add(mul(z, ps), -1.98412698298579493134e-04);
+  ps = add(mul(z, ps), 8.33333333332248946124e-03);
+  ps = add(mul(z, ps), -1.66666666666666324348e-01);
+  const __m128d sr = _mm_add_pd(r, mul(mul(r, z), ps));
+  // cr = w + (((1 - w) - hz) + z * z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6))))))
+  const __m128d hz = mul(cst(0.5), z), w = _mm_sub_pd(cst(1.0), hz);
+  __m128d pc = add(mul(z, cst(-1.13596475577881948265e-11)), 2.08757232129817482790e-09);
+  pc = add(mul(z, pc), -2.75573143513906633035e-07);
+  pc = add(mul(z, pc), 2.48015872894767294178e-05);
+  pc = add(mul(z, pc), -1.38888888888741095749e-03);
+  pc = add(mul(z, pc), 4.16666666666666019037e-02);
+  const __m128d cr =
+      _mm_add_pd(w, _mm_add_pd(_mm_sub_pd(_mm_sub_pd(cst(1.0), w), hz), mul(mul(z, z), pc)));
+  // Quadrant n mod 4, per 64-bit lane.
+  const __m128i n64 = _mm_shuffle_epi32(n, _MM_SHUFFLE(1, 1, 0, 0));
+  const __m128i one = _mm_set1_epi64x(1), two = _mm_set1_epi64x(2);
+  const __m128d odd = _mm_castsi128_pd(_mm_cmpeq_epi32(_mm_and_si128(n64, _mm_set1_epi32(1)), _mm_set1_epi32(1)));
+  const __m128d sin_sign = _mm_castsi128_pd(_mm_slli_epi64(_mm_and_si128(n64, two), 62));
+  const __m128d cos_sign = _mm_castsi128_pd(_mm_slli_epi64(_mm_and_si128(_mm_add_epi64(n64, one), two), 62));
+  const __m128d vs = _mm_or_pd(_mm_and_pd(odd, cr), _mm_andnot_pd(odd, sr));
+  const __m128d vc = _mm_or_pd(_mm_and_pd(odd, sr), _mm_andnot_pd(odd, cr));
+  _mm_storeu_pd(s, _mm_xor_pd(vs, sin_sign));
+  _mm_storeu_pd(c, _mm_xor_pd(vc, cos_sign));
+}
+#endif
+
 }  // namespace
 
 /// Forward kinematics of one model as a list of steps, one per joint, with what can be known
-/// beforehand: the exact non-zero entries of each joint origin's rotation (URDF origins are
-/// mostly rotations about one axis, with exact zeros elsewhere), so that the parent's rotation
-/// times the origin's costs only the products that are not multiplications by zero.
+/// beforehand: the exact non-zero entries of each joint origin's rotation and translation
+/// (URDF origins are mostly rotations about one axis, with exact zeros elsewhere), so that the
+/// parent's pose times the origin's costs only the products that are not multiplications by
+/// zero; and each joint's data in one small record (the JointModel is large and cold).
 struct detail::FkProgram {
+  enum Kind { kFixed, kFrameAxis, kOffAxis, kPrismatic };
   struct Step {
     int parent = 0, child = 0;
+    int kind = kFixed;
     int a = 2, b = 0, d = 1;   // revolute about frame axis a: the other two, in order
     int count[3] = {0, 0, 0};  // per column of the origin's rotation: its non-zero entries
     int row[3][3] = {};
     double value[3][3] = {};
+    int tcount = 0;  // the origin translation's non-zero entries
+    int trow[3] = {};
+    double tvalue[3] = {};
+    double slide[3] = {};  // prismatic: the axis in the parent frame (origin rotation * axis)
+  };
+  struct Value {  // how a joint's value comes from the state's positions
+    int variable = -1;  // -1: fixed (0)
+    int source = -1;    // mimic: the source joint's variable
+    double multiplier = 1.0, offset = 0.0;
   };
   std::vector<Step> steps;     // per joint, in the model's joint order
+  std::vector<Value> values;   // per joint
   std::vector<int> revolute;   // the joints that turn about a frame axis: they need sin, cos
+  std::vector<double> sign;    // per joint in `revolute`: its axis sign
 
   explicit FkProgram(const RobotModel& model) {
     for (const JointModel& j : model.joints()) {
-      if ((j.type == JointModel::Type::Revolute || j.type == JointModel::Type::Continuous) && j.axis_index >= 0)
+      const bool turns = j.type == JointModel::Type::Revolute || j.type == JointModel::Type::Continuous;
+      if (turns && j.axis_index >= 0) {
         revolute.push_back(static_cast<int>(steps.size()));
+        sign.push_back(j.axis_sign);
+      }
       Step st;
       st.parent = j.parent_link;
       st.child = j.child_link;
+      st.kind = j.type == JointModel::Type::Prismatic ? kPrismatic
+                : !turns                               ? kFixed
+                : j.axis_index >= 0                    ? kFrameAxis
+                                                       : kOffAxis;
       if (j.axis_index >= 0) {
         st.a = j.axis_index;
         st.b = (st.a + 1) % 3;
@@ -195,22 +268,58 @@ struct detail::FkProgram {
             st.row[k][st.count[k]] = r;
             st.value[k][st.count[k]++] = O(r, k);
           }
+      const Vec3& t = j.origin.translation();
+      for (int r = 0; r < 3; ++r)
+        if (t[r] != 0.0) {
+          st.trow[st.tcount] = r;
+          st.tvalue[st.tcount++] = t[r];
+        }
+      const Vec3 slide = O * j.axis;
+      for (int r = 0; r < 3; ++r) st.slide[r] = slide[r];
       steps.push_back(st);
+      Value v;
+      v.variable = j.variable;
+      if (j.mimic_source >= 0) {
+        v.source = model.joint(j.mimic_source).variable;
+        v.multiplier = j.mimic_multiplier;
+        v.offset = j.mimic_offset;
+      }
+      values.push_back(v);
     }
   }
 
   /// out = the parent's rotation (column-major 4x4 storage P) times column k of the origin's.
   static void column(const Step& st, int k, const double* P, double* out) {
-    out[0] = out[1] = out[2] = 0.0;
-    for (int i = 0; i < st.count[k]; ++i) {
-      const double v = st.value[k][i];
-      const double* p = P + 4 * st.row[k][i];
-      out[0] += v * p[0];
-      out[1] += v * p[1];
-      out[2] += v * p[2];
+    const double* p0 = P + 4 * st.row[k][0];
+    const double v0 = st.value[k][0];
+    switch (st.count[k]) {
+      case 1:
+        out[0] = v0 * p0[0];
+        out[1] = v0 * p0[1];
+        out[2] = v0 * p0[2];
+        return;
+      case 2: {
+        const double* p1 = P + 4 * st.row[k][1];
+        const double v1 = st.value[k][1];
+        out[0] = v0 * p0[0] + v1 * p1[0];
+        out[1] = v0 * p0[1] + v1 * p1[1];
+        out[2] = v0 * p0[2] + v1 * p1[2];
+        return;
+      }
+      case 3: {
+        const double v1 = st.value[k][1], v2 = st.value[k][2];
+        out[0] = v0 * P[0] + v1 * P[4] + v2 * P[8];
+        out[1] = v0 * P[1] + v1 * P[5] + v2 * P[9];
+        out[2] = v0 * P[2] + v1 * P[6] + v2 * P[10];
+        return;
+      }
+      default:
+        out[0] = out[1] = out[2] = 0.0;
     }
   }
 };
+
+std::size_t detail::turningJoints(const FkProgram& program) { return program.revolute.size(); }
 
 void forwardKinematics(const RobotModel& model, KinematicState& state) {
   if (!state.fk_ || &model != state.model_.get()) {
@@ -218,77 +327,104 @@ void forwardKinematics(const RobotModel& model, KinematicState& state) {
     return;
   }
   using Program = detail::FkProgram;
-  const auto& joints = model.joints();
-  const auto& steps = state.fk_->steps;
-  auto& poses = state.link_poses_;
-  auto& trig = state.trig_;
+  const Program& program = *state.fk_;
+  const std::size_t n = program.steps.size();
+  const Program::Step* steps = program.steps.data();
+  const Program::Value* values = program.values.data();
+  double* positions = state.positions_.data();
+  double* joint_values = state.joint_values_.data();
+  Pose* poses = state.link_poses_.data();
+  double* trig = state.trig_.data();
   // First the joint values and every revolute joint's sine and cosine: independent of each
   // other, unlike the chain of poses below, so they overlap in the pipeline.
-  for (std::size_t i = 0; i < joints.size(); ++i) {
-    const JointModel& j = joints[i];
+  for (std::size_t i = 0; i < n; ++i) {
+    const Program::Value& v = values[i];
     double q = 0.0;
-    if (j.variable >= 0) {
-      if (j.mimic_source >= 0) {
-        const int sv = joints[static_cast<std::size_t>(j.mimic_source)].variable;
-        q = j.mimic_multiplier * state.positions_[sv] + j.mimic_offset;
-        state.positions_[j.variable] = q;
-      } else {
-        q = state.positions_[j.variable];
-      }
+    if (v.source >= 0) {
+      q = v.multiplier * positions[v.source] + v.offset;
+      positions[v.variable] = q;
+    } else if (v.variable >= 0) {
+      q = positions[v.variable];
     }
-    state.joint_values_[i] = q;
+    joint_values[i] = q;
   }
   bool far = false;
-  for (const int i : state.fk_->revolute) {
-    const auto k = static_cast<std::size_t>(i);
-    const double x = joints[k].axis_sign * state.joint_values_[k];
+  const std::size_t turning = program.revolute.size();
+  double* angle = state.angles_.data();  // per joint in program.revolute
+  double* sines = angle + turning;
+  double* cosines = sines + turning;
+  for (std::size_t r = 0; r < turning; ++r) {
+    const double x = program.sign[r] * joint_values[program.revolute[r]];
     far |= !(std::abs(x) < 1e5);
-    sinCos(std::abs(x) < 1e5 ? x : 0.0, trig[2 * k], trig[2 * k + 1]);
+    angle[r] = std::abs(x) < 1e5 ? x : 0.0;
+  }
+  std::size_t r = 0;
+#ifdef __SSE2__
+  for (; r + 2 <= turning; r += 2) sinCos2(angle + r, sines + r, cosines + r);
+#endif
+  for (; r < turning; ++r) sinCos(angle[r], sines[r], cosines[r]);
+  for (r = 0; r < turning; ++r) {
+    const auto k = static_cast<std::size_t>(program.revolute[r]);
+    trig[2 * k] = sines[r];
+    trig[2 * k + 1] = cosines[r];
   }
   if (far)  // angles the reduction above does not cover
-    for (const int i : state.fk_->revolute) {
-      const auto k = static_cast<std::size_t>(i);
-      const double x = joints[k].axis_sign * state.joint_values_[k];
+    for (std::size_t r = 0; r < turning; ++r) {
+      const auto k = static_cast<std::size_t>(program.revolute[r]);
+      const double x = program.sign[r] * joint_values[k];
       if (!(std::abs(x) < 1e5)) {
         trig[2 * k] = std::sin(x);
         trig[2 * k + 1] = std::cos(x);
       }
     }
   poses[0] = state.root_pose_;
-  for (std::size_t i = 0; i < joints.size(); ++i) {
-    const JointModel& j = joints[i];
+  for (std::size_t i = 0; i < n; ++i) {
     const Program::Step& st = steps[i];
-    Pose& child = poses[static_cast<std::size_t>(st.child)];
-    const Pose& parent = poses[static_cast<std::size_t>(st.parent)];
-    const double q = state.joint_values_[i];
     // Plain scalars on the poses' column-major 4x4 storage: Eigen's block expressions cost
     // more here.
-    const double* P = parent.matrix().data();
-    double* C = child.matrix().data();
-    const bool revolute = j.type == JointModel::Type::Revolute || j.type == JointModel::Type::Continuous;
-    if (revolute && j.axis_index < 0) {  // rare: an axis off the frame axes
-      child.linear().noalias() =
-          parent.linear() * (j.origin.linear() * Eigen::AngleAxisd(q, j.axis).toRotationMatrix());
-    } else if (revolute) {
-      // The parent's rotation times the origin's, then the rotation about frame axis a: that
-      // column stays, the two others mix.
-      const double s = trig[2 * i], c = trig[2 * i + 1];
-      double u[3], v[3];
-      Program::column(st, st.a, P, C + 4 * st.a);
-      Program::column(st, st.b, P, u);
-      Program::column(st, st.d, P, v);
-      double* cb = C + 4 * st.b;
-      double* cd = C + 4 * st.d;
-      for (int r = 0; r < 3; ++r) {
-        cb[r] = c * u[r] + s * v[r];
-        cd[r] = c * v[r] - s * u[r];
+    const double* P = poses[st.parent].matrix().data();
+    double* C = poses[st.child].matrix().data();
+    switch (st.kind) {
+      case Program::kFrameAxis: {
+        // The parent's rotation times the origin's, then the rotation about frame axis a: that
+        // column stays, the two others mix.
+        const double s = trig[2 * i], c = trig[2 * i + 1];
+        double u[3], v[3];
+        Program::column(st, st.a, P, C + 4 * st.a);
+        Program::column(st, st.b, P, u);
+        Program::column(st, st.d, P, v);
+        double* cb = C + 4 * st.b;
+        double* cd = C + 4 * st.d;
+        for (int r = 0; r < 3; ++r) {
+          cb[r] = c * u[r] + s * v[r];
+          cd[r] = c * v[r] - s * u[r];
+        }
+        break;
       }
-    } else {
-      for (int k = 0; k < 3; ++k) Program::column(st, k, P, C + 4 * k);
+      case Program::kOffAxis: {  // rare: an axis off the frame axes
+        const JointModel& j = model.joint(static_cast<int>(i));
+        poses[st.child].linear().noalias() = poses[st.parent].linear() * (j.origin.linear() *
+                                              Eigen::AngleAxisd(joint_values[i], j.axis).toRotationMatrix());
+        break;
+      }
+      default:
+        for (int k = 0; k < 3; ++k) Program::column(st, k, P, C + 4 * k);
     }
-    Vec3 t = j.origin.translation();
-    if (j.type == JointModel::Type::Prismatic) t += j.origin.linear() * (j.axis * q);
-    for (int r = 0; r < 3; ++r) C[12 + r] = P[12 + r] + P[r] * t[0] + P[4 + r] * t[1] + P[8 + r] * t[2];
+    double t[3] = {P[12], P[13], P[14]};
+    for (int e = 0; e < st.tcount; ++e) {
+      const double* p = P + 4 * st.trow[e];
+      const double v = st.tvalue[e];
+      t[0] += v * p[0];
+      t[1] += v * p[1];
+      t[2] += v * p[2];
+    }
+    if (st.kind == Program::kPrismatic) {
+      const double q = joint_values[i];
+      for (int r = 0; r < 3; ++r) t[r] += q * (P[r] * st.slide[0] + P[4 + r] * st.slide[1] + P[8 + r] * st.slide[2]);
+    }
+    C[12] = t[0];
+    C[13] = t[1];
+    C[14] = t[2];
   }
 }
 

@@ -68,6 +68,7 @@ class KinematicState {
   std::vector<double> joint_values_;  // effective value per joint (mimic applied)
   std::shared_ptr<const detail::FkProgram> fk_;  // shared by copies; immutable
   std::vector<double> trig_;  // forward kinematics scratch: sine and cosine per joint
+  std::vector<double> angles_;  // forward kinematics scratch: angle, sine, cosine per turning joint
 };
 
 /// Computes the world pose of every link from the state's positions and root pose. Mimic
