@@ -479,34 +479,6 @@ bool PrimitivePath::inCollision(const KinematicState& state, PrimitiveScratch& s
     return mask;
   };
 
-  if (w.options.check_world && grid_) {
-    const Grid& grid = *grid_;
-    for (std::size_t first = 0; first < bodies; first += 64) {
-      std::uint64_t mask = survivors(first, std::min<std::size_t>(64, bodies - first), [&](std::size_t b) {
-        return grid.reaches(s.body_centre[b], body_bound_[b].radius + pad);
-      });
-      for (; mask != 0; mask &= mask - 1) {
-        const std::size_t body = first + static_cast<std::size_t>(__builtin_ctzll(mask));
-        centres(body);
-        const RobotBody& rb = w.robot_bodies[body];
-        for (int g = rb.first; g < rb.last; ++g) {
-          const PrimGeom& pg = robot_[static_cast<std::size_t>(g)];
-          const Vec3& c = s.centre[static_cast<std::size_t>(g)];
-          const double reach = pg.bound + pad;
-          if (!grid.reaches(c, reach)) continue;
-          for (int pi = w.world_pairs_begin[body]; pi < w.world_pairs_begin[body + 1]; ++pi) {
-            const WorldBody& wb = w.world_bodies[static_cast<std::size_t>(w.world_pairs[static_cast<std::size_t>(pi)].b)];
-            if (!sphereReachesBox(c, reach, wb.lo, wb.hi)) continue;
-            for (int og = wb.first; og < wb.last; ++og) {
-              const PrimGeom& o = world_[static_cast<std::size_t>(og)];
-              if (pointBoxDistanceSquared(o.rot.transpose() * (c - o.pos), o.half) > reach * reach) continue;
-              if (pairHit(pg, c, rotation(g), o, o.pos, o.rot, pad, s.fallbacks)) return true;
-            }
-          }
-        }
-      }
-    }
-  }
   if (w.options.check_self) {
     const double* q = state.positions().data();
     const std::size_t pairs = self_a_.size();
@@ -548,6 +520,34 @@ bool PrimitivePath::inCollision(const KinematicState& state, PrimitiveScratch& s
               continue;
             Vec3* axis = &s.axes[static_cast<std::size_t>(self_offset_[pair] + (ga - ra.first) * nb + (gb - rb.first))];
             if (pairHit(pa, ca, Ra, pb, cb, Rb, pad, s.fallbacks, axis)) return true;
+          }
+        }
+      }
+    }
+  }
+  if (w.options.check_world && grid_) {
+    const Grid& grid = *grid_;
+    for (std::size_t first = 0; first < bodies; first += 64) {
+      std::uint64_t mask = survivors(first, std::min<std::size_t>(64, bodies - first), [&](std::size_t b) {
+        return grid.reaches(s.body_centre[b], body_bound_[b].radius + pad);
+      });
+      for (; mask != 0; mask &= mask - 1) {
+        const std::size_t body = first + static_cast<std::size_t>(__builtin_ctzll(mask));
+        centres(body);
+        const RobotBody& rb = w.robot_bodies[body];
+        for (int g = rb.first; g < rb.last; ++g) {
+          const PrimGeom& pg = robot_[static_cast<std::size_t>(g)];
+          const Vec3& c = s.centre[static_cast<std::size_t>(g)];
+          const double reach = pg.bound + pad;
+          if (!grid.reaches(c, reach)) continue;
+          for (int pi = w.world_pairs_begin[body]; pi < w.world_pairs_begin[body + 1]; ++pi) {
+            const WorldBody& wb = w.world_bodies[static_cast<std::size_t>(w.world_pairs[static_cast<std::size_t>(pi)].b)];
+            if (!sphereReachesBox(c, reach, wb.lo, wb.hi)) continue;
+            for (int og = wb.first; og < wb.last; ++og) {
+              const PrimGeom& o = world_[static_cast<std::size_t>(og)];
+              if (pointBoxDistanceSquared(o.rot.transpose() * (c - o.pos), o.half) > reach * reach) continue;
+              if (pairHit(pg, c, rotation(g), o, o.pos, o.rot, pad, s.fallbacks)) return true;
+            }
           }
         }
       }
