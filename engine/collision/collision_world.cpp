@@ -2,6 +2,7 @@
 #include <mbm/error.h>
 #include <mbm/log.h>
 
+#include "model_cache.h"
 #include "primitive_tests.h"
 #include "world_impl.h"
 
@@ -34,7 +35,12 @@ bool isCapsulePattern(const LinkGeometry& cyl, const LinkGeometry& s1, const Lin
          ((c1 - bottom).norm() < tol && (c2 - top).norm() < tol);
 }
 
-void addLinkGeoms(CollisionWorldImpl& w, int body, const std::vector<LinkGeometry>& geoms) {
+using LinkGeoms = std::vector<std::shared_ptr<const Geom>>;
+
+// A link's collision geometries as the checks use them: capsule patterns (a cylinder with a
+// sphere on each end cap) fused into capsules, meshes prepared (hulls, triangle trees).
+LinkGeoms makeLinkGeoms(const std::vector<LinkGeometry>& geoms) {
+  LinkGeoms out;
   std::vector<bool> used(geoms.size(), false);
   // Fuse capsule patterns first.
   for (std::size_t i = 0; i < geoms.size(); ++i) {
@@ -44,15 +50,24 @@ void addLinkGeoms(CollisionWorldImpl& w, int body, const std::vector<LinkGeometr
       for (std::size_t k = j + 1; k < geoms.size(); ++k) {
         if (used[k] || k == i || !isCapsulePattern(geoms[i], geoms[j], geoms[k])) continue;
         used[i] = used[j] = used[k] = true;
-        w.robot_geoms.push_back({detail::makeCapsule(geoms[i].shape.dimensions[1],
-                                                     geoms[i].shape.dimensions[0], geoms[i].origin),
-                                 body});
+        out.push_back(detail::makeCapsule(geoms[i].shape.dimensions[1], geoms[i].shape.dimensions[0], geoms[i].origin));
         break;
       }
     }
   }
   for (std::size_t i = 0; i < geoms.size(); ++i)
-    if (!used[i]) w.robot_geoms.push_back({detail::makeGeom(geoms[i].shape, geoms[i].origin), body});
+    if (!used[i]) out.push_back(detail::makeGeom(geoms[i].shape, geoms[i].origin));
+  return out;
+}
+
+// Every link's geometries, made once per model and shared by its worlds.
+std::shared_ptr<const std::vector<LinkGeoms>> modelLinkGeoms(const RobotModelPtr& model) {
+  static detail::ModelCache<int, std::vector<LinkGeoms>> cache;
+  return cache.get(model, 0, [&] {
+    auto all = std::make_shared<std::vector<LinkGeoms>>();
+    for (const LinkModel& link : model->links()) all->push_back(makeLinkGeoms(link.collision));
+    return all;
+  });
 }
 
 void addObjectGeoms(std::vector<GeomRef>& out, int body, const CollisionObject& o, const Pose& frame) {
@@ -120,12 +135,13 @@ std::shared_ptr<const CollisionWorld> CollisionWorld::create(RobotModelPtr model
     w.robot_bodies.push_back(rb);
   };
 
+  const auto link_geoms = modelLinkGeoms(model);
   for (std::size_t l = 0; l < m.links().size(); ++l) {
     const LinkModel& link = m.links()[l];
     if (link.collision.empty()) continue;
     w.bodies.push_back({link.name, static_cast<int>(l), false, {}});
     RobotBody rb = addRobotBody(static_cast<int>(l));
-    addLinkGeoms(w, rb.body, link.collision);
+    for (const auto& g : (*link_geoms)[l]) w.robot_geoms.push_back({g, rb.body});
     finishRobotBody(rb);
   }
   for (const auto& a : scene.robot_state.attached) {

@@ -1,5 +1,6 @@
 #include "self_table.h"
 
+#include "model_cache.h"
 #include "primitive_path.h"
 #include "world_impl.h"
 
@@ -7,7 +8,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <mutex>
 #include <numbers>
 
 namespace mbm::detail {
@@ -284,11 +284,10 @@ std::shared_ptr<const SelfTable> build(const CollisionWorldImpl& w, int la, int 
   return table;
 }
 
-struct CacheEntry {
-  std::weak_ptr<const RobotModel> model;
+struct TableKey {
   double pad = 0.0;
   int link_a = -1, link_b = -1;
-  std::shared_ptr<const SelfTable> table;  // may be null: no table pays for this pair
+  bool operator==(const TableKey&) const = default;
 };
 
 }  // namespace
@@ -296,22 +295,8 @@ struct CacheEntry {
 std::shared_ptr<const SelfTable> selfTable(const CollisionWorldImpl& w, int link_a, int link_b,
                                            const std::vector<const PrimGeom*>& ga,
                                            const std::vector<const PrimGeom*>& gb, double pad) {
-  static std::mutex mutex;
-  static std::vector<CacheEntry> cache;
-  const std::weak_ptr<const RobotModel> key = w.model;
-  {
-    std::lock_guard lock(mutex);
-    std::erase_if(cache, [](const CacheEntry& e) { return e.model.expired(); });
-    for (const CacheEntry& e : cache)
-      if (!e.model.owner_before(key) && !key.owner_before(e.model) && e.pad == pad && e.link_a == link_a &&
-          e.link_b == link_b)
-        return e.table;
-  }
-  // Built outside the lock: two threads may build the same table; both results are equal.
-  std::shared_ptr<const SelfTable> table = build(w, link_a, link_b, ga, gb, pad);
-  std::lock_guard lock(mutex);
-  cache.push_back({key, pad, link_a, link_b, table});
-  return table;
+  static ModelCache<TableKey, SelfTable> cache;
+  return cache.get(w.model, TableKey{pad, link_a, link_b}, [&] { return build(w, link_a, link_b, ga, gb, pad); });
 }
 
 }  // namespace mbm::detail

@@ -22,7 +22,7 @@ struct Body {
 };
 
 struct GeomRef {
-  std::unique_ptr<detail::Geom> geom;
+  std::shared_ptr<const detail::Geom> geom;  // robot links': shared by the model's worlds
   int body = -1;
 };
 

@@ -1,6 +1,7 @@
 // The configuration-space tables of self pairs (engine/collision/self_table.h): a cell marked
 // safe for a geometry pair never holds a configuration where the pair is within the padding,
-// on every built-in robot; and the fast path that uses them answers as the general path.
+// on every built-in robot; and the fast path that uses them answers as the general path. And
+// the per-model cache (model_cache.h) of link geometries.
 #include "fixture.h"
 
 #include "primitive_path.h"
@@ -171,6 +172,19 @@ TEST(SelfTable, WrapsAnglesAndRefusesValuesOutsideItsRange) {
   EXPECT_EQ(t.cell(below), -1);
   EXPECT_EQ(t.cell(above), -1);
   EXPECT_EQ(t.cell(nan), -1);
+}
+
+// Worlds of one model share its links' prepared geometries (built once); another model of the
+// same robot gets its own.
+TEST(ModelCache, WorldsOfOneModelShareTheLinkGeometries) {
+  ResourceResolver resolver;
+  const RobotModelPtr a = loadRobot("panda", resolver), b = loadRobot("panda", resolver);
+  auto w1 = CollisionWorld::create(a, PlanningScene{});
+  auto w2 = CollisionWorld::create(a, PlanningScene{});
+  auto w3 = CollisionWorld::create(b, PlanningScene{});
+  ASSERT_FALSE(w1->impl().robot_geoms.empty());
+  EXPECT_EQ(w1->impl().robot_geoms[0].geom.get(), w2->impl().robot_geoms[0].geom.get());
+  EXPECT_NE(w1->impl().robot_geoms[0].geom.get(), w3->impl().robot_geoms[0].geom.get());
 }
 
 }  // namespace
