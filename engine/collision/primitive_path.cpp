@@ -8,6 +8,9 @@
 #include <mbm/kinematics.h>
 
 #include <algorithm>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 #include <cmath>
 #include <limits>
 
@@ -382,7 +385,6 @@ void PrimitivePath::initScratch(PrimitiveScratch& s) const {
   s.pose_stamp.assign(robot_.size(), 0);
   s.centre.assign(robot_.size(), Vec3::Zero());
   s.rot.assign(robot_.size(), Mat3::Identity());
-  s.body_centre.assign(body_bound_.size(), Vec3::Zero());
   s.body_xyz.assign(3 * body_bound_.size(), 0.0);
   s.body_stamp.assign(body_bound_.size(), 0);
   s.axes.assign(static_cast<std::size_t>(self_geom_pairs_), Vec3::UnitX());
@@ -417,6 +419,87 @@ bool PrimitivePath::pairHit(const PrimGeom& a, const Vec3& ca, const Mat3& Ra, c
   }
 }
 
+std::uint64_t PrimitivePath::selfSurvivors(std::size_t first, std::size_t count, const double* bx, const double* by,
+                                           const double* bz) const {
+  // Bit k: self pair first + k within reach of its two body spheres. Two pairs at a time with
+  // SSE2 (the same operations as the scalar loop, so the same answers).
+  const int* A = self_a_.data() + first;
+  const int* B = self_b_.data() + first;
+  const double* R2 = self_reach2_.data() + first;
+  std::uint64_t mask = 0;
+  std::size_t k = 0;
+#ifdef __SSE2__
+  for (; k + 2 <= count; k += 2) {
+    const int a0 = A[k], a1 = A[k + 1], b0 = B[k], b1 = B[k + 1];
+    const __m128d dx = _mm_sub_pd(_mm_set_pd(bx[a1], bx[a0]), _mm_set_pd(bx[b1], bx[b0]));
+    const __m128d dy = _mm_sub_pd(_mm_set_pd(by[a1], by[a0]), _mm_set_pd(by[b1], by[b0]));
+    const __m128d dz = _mm_sub_pd(_mm_set_pd(bz[a1], bz[a0]), _mm_set_pd(bz[b1], bz[b0]));
+    const __m128d d2 = _mm_add_pd(_mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy)), _mm_mul_pd(dz, dz));
+    const int hits = _mm_movemask_pd(_mm_cmple_pd(d2, _mm_loadu_pd(R2 + k)));
+    mask |= static_cast<std::uint64_t>(hits) << k;
+  }
+#endif
+  for (; k < count; ++k) {
+    const double dx = bx[A[k]] - bx[B[k]], dy = by[A[k]] - by[B[k]], dz = bz[A[k]] - bz[B[k]];
+    mask |= static_cast<std::uint64_t>(dx * dx + dy * dy + dz * dz <= R2[k]) << k;
+  }
+  return mask;
+}
+
+std::uint64_t PrimitivePath::worldSurvivors(std::size_t first, std::size_t count, const double* bx, const double* by,
+                                            const double* bz) const {
+  // Bit k: body first + k may reach world geometry (Grid::reaches on its bounding sphere), two
+  // bodies at a time with SSE2.
+  const Grid& G = *grid_;
+  std::uint64_t mask = 0;
+  std::size_t k = 0;
+#ifdef __SSE2__
+  const __m128d zero = _mm_setzero_pd(), half = _mm_set1_pd(0.5), inv = _mm_set1_pd(G.inv_cell),
+                cell = _mm_set1_pd(G.cell);
+  const __m128d n[3] = {_mm_set1_pd(G.n[0]), _mm_set1_pd(G.n[1]), _mm_set1_pd(G.n[2])};
+  const __m128d top[3] = {_mm_set1_pd(G.n[0] - 1), _mm_set1_pd(G.n[1] - 1), _mm_set1_pd(G.n[2] - 1)};
+  for (; k + 2 <= count; k += 2) {
+    const std::size_t b = first + k;
+    const __m128d c[3] = {_mm_loadu_pd(bx + b), _mm_loadu_pd(by + b), _mm_loadu_pd(bz + b)};
+    const __m128d r = _mm_set_pd(body_bound_[b + 1].radius + pad_, body_bound_[b].radius + pad_);
+    __m128d inside = _mm_castsi128_pd(_mm_set1_epi32(-1));
+    __m128d cellf[3], box2 = zero;
+    for (int a = 0; a < 3; ++a) {
+      const __m128d o = _mm_set1_pd(G.origin[a]);
+      const __m128d u = _mm_mul_pd(_mm_sub_pd(c[a], o), inv);
+      inside = _mm_and_pd(inside, _mm_and_pd(_mm_cmpge_pd(u, zero), _mm_cmplt_pd(u, n[a])));
+      // The cell (clamped, for the lanes outside the grid, whose answer comes from the box).
+      const __m128d clamped = _mm_min_pd(_mm_max_pd(u, zero), top[a]);
+      cellf[a] = _mm_cvtepi32_pd(_mm_cvttpd_epi32(clamped));
+      // Outside the grid: the distance to the world's bounds.
+      const __m128d below = _mm_sub_pd(_mm_set1_pd(G.lo[a]), c[a]), above = _mm_sub_pd(c[a], _mm_set1_pd(G.hi[a]));
+      const __m128d d = _mm_max_pd(_mm_max_pd(below, above), zero);
+      box2 = _mm_add_pd(box2, _mm_mul_pd(d, d));
+    }
+    const __m128d index = _mm_add_pd(_mm_mul_pd(_mm_add_pd(_mm_mul_pd(cellf[0], n[1]), cellf[1]), n[2]), cellf[2]);
+    const __m128i ii = _mm_cvttpd_epi32(index);
+    const int i0 = _mm_cvtsi128_si32(ii), i1 = _mm_cvtsi128_si32(_mm_shuffle_epi32(ii, 1));
+    const __m128d d = _mm_set_pd(G.bound[static_cast<std::size_t>(i1)], G.bound[static_cast<std::size_t>(i0)]);
+    __m128d dist2 = zero;
+    for (int a = 0; a < 3; ++a) {
+      const __m128d centre = _mm_add_pd(_mm_set1_pd(G.origin[a]), _mm_mul_pd(cell, _mm_add_pd(cellf[a], half)));
+      const __m128d e = _mm_sub_pd(c[a], centre);
+      dist2 = _mm_add_pd(dist2, _mm_mul_pd(e, e));
+    }
+    const __m128d gap = _mm_sub_pd(d, r);
+    const __m128d grid_reach = _mm_or_pd(_mm_cmple_pd(d, r), _mm_cmpge_pd(dist2, _mm_mul_pd(gap, gap)));
+    const __m128d box_reach = _mm_cmple_pd(box2, _mm_mul_pd(r, r));
+    const __m128d reach = _mm_or_pd(_mm_and_pd(inside, grid_reach), _mm_andnot_pd(inside, box_reach));
+    mask |= static_cast<std::uint64_t>(_mm_movemask_pd(reach)) << k;
+  }
+#endif
+  for (; k < count; ++k) {
+    const std::size_t b = first + k;
+    mask |= static_cast<std::uint64_t>(G.reaches(Vec3(bx[b], by[b], bz[b]), body_bound_[b].radius + pad_)) << k;
+  }
+  return mask;
+}
+
 bool PrimitivePath::inCollision(const KinematicState& state, PrimitiveScratch& s) const {
   const CollisionWorldImpl& w = *w_;
   const std::uint64_t now = ++s.now;
@@ -428,7 +511,6 @@ bool PrimitivePath::inCollision(const KinematicState& state, PrimitiveScratch& s
   double* bx = s.body_xyz.data();  // body centres as x, y, z arrays, for the pair masks
   double* by = bx + bodies;
   double* bz = by + bodies;
-  Vec3* body_centre = s.body_centre.data();
   const RobotBodyBound* bound = body_bound_.data();
   const int* body_link = body_link_.data();
   for (std::size_t b = 0; b < bodies; ++b) {
@@ -437,7 +519,6 @@ bool PrimitivePath::inCollision(const KinematicState& state, PrimitiveScratch& s
     const double x = M[0] * c.x() + M[4] * c.y() + M[8] * c.z() + M[12];
     const double y = M[1] * c.x() + M[5] * c.y() + M[9] * c.z() + M[13];
     const double z = M[2] * c.x() + M[6] * c.y() + M[10] * c.z() + M[14];
-    body_centre[b] = Vec3(x, y, z);
     bx[b] = x;
     by[b] = y;
     bz[b] = z;
@@ -471,23 +552,14 @@ bool PrimitivePath::inCollision(const KinematicState& state, PrimitiveScratch& s
     }
     return s.rot[i];
   };
-  // The first culling test of every body (world) or body pair (self) runs without branches
-  // into a mask, 64 at a time; only the survivors are visited.
-  auto survivors = [](std::size_t first, std::size_t count, auto&& test) {
-    std::uint64_t mask = 0;
-    for (std::size_t k = 0; k < count; ++k) mask |= static_cast<std::uint64_t>(test(first + k)) << k;
-    return mask;
-  };
+  // The first culling test of every body pair (self) or body (world) runs without branches
+  // into a mask, 64 at a time (selfSurvivors, worldSurvivors); only the survivors are visited.
 
   if (w.options.check_self) {
     const double* q = state.positions().data();
     const std::size_t pairs = self_a_.size();
     for (std::size_t first = 0; first < pairs; first += 64) {
-      std::uint64_t mask = survivors(first, std::min<std::size_t>(64, pairs - first), [&](std::size_t p) {
-        const auto a = static_cast<std::size_t>(self_a_[p]), b = static_cast<std::size_t>(self_b_[p]);
-        const double dx = bx[a] - bx[b], dy = by[a] - by[b], dz = bz[a] - bz[b];
-        return dx * dx + dy * dy + dz * dz <= self_reach2_[p];
-      });
+      std::uint64_t mask = selfSurvivors(first, std::min<std::size_t>(64, pairs - first), bx, by, bz);
       for (; mask != 0; mask &= mask - 1) {
         const std::size_t pair = first + static_cast<std::size_t>(__builtin_ctzll(mask));
         const SelfTable* table = self_table_[pair].get();
@@ -496,7 +568,7 @@ bool PrimitivePath::inCollision(const KinematicState& state, PrimitiveScratch& s
         const auto ia = static_cast<std::size_t>(self_a_[pair]), ib = static_cast<std::size_t>(self_b_[pair]);
         centres(ia);
         centres(ib);
-        const Vec3& sb = s.body_centre[ib];
+        const Vec3 sb(bx[ib], by[ib], bz[ib]);
         const double rb_reach = body_bound_[ib].radius + pad;
         const RobotBody& ra = w.robot_bodies[ia];
         const RobotBody& rb = w.robot_bodies[ib];
@@ -528,9 +600,7 @@ bool PrimitivePath::inCollision(const KinematicState& state, PrimitiveScratch& s
   if (w.options.check_world && grid_) {
     const Grid& grid = *grid_;
     for (std::size_t first = 0; first < bodies; first += 64) {
-      std::uint64_t mask = survivors(first, std::min<std::size_t>(64, bodies - first), [&](std::size_t b) {
-        return grid.reaches(s.body_centre[b], body_bound_[b].radius + pad);
-      });
+      std::uint64_t mask = worldSurvivors(first, std::min<std::size_t>(64, bodies - first), bx, by, bz);
       for (; mask != 0; mask &= mask - 1) {
         const std::size_t body = first + static_cast<std::size_t>(__builtin_ctzll(mask));
         centres(body);

@@ -52,8 +52,7 @@ struct PrimitiveScratch {
   std::vector<std::uint64_t> body_stamp;  // per robot body: check number of its geometries' centres
   std::vector<Vec3> centre;  // world centre of each robot geometry
   std::vector<Mat3> rot;     // world rotation of each robot geometry
-  std::vector<Vec3> body_centre;  // world centre of each robot body's bounding sphere
-  std::vector<double> body_xyz;   // the same as x, y and z arrays (3 x bodies)
+  std::vector<double> body_xyz;   // world centre of each robot body's bounding sphere: x, y, z arrays
   std::vector<Vec3> axes;  // per geometry pair of the self pairs: the last separating axis
   std::uint64_t now = 0;
   std::uint64_t fallbacks = 0;  // pairs left to Bullet's GJK (tests and profiling)
@@ -83,6 +82,10 @@ class PrimitivePath {
 
  private:
   PrimitivePath();
+  std::uint64_t worldSurvivors(std::size_t first, std::size_t count, const double* bx, const double* by,
+                               const double* bz) const;
+  std::uint64_t selfSurvivors(std::size_t first, std::size_t count, const double* bx, const double* by,
+                              const double* bz) const;
   struct RobotBodyBound {
     Vec3 centre = Vec3::Zero();  // link frame
     double radius = 0.0;
