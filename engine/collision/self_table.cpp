@@ -21,7 +21,10 @@ double SelfTable::wrapAngle(double v) {
 namespace {
 
 constexpr int kMaxVariables = 3;
-constexpr int kCellBudget = 4096;
+// Cells per table: finer for two variables (the wrist pairs of an arm, the cheapest to build
+// and the most often tested), coarser for three.
+constexpr int kCellBudget2 = 65536;
+constexpr int kCellBudget3 = 4096;
 constexpr double kMinSafeFraction = 0.05;
 constexpr int kSphereKind = 0, kCapsuleKind = 1, kCylinderKind = 3;  // PrimGeom::kind
 
@@ -221,57 +224,106 @@ std::shared_ptr<const SelfTable> build(const CollisionWorldImpl& w, int la, int 
         best = i;
       }
     }
-    if (best == nv || cells * 2 > kCellBudget) break;
+    if (best == nv || cells * 2 > (nv <= 2 ? kCellBudget2 : kCellBudget3)) break;
     table->axes[best].cells *= 2;
     cells *= 2;
   }
-  int stride = 1;
+  int stride = 1;  // the table's cell index: the first axis fastest
   for (std::size_t i = 0; i < nv; ++i) {
     SelfTable::Axis& a = table->axes[i];
     a.inv_width = a.cells / span[i];
     a.stride = stride;
     stride *= a.cells;
   }
-  std::vector<double> reach(na * nb);
-  for (std::size_t k = 0; k < na * nb; ++k) {
-    double margin = 1e-6;  // and rounding
-    for (std::size_t i = 0; i < nv; ++i) margin += rate[k][i] * span[i] / (2.0 * table->axes[i].cells);
-    reach[k] = pad + margin;
+  // Coarse to fine: each level halves every axis's count of the next finer one, down to a few
+  // cells. A cell whose coarser parent is safe for a geometry pair is safe too (the parent
+  // holds it, with a larger margin); only the others are tested, at their own centre and
+  // margin. The finest level is the table.
+  const std::size_t gp = na * nb;
+  std::vector<std::vector<int>> levels{std::vector<int>(nv)};
+  for (std::size_t i = 0; i < nv; ++i) levels[0][i] = table->axes[i].cells;
+  for (;;) {
+    std::vector<int> coarser = levels.back();
+    int product = 1;
+    bool halved = false;
+    for (int& c : coarser) {
+      if (c > 1) {
+        c /= 2;
+        halved = true;
+      }
+      product *= c;
+    }
+    if (!halved || product < 16) break;
+    levels.push_back(coarser);
+  }
+  std::reverse(levels.begin(), levels.end());
+
+  std::uint64_t fallbacks = 0;
+  std::vector<std::vector<bool>> prev;  // per geometry pair: the coarser level's safe cells
+  std::vector<int> prev_counts;
+  for (const std::vector<int>& counts : levels) {
+    int level_cells = 1;
+    for (int c : counts) level_cells *= c;
+    std::vector<double> reach(gp);
+    for (std::size_t k = 0; k < gp; ++k) {
+      double margin = 1e-6;  // and rounding
+      for (std::size_t i = 0; i < nv; ++i) margin += rate[k][i] * span[i] / (2.0 * counts[i]);
+      reach[k] = pad + margin;
+    }
+    std::vector<std::vector<bool>> cur(gp, std::vector<bool>(static_cast<std::size_t>(level_cells), false));
+    std::vector<int> index(nv);
+    for (int cell = 0; cell < level_cells; ++cell) {
+      int rest = cell, parent = 0, parent_stride = 1;
+      for (std::size_t i = 0; i < nv; ++i) {
+        index[i] = rest % counts[i];
+        rest /= counts[i];
+        if (!prev_counts.empty()) {
+          parent += index[i] * prev_counts[i] / counts[i] * parent_stride;
+          parent_stride *= prev_counts[i];
+        }
+      }
+      bool posed = false;
+      for (std::size_t k = 0; k < gp; ++k) {
+        if (!prev.empty() && prev[k][static_cast<std::size_t>(parent)]) {
+          cur[k][static_cast<std::size_t>(cell)] = true;
+          continue;
+        }
+        if (!posed) {
+          for (std::size_t i = 0; i < nv; ++i)
+            state.setPosition(table->axes[i].variable, table->axes[i].lo + (index[i] + 0.5) * span[i] / counts[i]);
+          forwardKinematics(m, state);
+          posed = true;
+        }
+        const PrimGeom& pa = *ga[k / nb];
+        const PrimGeom& pb = *gb[k % nb];
+        const Pose& A = state.linkPose(la);
+        const Pose& B = state.linkPose(lb);
+        const Vec3 ca = A * pa.pos, cb = B * pb.pos;
+        cur[k][static_cast<std::size_t>(cell)] =
+            (ca - cb).norm() > pa.bound + pb.bound + reach[k] ||
+            !PrimitivePath::pairHit(pa, ca, A.linear() * pa.rot, pb, cb, B.linear() * pb.rot, reach[k], fallbacks);
+      }
+    }
+    prev = std::move(cur);
+    prev_counts = counts;
   }
 
   table->cells = cells;
-  table->geom_pairs = static_cast<int>(na * nb);
+  table->geom_pairs = static_cast<int>(gp);
   table->words = (cells + 63) / 64;
-  table->safe.assign(static_cast<std::size_t>(table->words) * (na * nb + 1), 0);
-  std::uint64_t fallbacks = 0;
+  table->safe.assign(static_cast<std::size_t>(table->words) * (gp + 1), 0);
   int safe = 0;
   for (int cell = 0; cell < cells; ++cell) {
-    for (const SelfTable::Axis& a : table->axes) {
-      const int k = (cell / a.stride) % a.cells;
-      state.setPosition(a.variable, a.lo + (k + 0.5) / a.inv_width);
-    }
-    forwardKinematics(m, state);
-    const Pose& A = state.linkPose(la);
-    const Pose& B = state.linkPose(lb);
     bool all = true;
-    for (std::size_t ia = 0; ia < na; ++ia) {
-      const PrimGeom& pa = *ga[ia];
-      const Vec3 ca = A * pa.pos;
-      const Mat3 Ra = A.linear() * pa.rot;
-      for (std::size_t ib = 0; ib < nb; ++ib) {
-        const PrimGeom& pb = *gb[ib];
-        const std::size_t k = ia * nb + ib;
-        const Vec3 cb = B * pb.pos;
-        const bool clear = (ca - cb).norm() > pa.bound + pb.bound + reach[k] ||
-                           !PrimitivePath::pairHit(pa, ca, Ra, pb, cb, B.linear() * pb.rot, reach[k], fallbacks);
-        if (clear)
-          table->safe[k * static_cast<std::size_t>(table->words) + static_cast<std::size_t>(cell >> 6)] |=
-              std::uint64_t{1} << (cell & 63);
-        all = all && clear;
-      }
+    for (std::size_t k = 0; k < gp; ++k) {
+      const bool clear = prev[k][static_cast<std::size_t>(cell)];
+      if (clear)
+        table->safe[k * static_cast<std::size_t>(table->words) + static_cast<std::size_t>(cell >> 6)] |=
+            std::uint64_t{1} << (cell & 63);
+      all = all && clear;
     }
     if (all) {
-      table->safe[na * nb * static_cast<std::size_t>(table->words) + static_cast<std::size_t>(cell >> 6)] |=
+      table->safe[gp * static_cast<std::size_t>(table->words) + static_cast<std::size_t>(cell >> 6)] |=
           std::uint64_t{1} << (cell & 63);
       ++safe;
     }
