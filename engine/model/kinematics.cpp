@@ -19,7 +19,6 @@ KinematicState::KinematicState(RobotModelPtr model) : model_(std::move(model)) {
   link_poses_.assign(model_->links().size(), Pose::Identity());
   joint_values_.assign(model_->joints().size(), 0.0);
   fk_ = std::make_shared<const detail::FkProgram>(*model_);
-  trig_.assign(2 * model_->joints().size(), 0.0);
   angles_.assign(3 * detail::turningJoints(*fk_), 0.0);
   setToDefault();
 }
@@ -223,6 +222,7 @@ struct detail::FkProgram {
   struct Step {
     int parent = 0, child = 0;
     int kind = kFixed;
+    int turn = -1;  // kFrameAxis: its index in `revolute` (its sine and cosine)
     int a = 2, b = 0, d = 1;   // revolute about frame axis a: the other two, in order
     int count[3] = {0, 0, 0};  // per column of the origin's rotation: its non-zero entries
     int row[3][3] = {};
@@ -245,11 +245,12 @@ struct detail::FkProgram {
   explicit FkProgram(const RobotModel& model) {
     for (const JointModel& j : model.joints()) {
       const bool turns = j.type == JointModel::Type::Revolute || j.type == JointModel::Type::Continuous;
+      Step st;
       if (turns && j.axis_index >= 0) {
+        st.turn = static_cast<int>(revolute.size());
         revolute.push_back(static_cast<int>(steps.size()));
         sign.push_back(j.axis_sign);
       }
-      Step st;
       st.parent = j.parent_link;
       st.child = j.child_link;
       st.kind = j.type == JointModel::Type::Prismatic ? kPrismatic
@@ -334,7 +335,6 @@ void forwardKinematics(const RobotModel& model, KinematicState& state) {
   double* positions = state.positions_.data();
   double* joint_values = state.joint_values_.data();
   Pose* poses = state.link_poses_.data();
-  double* trig = state.trig_.data();
   // First the joint values and every revolute joint's sine and cosine: independent of each
   // other, unlike the chain of poses below, so they overlap in the pipeline.
   for (std::size_t i = 0; i < n; ++i) {
@@ -363,18 +363,12 @@ void forwardKinematics(const RobotModel& model, KinematicState& state) {
   for (; r + 2 <= turning; r += 2) sinCos2(angle + r, sines + r, cosines + r);
 #endif
   for (; r < turning; ++r) sinCos(angle[r], sines[r], cosines[r]);
-  for (r = 0; r < turning; ++r) {
-    const auto k = static_cast<std::size_t>(program.revolute[r]);
-    trig[2 * k] = sines[r];
-    trig[2 * k + 1] = cosines[r];
-  }
   if (far)  // angles the reduction above does not cover
-    for (std::size_t r = 0; r < turning; ++r) {
-      const auto k = static_cast<std::size_t>(program.revolute[r]);
-      const double x = program.sign[r] * joint_values[k];
+    for (r = 0; r < turning; ++r) {
+      const double x = program.sign[r] * joint_values[program.revolute[r]];
       if (!(std::abs(x) < 1e5)) {
-        trig[2 * k] = std::sin(x);
-        trig[2 * k + 1] = std::cos(x);
+        sines[r] = std::sin(x);
+        cosines[r] = std::cos(x);
       }
     }
   poses[0] = state.root_pose_;
@@ -388,7 +382,7 @@ void forwardKinematics(const RobotModel& model, KinematicState& state) {
       case Program::kFrameAxis: {
         // The parent's rotation times the origin's, then the rotation about frame axis a: that
         // column stays, the two others mix.
-        const double s = trig[2 * i], c = trig[2 * i + 1];
+        const double s = sines[st.turn], c = cosines[st.turn];
         double u[3], v[3];
         Program::column(st, st.a, P, C + 4 * st.a);
         Program::column(st, st.b, P, u);

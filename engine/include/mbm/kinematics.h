@@ -67,7 +67,6 @@ class KinematicState {
   std::vector<Pose, Eigen::aligned_allocator<Pose>> link_poses_;
   std::vector<double> joint_values_;  // effective value per joint (mimic applied)
   std::shared_ptr<const detail::FkProgram> fk_;  // shared by copies; immutable
-  std::vector<double> trig_;  // forward kinematics scratch: sine and cosine per joint
   std::vector<double> angles_;  // forward kinematics scratch: angle, sine, cosine per turning joint
 };
 
