@@ -290,6 +290,7 @@ std::unique_ptr<const PrimitivePath> PrimitivePath::build(const CollisionWorldIm
     }
     max_body = std::max(max_body, bb.radius);
     p.body_bound_.push_back(bb);
+    p.body_reach_.push_back(bb.radius + p.pad_);
     p.body_link_.push_back(rb.link);
   }
   for (const auto& g : w.world_geoms) p.world_.push_back(describe(*g.geom));
@@ -454,48 +455,48 @@ std::uint64_t PrimitivePath::worldSurvivors(std::size_t first, std::size_t count
   std::uint64_t mask = 0;
   std::size_t k = 0;
 #ifdef __SSE2__
-  const __m128d zero = _mm_setzero_pd(), half = _mm_set1_pd(0.5), inv = _mm_set1_pd(G.inv_cell),
-                cell = _mm_set1_pd(G.cell);
-  const __m128d n[3] = {_mm_set1_pd(G.n[0]), _mm_set1_pd(G.n[1]), _mm_set1_pd(G.n[2])};
-  const __m128d top[3] = {_mm_set1_pd(G.n[0] - 1), _mm_set1_pd(G.n[1] - 1), _mm_set1_pd(G.n[2] - 1)};
+  const __m128d zero = _mm_setzero_pd(), inv = _mm_set1_pd(G.inv_cell), cell = _mm_set1_pd(G.cell);
+  __m128d n[3], top[3], origin[3], centre0[3], lo[3], hi[3];
+  for (int a = 0; a < 3; ++a) {
+    n[a] = _mm_set1_pd(G.n[a]);
+    top[a] = _mm_set1_pd(G.n[a] - 1);
+    origin[a] = _mm_set1_pd(G.origin[a]);
+    centre0[a] = _mm_set1_pd(G.origin[a] + 0.5 * G.cell);  // cell 0's centre
+    lo[a] = _mm_set1_pd(G.lo[a]);
+    hi[a] = _mm_set1_pd(G.hi[a]);
+  }
+  const double* reach = body_reach_.data() + first;
   for (; k + 2 <= count; k += 2) {
     const std::size_t b = first + k;
     const __m128d c[3] = {_mm_loadu_pd(bx + b), _mm_loadu_pd(by + b), _mm_loadu_pd(bz + b)};
-    const __m128d r = _mm_set_pd(body_bound_[b + 1].radius + pad_, body_bound_[b].radius + pad_);
+    const __m128d r = _mm_loadu_pd(reach + k);
     __m128d inside = _mm_castsi128_pd(_mm_set1_epi32(-1));
-    __m128d cellf[3], box2 = zero;
+    __m128d cellf[3], box2 = zero, dist2 = zero;
     for (int a = 0; a < 3; ++a) {
-      const __m128d o = _mm_set1_pd(G.origin[a]);
-      const __m128d u = _mm_mul_pd(_mm_sub_pd(c[a], o), inv);
+      const __m128d u = _mm_mul_pd(_mm_sub_pd(c[a], origin[a]), inv);
       inside = _mm_and_pd(inside, _mm_and_pd(_mm_cmpge_pd(u, zero), _mm_cmplt_pd(u, n[a])));
       // The cell (clamped, for the lanes outside the grid, whose answer comes from the box).
-      const __m128d clamped = _mm_min_pd(_mm_max_pd(u, zero), top[a]);
-      cellf[a] = _mm_cvtepi32_pd(_mm_cvttpd_epi32(clamped));
+      cellf[a] = _mm_cvtepi32_pd(_mm_cvttpd_epi32(_mm_min_pd(_mm_max_pd(u, zero), top[a])));
+      const __m128d e = _mm_sub_pd(c[a], _mm_add_pd(centre0[a], _mm_mul_pd(cell, cellf[a])));
+      dist2 = _mm_add_pd(dist2, _mm_mul_pd(e, e));
       // Outside the grid: the distance to the world's bounds.
-      const __m128d below = _mm_sub_pd(_mm_set1_pd(G.lo[a]), c[a]), above = _mm_sub_pd(c[a], _mm_set1_pd(G.hi[a]));
-      const __m128d d = _mm_max_pd(_mm_max_pd(below, above), zero);
+      const __m128d d = _mm_max_pd(_mm_max_pd(_mm_sub_pd(lo[a], c[a]), _mm_sub_pd(c[a], hi[a])), zero);
       box2 = _mm_add_pd(box2, _mm_mul_pd(d, d));
     }
     const __m128d index = _mm_add_pd(_mm_mul_pd(_mm_add_pd(_mm_mul_pd(cellf[0], n[1]), cellf[1]), n[2]), cellf[2]);
     const __m128i ii = _mm_cvttpd_epi32(index);
     const int i0 = _mm_cvtsi128_si32(ii), i1 = _mm_cvtsi128_si32(_mm_shuffle_epi32(ii, 1));
     const __m128d d = _mm_set_pd(G.bound[static_cast<std::size_t>(i1)], G.bound[static_cast<std::size_t>(i0)]);
-    __m128d dist2 = zero;
-    for (int a = 0; a < 3; ++a) {
-      const __m128d centre = _mm_add_pd(_mm_set1_pd(G.origin[a]), _mm_mul_pd(cell, _mm_add_pd(cellf[a], half)));
-      const __m128d e = _mm_sub_pd(c[a], centre);
-      dist2 = _mm_add_pd(dist2, _mm_mul_pd(e, e));
-    }
     const __m128d gap = _mm_sub_pd(d, r);
     const __m128d grid_reach = _mm_or_pd(_mm_cmple_pd(d, r), _mm_cmpge_pd(dist2, _mm_mul_pd(gap, gap)));
     const __m128d box_reach = _mm_cmple_pd(box2, _mm_mul_pd(r, r));
-    const __m128d reach = _mm_or_pd(_mm_and_pd(inside, grid_reach), _mm_andnot_pd(inside, box_reach));
-    mask |= static_cast<std::uint64_t>(_mm_movemask_pd(reach)) << k;
+    const __m128d hit = _mm_or_pd(_mm_and_pd(inside, grid_reach), _mm_andnot_pd(inside, box_reach));
+    mask |= static_cast<std::uint64_t>(_mm_movemask_pd(hit)) << k;
   }
 #endif
   for (; k < count; ++k) {
     const std::size_t b = first + k;
-    mask |= static_cast<std::uint64_t>(G.reaches(Vec3(bx[b], by[b], bz[b]), body_bound_[b].radius + pad_)) << k;
+    mask |= static_cast<std::uint64_t>(G.reaches(Vec3(bx[b], by[b], bz[b]), body_reach_[b])) << k;
   }
   return mask;
 }

@@ -96,6 +96,7 @@ class PrimitivePath {
   std::vector<PrimGeom> world_;
   std::vector<RobotBodyBound> body_bound_;
   std::vector<int> body_link_;  // per robot body: its link
+  std::vector<double> body_reach_;  // per robot body: its sphere's radius plus the padding
   std::vector<double> self_reach2_;  // per self pair: squared reach of the two body spheres
   std::vector<int> self_a_, self_b_;  // per self pair: its robot bodies
   std::vector<int> self_offset_;       // per self pair: its first slot in PrimitiveScratch::axes
