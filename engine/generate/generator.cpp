@@ -227,7 +227,7 @@ std::vector<IkTarget> ProblemGenerator::targets(const Query& query, const Planni
   return out;
 }
 
-GeneratedProblem ProblemGenerator::generate(int index, std::uint64_t seed) const {
+GeneratedProblem ProblemGenerator::generate(int index, std::uint64_t seed, const std::atomic<bool>* stop) const {
   GeneratedProblem out;
   out.index = index;
   GenerationStats& st = out.stats;
@@ -238,6 +238,10 @@ GeneratedProblem ProblemGenerator::generate(int index, std::uint64_t seed) const
   ik.max_attempts = options_.ik_attempts;
   if (tips_.size() > 1) ik.approximate_distance = options_.multi_tip_approximate;
   for (int attempt = 0; attempt < options_.max_tries; ++attempt) {
+    if (stop && *stop) {
+      out.interrupted = true;
+      return out;
+    }
     Rng rng(deriveSeed(problem_seed, static_cast<std::uint64_t>(attempt)));
     ++st.attempts;
     auto t0 = Clock::now();
@@ -442,7 +446,8 @@ GenerationSummary generateDataset(const ProblemGenerator& generator, const Gener
         index = todo[next++];
       }
       try {
-        GeneratedProblem p = generator.generate(index, options.seed);
+        GeneratedProblem p = generator.generate(index, options.seed, options.stop);
+        if (p.interrupted) return;  // neither made nor failed: the next run makes it
         if (p.ok) saveGeneratedProblem(p, generator, dir);
         std::lock_guard<std::mutex> lock(mutex);
         summary.stats.add(p.stats);

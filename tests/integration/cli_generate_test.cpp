@@ -167,6 +167,36 @@ TEST_F(CliGenerate, InterruptedRunKeepsFinishedProblemsAndContinues) {
   EXPECT_EQ(countFiles(out, "request"), done + 3);
 }
 
+// A problem that cannot be made (its goal 5 m out of reach) tries for a long while; Ctrl-C
+// (or SIGTERM) must end the run between two attempts, not after them all.
+TEST_F(CliGenerate, InterruptStopsAProblemThatCannotBeMade) {
+  const fs::path dir = tmp_ / "far";
+  fs::create_directories(dir);
+  std::ofstream(dir / "queries.yaml") << "goal_queries:\n"
+                                          "  - objects: [\"can\"]\n"
+                                          "    offset:\n"
+                                          "      position: [0, 0, 5]\n"
+                                          "      orientation: [0, 0, 0, 1]\n"
+                                          "      position_tol: [0.01, 0.01, 0.01]\n"
+                                          "      orientation_tol: [0.01, 0.01, 0.01]\n";
+  std::ofstream(dir / "far.yaml") << "robot_description: package://mbm/assets/robots/panda/panda.yaml\n"
+                                     "ompl_config: package://mbm/configs/ompl/ompl_planning_panda.yaml\n"
+                                     "scene: package://mbm/assets/scenes/box.yaml\n"
+                                     "queries: queries.yaml\n"
+                                     "variation: package://mbm/configs/scenes/box/variation.yaml\n"
+                                     "sensors: package://mbm/configs/scenes/box/sensors.yaml\n"
+                                     "planning_group: panda_arm\n"
+                                     "samples: 2\n"
+                                     "base_offset: {position: [0, 0, 0], orientation: [0, 0, 0, 1]}\n"
+                                     "ee_offset: {position: [0, 0, 0], orientation: [0, 0, 0, 1]}\n";
+  const CliRun r = test::shellRun("(" + quote(test::cliPath()) + " generate " + quote(dir / "far.yaml") + " --out " +
+                                  quote(dir / "out") + " --samples 2 -j 1 & pid=$!; sleep 1; kill -TERM $pid; "
+                                  "start=$(date +%s); wait $pid; status=$?; echo status=$status waited=$(( $(date +%s) - start )))");
+  EXPECT_THAT(r.out, HasSubstr("status=130")) << r.out << r.err;
+  EXPECT_THAT(r.out, ::testing::ContainsRegex("waited=[0-3]$|waited=[0-3]\n")) << r.out;
+  EXPECT_FALSE(fs::exists(dir / "out" / "request0001.yaml"));
+}
+
 TEST_F(CliGenerate, UrFiveWithAFlattenedDescription) {
   MBM_REQUIRE_SHARED();
   const CliRun r = mbmRun("generate " + quote(problems() / "box_ur5.yaml") + " --robot " +

@@ -85,6 +85,7 @@ struct GeneratorOptions {
 
 struct GeneratedProblem {
   bool ok = false;
+  bool interrupted = false;  // stopped before it was made or given up (not a failure)
   int index = 0;
   PlanningScene scene;
   MotionPlanRequest request;
@@ -103,8 +104,9 @@ class ProblemGenerator {
                                                         const GeneratorOptions& options);
   /// Problem `index`: up to max_tries attempts, attempt t drawing from deriveSeed(seed,
   /// index, t). The same (seed, index) gives the same problem whatever else runs (as long as
-  /// verification finishes within its timeout).
-  GeneratedProblem generate(int index, std::uint64_t seed) const;
+  /// verification finishes within its timeout). `stop`, when set, ends the attempts early
+  /// (Ctrl-C): the problem is then not ok and `interrupted`.
+  GeneratedProblem generate(int index, std::uint64_t seed, const std::atomic<bool>* stop = nullptr) const;
 
   const ProblemConfig& config() const { return config_; }
   const GeneratorOptions& options() const { return options_; }
