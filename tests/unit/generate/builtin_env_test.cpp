@@ -194,6 +194,17 @@ TEST(BuiltinScenes, PrimitiveScenesMatchTheOriginal) {
                         o / "bookshelf" / (kind + "_queries_" + shelf + ".yaml"));
   }
   expectSameQueries(b / "bookshelf/medium_queries_tall.yaml", o / "bookshelf/medium_queries_tall.yaml");
+  for (const std::string& shelf : std::vector<std::string>{"small", "tall", "thin"})
+    expectSameQueries(b / "bookshelf" / ("easy_queries_" + shelf + "_shadow.yaml"),
+                      o / "bookshelf" / ("easy_queries_" + shelf + "_shadow.yaml"));
+  for (const std::string& kind : std::vector<std::string>{"limited", "medium"})
+    expectSameVariations(b / "bookshelf" / ("variation_tall_" + kind + ".yaml"),
+                         o / "bookshelf" / ("variation_tall_" + kind + ".yaml"));
+  // The original's box (the other robots'; mbm's own box, for the Panda, has no original).
+  expectSameObjects(b / "box/scene_box.yaml", o / "box/scene_box.yaml");
+  expectSameVariations(b / "box/variation_box.yaml", o / "box/variation_box.yaml");
+  for (const std::string& kind : std::vector<std::string>{"all", "easy", "hard"})
+    expectSameQueries(b / "box" / (kind + "_queries_box.yaml"), o / "box" / (kind + "_queries_box.yaml"));
   expectSameObjects(b / "cage/scene_cage.yaml", o / "cage/scene_cage.yaml");
   expectSameVariations(b / "cage/variation_cage.yaml", o / "cage/variation_cage.yaml");
   expectSameQueries(b / "cage/queries_cage.yaml", o / "cage/queries_cage.yaml");
@@ -201,6 +212,7 @@ TEST(BuiltinScenes, PrimitiveScenesMatchTheOriginal) {
   expectSameVariations(b / "table/variation_table.yaml", o / "table/variation_table.yaml");
   expectSameQueries(b / "table/queries_pick_table.yaml", o / "table/queries_pick_table.yaml");
   expectSameQueries(b / "table/queries_under_pick_table.yaml", o / "table/queries_under_pick_table.yaml");
+  expectSameQueries(b / "table/queries_under_pick_table_shadow.yaml", o / "table/queries_under_pick_table_shadow.yaml");
 }
 
 // ---- URDF scenes: the original's joints, its meshes covered ------------------------------------
