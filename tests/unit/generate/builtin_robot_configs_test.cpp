@@ -1,7 +1,8 @@
 // Problem configs for the built-in UR5, Baxter and ShadowHand in the built-in environments
-// (configs/problems/*_{ur5,baxter,shadowhand}.yaml): nothing outside the project, and each of
-// a quick subset makes 5 verified, valid problems. The other configs are exercised by the suite
-// (issue 5) once it runs; CI runs this subset.
+// (configs/problems/*_{ur5,baxter,shadowhand}.yaml): nothing outside the project, every original
+// config of these robots has one here with the original's group and offsets, and each of a quick
+// subset makes 5 verified, valid problems. The other configs are exercised by the suite (issue 5)
+// once it runs; CI runs this subset.
 #include "fixture.h"
 
 #include <mbm/generator.h>
@@ -31,9 +32,45 @@ TEST_P(BuiltinRobotConfig, MakesFiveValidProblems) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Configs, BuiltinRobotConfig,
-                         ::testing::Values("bookshelf_small_baxter", "bookshelf_tall_both_arms_baxter", "cage_baxter",
+                         ::testing::Values("bookshelf_small_baxter", "bookshelf_tall_both_arms_baxter",
+                                           "bookshelf_tall_both_arms_easy_baxter",
+                                           "bookshelf_tall_both_arms_medium_baxter", "box_baxter", "cage_baxter",
                                            "kitchen_baxter", "kitchen_shadowhand", "table_pick_baxter",
                                            "table_under_pick_baxter"));
+
+// Every problem config of the original for the Panda, Baxter, ShadowHand and UR5 (not its
+// pregrasp ones) is here, and those of the robots other than the Panda keep its planning group,
+// base and end-effector offsets (the Panda's are described in docs/ENVIRONMENTS.md). The Fetch's
+// come with its built-in robot.
+TEST(BuiltinRobotConfigs, EveryOriginalConfigIsHereWithItsOffsets) {
+  MBM_REQUIRE_SHARED();
+  setWarningsEnabled(false);
+  const ResourceResolver ours_r, original_r = test::sharedResolver();
+  const std::filesystem::path ours = test::sourceDir() / "configs/problems",
+                              original = test::sharedDir() / "packages/motion_bench_maker/configs/problems";
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(original)) {
+    const std::string stem = e.path().stem().string(), robot = stem.substr(stem.rfind('_') + 1);
+    if (stem.rfind("pregrasp", 0) == 0 || (robot != "panda" && robot != "baxter" && robot != "shadowhand" && robot != "ur5"))
+      continue;
+    SCOPED_TRACE(stem);
+    ASSERT_TRUE(std::filesystem::exists(ours / e.path().filename()));
+    ++n;
+    if (robot == "panda") continue;
+    const ProblemConfig a = loadProblemConfig(ours / e.path().filename(), ours_r);
+    const ProblemConfig b = loadProblemConfig(e.path(), original_r);
+    EXPECT_EQ(a.planning_group, b.planning_group);
+    EXPECT_EQ(a.ee_dependency, b.ee_dependency);
+    EXPECT_TRUE(a.base_offset.isApprox(b.base_offset, 1e-9));
+    ASSERT_EQ(a.ee_offsets.size(), b.ee_offsets.size());
+    for (std::size_t i = 0; i < a.ee_offsets.size(); ++i) {
+      EXPECT_TRUE(a.ee_offsets[i].offset.isApprox(b.ee_offsets[i].offset, 1e-9)) << i;
+      EXPECT_EQ(a.ee_offsets[i].tip, b.ee_offsets[i].tip) << i;
+    }
+  }
+  EXPECT_EQ(n, 9 + 12 + 8 + 9);  // Panda, Baxter, ShadowHand, UR5
+  setWarningsEnabled(true);
+}
 
 // The committed sample (datasets/): every folder's manifest names a built-in robot through
 // package://mbm/... and every problem's start and goal are valid with it.
