@@ -1,0 +1,31 @@
+# bookshelf_thin_shadowhand: the original MotionBenchMaker's bookshelf_thin_shadowhand problem for
+# mbm's built-in KUKA + ShadowHand in mbm's built-in environment; base and end-effector offsets,
+# group and queries are the original config's.
+robot_description: package://mbm/assets/robots/shadowhand/shadowhand.yaml
+ompl_config: package://mbm/configs/ompl/ompl_planning_shadowhand.yaml
+scene: package://mbm/configs/scenes/bookshelf/scene_thin.yaml
+queries: package://mbm/configs/scenes/bookshelf/easy_queries_thin_shadow.yaml
+variation: package://mbm/configs/scenes/bookshelf/variation_thin.yaml
+sensors: package://mbm/configs/scenes/bookshelf/sensors_thin.yaml
+planning_group: all_fingers
+samples: 100
+base_offset:
+  position: [0, 0, -0.7]
+  orientation: [0, 0, 0, 1]
+ee_offset:
+  - position: [0, 0, 0]
+    orientation: [0, 0, 0, 1]
+    ee_tip: ffdistal
+  - position: [0.02, 0, 0]
+    orientation: [0, 0, 0, 1]
+    ee_tip: mfdistal
+  - position: [0.04, 0, 0]
+    orientation: [0, 0, 0, 1]
+    ee_tip: rfdistal
+  - position: [0.06, 0, 0]
+    orientation: [0, 0, 0, 1]
+    ee_tip: lfdistal
+  - position: [-0.02, -0.13, 0.02]
+    orientation: [0.0, 0.0, 0.996, 0.087]
+    ee_tip: thdistal
+ee_dependency: true

@@ -1,0 +1,31 @@
+# table_under_pick_shadowhand: the original MotionBenchMaker's table_under_pick_shadowhand problem
+# for mbm's built-in KUKA + ShadowHand in mbm's built-in environment; base and end-effector
+# offsets, group and queries are the original config's.
+robot_description: package://mbm/assets/robots/shadowhand/shadowhand.yaml
+ompl_config: package://mbm/configs/ompl/ompl_planning_shadowhand.yaml
+scene: package://mbm/configs/scenes/table/scene_table.yaml
+queries: package://mbm/configs/scenes/table/queries_under_pick_table_shadow.yaml
+variation: package://mbm/configs/scenes/table/variation_table.yaml
+sensors: package://mbm/configs/scenes/table/sensors_table.yaml
+planning_group: all_fingers
+samples: 100
+base_offset:
+  position: [0, 0, -0.3]
+  orientation: [0, 0, 0, 1]
+ee_offset:
+  - position: [0, 0, 0]
+    orientation: [0, 0, 0, 1]
+    ee_tip: ffdistal
+  - position: [0.02, 0, 0]
+    orientation: [0, 0, 0, 1]
+    ee_tip: mfdistal
+  - position: [0.04, 0, 0]
+    orientation: [0, 0, 0, 1]
+    ee_tip: rfdistal
+  - position: [0.06, 0, 0]
+    orientation: [0, 0, 0, 1]
+    ee_tip: lfdistal
+  - position: [-0.02, -0.13, 0.02]
+    orientation: [0.0, 0.0, 0.996, 0.087]
+    ee_tip: thdistal
+ee_dependency: true
