@@ -20,6 +20,9 @@ TEST_P(BuiltinRobotConfig, MakesFiveValidProblems) {
   const ProblemConfig c = loadProblemConfig(test::sourceDir() / "configs/problems" / (GetParam() + ".yaml"), r);
   GeneratorOptions o;
   o.planner_timeout = 5;
+  // The ShadowHand's five fingertips cannot all meet the original's queries (1 cm, 0.01 rad):
+  // only approximate IK states exist (configs/README.md). It applies to multi-tip groups only.
+  if (GetParam().ends_with("_shadowhand")) o.multi_tip_approximate = 0.5;
   const auto g = ProblemGenerator::create(c, r, o);
   for (int i = 1; i <= 5; ++i) {
     const GeneratedProblem p = g->generate(i, 1);
@@ -34,8 +37,8 @@ TEST_P(BuiltinRobotConfig, MakesFiveValidProblems) {
 INSTANTIATE_TEST_SUITE_P(Configs, BuiltinRobotConfig,
                          ::testing::Values("bookshelf_small_baxter", "bookshelf_tall_both_arms_baxter",
                                            "bookshelf_tall_both_arms_easy_baxter",
-                                           "bookshelf_tall_both_arms_medium_baxter", "box_baxter", "cage_baxter",
-                                           "kitchen_baxter", "kitchen_shadowhand", "table_pick_baxter",
+                                           "bookshelf_tall_both_arms_medium_baxter", "box_baxter", "box_shadowhand",
+                                           "cage_baxter", "kitchen_baxter", "kitchen_shadowhand", "table_pick_baxter",
                                            "table_under_pick_baxter"));
 
 // Every problem config of the original for the Panda, Baxter, ShadowHand and UR5 (not its
