@@ -1,6 +1,8 @@
 # bookshelf_thin_shadowhand: the original MotionBenchMaker's bookshelf_thin_shadowhand problem for
 # mbm's built-in KUKA + ShadowHand in mbm's built-in environment; base and end-effector offsets,
 # group and queries are the original config's.
+# The five fingertips cannot all meet the queries exactly: generate with --ik-approximate 0.5
+# (configs/README.md).
 robot_description: package://mbm/assets/robots/shadowhand/shadowhand.yaml
 ompl_config: package://mbm/configs/ompl/ompl_planning_shadowhand.yaml
 scene: package://mbm/configs/scenes/bookshelf/scene_thin.yaml

@@ -2,6 +2,8 @@
 # ShadowHand in mbm's built-in environment; base and end-effector offsets, group and queries are
 # the original config's. The box is the original's (scene_box.yaml), not mbm's own
 # (assets/scenes/box.yaml).
+# The five fingertips cannot all meet the queries exactly: generate with --ik-approximate 0.5
+# (configs/README.md).
 robot_description: package://mbm/assets/robots/shadowhand/shadowhand.yaml
 ompl_config: package://mbm/configs/ompl/ompl_planning_shadowhand.yaml
 scene: package://mbm/configs/scenes/box/scene_box.yaml
