@@ -28,6 +28,7 @@ struct GenerateCli {
   double timeout = 10.0;
   int max_tries = 500;
   double ik_approximate = 0.05;
+  CLI::Option* ik_approximate_option = nullptr;
   bool json = false;
 };
 
@@ -63,10 +64,10 @@ CommandRun addGenerateCommand(CLI::App& app, const GlobalOptions& global) {
                   "RRTConnectkConfigDefault if there is one, else RRTConnect)");
   cmd->add_option("--timeout", o->timeout, "Seconds per verification")->capture_default_str();
   cmd->add_option("--max-tries", o->max_tries, "Attempts per problem before giving up on it")->capture_default_str();
-  cmd->add_option("--ik-approximate", o->ik_approximate,
-                  "Several end-effectors: accept IK states this close to the query tolerances (m + rad per tip) "
-                  "when none meets them all; 0: exact only")
-      ->capture_default_str();
+  o->ik_approximate_option =
+      cmd->add_option("--ik-approximate", o->ik_approximate,
+                      "Several end-effectors: accept IK states this close to the query tolerances (m + rad per tip) "
+                      "when none meets them all; 0: exact only (default: the config's ik_approximate, else 0.05)");
   cmd->add_flag("--json", o->json, "Print the per-stage counts as JSON on stdout");
   return [o, &global]() {
     const ResourceResolver resolver = makeResolver(global);
@@ -76,7 +77,7 @@ CommandRun addGenerateCommand(CLI::App& app, const GlobalOptions& global) {
     gopts.planner = o->planner;
     gopts.planner_timeout = o->timeout;
     gopts.max_tries = o->max_tries;
-    gopts.multi_tip_approximate = o->ik_approximate;
+    if (o->ik_approximate_option->count() > 0) gopts.multi_tip_approximate = o->ik_approximate;
     std::shared_ptr<const ProblemGenerator> generator;
     try {
       generator = ProblemGenerator::create(config, resolver, gopts);

@@ -2,8 +2,9 @@
 # ShadowHand in mbm's built-in environment; base and end-effector offsets, group and queries are
 # the original config's. The box is the original's (scene_box.yaml), not mbm's own
 # (assets/scenes/box.yaml).
-# The five fingertips cannot all meet the queries exactly: generate with --ik-approximate 0.5
-# (configs/README.md).
+# The five fingertips cannot all meet the queries exactly (not even with the real hand): IK
+# accepts the closest state within 0.5 of the tolerances (`ik_approximate`, mbm's extension of
+# the format; the original's generator accepts such states too; configs/README.md).
 robot_description: package://mbm/assets/robots/shadowhand/shadowhand.yaml
 ompl_config: package://mbm/configs/ompl/ompl_planning_shadowhand.yaml
 scene: package://mbm/configs/scenes/box/scene_box.yaml
@@ -33,3 +34,4 @@ ee_offset:
     orientation: [0, 0, 0, 1]
     ee_tip: thdistal
 ee_dependency: true
+ik_approximate: 0.5

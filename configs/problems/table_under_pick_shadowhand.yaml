@@ -1,9 +1,10 @@
 # table_under_pick_shadowhand: the original MotionBenchMaker's table_under_pick_shadowhand problem
 # for mbm's built-in KUKA + ShadowHand in mbm's built-in environment; base and end-effector
 # offsets, group and queries are the original config's.
-# The five fingertips cannot all meet the queries exactly: generate with --ik-approximate 0.5
-# (configs/README.md).
-# With today's built-in hand even then no problem is made (its primitives; configs/README.md).
+# The five fingertips cannot all meet the queries exactly (not even with the real hand): IK
+# accepts the closest state within 0.5 of the tolerances (`ik_approximate`, mbm's extension of
+# the format; the original's generator accepts such states too; configs/README.md).
+# With today's built-in hand even so no problem is made (its primitives; configs/README.md).
 robot_description: package://mbm/assets/robots/shadowhand/shadowhand.yaml
 ompl_config: package://mbm/configs/ompl/ompl_planning_shadowhand.yaml
 scene: package://mbm/configs/scenes/table/scene_table.yaml
@@ -32,3 +33,4 @@ ee_offset:
     orientation: [0.0, 0.0, 0.996, 0.087]
     ee_tip: thdistal
 ee_dependency: true
+ik_approximate: 0.5

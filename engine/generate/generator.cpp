@@ -117,7 +117,14 @@ std::shared_ptr<const ProblemGenerator> ProblemGenerator::create(const ProblemCo
   g->options_ = options;
   const std::string cfg = config.file.string();
   if (options.max_tries <= 0) throw InputError("--max-tries", "", "expected a positive number of attempts");
-  if (options.multi_tip_approximate < 0) throw InputError("--ik-approximate", "", "expected a distance >= 0");
+  if (options.multi_tip_approximate && !(*options.multi_tip_approximate >= 0))
+    throw InputError("--ik-approximate", "", "expected a distance >= 0");
+  // The command line's, else the config's, else the original's 0.05. The config (and so the
+  // dataset's manifest) keeps a value other than the default: a resumed dataset must use it.
+  constexpr double kDefaultApproximate = 0.05;
+  const double approximate = options.multi_tip_approximate.value_or(config.ik_approximate.value_or(kDefaultApproximate));
+  g->options_.multi_tip_approximate = approximate;
+  if (approximate != kDefaultApproximate) g->config_.ik_approximate = approximate;
   if (options.planner_timeout <= 0) throw InputError("--timeout", "", "expected a positive number of seconds");
   g->model_ = loadRobot(config.robot_file.empty() ? config.robot_description : config.robot_file.string(), resolver,
                         false);
@@ -236,7 +243,7 @@ GeneratedProblem ProblemGenerator::generate(int index, std::uint64_t seed, const
   IkOptions ik;
   ik.timeout = 1e9;  // attempts only: a time budget would make results depend on the machine
   ik.max_attempts = options_.ik_attempts;
-  if (tips_.size() > 1) ik.approximate_distance = options_.multi_tip_approximate;
+  if (tips_.size() > 1) ik.approximate_distance = *options_.multi_tip_approximate;
   for (int attempt = 0; attempt < options_.max_tries; ++attempt) {
     if (stop && *stop) {
       out.interrupted = true;

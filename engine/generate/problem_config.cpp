@@ -88,7 +88,8 @@ ProblemConfig loadProblemConfig(const std::filesystem::path& file, const Resourc
   const Yaml doc = Yaml::loadFile(file);
   if (!doc.isMap()) doc.failExpected("a problem config (a map with robot_description, scene, queries, ...)");
   doc.warnUnknownKeys({"robot_description", "ompl_config", "scene", "queries", "variation", "sensors",
-                       "planning_group", "samples", "base_offset", "ee_offset", "ee_dependency", "mbm"});
+                       "planning_group", "samples", "base_offset", "ee_offset", "ee_dependency", "ik_approximate",
+                       "mbm"});
   ProblemConfig c;
   c.file = file;
   if (!robot_override.empty()) {
@@ -130,6 +131,11 @@ ProblemConfig loadProblemConfig(const std::filesystem::path& file, const Resourc
   } else {
     c.ee_offsets.push_back({readConfigPose(ee), ""});
     c.ee_dependency = doc["ee_dependency"].asBool(false);
+  }
+
+  if (const Yaml a = doc["ik_approximate"]; a.defined()) {
+    c.ik_approximate = a.asDouble();
+    if (!(*c.ik_approximate >= 0)) a.fail("expected a distance >= 0 (m + rad per end-effector)");
   }
 
   const Yaml m = doc["mbm"];
@@ -186,6 +192,10 @@ std::string problemConfigToYaml(const ProblemConfig& c, const GenerationRecord& 
     out << YAML::EndMap;
   }
   out << YAML::Key << "ee_dependency" << YAML::Value << c.ee_dependency;
+  if (c.ik_approximate) {
+    out << YAML::Key << "ik_approximate" << YAML::Value;
+    msg::emitDouble(out, *c.ik_approximate);
+  }
   out << YAML::Key << "mbm" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "version" << YAML::Value;
   msg::emitString(out, r.version);

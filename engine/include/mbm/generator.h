@@ -18,6 +18,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -80,7 +81,8 @@ struct GeneratorOptions {
   /// Queries with several end-effectors accept the closest IK state within this distance of
   /// the tolerances (m + rad per tip, see IkOptions::approximate_distance) when none meets
   /// them all, as the original does (0.05). 0: exact only. Single end-effectors: always exact.
-  double multi_tip_approximate = 0.05;
+  /// Unset: the config's ik_approximate, else 0.05 (ProblemGenerator::options() has it set).
+  std::optional<double> multi_tip_approximate;
 };
 
 struct GeneratedProblem {

@@ -67,6 +67,10 @@ struct ProblemConfig {
   /// Multi-tip only: true: every end-effector takes its offset from the same object query
   /// (a hand's fingertips on one object); false: each its own object (both arms).
   bool ee_dependency = false;
+  /// mbm's extension (`ik_approximate: D`): several end-effectors accept the closest IK state
+  /// within D of the tolerances when none meets them all (GeneratorOptions::multi_tip_approximate;
+  /// a command line's --ik-approximate wins). Unset: 0.05, the original's.
+  std::optional<double> ik_approximate;
 
   GenerationRecord generation;  // the manifest's mbm: section, if any
 };

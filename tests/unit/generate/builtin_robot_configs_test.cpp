@@ -20,9 +20,7 @@ TEST_P(BuiltinRobotConfig, MakesFiveValidProblems) {
   const ProblemConfig c = loadProblemConfig(test::sourceDir() / "configs/problems" / (GetParam() + ".yaml"), r);
   GeneratorOptions o;
   o.planner_timeout = 5;
-  // The ShadowHand's five fingertips cannot all meet the original's queries (1 cm, 0.01 rad):
-  // only approximate IK states exist (configs/README.md). It applies to multi-tip groups only.
-  if (GetParam().ends_with("_shadowhand")) o.multi_tip_approximate = 0.5;
+  // The ShadowHand's five-fingertip configs say ik_approximate: 0.5 (configs/README.md).
   const auto g = ProblemGenerator::create(c, r, o);
   for (int i = 1; i <= 5; ++i) {
     const GeneratedProblem p = g->generate(i, 1);

@@ -297,6 +297,50 @@ fs::path editedConfig(const std::string& name, const std::string& from, const st
   return f;
 }
 
+// mbm's ik_approximate key: read, used when the options leave it unset, overridden by them,
+// and kept in the config written with a dataset; a negative value is an error naming the key.
+TEST(ProblemConfig, IkApproximateKey) {
+  setWarningsEnabled(false);
+  const ResourceResolver r;
+  const fs::path file = test::sourceDir() / "configs/problems/box_shadowhand.yaml";
+  const ProblemConfig c = loadProblemConfig(file, r);
+  ASSERT_TRUE(c.ik_approximate.has_value());
+  EXPECT_DOUBLE_EQ(*c.ik_approximate, 0.5);
+  EXPECT_DOUBLE_EQ(*ProblemGenerator::create(c, r, {})->options().multi_tip_approximate, 0.5);
+  GeneratorOptions o;
+  o.multi_tip_approximate = 0.2;
+  const auto g = ProblemGenerator::create(c, r, o);
+  EXPECT_DOUBLE_EQ(*g->options().multi_tip_approximate, 0.2);
+  EXPECT_THAT(problemConfigToYaml(g->config(), {}), ::testing::HasSubstr("ik_approximate: 0.2"));
+  // Without the key: the original's 0.05, and nothing written.
+  const ProblemConfig k = loadProblemConfig(test::sourceDir() / "configs/problems/bookshelf_tall_both_arms_baxter.yaml", r);
+  EXPECT_FALSE(k.ik_approximate.has_value());
+  const auto gk = ProblemGenerator::create(k, r, {});
+  EXPECT_DOUBLE_EQ(*gk->options().multi_tip_approximate, 0.05);
+  EXPECT_THAT(problemConfigToYaml(gk->config(), {}), ::testing::Not(::testing::HasSubstr("ik_approximate")));
+  const fs::path bad = tempDir("ikapprox") / "bad.yaml";
+  fs::create_directories(bad.parent_path());
+  std::string text;
+  {
+    std::ifstream in(file);
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  text.replace(text.find("ik_approximate: 0.5"), 19, "ik_approximate: -1");
+  std::ofstream(bad) << text;
+  EXPECT_THROW(
+      {
+        try {
+          loadProblemConfig(bad, r);
+        } catch (const InputError& e) {
+          EXPECT_THAT(e.what(), ::testing::HasSubstr("ik_approximate"));
+          throw;
+        }
+      },
+      InputError);
+  fs::remove_all(bad.parent_path());
+  setWarningsEnabled(true);
+}
+
 TEST(ProblemConfig, BadConfigsAreClearErrors) {
   MBM_REQUIRE_SHARED();
   const ResourceResolver r = test::sharedResolver();
@@ -343,7 +387,7 @@ int checkGenerated(const ProblemGenerator& g, const GeneratedProblem& p) {
   applyStartState(p.scene, p.request, state);
   applyGoalJoints(p.request, state);
   forwardKinematics(*model, state);
-  const double approx = g.tips().size() > 1 ? g.options().multi_tip_approximate : 0.0;
+  const double approx = g.tips().size() > 1 ? *g.options().multi_tip_approximate : 0.0;
   for (std::size_t qi = 0; qi < g.goalQueries().size(); ++qi) {
     const Query& query = g.goalQueries()[qi];
     bool all = true;
