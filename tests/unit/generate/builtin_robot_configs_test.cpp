@@ -1,13 +1,18 @@
 // Problem configs for the built-in UR5, Baxter and ShadowHand in the built-in environments
 // (configs/problems/*_{ur5,baxter,shadowhand}.yaml): nothing outside the project, every original
 // config of these robots has one here with the original's group and offsets, and each of a quick
-// subset makes 5 verified, valid problems. The other configs are exercised by the suite (issue 5)
-// once it runs; CI runs this subset.
+// subset makes 5 verified, valid problems (every config with MBM_SUITE_ALL=1; CI runs the subset).
 #include "fixture.h"
 
 #include <mbm/generator.h>
 #include <mbm/log.h>
 #include <mbm/problem_check.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
 
 namespace mbm {
 namespace {
@@ -32,12 +37,22 @@ TEST_P(BuiltinRobotConfig, MakesFiveValidProblems) {
   setWarningsEnabled(true);
 }
 
-INSTANTIATE_TEST_SUITE_P(Configs, BuiltinRobotConfig,
-                         ::testing::Values("bookshelf_small_baxter", "bookshelf_tall_both_arms_baxter",
-                                           "bookshelf_tall_both_arms_easy_baxter",
-                                           "bookshelf_tall_both_arms_medium_baxter", "box_baxter", "box_shadowhand",
-                                           "cage_baxter", "kitchen_baxter", "kitchen_shadowhand", "table_pick_baxter",
-                                           "table_under_pick_baxter"));
+// CI runs a quick subset; MBM_SUITE_ALL=1 at run time makes it every config in configs/problems
+// (`MBM_SUITE_ALL=1 build/tests/test_generate --gtest_filter='Configs/*'`, an hour or so).
+std::vector<std::string> configsToRun() {
+  if (const char* all = std::getenv("MBM_SUITE_ALL"); all && std::string(all) == "1") {
+    std::vector<std::string> every;
+    for (const auto& e : std::filesystem::directory_iterator(test::sourceDir() / "configs/problems"))
+      if (e.path().extension() == ".yaml") every.push_back(e.path().stem().string());
+    std::sort(every.begin(), every.end());
+    return every;
+  }
+  return {"bookshelf_small_baxter", "bookshelf_tall_both_arms_baxter", "bookshelf_tall_both_arms_easy_baxter",
+          "bookshelf_tall_both_arms_medium_baxter", "box_baxter", "box_shadowhand", "cage_baxter", "kitchen_baxter",
+          "kitchen_shadowhand", "table_pick_baxter", "table_under_pick_baxter"};
+}
+
+INSTANTIATE_TEST_SUITE_P(Configs, BuiltinRobotConfig, ::testing::ValuesIn(configsToRun()));
 
 // Every problem config of the original for the Panda, Baxter, ShadowHand and UR5 (not its
 // pregrasp ones) is here, and those of the robots other than the Panda keep its planning group,
