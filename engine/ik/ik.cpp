@@ -178,12 +178,15 @@ IkResult solveIk(const RobotModel& model, const GroupModel& group, KinematicStat
         wr = std::max(wr, r);
       }
       const bool check = options.check_collisions && collision;
-      if (worst <= options.approximate_distance && worst < best_approx_error &&
-          (!check || !collision->inCollision(state))) {
-        best_approx = attempt_best_q;
-        best_approx_error = worst;
-        best_approx_p = wp;
-        best_approx_r = wr;
+      if (worst <= options.approximate_distance && worst < best_approx_error) {
+        if (!check || !collision->inCollision(state)) {
+          best_approx = attempt_best_q;
+          best_approx_error = worst;
+          best_approx_p = wp;
+          best_approx_r = wr;
+        } else {
+          found_colliding = true;  // an acceptable approximation, but in collision
+        }
       }
     }
   }
