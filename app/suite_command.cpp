@@ -43,6 +43,7 @@ struct SuiteCli {
   std::uint64_t seed = 1;
   unsigned jobs = 0;
   double timeout = 10.0;
+  int max_tries = 500;
 };
 
 fs::path configsFolder(const SuiteCli& o) {
@@ -72,6 +73,7 @@ CommandRun addSuiteCommand(CLI::App& app, const GlobalOptions& global) {
   gen->add_option("--seed", o->seed, "Seed")->capture_default_str();
   gen->add_option("-j,--jobs", o->jobs, "Worker threads (default: one per core)");
   gen->add_option("--timeout", o->timeout, "Seconds per verification")->capture_default_str();
+  gen->add_option("--max-tries", o->max_tries, "Attempts per problem before giving up on it")->capture_default_str();
   return [o, &global, list]() {
     const ResourceResolver resolver = makeResolver(global);
     const auto entries = selectSuite(listSuite(configsFolder(*o), resolver), splitList(o->robots), splitList(o->scenes));
@@ -100,6 +102,7 @@ CommandRun addSuiteCommand(CLI::App& app, const GlobalOptions& global) {
       const ProblemConfig config = loadProblemConfig(e.config, resolver);
       GeneratorOptions g;
       g.planner_timeout = o->timeout;
+      g.max_tries = o->max_tries;
       const auto generator = ProblemGenerator::create(config, resolver, g);
       GenerateOptions opts;
       opts.samples = samples;
