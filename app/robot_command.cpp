@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <set>
 
 namespace mbm::app {
 
@@ -22,6 +23,8 @@ struct FitCli {
   double grow = 0.001;
   int max_pieces = 4;
   double split_gain = 0.85;
+  double joint_weight = RobotFitOptions{}.joint_weight;
+  double joint_reach = RobotFitOptions{}.joint_reach;
   std::string shapes = "capsule,cylinder,box,sphere";
   bool no_visuals = false;
   bool json = false;
@@ -45,8 +48,9 @@ CommandRun addRobotCommand(CLI::App& app, const GlobalOptions& global) {
       "Turn a mesh robot into a robot of primitive collision shapes.\n"
       "  mbm robot fit-primitives ROBOT.urdf [--srdf ROBOT.srdf] --out DIR [--name NAME]\n"
       "Each link's collision meshes are enclosed by up to --max-pieces capsules, cylinders, boxes or spheres of\n"
-      "small volume, grown by --grow; kinematics, groups and disabled pairs are kept. Writes DIR/NAME.urdf,\n"
-      "NAME.srdf, joint_limits.yaml, kinematics.yaml and NAME.yaml (a robot description for --robot), and\n"
+      "small volume, tight near the joint axes (there volume costs --joint-weight more), grown by --grow;\n"
+      "kinematics, groups and disabled pairs are kept. Writes DIR/NAME.urdf, NAME.srdf, joint_limits.yaml,\n"
+      "kinematics.yaml and NAME.yaml (a robot description for --robot), and\n"
       "reports per link the shapes, the margin (how far they stand off the mesh at worst) and the volume\n"
       "ratio to the mesh's convex hull.");
   fit->add_option("robot", o->robot, "URDF, robot description YAML, or built-in robot name")->required();
@@ -56,6 +60,12 @@ CommandRun addRobotCommand(CLI::App& app, const GlobalOptions& global) {
   fit->add_option("--grow", o->grow, "Growth of every primitive after fitting (m)")->capture_default_str();
   fit->add_option("--split-gain", o->split_gain,
                   "A cut is kept when its pieces' volume is below this fraction of one primitive's")
+      ->capture_default_str();
+  fit->add_option("--joint-weight", o->joint_weight,
+                  "Extra cost of primitive volume near the link's joint axes (0: fits compared by volume alone)")
+      ->capture_default_str();
+  fit->add_option("--joint-reach", o->joint_reach,
+                  "How far from a joint axis the extra cost reaches, as a fraction of the link's size")
       ->capture_default_str();
   fit->add_option("--shapes", o->shapes, "Primitive types to fit (rounded ones sweep closer to round links)")
       ->capture_default_str();
@@ -82,6 +92,10 @@ CommandRun addRobotCommand(CLI::App& app, const GlobalOptions& global) {
     options.max_pieces = o->max_pieces;
     if (!(o->split_gain > 0 && o->split_gain <= 1)) throw InputError("--split-gain", "", "expected a fraction in (0, 1]");
     options.fit.split_gain = o->split_gain;
+    if (!(o->joint_weight >= 0)) throw InputError("--joint-weight", "", "expected a number >= 0");
+    if (!(o->joint_reach > 0)) throw InputError("--joint-reach", "", "expected a fraction > 0");
+    options.joint_weight = o->joint_weight;
+    options.joint_reach = o->joint_reach;
     const std::string& t = o->shapes;
     options.fit.allow_capsule = t.find("capsule") != std::string::npos;
     options.fit.allow_cylinder = t.find("cylinder") != std::string::npos;
@@ -90,9 +104,10 @@ CommandRun addRobotCommand(CLI::App& app, const GlobalOptions& global) {
     if (!options.fit.allow_capsule && !options.fit.allow_cylinder && !options.fit.allow_box && !options.fit.allow_sphere)
       throw InputError("--shapes", "", "expected some of capsule, cylinder, box, sphere; got '" + t + "'");
     RobotFit fit = fitRobotPrimitives(*model, options);
-    // Parent and child links whose primitives touch at the default state (their meshes do
-    // not): disable them, as MoveIt's setup assistant disables adjacent links.
-    {
+    // Links whose primitives touch at the default state (their meshes do not): refit links
+    // that are not parent and child with more pieces, twice at most; disable parent-child
+    // pairs that still touch, as MoveIt's setup assistant disables adjacent links.
+    const auto touching = [&]() {
       const RobotModelPtr fitted = RobotModel::fromStrings(fittedUrdf(*model, fit, options, ""), modelSrdf(*model, ""),
                                                            resolver, "fitted.urdf");
       KinematicState state(fitted);
@@ -103,17 +118,37 @@ CommandRun addRobotCommand(CLI::App& app, const GlobalOptions& global) {
       CollisionContext ctx(CollisionWorld::create(fitted, PlanningScene{}, self));
       std::vector<Contact> contacts;
       ctx.contacts(state, contacts);
+      std::vector<std::pair<int, int>> pairs;
       for (const Contact& c : contacts) {
-        const int a = fitted->linkIndex(c.body_a), b = fitted->linkIndex(c.body_b);
-        if (a < 0 || b < 0) continue;
-        if (fitted->link(a).parent_link == b || fitted->link(b).parent_link == a) {
-          fit.adjacent_disabled.emplace_back(c.body_a, c.body_b);
-          std::fprintf(stderr, "mbm: note: %s and %s (parent and child) touch at the default state: disabled\n",
-                       c.body_a.c_str(), c.body_b.c_str());
-        } else {
-          std::fprintf(stderr, "mbm: warning: %s and %s touch at the default state (not adjacent: kept)\n",
-                       c.body_a.c_str(), c.body_b.c_str());
-        }
+        const int a = model->linkIndex(c.body_a), b = model->linkIndex(c.body_b);
+        if (a >= 0 && b >= 0) pairs.emplace_back(a, b);
+      }
+      return pairs;
+    };
+    const auto adjacent = [&](int a, int b) { return model->link(a).parent_link == b || model->link(b).parent_link == a; };
+    for (int round = 1; round <= 2; ++round) {
+      std::set<int> refit;
+      for (const auto& [a, b] : touching())
+        if (!adjacent(a, b)) refit.insert({a, b});
+      if (refit.empty()) break;
+      RobotFitOptions more = options;
+      more.max_pieces = options.max_pieces + 2 * round;
+      for (int l : refit) {
+        std::fprintf(stderr, "mbm: note: %s touches a link that is not its parent or child at the default state: refit with %d pieces\n",
+                     model->link(l).name.c_str(), more.max_pieces);
+        fit.links[static_cast<std::size_t>(l)] = fitLinkPrimitives(*model, l, more);
+      }
+    }
+    for (const auto& [a, b] : touching()) {
+      const std::string& na = model->link(a).name;
+      const std::string& nb = model->link(b).name;
+      if (adjacent(a, b)) {
+        fit.adjacent_disabled.emplace_back(na, nb);
+        std::fprintf(stderr, "mbm: note: %s and %s (parent and child) touch at the default state: disabled\n", na.c_str(),
+                     nb.c_str());
+      } else {
+        std::fprintf(stderr, "mbm: warning: %s and %s touch at the default state (not adjacent: kept)\n", na.c_str(),
+                     nb.c_str());
       }
     }
     const std::string name = o->name.empty() ? model->name() : o->name;

@@ -306,6 +306,26 @@ Box finishBox(const std::vector<Vec3>& points, const Mat3& rotation) {
 
 }  // namespace
 
+namespace fit_detail {
+
+Cylinder cylinderAlongHull(const std::vector<Vec3>& hull, const Vec3& axis) {
+  MBM_ASSERT(!hull.empty() && axis.norm() > 0);
+  return finishCylinder(hull, hull, axis.normalized());
+}
+
+Capsule capsuleAlongHull(const std::vector<Vec3>& hull, const Vec3& axis) {
+  MBM_ASSERT(!hull.empty() && axis.norm() > 0);
+  const CapsuleState s = refineCapsule(hull, capsuleAlong(hull, axis.normalized()), false, pointSetScale(hull));
+  return finishCapsule(hull, hull, s);
+}
+
+Box boxAlongHull(const std::vector<Vec3>& hull, const Vec3& axis) {
+  MBM_ASSERT(!hull.empty() && axis.norm() > 0);
+  return finishBox(hull, boxAlong(hull, axis.normalized()).rotation);
+}
+
+}  // namespace fit_detail
+
 Cylinder fitCylinder(const std::vector<Vec3>& points) {
   MBM_ASSERT(!points.empty());
   const SearchSet set = searchSet(points);
@@ -390,15 +410,21 @@ Vec3 solidPrincipalAxis(const ConvexHull& hull) {
 
 PrimitiveFit fitSingle(const std::vector<Vec3>& points, const FitOptions& o) {
   PrimitiveFit best;
-  best.volume = kInf;
+  best.cost = kInf;
+  const ConvexHull hull = o.weight.uniform() ? ConvexHull{} : convexHull(points);
   const auto consider = [&](const Primitive& p) {
-    const double v = volume(p);
-    if (v < best.volume) best = {{p}, v};
+    const double c = fitCost({p}, hull, o.weight);
+    if (c < best.cost) best = {{p}, volume(p), c};
   };
   if (o.allow_sphere) consider(fitSphere(points));
   if (o.allow_capsule) consider(fitCapsule(points));
   if (o.allow_cylinder) consider(fitCylinder(points));
   if (o.allow_box) consider(fitBox(points));
+  for (const Vec3& axis : o.preferred_axes) {
+    if (o.allow_capsule) consider(fitCapsuleAlong(points, axis));
+    if (o.allow_cylinder) consider(fitCylinderAlong(points, axis));
+    if (o.allow_box) consider(fitBoxAlong(points, axis));
+  }
   return best;
 }
 
@@ -426,7 +452,7 @@ PrimitiveFit fitBest(const std::vector<Vec3>& points, const FitOptions& options)
   }
   if (axes.size() == 2 && std::abs(axes[0].dot(axes[1])) > std::cos(0.01)) axes.pop_back();
   PrimitiveFit best_split;
-  best_split.volume = kInf;
+  best_split.cost = kInf;
   for (const Vec3& axis : axes) {
     double tmin = kInf, tmax = -kInf;
     for (const Vec3& p : hull.vertices) {
@@ -440,13 +466,12 @@ PrimitiveFit fitBest(const std::vector<Vec3>& points, const FitOptions& options)
       const std::vector<Vec3> upper = clipHull(hull, -axis, -cut);
       if (lower.empty() || upper.empty()) continue;
       const PrimitiveFit a = fitSingle(lower, options), b = fitSingle(upper, options);
-      if (a.volume + b.volume < best_split.volume) {
-        best_split.primitives = {a.primitives[0], b.primitives[0]};
-        best_split.volume = a.volume + b.volume;
-      }
+      const std::vector<Primitive> pieces{a.primitives[0], b.primitives[0]};
+      const double cost = options.weight.uniform() ? a.cost + b.cost : fitCost(pieces, hull, options.weight);
+      if (cost < best_split.cost) best_split = {pieces, a.volume + b.volume, cost};
     }
   }
-  if (best_split.volume < options.split_gain * best.volume) return best_split;
+  if (best_split.cost < options.split_gain * best.cost) return best_split;
   return best;
 }
 

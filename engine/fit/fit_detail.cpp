@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace mbm::fit_detail {
 
@@ -183,6 +184,72 @@ double pointSetScale(const std::vector<Vec3>& points) {
   double s = 0.0;
   for (const Vec3& p : points) s = std::max(s, (p - mid).norm());
   return std::max(s, 1e-300);
+}
+
+std::vector<Vec3> surfaceSamples(const Primitive& p, int n) {
+  std::vector<Vec3> out;
+  std::visit(
+      [&](const auto& s) {
+        using T = std::decay_t<decltype(s)>;
+        if constexpr (std::is_same_v<T, Box>) {
+          for (int f = 0; f < 6; ++f)
+            for (int i = 0; i <= n; ++i)
+              for (int j = 0; j <= n; ++j) {
+                Vec3 q;
+                const int a = f / 2;
+                q[a] = (f % 2 ? 0.5 : -0.5) * s.size[a];
+                q[(a + 1) % 3] = (static_cast<double>(i) / n - 0.5) * s.size[(a + 1) % 3];
+                q[(a + 2) % 3] = (static_cast<double>(j) / n - 0.5) * s.size[(a + 2) % 3];
+                out.push_back(s.pose * q);
+              }
+        } else {
+          double r = 0, half = 0;
+          bool caps = false;
+          if constexpr (std::is_same_v<T, Sphere>) r = s.radius;
+          else if constexpr (std::is_same_v<T, Capsule>) {
+            r = s.radius;
+            half = s.length / 2;
+            caps = true;
+          } else {
+            r = s.radius;
+            half = s.length / 2;
+          }
+          for (int i = 0; i <= n; ++i)
+            for (int j = 0; j < 2 * n; ++j) {
+              const double ph = std::numbers::pi * j / n;
+              const Vec3 ring(r * std::cos(ph), r * std::sin(ph), 0);
+              if constexpr (std::is_same_v<T, Sphere>) {
+                const double th = std::numbers::pi * i / n;
+                out.push_back(s.pose * Vec3(r * std::sin(th) * std::cos(ph), r * std::sin(th) * std::sin(ph), r * std::cos(th)));
+              } else {
+                out.push_back(s.pose * (ring + Vec3(0, 0, -half + 2 * half * i / n)));  // the side
+                if (caps) {
+                  const double th = std::numbers::pi / 2 * i / n;  // hemispheres
+                  const Vec3 d(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th));
+                  out.push_back(s.pose * (Vec3(0, 0, half) + r * d));
+                  out.push_back(s.pose * (Vec3(0, 0, -half) - r * d));
+                } else {
+                  out.push_back(s.pose * Vec3(ring.x() * i / n, ring.y() * i / n, half));  // the discs
+                  out.push_back(s.pose * Vec3(ring.x() * i / n, ring.y() * i / n, -half));
+                }
+              }
+            }
+        }
+      },
+      p);
+  return out;
+}
+
+double hullDistance(const ConvexHull& hull, const Vec3& p) {
+  double d = 0.0;
+  for (const auto& t : hull.triangles) {
+    const Vec3& a = hull.vertices[static_cast<std::size_t>(t[0])];
+    const Vec3 n = (hull.vertices[static_cast<std::size_t>(t[1])] - a).cross(hull.vertices[static_cast<std::size_t>(t[2])] - a);
+    const double len = n.norm();
+    if (len < 1e-15) continue;
+    d = std::max(d, n.dot(p - a) / len);
+  }
+  return d;
 }
 
 }  // namespace mbm::fit_detail

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <mbm/math.h>
+#include <mbm/primitive_fit.h>
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -65,6 +66,20 @@ Mat3 principalAxes(const std::vector<Vec3>& points, Vec3* centroid = nullptr);
 
 /// Largest distance between points and their bounding-box centre; at least 1e-300.
 double pointSetScale(const std::vector<Vec3>& points);
+
+/// fitCylinderAlong(), fitCapsuleAlong() and fitBoxAlong() for points that are the vertices
+/// of their convex hull already (they skip computing it).
+Cylinder cylinderAlongHull(const std::vector<Vec3>& hull, const Vec3& axis);
+Capsule capsuleAlongHull(const std::vector<Vec3>& hull, const Vec3& axis);
+Box boxAlongHull(const std::vector<Vec3>& hull, const Vec3& axis);
+
+/// Points on a primitive's surface (in its points' frame): a grid of about n by n per face
+/// or per side and cap.
+std::vector<Vec3> surfaceSamples(const Primitive& p, int n = 24);
+
+/// Distance from p to a convex hull, from outside (0 inside): the largest signed distance to
+/// its face planes (exact where the nearest feature is a face, a lower bound otherwise).
+double hullDistance(const ConvexHull& hull, const Vec3& p);
 
 /// Relative padding added to fitted dimensions against floating-point round-off.
 inline constexpr double kRoundOffPad = 1e-12;

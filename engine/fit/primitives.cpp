@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <sstream>
 
@@ -32,6 +33,34 @@ double totalVolume(const std::vector<Primitive>& primitives) {
   double v = 0.0;
   for (const Primitive& p : primitives) v += volume(p);
   return v;
+}
+
+double StandoffWeight::nearness(const Line& line, const Vec3& p) const {
+  const double d2 = line.direction.normalized().cross(p - line.point).squaredNorm();
+  return std::exp(-d2 / (reach * reach));
+}
+
+double fitCost(const std::vector<Primitive>& primitives, const ConvexHull& hull, const StandoffWeight& weight) {
+  const double v = totalVolume(primitives);
+  if (weight.uniform() || hull.triangles.empty()) return v;
+  std::vector<Vec3> samples;
+  for (const Primitive& p : primitives) {
+    const std::vector<Vec3> s = surfaceSamples(p, 10);
+    samples.insert(samples.end(), s.begin(), s.end());
+  }
+  std::vector<double> outside(samples.size(), -1.0);  // hull distances, computed when needed
+  double sum = 0.0;
+  for (const StandoffWeight::Line& line : weight.lines) {
+    double standoff = 0.0;
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      const double g = weight.nearness(line, samples[i]);
+      if (g < 1e-3) continue;
+      if (outside[i] < 0) outside[i] = hullDistance(hull, samples[i]);
+      standoff = std::max(standoff, g * outside[i]);
+    }
+    sum += standoff;
+  }
+  return v * (1.0 + weight.extra * sum / weight.reach);
 }
 
 bool insideSphere(const Vec3& point, const Sphere& s, double tolerance) {

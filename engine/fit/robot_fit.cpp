@@ -1,8 +1,8 @@
+#include "fit_detail.h"
+
 #include <mbm/error.h>
 #include <mbm/paths.h>
 #include <mbm/robot_fit.h>
-
-#include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <array>
@@ -155,87 +155,6 @@ void shapePoints(const LinkGeometry& g, std::vector<Vec3>& out) {
   }
 }
 
-// Points on a primitive's surface (in the link frame), for the margin estimate.
-std::vector<Vec3> surfaceSamples(const Primitive& p) {
-  std::vector<Vec3> out;
-  const int n = 24;
-  std::visit(
-      [&](const auto& s) {
-        using T = std::decay_t<decltype(s)>;
-        if constexpr (std::is_same_v<T, Box>) {
-          for (int f = 0; f < 6; ++f)
-            for (int i = 0; i <= n; ++i)
-              for (int j = 0; j <= n; ++j) {
-                Vec3 q;
-                const int a = f / 2;
-                q[a] = (f % 2 ? 0.5 : -0.5) * s.size[a];
-                q[(a + 1) % 3] = (static_cast<double>(i) / n - 0.5) * s.size[(a + 1) % 3];
-                q[(a + 2) % 3] = (static_cast<double>(j) / n - 0.5) * s.size[(a + 2) % 3];
-                out.push_back(s.pose * q);
-              }
-        } else {
-          double r = 0, half = 0;
-          bool caps = false;
-          if constexpr (std::is_same_v<T, Sphere>) r = s.radius;
-          else if constexpr (std::is_same_v<T, Capsule>) {
-            r = s.radius;
-            half = s.length / 2;
-            caps = true;
-          } else {
-            r = s.radius;
-            half = s.length / 2;
-          }
-          for (int i = 0; i <= n; ++i)
-            for (int j = 0; j < 2 * n; ++j) {
-              const double ph = M_PI * j / n;
-              const Vec3 ring(r * std::cos(ph), r * std::sin(ph), 0);
-              if constexpr (std::is_same_v<T, Sphere>) {
-                const double th = M_PI * i / n;
-                out.push_back(s.pose * Vec3(r * std::sin(th) * std::cos(ph), r * std::sin(th) * std::sin(ph), r * std::cos(th)));
-              } else {
-                out.push_back(s.pose * (ring + Vec3(0, 0, -half + 2 * half * i / n)));  // the side
-                if (caps) {
-                  const double th = M_PI / 2 * i / n;  // hemispheres
-                  const Vec3 d(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th));
-                  out.push_back(s.pose * (Vec3(0, 0, half) + r * d));
-                  out.push_back(s.pose * (Vec3(0, 0, -half) - r * d));
-                } else {
-                  out.push_back(s.pose * Vec3(ring.x() * i / n, ring.y() * i / n, half));  // the discs
-                  out.push_back(s.pose * Vec3(ring.x() * i / n, ring.y() * i / n, -half));
-                }
-              }
-            }
-        }
-      },
-      p);
-  return out;
-}
-
-// Distance from p to a convex hull, from outside (0 inside): the largest signed distance to
-// its face planes (exact where the nearest feature is a face, a lower bound otherwise).
-double hullDistance(const ConvexHull& hull, const Vec3& p) {
-  double d = 0.0;
-  for (const auto& t : hull.triangles) {
-    const Vec3& a = hull.vertices[static_cast<std::size_t>(t[0])];
-    const Vec3 n = (hull.vertices[static_cast<std::size_t>(t[1])] - a).cross(hull.vertices[static_cast<std::size_t>(t[2])] - a);
-    const double len = n.norm();
-    if (len < 1e-15) continue;
-    d = std::max(d, n.dot(p - a) / len);
-  }
-  return d;
-}
-
-// The principal axes of a point set (unit, largest spread first).
-std::array<Vec3, 3> principalAxes(const std::vector<Vec3>& pts) {
-  Vec3 mean = Vec3::Zero();
-  for (const Vec3& p : pts) mean += p;
-  mean /= static_cast<double>(pts.size());
-  Mat3 c = Mat3::Zero();
-  for (const Vec3& p : pts) c += (p - mean) * (p - mean).transpose();
-  Eigen::SelfAdjointEigenSolver<Mat3> es(c);
-  return {es.eigenvectors().col(2), es.eigenvectors().col(1), es.eigenvectors().col(0)};
-}
-
 // A link's collision surface in the link frame: triangles where it came from meshes, loose
 // points (samples of other shapes) otherwise.
 struct Cloud {
@@ -283,23 +202,49 @@ Cloud clip(const Cloud& c, const Vec3& n, double offset) {
   return out;
 }
 
-// Primitives enclosing a link's surface: one, or (greedily) the best cut into two parts
-// whose primitives are clearly smaller, each part cut again while pieces remain. Cuts follow
-// the surface, not its hull, so concave links (a torso with a notch) get pieces that follow
-// the notch.
-std::vector<Primitive> fitPieces(const Cloud& cloud, int pieces, const FitOptions& options) {
+// A quick cost of enclosing one side of a cut, for ranking cuts: the best of the fits along
+// the cut axis and the preferred (joint) axes (fitCost: how far they stand off the side near
+// the joints counts, so a cut that frees a joint housing from a box ranks well).
+double roughCost(const std::vector<Vec3>& side, const Vec3& axis, const FitOptions& options) {
+  const ConvexHull hull = convexHull(side);  // once for all the fits
+  const std::vector<Vec3>& h = hull.vertices;
+  double best = std::numeric_limits<double>::infinity();
+  const auto consider = [&](const Primitive& p) { best = std::min(best, fitCost({p}, hull, options.weight)); };
+  std::vector<Vec3> axes{axis};
+  axes.insert(axes.end(), options.preferred_axes.begin(), options.preferred_axes.end());
+  for (const Vec3& a : axes) {
+    if (options.allow_box) consider(fit_detail::boxAlongHull(h, a));
+    if (options.allow_cylinder) consider(fit_detail::cylinderAlongHull(h, a));
+    if (options.allow_capsule) consider(fit_detail::capsuleAlongHull(h, a));
+  }
+  if (options.allow_sphere) consider(fitSphere(h));
+  return best;
+}
+
+struct Pieces {
+  std::vector<Primitive> primitives;
+  double cost = 0.0;  // weighted volume (FitOptions::weight)
+};
+
+// Primitives enclosing a link's surface: one, or the best cut into two parts, each part cut
+// again while pieces remain. The cut at each level is the one whose parts are cheapest to
+// enclose one primitive each; a cut is kept when its parts' primitives (cut further or not)
+// are clearly cheaper (split_gain) than one primitive for the whole, so a cut that pays only
+// with the next one (a housing at each end of an arm) is found too. Cuts follow the surface,
+// not its hull, so concave links (a torso with a notch) get pieces that follow the notch.
+Pieces fitPieces(const Cloud& cloud, int pieces, const FitOptions& options) {
   FitOptions single = options;
   single.allow_split = false;
-  PrimitiveFit one = fitBest(cloud.points, single);
-  if (pieces < 2) return one.primitives;
+  const PrimitiveFit one = fitBest(cloud.points, single);
+  if (pieces < 2) return {one.primitives, one.cost};
   const ConvexHull hull = convexHull(cloud.points);
-  if (hull.triangles.empty()) return one.primitives;
-  const double best = options.split_gain * one.volume;
+  if (hull.triangles.empty()) return {one.primitives, one.cost};
   double best_rank = std::numeric_limits<double>::infinity();
   Cloud best_a, best_b;
   std::vector<Vec3> axes{Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()};  // links follow their frames
-  for (const Vec3& a : principalAxes(hull.vertices))
-    if (std::abs(a.cwiseAbs().maxCoeff() - 1.0) > 1e-6) axes.push_back(a);
+  const Mat3 principal = fit_detail::principalAxes(hull.vertices);
+  for (int i = 0; i < 3; ++i)
+    if (std::abs(principal.col(i).cwiseAbs().maxCoeff() - 1.0) > 1e-6) axes.push_back(principal.col(i));
   for (const Vec3& axis : axes) {
     double lo = 1e300, hi = -1e300;
     for (const Vec3& v : hull.vertices) {
@@ -307,84 +252,143 @@ std::vector<Primitive> fitPieces(const Cloud& cloud, int pieces, const FitOption
       hi = std::max(hi, axis.dot(v));
     }
     if (hi - lo < 1e-6) continue;
-    for (double f : options.split_fractions) {
-      const double at = lo + f * (hi - lo);
+    std::vector<double> cuts;
+    for (double f : options.split_fractions) cuts.push_back(lo + f * (hi - lo));
+    // Cuts where a joint housing ends: a housing is about as wide across the joint axis and
+    // the cut axis as the link is there, so it ends that far from the axis along the cut axis.
+    for (const StandoffWeight::Line& line : options.weight.lines) {
+      const Vec3 u = line.direction.normalized();
+      if (std::abs(u.dot(axis)) > 0.5) continue;
+      const Vec3 across = u.cross(axis).normalized();
+      double width = 0.0;
+      for (const Vec3& v : hull.vertices) width = std::max(width, std::abs(across.dot(v - line.point)));
+      double radius = 0.0;
+      for (const Vec3& v : hull.vertices)
+        if (std::abs(axis.dot(v - line.point)) <= width) radius = std::max(radius, std::abs(across.dot(v - line.point)));
+      for (double k : {0.5, 0.75, 1.0})
+        for (double side : {-1.0, 1.0}) {
+          const double at = axis.dot(line.point) + side * k * radius;
+          if (at > lo + 0.02 * (hi - lo) && at < hi - 0.02 * (hi - lo)) cuts.push_back(at);
+        }
+    }
+    for (const double at : cuts) {
       Cloud a = clip(cloud, axis, at), b = clip(cloud, -axis, -at);
       if (a.points.size() < 4 || b.points.size() < 4) continue;
-      // Cuts are ranked by cheap fits along the cut axis; the best one is fitted fully below.
-      auto along = [&](const std::vector<Vec3>& side) {
-        const std::vector<Vec3> h = convexHull(side).vertices;  // once for the three fits
-        return std::min(volume(fitBoxAlong(h, axis)),
-                        std::min(volume(fitCylinderAlong(h, axis)), volume(fitCapsuleAlong(h, axis))));
-      };
-      const double v = along(a.points) + along(b.points);
-      if (v < best_rank) {
-        best_rank = v;
+      const double rank = roughCost(a.points, axis, options) + roughCost(b.points, axis, options);
+      if (rank < best_rank) {
+        best_rank = rank;
         best_a = std::move(a);
         best_b = std::move(b);
       }
     }
   }
-  if (best_a.points.empty()) return one.primitives;
-  if (fitBest(best_a.points, single).volume + fitBest(best_b.points, single).volume >= best) return one.primitives;
+  if (best_a.points.empty()) return {one.primitives, one.cost};
   // Pieces left for each part: the first gets the odd one.
   const int left = pieces - 2;
-  std::vector<Primitive> out = fitPieces(best_a, 1 + (left + 1) / 2, options);
-  const std::vector<Primitive> rest = fitPieces(best_b, 1 + left / 2, options);
-  out.insert(out.end(), rest.begin(), rest.end());
+  Pieces out = fitPieces(best_a, 1 + (left + 1) / 2, options);
+  const Pieces rest = fitPieces(best_b, 1 + left / 2, options);
+  out.primitives.insert(out.primitives.end(), rest.primitives.begin(), rest.primitives.end());
+  // Both compared on the whole piece's hull: how far the parts' primitives stand off it.
+  out.cost = fitCost(out.primitives, hull, options.weight);
+  if (out.cost >= options.split_gain * one.cost) return {one.primitives, one.cost};
   return out;
+}
+
+// The moving joints next to a link, as lines in the link frame (at the zero state): its
+// parent joint and its child joints, looking through fixed joints to the nearest moving ones
+// (a flange fixed to a wrist meets the wrist joint's neighbours). Revolute and continuous
+// joints only: a slider's neighbours move along it, not around a line.
+std::vector<StandoffWeight::Line> jointLines(const RobotModel& model, int link) {
+  // Link poses at the zero state relative to the root.
+  std::vector<Pose> pose(model.links().size(), Pose::Identity());
+  for (std::size_t l = 0; l < model.links().size(); ++l) {
+    const int j = model.links()[l].parent_joint;
+    if (j >= 0) pose[l] = pose[static_cast<std::size_t>(model.joint(j).parent_link)] * model.joint(j).origin;
+  }
+  // The link's rigid group: links joined to it by fixed joints.
+  std::set<int> group{link};
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (const JointModel& j : model.joints())
+      if (j.type == JointModel::Type::Fixed && group.count(j.parent_link) != group.count(j.child_link)) {
+        group.insert(j.parent_link);
+        group.insert(j.child_link);
+        grew = true;
+      }
+  }
+  const Pose to_link = pose[static_cast<std::size_t>(link)].inverse();
+  std::vector<StandoffWeight::Line> lines;
+  for (const JointModel& j : model.joints()) {
+    if (j.type != JointModel::Type::Revolute && j.type != JointModel::Type::Continuous) continue;
+    if (!group.count(j.parent_link) && !group.count(j.child_link)) continue;
+    const Pose frame = to_link * pose[static_cast<std::size_t>(j.parent_link)] * j.origin;
+    lines.push_back({frame.translation(), frame.linear() * j.axis});
+  }
+  return lines;
 }
 
 }  // namespace
 
+LinkFit fitLinkPrimitives(const RobotModel& model, int link_index, const RobotFitOptions& options) {
+  const LinkModel& link = model.link(link_index);
+  LinkFit lf;
+  lf.link = link.name;
+  if (link.collision.empty()) return lf;
+  const bool all_primitive = std::all_of(link.collision.begin(), link.collision.end(),
+                                         [](const LinkGeometry& g) { return g.shape.type != Shape::Type::Mesh; });
+  if (all_primitive) {
+    lf.kept = true;
+    lf.kept_geometry = link.collision;
+    return lf;
+  }
+  Cloud cloud;
+  for (const LinkGeometry& g : link.collision) {
+    if (g.shape.type == Shape::Type::Mesh) {
+      const std::size_t base = cloud.points.size();
+      for (const Vec3& v : g.shape.mesh->vertices) cloud.points.push_back(g.origin * v);
+      for (const auto& t : g.shape.mesh->triangles) cloud.triangles.push_back({base + t[0], base + t[1], base + t[2]});
+    } else {
+      std::vector<Vec3> pts;
+      shapePoints(g, pts);
+      cloud.loose.insert(cloud.loose.end(), pts.begin(), pts.end());
+      cloud.points.insert(cloud.points.end(), pts.begin(), pts.end());
+    }
+  }
+  const std::vector<Vec3>& points = cloud.points;
+  lf.vertices = points.size();
+  const ConvexHull hull = convexHull(points);
+  lf.hull_volume = volume(hull);
+  FitOptions fo = options.fit;
+  if (options.joint_weight > 0) {
+    fo.weight.lines = jointLines(model, link_index);
+    fo.weight.extra = options.joint_weight;
+    fo.weight.reach = options.joint_reach * fit_detail::pointSetScale(hull.vertices);
+    for (const StandoffWeight::Line& l : fo.weight.lines) {
+      const Vec3 d = l.direction.normalized();
+      if (std::none_of(fo.preferred_axes.begin(), fo.preferred_axes.end(),
+                       [&](const Vec3& a) { return std::abs(a.dot(d)) > 1.0 - 1e-9; }))
+        fo.preferred_axes.push_back(d);
+    }
+  }
+  lf.primitives = fitPieces(cloud, std::max(1, options.max_pieces), fo).primitives;
+  for (Primitive& p : lf.primitives) grow(p, options.grow);
+  lf.volume = totalVolume(lf.primitives);
+  // Margin: over the union's surface (samples inside another primitive are not surface).
+  for (std::size_t i = 0; i < lf.primitives.size(); ++i)
+    for (const Vec3& s : fit_detail::surfaceSamples(lf.primitives[i])) {
+      bool covered = false;
+      for (std::size_t j = 0; j < lf.primitives.size() && !covered; ++j) {
+        if (j != i) covered = inside(s, lf.primitives[j], -1e-9);
+      }
+      if (!covered && !hull.triangles.empty()) lf.margin = std::max(lf.margin, fit_detail::hullDistance(hull, s));
+    }
+  return lf;
+}
+
 RobotFit fitRobotPrimitives(const RobotModel& model, const RobotFitOptions& options) {
   RobotFit fit;
-  for (const LinkModel& link : model.links()) {
-    LinkFit lf;
-    lf.link = link.name;
-    if (link.collision.empty()) {
-      fit.links.push_back(std::move(lf));
-      continue;
-    }
-    const bool all_primitive = std::all_of(link.collision.begin(), link.collision.end(),
-                                           [](const LinkGeometry& g) { return g.shape.type != Shape::Type::Mesh; });
-    if (all_primitive) {
-      lf.kept = true;
-      lf.kept_geometry = link.collision;
-      fit.links.push_back(std::move(lf));
-      continue;
-    }
-    Cloud cloud;
-    for (const LinkGeometry& g : link.collision) {
-      if (g.shape.type == Shape::Type::Mesh) {
-        const std::size_t base = cloud.points.size();
-        for (const Vec3& v : g.shape.mesh->vertices) cloud.points.push_back(g.origin * v);
-        for (const auto& t : g.shape.mesh->triangles) cloud.triangles.push_back({base + t[0], base + t[1], base + t[2]});
-      } else {
-        std::vector<Vec3> pts;
-        shapePoints(g, pts);
-        cloud.loose.insert(cloud.loose.end(), pts.begin(), pts.end());
-        cloud.points.insert(cloud.points.end(), pts.begin(), pts.end());
-      }
-    }
-    const std::vector<Vec3>& points = cloud.points;
-    lf.vertices = points.size();
-    const ConvexHull hull = convexHull(points);
-    lf.hull_volume = volume(hull);
-    lf.primitives = fitPieces(cloud, std::max(1, options.max_pieces), options.fit);
-    for (Primitive& p : lf.primitives) grow(p, options.grow);
-    lf.volume = totalVolume(lf.primitives);
-    // Margin: over the union's surface (samples inside another primitive are not surface).
-    for (std::size_t i = 0; i < lf.primitives.size(); ++i)
-      for (const Vec3& s : surfaceSamples(lf.primitives[i])) {
-        bool covered = false;
-        for (std::size_t j = 0; j < lf.primitives.size() && !covered; ++j) {
-          if (j != i) covered = inside(s, lf.primitives[j], -1e-9);
-        }
-        if (!covered && !hull.triangles.empty()) lf.margin = std::max(lf.margin, hullDistance(hull, s));
-      }
-    fit.links.push_back(std::move(lf));
-  }
+  for (std::size_t l = 0; l < model.links().size(); ++l)
+    fit.links.push_back(fitLinkPrimitives(model, static_cast<int>(l), options));
   return fit;
 }
 

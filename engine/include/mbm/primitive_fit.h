@@ -127,6 +127,34 @@ Capsule encloseCapsule(const std::vector<Vec3>& points, const Pose& pose);
 Cylinder encloseCylinder(const std::vector<Vec3>& points, const Pose& pose);
 Box encloseBox(const std::vector<Vec3>& points, const Pose& pose);
 
+// ---- standing off the points near lines ---------------------------------------------------
+// Where links meet at joints, a primitive that stands off the mesh reaches into the space the
+// neighbouring links sweep; a box's corners over a joint housing are little volume but reach
+// far. Fits can be compared by volume scaled up by how far they stand off near such lines.
+
+/// Lines (each a point and a non-zero direction, in the points' frame) near which standing
+/// off the points costs: a point at distance d from a line counts exp(-(d / reach)^2).
+struct StandoffWeight {
+  struct Line {
+    Vec3 point = Vec3::Zero();
+    Vec3 direction = Vec3::UnitZ();
+  };
+  std::vector<Line> lines;
+  double extra = 0.0;  // >= 0; 0 or no lines: fits are compared by volume
+  double reach = 1.0;  // same unit as the points, > 0
+  bool uniform() const { return lines.empty() || extra == 0.0; }
+  /// exp(-(d / reach)^2), d the distance from p to the line.
+  double nearness(const Line& line, const Vec3& p) const;
+};
+
+struct ConvexHull;
+/// The cost fits are compared by: the primitives' total volume times
+/// (1 + extra * sum over the lines of s / reach), s the largest, over points of the
+/// primitives' surface, of their distance outside `hull` (the hull of the points they
+/// enclose; face planes, see below) times their nearness to the line. With a uniform
+/// weight: the total volume.
+double fitCost(const std::vector<Primitive>& primitives, const ConvexHull& hull, const StandoffWeight& weight);
+
 // ---- best of all -------------------------------------------------------------------------
 
 struct FitOptions {
@@ -142,6 +170,12 @@ struct FitOptions {
   double split_gain = 0.8;
   /// Split positions tried, as fractions of the extent along the split axis.
   std::vector<double> split_fractions{0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8};
+  /// Fits are compared by fitCost() under this weight (default: uniform, i.e. by volume), so
+  /// that a fit standing off the points near the weight's lines loses.
+  StandoffWeight weight;
+  /// Directions (need not be unit) along which capsules, cylinders and boxes are also fitted,
+  /// besides the searched ones: a joint housing is a cylinder along the joint axis.
+  std::vector<Vec3> preferred_axes;
 };
 
 /// The result of fitBest(): one primitive, or two when a split paid off. Together they
@@ -151,11 +185,12 @@ struct FitOptions {
 struct PrimitiveFit {
   std::vector<Primitive> primitives;
   double volume = 0.0;  // sum of the primitives' volumes
+  double cost = 0.0;    // their fitCost() under FitOptions::weight
 };
 
-/// The smallest-volume enclosing primitive among the allowed types, or a two-piece split
-/// (see FitOptions; degenerate, i.e. flat or collinear, sets are never split). At least
-/// one type must be allowed (asserted).
+/// The enclosing primitive of least cost (fitCost(), see FitOptions::weight) among the
+/// allowed types, or a two-piece split (see FitOptions; degenerate, i.e. flat or collinear,
+/// sets are never split). At least one type must be allowed (asserted).
 PrimitiveFit fitBest(const std::vector<Vec3>& points, const FitOptions& options = {});
 
 // ---- helpers -----------------------------------------------------------------------------

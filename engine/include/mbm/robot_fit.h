@@ -1,6 +1,7 @@
 // A mesh robot turned into a robot of primitive collision shapes (`mbm robot fit-primitives`):
-// each link's collision meshes are enclosed by one or two primitives (capsules, cylinders,
-// boxes, spheres) of small volume, grown by a margin; the kinematics, groups and disabled
+// each link's collision meshes are enclosed by up to four primitives (capsules, cylinders,
+// boxes, spheres) of small volume, tight where the link meets its neighbours at joints,
+// grown by a margin; the kinematics, groups and disabled
 // pairs are written back unchanged as a new URDF + SRDF + robot description YAML.
 //
 //   RobotModelPtr real = loadRobot("fetch.yaml", resolver);
@@ -18,9 +19,24 @@
 namespace mbm {
 
 struct RobotFitOptions {
-  RobotFitOptions() { fit.split_gain = 0.85; }
-  /// Fitting of each piece (FitOptions::split_gain: a cut must save 15 % of the volume).
+  RobotFitOptions() {
+    fit.split_gain = 0.85;
+    fit.split_fractions = {0.1, 0.15, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.85, 0.9};
+  }
+  /// Fitting of each piece (FitOptions::split_gain: a cut must save 15 % of the cost; cuts
+  /// also near a piece's ends, so that a cut can follow a joint housing).
   FitOptions fit;
+  /// Fits are compared by volume times 1 + joint_weight * (sum over the link's joint axes, its
+  /// parent's and children's through fixed joints, of how far the primitives stand off the
+  /// mesh hull near the axis) / reach (FitOptions::weight, fitCost()); nearness falls off
+  /// with the distance d from the axis as exp(-(d / reach)^2), reach = joint_reach times the
+  /// link's size (the largest distance of its vertices from their bounding box
+  /// centre). Primitives that overhang a joint housing reach into the neighbours' space and
+  /// make states collide that the meshes do not; fits along the joint axes (housings are
+  /// cylinders about them) and cuts where housings end are tried too. 0: fits compared by
+  /// volume alone.
+  double joint_weight = 4.0;
+  double joint_reach = 1.0;
   /// Pieces per link at most: a link is cut in two by a plane across an axis of its hull when
   /// the two pieces' primitives are clearly smaller (fit.split_gain) than one, then each piece
   /// again, up to this many pieces (1: one primitive per link).
@@ -58,6 +74,9 @@ struct RobotFit {
 
 /// Fits every link with collision meshes (primitive collision geometry is kept). Deterministic.
 RobotFit fitRobotPrimitives(const RobotModel& model, const RobotFitOptions& options = {});
+/// Fits one link (index into model.links()), as fitRobotPrimitives() does: to refit a link
+/// with other options (more pieces where it touches a neighbour its meshes do not).
+LinkFit fitLinkPrimitives(const RobotModel& model, int link, const RobotFitOptions& options = {});
 
 /// A URDF of the model's links and joints (names, frames, axes, limits, mimic joints) with the
 /// fitted collision geometry (a capsule as a cylinder with a sphere on each end cap, which mbm

@@ -397,3 +397,74 @@ TEST(ConvexHull, CubeAndRandomPoints) {
 
 }  // namespace
 }  // namespace mbm
+
+namespace mbm {
+namespace {
+
+// Points on a disc-shaped joint housing: a cylinder of radius 0.06 and length 0.1 about y.
+std::vector<Vec3> housingPoints() {
+  std::vector<Vec3> pts;
+  for (int i = 0; i < 64; ++i)
+    for (double y : {-0.05, 0.05}) {
+      const double a = 2 * kPi * i / 64;
+      pts.emplace_back(0.06 * std::cos(a), y, 0.06 * std::sin(a));
+    }
+  return pts;
+}
+
+TEST(FitCost, IsTheVolumeWithoutLines) {
+  const std::vector<Vec3> pts = housingPoints();
+  const std::vector<Primitive> box{fitBoxAlong(pts, Vec3::UnitY())};
+  StandoffWeight w;
+  EXPECT_EQ(fitCost(box, convexHull(pts), w), totalVolume(box));
+  w.lines.push_back({Vec3::Zero(), Vec3::UnitY()});
+  EXPECT_EQ(fitCost(box, convexHull(pts), w), totalVolume(box));  // extra = 0
+}
+
+TEST(FitCost, CountsStandingOffNearTheLines) {
+  const std::vector<Vec3> pts = housingPoints();
+  const ConvexHull hull = convexHull(pts);
+  const std::vector<Primitive> box{fitBoxAlong(pts, Vec3::UnitY())};
+  const std::vector<Primitive> cylinder{fitCylinderAlong(pts, Vec3::UnitY())};
+  StandoffWeight w;
+  w.extra = 4.0;
+  w.reach = 0.08;
+  w.lines.push_back({Vec3::Zero(), Vec3::UnitY()});  // the housing's joint axis
+  // The box's corners stand off the housing by 0.06 (sqrt 2 - 1) at 0.085 from the axis.
+  const double box_cost = fitCost(box, hull, w);
+  EXPECT_NEAR(box_cost / totalVolume(box), 1.0 + 4.0 * 0.06 * (std::sqrt(2.0) - 1.0) * std::exp(-2 * 0.06 * 0.06 / (0.08 * 0.08)) / 0.08, 0.1);
+  // The cylinder about the axis stands off only by the sampled circle's sagitta.
+  EXPECT_LT(fitCost(cylinder, hull, w), 1.01 * totalVolume(cylinder));
+  // A line far away makes the standoff cost nothing.
+  w.lines[0].point = Vec3(1.0, 0.0, 0.0);
+  EXPECT_LT(fitCost(box, hull, w), 1.001 * totalVolume(box));
+}
+
+TEST(FitCost, FitBestComparesByCost) {
+  // A housing with a thin fin on top: the enclosing box is smaller than the cylinder about
+  // the axis, but its corners stand off the housing and fin farther than the cylinder does.
+  std::vector<Vec3> pts = housingPoints();
+  for (double y : {-0.05, 0.05})
+    for (double x : {-0.005, 0.005}) pts.emplace_back(x, y, 0.1);
+  const ConvexHull hull = convexHull(pts);
+  FitOptions o;
+  o.allow_split = false;
+  const PrimitiveFit by_volume = fitBest(pts, o);
+  EXPECT_EQ(primitiveName(by_volume.primitives[0]), "box");
+  EXPECT_EQ(by_volume.cost, by_volume.volume);
+  // The (tilted) box is 13 % smaller; its corners stand off 40 mm, the cylinder's side 28 mm.
+  o.weight.extra = 10.0;
+  o.weight.reach = 0.3;  // the link's size: a far corner counts as well
+  o.weight.lines.push_back({Vec3::Zero(), Vec3::UnitY()});
+  o.preferred_axes.push_back(Vec3::UnitY());
+  const PrimitiveFit by_cost = fitBest(pts, o);
+  EXPECT_NE(primitiveName(by_cost.primitives[0]), "box");
+  EXPECT_NEAR(by_cost.cost, fitCost(by_cost.primitives, hull, o.weight), 1e-12);
+  for (const Primitive& p : {Primitive(fitBox(pts)), Primitive(fitCylinder(pts)), Primitive(fitCapsule(pts)),
+                             Primitive(fitCylinderAlong(pts, Vec3::UnitY()))})
+    EXPECT_LE(by_cost.cost, fitCost({p}, hull, o.weight)) << to_string(p);
+  for (const Vec3& p : pts) EXPECT_TRUE(inside(p, by_cost.primitives[0])) << p.transpose();
+}
+
+}  // namespace
+}  // namespace mbm
