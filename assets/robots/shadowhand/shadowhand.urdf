@@ -3,8 +3,13 @@
 <robot name="shadowhand">
   <link name="calib_kuka_arm_base_link">
     <visual>
-      <origin xyz="0 -1.9e-05 0.023717" rpy="0.000793 0 0"/>
-      <geometry><cylinder length="0.049434" radius="0.081041"/></geometry>
+      <origin xyz="0 0 0.011797" rpy="0 0 0"/>
+      <geometry><cylinder length="0.025723" radius="0.081041"/></geometry>
+      <material name="calib_kuka_arm_base_link_colour"><color rgba="0.8 0.5 0.2 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="0 -2e-06 0.03552" rpy="0 0 0"/>
+      <geometry><cylinder length="0.025723" radius="0.072866"/></geometry>
       <material name="calib_kuka_arm_base_link_colour"><color rgba="0.8 0.5 0.2 1"/></material>
     </visual>
     <visual>
@@ -13,8 +18,12 @@
       <material name="calib_kuka_arm_base_link_colour"><color rgba="0.8 0.5 0.2 1"/></material>
     </visual>
     <collision>
-      <origin xyz="0 -1.9e-05 0.023717" rpy="0.000793 0 0"/>
-      <geometry><cylinder length="0.049434" radius="0.081041"/></geometry>
+      <origin xyz="0 0 0.011797" rpy="0 0 0"/>
+      <geometry><cylinder length="0.025723" radius="0.081041"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 -2e-06 0.03552" rpy="0 0 0"/>
+      <geometry><cylinder length="0.025723" radius="0.072866"/></geometry>
     </collision>
     <collision>
       <origin xyz="0 -2.9e-05 0.082964" rpy="0 0 0"/>
@@ -23,142 +32,259 @@
   </link>
   <link name="kuka_arm_1_link">
     <visual>
-      <origin xyz="0.000443 0.028627 0.128278" rpy="-0.231616 -0.008545 -0.00427"/>
-      <geometry><box size="0.125975 0.134347 0.275999"/></geometry>
+      <origin xyz="0 0.005637 0.043745" rpy="0 0 0"/>
+      <geometry><cylinder length="0.072586" radius="0.0672"/></geometry>
+      <material name="kuka_arm_1_link_colour"><color rgba="0.8 0.5 0.2 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="0 0.02094 0.094163" rpy="0 0 0"/>
+      <geometry><cylinder length="0.032251" radius="0.064129"/></geometry>
+      <material name="kuka_arm_1_link_colour"><color rgba="0.8 0.5 0.2 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="0 0.044522 0.184916" rpy="0 0 0"/>
+      <geometry><box size="0.125981 0.107821 0.153255"/></geometry>
+      <material name="kuka_arm_1_link_colour"><color rgba="0.8 0.5 0.2 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="0 0.106769 0.19786" rpy="-1.570796 0 0"/>
+      <geometry><cylinder length="0.020675" radius="0.05433"/></geometry>
       <material name="kuka_arm_1_link_colour"><color rgba="0.8 0.5 0.2 1"/></material>
     </visual>
     <collision>
-      <origin xyz="0.000443 0.028627 0.128278" rpy="-0.231616 -0.008545 -0.00427"/>
-      <geometry><box size="0.125975 0.134347 0.275999"/></geometry>
+      <origin xyz="0 0.005637 0.043745" rpy="0 0 0"/>
+      <geometry><cylinder length="0.072586" radius="0.0672"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 0.02094 0.094163" rpy="0 0 0"/>
+      <geometry><cylinder length="0.032251" radius="0.064129"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 0.044522 0.184916" rpy="0 0 0"/>
+      <geometry><box size="0.125981 0.107821 0.153255"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 0.106769 0.19786" rpy="-1.570796 0 0"/>
+      <geometry><cylinder length="0.020675" radius="0.05433"/></geometry>
     </collision>
   </link>
   <link name="kuka_arm_2_link">
     <visual>
-      <origin xyz="0 -0.023794 0.079848" rpy="-0.253214 0 0"/>
-      <geometry><cylinder length="0.189745" radius="0.071434"/></geometry>
+      <origin xyz="0 -0.062013 -0.004045" rpy="0 0 0"/>
+      <geometry><box size="0.125981 0.109482 0.115024"/></geometry>
       <material name="kuka_arm_2_link_colour"><color rgba="0.8 0.5 0.2 1"/></material>
     </visual>
     <visual>
-      <origin xyz="0 -0.04756115137016388 -0.011999230616920167" rpy="0 0 0"/>
-      <geometry><sphere radius="0.071434"/></geometry>
+      <origin xyz="0 -0.038552 0.076687" rpy="0 0 0"/>
+      <geometry><cylinder length="0.050439" radius="0.060587"/></geometry>
       <material name="kuka_arm_2_link_colour"><color rgba="0.8 0.5 0.2 1"/></material>
     </visual>
     <visual>
-      <origin xyz="0 -2.6848629836116744e-05 0.17169523061692016" rpy="0 0 0"/>
-      <geometry><sphere radius="0.071434"/></geometry>
+      <origin xyz="0 -0.01415 0.117052" rpy="0 0 0"/>
+      <geometry><cylinder length="0.034293" radius="0.066348"/></geometry>
+      <material name="kuka_arm_2_link_colour"><color rgba="0.8 0.5 0.2 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="0 -0.003672 0.170873" rpy="0 0 0"/>
+      <geometry><cylinder length="0.07735" radius="0.065271"/></geometry>
       <material name="kuka_arm_2_link_colour"><color rgba="0.8 0.5 0.2 1"/></material>
     </visual>
     <collision>
-      <origin xyz="0 -0.023794 0.079848" rpy="-0.253214 0 0"/>
-      <geometry><cylinder length="0.189745" radius="0.071434"/></geometry>
+      <origin xyz="0 -0.062013 -0.004045" rpy="0 0 0"/>
+      <geometry><box size="0.125981 0.109482 0.115024"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0 -0.04756115137016388 -0.011999230616920167" rpy="0 0 0"/>
-      <geometry><sphere radius="0.071434"/></geometry>
+      <origin xyz="0 -0.038552 0.076687" rpy="0 0 0"/>
+      <geometry><cylinder length="0.050439" radius="0.060587"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0 -2.6848629836116744e-05 0.17169523061692016" rpy="0 0 0"/>
-      <geometry><sphere radius="0.071434"/></geometry>
+      <origin xyz="0 -0.01415 0.117052" rpy="0 0 0"/>
+      <geometry><cylinder length="0.034293" radius="0.066348"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 -0.003672 0.170873" rpy="0 0 0"/>
+      <geometry><cylinder length="0.07735" radius="0.065271"/></geometry>
     </collision>
   </link>
   <link name="kuka_arm_3_link">
     <visual>
-      <origin xyz="-0.000443 -0.028627 0.128278" rpy="0.231616 0.008545 -0.00427"/>
-      <geometry><box size="0.125975 0.134347 0.275999"/></geometry>
+      <origin xyz="0 -0.005637 0.043745" rpy="0 0 0"/>
+      <geometry><cylinder length="0.072586" radius="0.0672"/></geometry>
+      <material name="kuka_arm_3_link_colour"><color rgba="0.8 0.5 0.2 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="0 -0.02094 0.094163" rpy="0 0 0"/>
+      <geometry><cylinder length="0.032251" radius="0.064129"/></geometry>
+      <material name="kuka_arm_3_link_colour"><color rgba="0.8 0.5 0.2 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="0 -0.106769 0.19786" rpy="-1.570796 0 0"/>
+      <geometry><cylinder length="0.020675" radius="0.05433"/></geometry>
+      <material name="kuka_arm_3_link_colour"><color rgba="0.8 0.5 0.2 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="0 -0.044522 0.184916" rpy="0 0 0"/>
+      <geometry><box size="0.125981 0.107821 0.153255"/></geometry>
       <material name="kuka_arm_3_link_colour"><color rgba="0.8 0.5 0.2 1"/></material>
     </visual>
     <collision>
-      <origin xyz="-0.000443 -0.028627 0.128278" rpy="0.231616 0.008545 -0.00427"/>
-      <geometry><box size="0.125975 0.134347 0.275999"/></geometry>
+      <origin xyz="0 -0.005637 0.043745" rpy="0 0 0"/>
+      <geometry><cylinder length="0.072586" radius="0.0672"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 -0.02094 0.094163" rpy="0 0 0"/>
+      <geometry><cylinder length="0.032251" radius="0.064129"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 -0.106769 0.19786" rpy="-1.570796 0 0"/>
+      <geometry><cylinder length="0.020675" radius="0.05433"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 -0.044522 0.184916" rpy="0 0 0"/>
+      <geometry><box size="0.125981 0.107821 0.153255"/></geometry>
     </collision>
   </link>
   <link name="kuka_arm_4_link">
     <visual>
-      <origin xyz="0 0.023986 0.079887" rpy="0.254805 5e-06 1e-06"/>
-      <geometry><cylinder length="0.189745" radius="0.071434"/></geometry>
+      <origin xyz="0 0.062367 -0.003991" rpy="0.000796 0 0"/>
+      <geometry><box size="0.125981 0.10945 0.115019"/></geometry>
       <material name="kuka_arm_4_link_colour"><color rgba="0.8 0.5 0.2 1"/></material>
     </visual>
     <visual>
-      <origin xyz="-4.829597544170806e-07 0.04789925017129251 -0.01192230084834503" rpy="0 0 0"/>
-      <geometry><sphere radius="0.071434"/></geometry>
+      <origin xyz="0 0.038764 0.076693" rpy="0 0 0"/>
+      <geometry><cylinder length="0.050437" radius="0.06066"/></geometry>
       <material name="kuka_arm_4_link_colour"><color rgba="0.8 0.5 0.2 1"/></material>
     </visual>
     <visual>
-      <origin xyz="4.829597544170806e-07 7.274982870748847e-05 0.17169630084834503" rpy="0 0 0"/>
-      <geometry><sphere radius="0.071434"/></geometry>
+      <origin xyz="0 0.01428 0.117057" rpy="0 0 0"/>
+      <geometry><cylinder length="0.034291" radius="0.066427"/></geometry>
+      <material name="kuka_arm_4_link_colour"><color rgba="0.8 0.5 0.2 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="0 0.003747 0.170827" rpy="0.000794 2e-06 0"/>
+      <geometry><cylinder length="0.077352" radius="0.065304"/></geometry>
       <material name="kuka_arm_4_link_colour"><color rgba="0.8 0.5 0.2 1"/></material>
     </visual>
     <collision>
-      <origin xyz="0 0.023986 0.079887" rpy="0.254805 5e-06 1e-06"/>
-      <geometry><cylinder length="0.189745" radius="0.071434"/></geometry>
+      <origin xyz="0 0.062367 -0.003991" rpy="0.000796 0 0"/>
+      <geometry><box size="0.125981 0.10945 0.115019"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-4.829597544170806e-07 0.04789925017129251 -0.01192230084834503" rpy="0 0 0"/>
-      <geometry><sphere radius="0.071434"/></geometry>
+      <origin xyz="0 0.038764 0.076693" rpy="0 0 0"/>
+      <geometry><cylinder length="0.050437" radius="0.06066"/></geometry>
     </collision>
     <collision>
-      <origin xyz="4.829597544170806e-07 7.274982870748847e-05 0.17169630084834503" rpy="0 0 0"/>
-      <geometry><sphere radius="0.071434"/></geometry>
+      <origin xyz="0 0.01428 0.117057" rpy="0 0 0"/>
+      <geometry><cylinder length="0.034291" radius="0.066427"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 0.003747 0.170827" rpy="0.000794 2e-06 0"/>
+      <geometry><cylinder length="0.077352" radius="0.065304"/></geometry>
     </collision>
   </link>
   <link name="kuka_arm_5_link">
     <visual>
-      <origin xyz="0.000246 0.01046 0.068847" rpy="-0.139535 0.009385 -0.000656"/>
-      <geometry><cylinder length="0.141178" radius="0.064606"/></geometry>
+      <origin xyz="0.000259 0.003539 0.042391" rpy="-0.000799 0 0"/>
+      <geometry><cylinder length="0.069788" radius="0.065066"/></geometry>
       <material name="kuka_arm_5_link_colour"><color rgba="0.8 0.5 0.2 1"/></material>
     </visual>
     <visual>
-      <origin xyz="-1e-06 0.063489 0.187333" rpy="-0.108855 0 6.3e-05"/>
-      <geometry><box size="0.12312 0.05134 0.123762"/></geometry>
+      <origin xyz="-4e-06 0.014882 0.09076" rpy="0 0 0"/>
+      <geometry><cylinder length="0.03105" radius="0.063627"/></geometry>
+      <material name="kuka_arm_5_link_colour"><color rgba="0.8 0.5 0.2 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="1e-05 0.042825 0.119809" rpy="0 0 0"/>
+      <geometry><box size="0.120939 0.076116 0.03105"/></geometry>
+      <material name="kuka_arm_5_link_colour"><color rgba="0.8 0.5 0.2 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="0 0.064329 0.190382" rpy="-0.08612 0 0"/>
+      <geometry><box size="0.12312 0.049708 0.118632"/></geometry>
       <material name="kuka_arm_5_link_colour"><color rgba="0.8 0.5 0.2 1"/></material>
     </visual>
     <collision>
-      <origin xyz="0.000246 0.01046 0.068847" rpy="-0.139535 0.009385 -0.000656"/>
-      <geometry><cylinder length="0.141178" radius="0.064606"/></geometry>
+      <origin xyz="0.000259 0.003539 0.042391" rpy="-0.000799 0 0"/>
+      <geometry><cylinder length="0.069788" radius="0.065066"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-1e-06 0.063489 0.187333" rpy="-0.108855 0 6.3e-05"/>
-      <geometry><box size="0.12312 0.05134 0.123762"/></geometry>
+      <origin xyz="-4e-06 0.014882 0.09076" rpy="0 0 0"/>
+      <geometry><cylinder length="0.03105" radius="0.063627"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="1e-05 0.042825 0.119809" rpy="0 0 0"/>
+      <geometry><box size="0.120939 0.076116 0.03105"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 0.064329 0.190382" rpy="-0.08612 0 0"/>
+      <geometry><box size="0.12312 0.049708 0.118632"/></geometry>
     </collision>
   </link>
   <link name="kuka_arm_6_link">
     <visual>
-      <origin xyz="4.3e-05 -0.000535 0.001816" rpy="-1.790189 -0.003332 0.004156"/>
-      <geometry><cylinder length="0.015034" radius="0.072973"/></geometry>
+      <origin xyz="-2e-05 -0.07024 0.000792" rpy="-1.570796 0 0"/>
+      <geometry><cylinder length="0.020804" radius="0.04577"/></geometry>
       <material name="kuka_arm_6_link_colour"><color rgba="0.2 0.2 0.2 1"/></material>
     </visual>
     <visual>
-      <origin xyz="6.804070308723346e-05 -0.007871775344689616 0.0034519674522261834" rpy="0 0 0"/>
-      <geometry><sphere radius="0.072973"/></geometry>
+      <origin xyz="9e-06 -0.051436 0.001654" rpy="-1.570796 0 0"/>
+      <geometry><cylinder length="0.020804" radius="0.060405"/></geometry>
       <material name="kuka_arm_6_link_colour"><color rgba="0.2 0.2 0.2 1"/></material>
     </visual>
     <visual>
-      <origin xyz="1.7959296912766538e-05 0.006801775344689616 0.00018003254777381643" rpy="0 0 0"/>
-      <geometry><sphere radius="0.072973"/></geometry>
+      <origin xyz="5.4e-05 0.00184 0.001415" rpy="-1.570796 0 0"/>
+      <geometry><cylinder length="0.08975" radius="0.073072"/></geometry>
       <material name="kuka_arm_6_link_colour"><color rgba="0.2 0.2 0.2 1"/></material>
     </visual>
     <collision>
-      <origin xyz="4.3e-05 -0.000535 0.001816" rpy="-1.790189 -0.003332 0.004156"/>
-      <geometry><cylinder length="0.015034" radius="0.072973"/></geometry>
+      <origin xyz="-2e-05 -0.07024 0.000792" rpy="-1.570796 0 0"/>
+      <geometry><cylinder length="0.020804" radius="0.04577"/></geometry>
     </collision>
     <collision>
-      <origin xyz="6.804070308723346e-05 -0.007871775344689616 0.0034519674522261834" rpy="0 0 0"/>
-      <geometry><sphere radius="0.072973"/></geometry>
+      <origin xyz="9e-06 -0.051436 0.001654" rpy="-1.570796 0 0"/>
+      <geometry><cylinder length="0.020804" radius="0.060405"/></geometry>
     </collision>
     <collision>
-      <origin xyz="1.7959296912766538e-05 0.006801775344689616 0.00018003254777381643" rpy="0 0 0"/>
-      <geometry><sphere radius="0.072973"/></geometry>
+      <origin xyz="5.4e-05 0.00184 0.001415" rpy="-1.570796 0 0"/>
+      <geometry><cylinder length="0.08975" radius="0.073072"/></geometry>
     </collision>
   </link>
   <link name="kuka_arm_7_link">
     <visual>
-      <origin xyz="0 -8e-06 -0.01" rpy="-0.000799 -1e-06 0"/>
-      <geometry><cylinder length="0.022001" radius="0.041006"/></geometry>
+      <origin xyz="0 -1.6e-05 -0.017525" rpy="0 0 0"/>
+      <geometry><cylinder length="0.007014" radius="0.041006"/></geometry>
+      <material name="kuka_arm_7_link_colour"><color rgba="0.2 0.2 0.2 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="0 -2.8e-05 -0.012511" rpy="0 0 0"/>
+      <geometry><cylinder length="0.007014" radius="0.038404"/></geometry>
+      <material name="kuka_arm_7_link_colour"><color rgba="0.2 0.2 0.2 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="0 -2.2e-05 -0.007497" rpy="0 0 0"/>
+      <geometry><cylinder length="0.007014" radius="0.035785"/></geometry>
+      <material name="kuka_arm_7_link_colour"><color rgba="0.2 0.2 0.2 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="0 -1.7e-05 -0.002483" rpy="0 0 0"/>
+      <geometry><cylinder length="0.007014" radius="0.033166"/></geometry>
       <material name="kuka_arm_7_link_colour"><color rgba="0.2 0.2 0.2 1"/></material>
     </visual>
     <collision>
-      <origin xyz="0 -8e-06 -0.01" rpy="-0.000799 -1e-06 0"/>
-      <geometry><cylinder length="0.022001" radius="0.041006"/></geometry>
+      <origin xyz="0 -1.6e-05 -0.017525" rpy="0 0 0"/>
+      <geometry><cylinder length="0.007014" radius="0.041006"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 -2.8e-05 -0.012511" rpy="0 0 0"/>
+      <geometry><cylinder length="0.007014" radius="0.038404"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 -2.2e-05 -0.007497" rpy="0 0 0"/>
+      <geometry><cylinder length="0.007014" radius="0.035785"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 -1.7e-05 -0.002483" rpy="0 0 0"/>
+      <geometry><cylinder length="0.007014" radius="0.033166"/></geometry>
     </collision>
   </link>
   <link name="wrist">
@@ -218,31 +344,31 @@
   </link>
   <link name="ffdistal">
     <visual>
-      <origin xyz="-1.2e-05 4.1e-05 0.017601" rpy="0.003362 -0.004909 -8e-06"/>
-      <geometry><cylinder length="0.009641" radius="0.010557"/></geometry>
+      <origin xyz="-2.9e-05 -0.008414 0.017041" rpy="0 0 0"/>
+      <geometry><box size="0.014021 0.004193 0.020083"/></geometry>
       <material name="ffdistal_colour"><color rgba="0.2 0.2 0.2 1"/></material>
     </visual>
     <visual>
-      <origin xyz="1.1663735372307308e-05 5.720630116014956e-05 0.012780585325573022" rpy="0 0 0"/>
-      <geometry><sphere radius="0.010557"/></geometry>
+      <origin xyz="-2e-06 -0.006222 0.018682" rpy="0 0 0"/>
+      <geometry><box size="0.017916 0.004193 0.023364"/></geometry>
       <material name="ffdistal_colour"><color rgba="0.2 0.2 0.2 1"/></material>
     </visual>
     <visual>
-      <origin xyz="-3.5663735372307306e-05 2.4793698839850444e-05 0.022421414674426973" rpy="0 0 0"/>
-      <geometry><sphere radius="0.010557"/></geometry>
+      <origin xyz="0 -1.1e-05 0.019989" rpy="0 0 0"/>
+      <geometry><box size="0.021012 0.01223 0.025978"/></geometry>
       <material name="ffdistal_colour"><color rgba="0.2 0.2 0.2 1"/></material>
     </visual>
     <collision>
-      <origin xyz="-1.2e-05 4.1e-05 0.017601" rpy="0.003362 -0.004909 -8e-06"/>
-      <geometry><cylinder length="0.009641" radius="0.010557"/></geometry>
+      <origin xyz="-2.9e-05 -0.008414 0.017041" rpy="0 0 0"/>
+      <geometry><box size="0.014021 0.004193 0.020083"/></geometry>
     </collision>
     <collision>
-      <origin xyz="1.1663735372307308e-05 5.720630116014956e-05 0.012780585325573022" rpy="0 0 0"/>
-      <geometry><sphere radius="0.010557"/></geometry>
+      <origin xyz="-2e-06 -0.006222 0.018682" rpy="0 0 0"/>
+      <geometry><box size="0.017916 0.004193 0.023364"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-3.5663735372307306e-05 2.4793698839850444e-05 0.022421414674426973" rpy="0 0 0"/>
-      <geometry><sphere radius="0.010557"/></geometry>
+      <origin xyz="0 -1.1e-05 0.019989" rpy="0 0 0"/>
+      <geometry><box size="0.021012 0.01223 0.025978"/></geometry>
     </collision>
   </link>
   <link name="fftip">
@@ -293,31 +419,13 @@
   </link>
   <link name="thdistal">
     <visual>
-      <origin xyz="-1.2e-05 0.002041 0.020101" rpy="0.003362 -0.004909 -8e-06"/>
-      <geometry><cylinder length="0.009641" radius="0.010557"/></geometry>
-      <material name="thdistal_colour"><color rgba="0.2 0.2 0.2 1"/></material>
-    </visual>
-    <visual>
-      <origin xyz="1.1663735372307308e-05 0.0020572063011601496 0.015280585325573024" rpy="0 0 0"/>
-      <geometry><sphere radius="0.010557"/></geometry>
-      <material name="thdistal_colour"><color rgba="0.2 0.2 0.2 1"/></material>
-    </visual>
-    <visual>
-      <origin xyz="-3.5663735372307306e-05 0.00202479369883985 0.024921414674426975" rpy="0 0 0"/>
-      <geometry><sphere radius="0.010557"/></geometry>
+      <origin xyz="-4e-06 0.002047 0.022489" rpy="0 0 0"/>
+      <geometry><cylinder length="0.025978" radius="0.010557"/></geometry>
       <material name="thdistal_colour"><color rgba="0.2 0.2 0.2 1"/></material>
     </visual>
     <collision>
-      <origin xyz="-1.2e-05 0.002041 0.020101" rpy="0.003362 -0.004909 -8e-06"/>
-      <geometry><cylinder length="0.009641" radius="0.010557"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="1.1663735372307308e-05 0.0020572063011601496 0.015280585325573024" rpy="0 0 0"/>
-      <geometry><sphere radius="0.010557"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="-3.5663735372307306e-05 0.00202479369883985 0.024921414674426975" rpy="0 0 0"/>
-      <geometry><sphere radius="0.010557"/></geometry>
+      <origin xyz="-4e-06 0.002047 0.022489" rpy="0 0 0"/>
+      <geometry><cylinder length="0.025978" radius="0.010557"/></geometry>
     </collision>
   </link>
   <link name="thtip">
@@ -368,13 +476,13 @@
   </link>
   <link name="lfdistal">
     <visual>
-      <origin xyz="0 -0.000344 0.0159" rpy="0 0 0"/>
-      <geometry><box size="0.019668 0.0165 0.029259"/></geometry>
+      <origin xyz="0 0.000982 0.016213" rpy="-0.100169 0 0"/>
+      <geometry><cylinder length="0.028561" radius="0.010275"/></geometry>
       <material name="lfdistal_colour"><color rgba="0.2 0.2 0.2 1"/></material>
     </visual>
     <collision>
-      <origin xyz="0 -0.000344 0.0159" rpy="0 0 0"/>
-      <geometry><box size="0.019668 0.0165 0.029259"/></geometry>
+      <origin xyz="0 0.000982 0.016213" rpy="-0.100169 0 0"/>
+      <geometry><cylinder length="0.028561" radius="0.010275"/></geometry>
     </collision>
   </link>
   <link name="lftip">
@@ -414,13 +522,13 @@
   </link>
   <link name="mfdistal">
     <visual>
-      <origin xyz="0 -0.000344 0.0159" rpy="0 0 0"/>
-      <geometry><box size="0.019668 0.0165 0.029259"/></geometry>
+      <origin xyz="0 0.000982 0.016213" rpy="-0.100169 0 0"/>
+      <geometry><cylinder length="0.028561" radius="0.010275"/></geometry>
       <material name="mfdistal_colour"><color rgba="0.2 0.2 0.2 1"/></material>
     </visual>
     <collision>
-      <origin xyz="0 -0.000344 0.0159" rpy="0 0 0"/>
-      <geometry><box size="0.019668 0.0165 0.029259"/></geometry>
+      <origin xyz="0 0.000982 0.016213" rpy="-0.100169 0 0"/>
+      <geometry><cylinder length="0.028561" radius="0.010275"/></geometry>
     </collision>
   </link>
   <link name="mftip">
@@ -460,31 +568,31 @@
   </link>
   <link name="rfdistal">
     <visual>
-      <origin xyz="-1.2e-05 4.1e-05 0.017601" rpy="0.003362 -0.004909 -8e-06"/>
-      <geometry><cylinder length="0.009641" radius="0.010557"/></geometry>
+      <origin xyz="-2.9e-05 -0.008414 0.017041" rpy="0 0 0"/>
+      <geometry><box size="0.014021 0.004193 0.020083"/></geometry>
       <material name="rfdistal_colour"><color rgba="0.2 0.2 0.2 1"/></material>
     </visual>
     <visual>
-      <origin xyz="1.1663735372307308e-05 5.720630116014956e-05 0.012780585325573022" rpy="0 0 0"/>
-      <geometry><sphere radius="0.010557"/></geometry>
+      <origin xyz="-2e-06 -0.006222 0.018682" rpy="0 0 0"/>
+      <geometry><box size="0.017916 0.004193 0.023364"/></geometry>
       <material name="rfdistal_colour"><color rgba="0.2 0.2 0.2 1"/></material>
     </visual>
     <visual>
-      <origin xyz="-3.5663735372307306e-05 2.4793698839850444e-05 0.022421414674426973" rpy="0 0 0"/>
-      <geometry><sphere radius="0.010557"/></geometry>
+      <origin xyz="0 -1.1e-05 0.019989" rpy="0 0 0"/>
+      <geometry><box size="0.021012 0.01223 0.025978"/></geometry>
       <material name="rfdistal_colour"><color rgba="0.2 0.2 0.2 1"/></material>
     </visual>
     <collision>
-      <origin xyz="-1.2e-05 4.1e-05 0.017601" rpy="0.003362 -0.004909 -8e-06"/>
-      <geometry><cylinder length="0.009641" radius="0.010557"/></geometry>
+      <origin xyz="-2.9e-05 -0.008414 0.017041" rpy="0 0 0"/>
+      <geometry><box size="0.014021 0.004193 0.020083"/></geometry>
     </collision>
     <collision>
-      <origin xyz="1.1663735372307308e-05 5.720630116014956e-05 0.012780585325573022" rpy="0 0 0"/>
-      <geometry><sphere radius="0.010557"/></geometry>
+      <origin xyz="-2e-06 -0.006222 0.018682" rpy="0 0 0"/>
+      <geometry><box size="0.017916 0.004193 0.023364"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-3.5663735372307306e-05 2.4793698839850444e-05 0.022421414674426973" rpy="0 0 0"/>
-      <geometry><sphere radius="0.010557"/></geometry>
+      <origin xyz="0 -1.1e-05 0.019989" rpy="0 0 0"/>
+      <geometry><box size="0.021012 0.01223 0.025978"/></geometry>
     </collision>
   </link>
   <link name="rftip">
