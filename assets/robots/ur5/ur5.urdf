@@ -5,82 +5,127 @@
   </link>
   <link name="base_link">
     <visual>
-      <origin xyz="0.004669 -0.005746 0.008999" rpy="-2e-06 -1.1e-05 0.684756"/>
-      <geometry><box size="0.149005 0.164111 0.026003"/></geometry>
+      <origin xyz="4.3e-05 -0.091817 0.005468" rpy="-1.570796 0 0"/>
+      <geometry><cylinder length="0.038367" radius="0.006331"/></geometry>
+      <material name="base_link_colour"><color rgba="0.7 0.7 0.7 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="-3e-06 -7.6e-05 0.009" rpy="4e-06 -1.5e-05 0"/>
+      <geometry><cylinder length="0.026003" radius="0.074742"/></geometry>
       <material name="base_link_colour"><color rgba="0.7 0.7 0.7 1"/></material>
     </visual>
     <collision>
-      <origin xyz="0.004669 -0.005746 0.008999" rpy="-2e-06 -1.1e-05 0.684756"/>
-      <geometry><box size="0.149005 0.164111 0.026003"/></geometry>
+      <origin xyz="4.3e-05 -0.091817 0.005468" rpy="-1.570796 0 0"/>
+      <geometry><cylinder length="0.038367" radius="0.006331"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-3e-06 -7.6e-05 0.009" rpy="4e-06 -1.5e-05 0"/>
+      <geometry><cylinder length="0.026003" radius="0.074742"/></geometry>
     </collision>
   </link>
   <link name="shoulder_link">
     <visual>
-      <origin xyz="4.8e-05 0.005377 0.00163" rpy="0 0 2.4e-05"/>
-      <geometry><box size="0.120905 0.132248 0.13566"/></geometry>
+      <origin xyz="4.8e-05 0.005377 -0.005053" rpy="0 0 2.4e-05"/>
+      <geometry><box size="0.120905 0.132248 0.122294"/></geometry>
+      <material name="shoulder_link_colour"><color rgba="0.7 0.7 0.7 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="-7.9e-05 0.01311 0.059103" rpy="0 0 0"/>
+      <geometry><cylinder length="0.01002" radius="0.060834"/></geometry>
+      <material name="shoulder_link_colour"><color rgba="0.7 0.7 0.7 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="-0.000105 0.035715 0.065786" rpy="0 0 0.010585"/>
+      <geometry><box size="0.098037 0.049495 0.007347"/></geometry>
       <material name="shoulder_link_colour"><color rgba="0.7 0.7 0.7 1"/></material>
     </visual>
     <collision>
-      <origin xyz="4.8e-05 0.005377 0.00163" rpy="0 0 2.4e-05"/>
-      <geometry><box size="0.120905 0.132248 0.13566"/></geometry>
+      <origin xyz="4.8e-05 0.005377 -0.005053" rpy="0 0 2.4e-05"/>
+      <geometry><box size="0.120905 0.132248 0.122294"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-7.9e-05 0.01311 0.059103" rpy="0 0 0"/>
+      <geometry><cylinder length="0.01002" radius="0.060834"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.000105 0.035715 0.065786" rpy="0 0 0.010585"/>
+      <geometry><box size="0.098037 0.049495 0.007347"/></geometry>
     </collision>
   </link>
   <link name="upper_arm_link">
     <visual>
-      <origin xyz="-2.1e-05 0.001699 0.212575" rpy="0 0.00087 0"/>
-      <geometry><box size="0.121367 0.135798 0.546642"/></geometry>
+      <origin xyz="-0.000297 7.5e-05 0.288927" rpy="0 0 0"/>
+      <geometry><cylinder length="0.1551" radius="0.059693"/></geometry>
+      <material name="upper_arm_link_colour"><color rgba="0.7 0.7 0.7 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="-2.4e-05 0.001668 0.425188" rpy="0 0 0"/>
+      <geometry><box size="0.120999 0.135737 0.121423"/></geometry>
+      <material name="upper_arm_link_colour"><color rgba="0.7 0.7 0.7 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="-0.000206 0.001699 7.3e-05" rpy="0 0 0"/>
+      <geometry><box size="0.121373 0.135798 0.121639"/></geometry>
+      <material name="upper_arm_link_colour"><color rgba="0.7 0.7 0.7 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="4.4e-05 0.000169 0.136326" rpy="0 0 0"/>
+      <geometry><cylinder length="0.154867" radius="0.05953"/></geometry>
       <material name="upper_arm_link_colour"><color rgba="0.7 0.7 0.7 1"/></material>
     </visual>
     <collision>
-      <origin xyz="-2.1e-05 0.001699 0.212575" rpy="0 0.00087 0"/>
-      <geometry><box size="0.121367 0.135798 0.546642"/></geometry>
+      <origin xyz="-0.000297 7.5e-05 0.288927" rpy="0 0 0"/>
+      <geometry><cylinder length="0.1551" radius="0.059693"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-2.4e-05 0.001668 0.425188" rpy="0 0 0"/>
+      <geometry><box size="0.120999 0.135737 0.121423"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.000206 0.001699 7.3e-05" rpy="0 0 0"/>
+      <geometry><box size="0.121373 0.135798 0.121639"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="4.4e-05 0.000169 0.136326" rpy="0 0 0"/>
+      <geometry><cylinder length="0.154867" radius="0.05953"/></geometry>
     </collision>
   </link>
   <link name="forearm_link">
     <visual>
-      <origin xyz="0.000295 0.021273 0.021747" rpy="0.735575 0.005638 0.002173"/>
-      <geometry><cylinder length="0.058823" radius="0.061064"/></geometry>
+      <origin xyz="-5.8e-05 1.3e-05 0.242701" rpy="0.000376 -0.000278 0"/>
+      <geometry><cylinder length="0.223274" radius="0.038882"/></geometry>
       <material name="forearm_link_colour"><color rgba="0.7 0.7 0.7 1"/></material>
     </visual>
     <visual>
-      <origin xyz="0.00012916777081572946 0.041008202662085075 -5.96642980579265e-05" rpy="0 0 0"/>
-      <geometry><sphere radius="0.061064"/></geometry>
+      <origin xyz="-2.9e-05 -0.004838 0.3923" rpy="0 0 1e-06"/>
+      <geometry><box size="0.079802 0.106676 0.07996"/></geometry>
       <material name="forearm_link_colour"><color rgba="0.7 0.7 0.7 1"/></material>
     </visual>
     <visual>
-      <origin xyz="0.00046083222918427046 0.0015377973379149291 0.043553664298057924" rpy="0 0 0"/>
-      <geometry><sphere radius="0.061064"/></geometry>
+      <origin xyz="-0.000122 0.007428 0.006953" rpy="-1.570796 0 0"/>
+      <geometry><cylinder length="0.096166" radius="0.06614"/></geometry>
       <material name="forearm_link_colour"><color rgba="0.7 0.7 0.7 1"/></material>
     </visual>
     <visual>
-      <origin xyz="-6e-06 1.6e-05 0.208664" rpy="0 0 0"/>
-      <geometry><cylinder length="0.24174" radius="0.038936"/></geometry>
-      <material name="forearm_link_colour"><color rgba="0.7 0.7 0.7 1"/></material>
-    </visual>
-    <visual>
-      <origin xyz="-2.9e-05 -0.004838 0.379907" rpy="0 0 1e-06"/>
-      <geometry><box size="0.079802 0.106676 0.104746"/></geometry>
+      <origin xyz="0.000194 -0.000882 0.097279" rpy="0.042459 0.002914 6.2e-05"/>
+      <geometry><cylinder length="0.082986" radius="0.041522"/></geometry>
       <material name="forearm_link_colour"><color rgba="0.7 0.7 0.7 1"/></material>
     </visual>
     <collision>
-      <origin xyz="0.000295 0.021273 0.021747" rpy="0.735575 0.005638 0.002173"/>
-      <geometry><cylinder length="0.058823" radius="0.061064"/></geometry>
+      <origin xyz="-5.8e-05 1.3e-05 0.242701" rpy="0.000376 -0.000278 0"/>
+      <geometry><cylinder length="0.223274" radius="0.038882"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.00012916777081572946 0.041008202662085075 -5.96642980579265e-05" rpy="0 0 0"/>
-      <geometry><sphere radius="0.061064"/></geometry>
+      <origin xyz="-2.9e-05 -0.004838 0.3923" rpy="0 0 1e-06"/>
+      <geometry><box size="0.079802 0.106676 0.07996"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.00046083222918427046 0.0015377973379149291 0.043553664298057924" rpy="0 0 0"/>
-      <geometry><sphere radius="0.061064"/></geometry>
+      <origin xyz="-0.000122 0.007428 0.006953" rpy="-1.570796 0 0"/>
+      <geometry><cylinder length="0.096166" radius="0.06614"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-6e-06 1.6e-05 0.208664" rpy="0 0 0"/>
-      <geometry><cylinder length="0.24174" radius="0.038936"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="-2.9e-05 -0.004838 0.379907" rpy="0 0 1e-06"/>
-      <geometry><box size="0.079802 0.106676 0.104746"/></geometry>
+      <origin xyz="0.000194 -0.000882 0.097279" rpy="0.042459 0.002914 6.2e-05"/>
+      <geometry><cylinder length="0.082986" radius="0.041522"/></geometry>
     </collision>
   </link>
   <link name="wrist_1_link">
@@ -144,22 +189,40 @@
   </link>
   <link name="robotiq_85_base_link">
     <visual>
-      <origin xyz="0 0 0.022222" rpy="0 0 0"/>
-      <geometry><cylinder length="0.052444" radius="0.038618"/></geometry>
+      <origin xyz="0 0 0.021213" rpy="0 0 0"/>
+      <geometry><cylinder length="0.050427" radius="0.038501"/></geometry>
       <material name="robotiq_85_base_link_colour"><color rgba="0.7 0.7 0.7 1"/></material>
     </visual>
     <visual>
-      <origin xyz="0 0 0.072666" rpy="0 0 0"/>
-      <geometry><box size="0.086887 0.026001 0.052444"/></geometry>
+      <origin xyz="0 0 0.051479" rpy="0 0 0.00133"/>
+      <geometry><box size="0.084282 0.029252 0.014107"/></geometry>
+      <material name="robotiq_85_base_link_colour"><color rgba="0.7 0.7 0.7 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="0 0 0.069639" rpy="0 0 0"/>
+      <geometry><box size="0.086887 0.026001 0.026214"/></geometry>
+      <material name="robotiq_85_base_link_colour"><color rgba="0.7 0.7 0.7 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="0 0 0.089817" rpy="0 0 0"/>
+      <geometry><box size="0.065382 0.024 0.018143"/></geometry>
       <material name="robotiq_85_base_link_colour"><color rgba="0.7 0.7 0.7 1"/></material>
     </visual>
     <collision>
-      <origin xyz="0 0 0.022222" rpy="0 0 0"/>
-      <geometry><cylinder length="0.052444" radius="0.038618"/></geometry>
+      <origin xyz="0 0 0.021213" rpy="0 0 0"/>
+      <geometry><cylinder length="0.050427" radius="0.038501"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0 0 0.072666" rpy="0 0 0"/>
-      <geometry><box size="0.086887 0.026001 0.052444"/></geometry>
+      <origin xyz="0 0 0.051479" rpy="0 0 0.00133"/>
+      <geometry><box size="0.084282 0.029252 0.014107"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 0 0.069639" rpy="0 0 0"/>
+      <geometry><box size="0.086887 0.026001 0.026214"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 0 0.089817" rpy="0 0 0"/>
+      <geometry><box size="0.065382 0.024 0.018143"/></geometry>
     </collision>
   </link>
   <link name="robotiq_85_left_inner_knuckle_link">
@@ -204,31 +267,31 @@
   </link>
   <link name="robotiq_85_left_knuckle_link">
     <visual>
-      <origin xyz="0.006392 0 0.001032" rpy="0 -0.129786 0"/>
-      <geometry><box size="0.029941 0.013 0.019452"/></geometry>
+      <origin xyz="0.003948 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.024895 0.013 0.016966"/></geometry>
       <material name="robotiq_85_left_knuckle_link_colour"><color rgba="0.7 0.7 0.7 1"/></material>
     </visual>
     <visual>
-      <origin xyz="0.02295 0 0.004176" rpy="0 0 0"/>
-      <geometry><box size="0.00967 0.026001 0.022696"/></geometry>
+      <origin xyz="0.026777 0 -0.001196" rpy="0 0 0"/>
+      <geometry><box size="0.024764 0.012 0.015474"/></geometry>
       <material name="robotiq_85_left_knuckle_link_colour"><color rgba="0.7 0.7 0.7 1"/></material>
     </visual>
     <visual>
-      <origin xyz="0.032537 0 0.003231" rpy="0 0 0"/>
-      <geometry><box size="0.013505 0.012 0.024328"/></geometry>
+      <origin xyz="0.02643 0 0.010032" rpy="0 0 0"/>
+      <geometry><cylinder length="0.010983" radius="0.013685"/></geometry>
       <material name="robotiq_85_left_knuckle_link_colour"><color rgba="0.7 0.7 0.7 1"/></material>
     </visual>
     <collision>
-      <origin xyz="0.006392 0 0.001032" rpy="0 -0.129786 0"/>
-      <geometry><box size="0.029941 0.013 0.019452"/></geometry>
+      <origin xyz="0.003948 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.024895 0.013 0.016966"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.02295 0 0.004176" rpy="0 0 0"/>
-      <geometry><box size="0.00967 0.026001 0.022696"/></geometry>
+      <origin xyz="0.026777 0 -0.001196" rpy="0 0 0"/>
+      <geometry><box size="0.024764 0.012 0.015474"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.032537 0 0.003231" rpy="0 0 0"/>
-      <geometry><box size="0.013505 0.012 0.024328"/></geometry>
+      <origin xyz="0.02643 0 0.010032" rpy="0 0 0"/>
+      <geometry><cylinder length="0.010983" radius="0.013685"/></geometry>
     </collision>
   </link>
   <link name="robotiq_85_left_finger_link">
@@ -284,31 +347,31 @@
   </link>
   <link name="robotiq_85_right_knuckle_link">
     <visual>
-      <origin xyz="0.006392 0 0.001032" rpy="0 -0.129786 0"/>
-      <geometry><box size="0.029941 0.013 0.019452"/></geometry>
+      <origin xyz="0.003948 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.024895 0.013 0.016966"/></geometry>
       <material name="robotiq_85_right_knuckle_link_colour"><color rgba="0.7 0.7 0.7 1"/></material>
     </visual>
     <visual>
-      <origin xyz="0.02295 0 0.004176" rpy="0 0 0"/>
-      <geometry><box size="0.00967 0.026001 0.022696"/></geometry>
+      <origin xyz="0.026777 0 -0.001196" rpy="0 0 0"/>
+      <geometry><box size="0.024764 0.012 0.015474"/></geometry>
       <material name="robotiq_85_right_knuckle_link_colour"><color rgba="0.7 0.7 0.7 1"/></material>
     </visual>
     <visual>
-      <origin xyz="0.032537 0 0.003231" rpy="0 0 0"/>
-      <geometry><box size="0.013505 0.012 0.024328"/></geometry>
+      <origin xyz="0.02643 0 0.010032" rpy="0 0 0"/>
+      <geometry><cylinder length="0.010983" radius="0.013685"/></geometry>
       <material name="robotiq_85_right_knuckle_link_colour"><color rgba="0.7 0.7 0.7 1"/></material>
     </visual>
     <collision>
-      <origin xyz="0.006392 0 0.001032" rpy="0 -0.129786 0"/>
-      <geometry><box size="0.029941 0.013 0.019452"/></geometry>
+      <origin xyz="0.003948 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.024895 0.013 0.016966"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.02295 0 0.004176" rpy="0 0 0"/>
-      <geometry><box size="0.00967 0.026001 0.022696"/></geometry>
+      <origin xyz="0.026777 0 -0.001196" rpy="0 0 0"/>
+      <geometry><box size="0.024764 0.012 0.015474"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.032537 0 0.003231" rpy="0 0 0"/>
-      <geometry><box size="0.013505 0.012 0.024328"/></geometry>
+      <origin xyz="0.02643 0 0.010032" rpy="0 0 0"/>
+      <geometry><cylinder length="0.010983" radius="0.013685"/></geometry>
     </collision>
   </link>
   <link name="robotiq_85_right_finger_link">
