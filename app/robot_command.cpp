@@ -105,7 +105,8 @@ CommandRun addRobotCommand(CLI::App& app, const GlobalOptions& global) {
       throw InputError("--shapes", "", "expected some of capsule, cylinder, box, sphere; got '" + t + "'");
     RobotFit fit = fitRobotPrimitives(*model, options);
     // Links whose primitives touch at the default state (their meshes do not): refit links
-    // that are not parent and child with more pieces, twice at most; disable parent-child
+    // that are not parent and child with more pieces (every cut that pays kept), twice at
+    // most; disable parent-child
     // pairs that still touch, as MoveIt's setup assistant disables adjacent links.
     const auto touching = [&]() {
       const RobotModelPtr fitted = RobotModel::fromStrings(fittedUrdf(*model, fit, options, ""), modelSrdf(*model, ""),
@@ -132,7 +133,8 @@ CommandRun addRobotCommand(CLI::App& app, const GlobalOptions& global) {
         if (!adjacent(a, b)) refit.insert({a, b});
       if (refit.empty()) break;
       RobotFitOptions more = options;
-      more.max_pieces = options.max_pieces + 2 * round;
+      more.max_pieces = options.max_pieces + 4 * round;
+      more.fit.split_gain = 1.0;  // any cut whose pieces cost less
       for (int l : refit) {
         std::fprintf(stderr, "mbm: note: %s touches a link that is not its parent or child at the default state: refit with %d pieces\n",
                      model->link(l).name.c_str(), more.max_pieces);
