@@ -298,19 +298,7 @@ std::unique_ptr<const PrimitivePath> PrimitivePath::build(const CollisionWorldIm
   // state's check ends at its first hit (the order changes no answer).
   const RobotModel& model = *w.model;
   auto joints_between = [&](int la, int lb) {
-    auto depth = [&](int l) {
-      int d = 0;
-      for (; l > 0; l = model.link(l).parent_link) ++d;
-      return d;
-    };
-    int da = depth(la), db = depth(lb), n = 0;
-    for (; da > db; --da, ++n) la = model.link(la).parent_link;
-    for (; db > da; --db, ++n) lb = model.link(lb).parent_link;
-    for (; la != lb; n += 2) {
-      la = model.link(la).parent_link;
-      lb = model.link(lb).parent_link;
-    }
-    return n;
+    return linkDepth(model, la) + linkDepth(model, lb) - 2 * linkDepth(model, commonAncestor(model, la, lb));
   };
   std::vector<BodyPair> self_pairs = w.self_pairs;
   std::stable_sort(self_pairs.begin(), self_pairs.end(), [&](const BodyPair& x, const BodyPair& y) {

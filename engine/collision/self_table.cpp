@@ -18,6 +18,23 @@ double SelfTable::wrapAngle(double v) {
   return v - kTwoPi * std::floor((v + std::numbers::pi) / kTwoPi);
 }
 
+int linkDepth(const RobotModel& m, int link) {
+  int d = 0;
+  for (; link > 0; link = m.link(link).parent_link) ++d;
+  return d;
+}
+
+int commonAncestor(const RobotModel& m, int a, int b) {
+  int da = linkDepth(m, a), db = linkDepth(m, b);
+  for (; da > db; --da) a = m.link(a).parent_link;
+  for (; db > da; --db) b = m.link(b).parent_link;
+  while (a != b) {
+    a = m.link(a).parent_link;
+    b = m.link(b).parent_link;
+  }
+  return a;
+}
+
 namespace {
 
 constexpr int kMaxVariables = 3;
@@ -63,21 +80,6 @@ std::vector<int> movingJointsUp(const RobotModel& m, int link, int top) {
   return out;
 }
 
-int commonAncestor(const RobotModel& m, int a, int b) {
-  auto depth = [&](int l) {
-    int d = 0;
-    for (; l > 0; l = m.link(l).parent_link) ++d;
-    return d;
-  };
-  int da = depth(a), db = depth(b);
-  for (; da > db; --da) a = m.link(a).parent_link;
-  for (; db > da; --db) b = m.link(b).parent_link;
-  while (a != b) {
-    a = m.link(a).parent_link;
-    b = m.link(b).parent_link;
-  }
-  return a;
-}
 
 /// One side of a body pair: the link, its moving joints up to the common ancestor (nearest
 /// the link first) with their world frames in one configuration (any: only distances within

@@ -22,11 +22,17 @@
 
 namespace mbm {
 class CollisionWorldImpl;
+class RobotModel;
 }
 
 namespace mbm::detail {
 
 struct PrimGeom;
+
+/// Links between link and the root link (0 for the root).
+int linkDepth(const RobotModel& m, int link);
+/// The deepest link that is an ancestor of (or is) both a and b.
+int commonAncestor(const RobotModel& m, int a, int b);
 
 struct SelfTable {
   struct Axis {
