@@ -105,8 +105,8 @@ CommandRun addRobotCommand(CLI::App& app, const GlobalOptions& global) {
       throw InputError("--shapes", "", "expected some of capsule, cylinder, box, sphere; got '" + t + "'");
     RobotFit fit = fitRobotPrimitives(*model, options);
     // Links whose primitives touch at the default state (their meshes do not): refit links
-    // that are not parent and child with more pieces (every cut that pays kept), twice at
-    // most; disable parent-child
+    // that are not parent and child with more pieces (every cut that pays kept), three times
+    // at most (8, 12, 16 pieces: the Fetch's torso needs 16 to clear its tucked arm); disable parent-child
     // pairs that still touch, as MoveIt's setup assistant disables adjacent links.
     const auto touching = [&]() {
       const RobotModelPtr fitted = RobotModel::fromStrings(fittedUrdf(*model, fit, options, ""), modelSrdf(*model, ""),
@@ -127,7 +127,7 @@ CommandRun addRobotCommand(CLI::App& app, const GlobalOptions& global) {
       return pairs;
     };
     const auto adjacent = [&](int a, int b) { return model->link(a).parent_link == b || model->link(b).parent_link == a; };
-    for (int round = 1; round <= 2; ++round) {
+    for (int round = 1; round <= 3; ++round) {
       std::set<int> refit;
       for (const auto& [a, b] : touching())
         if (!adjacent(a, b)) refit.insert({a, b});

@@ -1,4 +1,4 @@
-// The built-in UR5 + Robotiq, Baxter and KUKA + ShadowHand (assets/robots/, written by
+// The built-in UR5 + Robotiq, Baxter, KUKA + ShadowHand and Fetch (assets/robots/, written by
 // `mbm robot fit-primitives` from the real descriptions): the real robots' kinematics within
 // 1e-9 at random states, the same groups, end-effectors and disabled pairs, primitives that
 // enclose every vertex of the real collision meshes, and a collision-free default state.
@@ -38,7 +38,8 @@ INSTANTIATE_TEST_SUITE_P(Assets, BuiltinRobot,
                          ::testing::Values(BuiltinCase{"ur5", "robots/ur5.yaml"},
                                            BuiltinCase{"baxter", "robots/baxter.yaml"},
                                            BuiltinCase{"shadowhand",
-                                                       "packages/motion_bench_maker/configs/robots/shadowhand.yaml"}),
+                                                       "packages/motion_bench_maker/configs/robots/shadowhand.yaml"},
+                                           BuiltinCase{"fetch", "packages/motion_bench_maker/configs/robots/fetch.yaml"}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace

@@ -152,7 +152,7 @@ TEST_P(BuiltinRobotTables, FastPathAgreesWithTheGeneralPath) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Builtin, BuiltinRobotTables, ::testing::Values("panda", "ur5", "baxter", "shadowhand"));
+INSTANTIATE_TEST_SUITE_P(Builtin, BuiltinRobotTables, ::testing::Values("panda", "ur5", "baxter", "shadowhand", "fetch"));
 
 TEST(SelfTable, WrapsAnglesAndRefusesValuesOutsideItsRange) {
   EXPECT_DOUBLE_EQ(SelfTable::wrapAngle(1.0), 1.0);

@@ -1,5 +1,5 @@
-// Problem configs for the built-in UR5, Baxter and ShadowHand in the built-in environments
-// (configs/problems/*_{ur5,baxter,shadowhand}.yaml): nothing outside the project, every original
+// Problem configs for the built-in UR5, Baxter, ShadowHand and Fetch in the built-in environments
+// (configs/problems/*_{ur5,baxter,shadowhand,fetch}.yaml): nothing outside the project, every original
 // config of these robots has one here with the original's group and offsets, and each of a quick
 // subset makes 5 verified, valid problems (every config with MBM_SUITE_ALL=1; CI runs the subset).
 #include "fixture.h"
@@ -54,10 +54,9 @@ std::vector<std::string> configsToRun() {
 
 INSTANTIATE_TEST_SUITE_P(Configs, BuiltinRobotConfig, ::testing::ValuesIn(configsToRun()));
 
-// Every problem config of the original for the Panda, Baxter, ShadowHand and UR5 (not its
-// pregrasp ones) is here, and those of the robots other than the Panda keep its planning group,
-// base and end-effector offsets (the Panda's are described in docs/ENVIRONMENTS.md). The Fetch's
-// come with its built-in robot.
+// Every problem config of the original for the five built-in robots (not its pregrasp ones) is here, and those of the robots
+// other than the Panda keep its planning group, base and end-effector offsets (the Panda's are
+// described in docs/ENVIRONMENTS.md).
 TEST(BuiltinRobotConfigs, EveryOriginalConfigIsHereWithItsOffsets) {
   MBM_REQUIRE_SHARED();
   setWarningsEnabled(false);
@@ -67,8 +66,8 @@ TEST(BuiltinRobotConfigs, EveryOriginalConfigIsHereWithItsOffsets) {
   int n = 0;
   for (const auto& e : std::filesystem::directory_iterator(original)) {
     const std::string stem = e.path().stem().string(), robot = stem.substr(stem.rfind('_') + 1);
-    if (stem.rfind("pregrasp", 0) == 0 || (robot != "panda" && robot != "baxter" && robot != "shadowhand" && robot != "ur5"))
-      continue;
+    const bool ours_robot = robot == "panda" || robot == "baxter" || robot == "shadowhand" || robot == "ur5" || robot == "fetch";
+    if (stem.rfind("pregrasp", 0) == 0 || !ours_robot) continue;  // table_bars_yumi: no built-in YuMi
     SCOPED_TRACE(stem);
     ASSERT_TRUE(std::filesystem::exists(ours / e.path().filename()));
     ++n;
@@ -84,7 +83,7 @@ TEST(BuiltinRobotConfigs, EveryOriginalConfigIsHereWithItsOffsets) {
       EXPECT_EQ(a.ee_offsets[i].tip, b.ee_offsets[i].tip) << i;
     }
   }
-  EXPECT_EQ(n, 9 + 12 + 8 + 9);  // Panda, Baxter, ShadowHand, UR5
+  EXPECT_EQ(n, 9 + 12 + 8 + 9 + 9);  // Panda, Baxter, ShadowHand, UR5, Fetch
   setWarningsEnabled(true);
 }
 
