@@ -327,6 +327,211 @@ std::vector<StandoffWeight::Line> jointLines(const RobotModel& model, int link) 
   return lines;
 }
 
+// ---- joint housings ----------------------------------------------------------------------------
+// A joint housing is a cylinder about the joint's axis, and it meets the rest of the link
+// through fillets that planes across the link cannot part from it: a box over housing and
+// fillets has corners that reach out into the space the neighbours sweep (the UR5's upper arm
+// meets its base plate in most states that way). So a cylinder on the joint's axis line is
+// also tried for the part of the surface within some radius of the line, the rest fitted as
+// before.
+
+// Squared distance of p from the line through `point` along the unit vector u.
+double lineDistance2(const Vec3& point, const Vec3& u, const Vec3& p) {
+  const Vec3 w = p - point;
+  const double t = w.dot(u);
+  return std::max(0.0, w.squaredNorm() - t * t);
+}
+
+// The part of a cloud inside (or outside) the infinite cylinder of radius r about a line.
+// Triangles that cross the cylinder are split until their edges are below `fine`, so that
+// their clipped outlines follow the curved boundary closely (the crossing points go to both
+// parts, so the two parts' primitives together cover the surface).
+Cloud clipCylinder(const Cloud& c, const StandoffWeight::Line& line, double r, bool keep_inside, double fine) {
+  const Vec3 u = line.direction.normalized();
+  const auto dist = [&](const Vec3& p) { return std::sqrt(lineDistance2(line.point, u, p)); };
+  const auto keep = [&](const Vec3& p) { return (dist(p) <= r) == keep_inside; };
+  const auto crossing = [&](Vec3 a, Vec3 b) {  // keep(a) != keep(b): the point between them on the cylinder
+    if (dist(a) > r) std::swap(a, b);
+    for (int i = 0; i < 60; ++i) {
+      const Vec3 m = 0.5 * (a + b);
+      (dist(m) <= r ? a : b) = m;
+    }
+    return a;
+  };
+  Cloud out;
+  std::vector<std::size_t> kept(c.points.size(), SIZE_MAX);
+  const auto corner = [&](std::size_t i) {
+    if (kept[i] == SIZE_MAX) {
+      kept[i] = out.points.size();
+      out.points.push_back(c.points[i]);
+    }
+    return kept[i];
+  };
+  // Points made by splitting are shared between the triangles that meet there (a midpoint is
+  // computed with the same bits from both sides).
+  std::map<std::array<double, 3>, std::size_t> made;
+  const auto add = [&](const Vec3& p) {
+    const auto [it, fresh] = made.try_emplace({p.x(), p.y(), p.z()}, out.points.size());
+    if (fresh) out.points.push_back(p);
+    return it->second;
+  };
+  // A triangle lies inside when its corners do (the cylinder is convex), and on one side when
+  // its points' distances from the line, which are within its circumradius of the centroid's
+  // (distance is 1-Lipschitz), cannot reach r.
+  std::vector<std::array<Vec3, 3>> work;
+  for (const auto& t : c.triangles) {
+    const std::array<Vec3, 3> v{c.points[t[0]], c.points[t[1]], c.points[t[2]]};
+    if (dist(v[0]) <= r && dist(v[1]) <= r && dist(v[2]) <= r) {
+      if (keep_inside) out.triangles.push_back({corner(t[0]), corner(t[1]), corner(t[2])});
+      continue;
+    }
+    const Vec3 g = (v[0] + v[1] + v[2]) / 3.0;
+    const double spread = std::max({(v[0] - g).norm(), (v[1] - g).norm(), (v[2] - g).norm()});
+    if (std::abs(dist(g) - r) > spread) {
+      if (keep(g)) out.triangles.push_back({corner(t[0]), corner(t[1]), corner(t[2])});
+      continue;
+    }
+    work.push_back(v);
+    while (!work.empty()) {
+      const std::array<Vec3, 3> w = work.back();
+      work.pop_back();
+      if (dist(w[0]) <= r && dist(w[1]) <= r && dist(w[2]) <= r) {
+        if (keep_inside) out.triangles.push_back({add(w[0]), add(w[1]), add(w[2])});
+        continue;
+      }
+      const Vec3 wg = (w[0] + w[1] + w[2]) / 3.0;
+      const double ws = std::max({(w[0] - wg).norm(), (w[1] - wg).norm(), (w[2] - wg).norm()});
+      if (std::abs(dist(wg) - r) > ws) {
+        if (keep(wg)) out.triangles.push_back({add(w[0]), add(w[1]), add(w[2])});
+        continue;
+      }
+      const double edge = std::max({(w[1] - w[0]).norm(), (w[2] - w[1]).norm(), (w[0] - w[2]).norm()});
+      if (edge > fine) {
+        const Vec3 m01 = 0.5 * (w[0] + w[1]), m12 = 0.5 * (w[1] + w[2]), m20 = 0.5 * (w[2] + w[0]);
+        work.push_back({w[0], m01, m20});
+        work.push_back({m01, w[1], m12});
+        work.push_back({m20, m12, w[2]});
+        work.push_back({m01, m12, m20});
+        continue;
+      }
+      std::array<std::size_t, 4> poly{};
+      std::size_t m = 0;
+      for (int k = 0; k < 3; ++k) {
+        const Vec3& a = w[static_cast<std::size_t>(k)];
+        const Vec3& b = w[static_cast<std::size_t>((k + 1) % 3)];
+        if (keep(a)) poly[m++] = add(a);
+        if (keep(a) != keep(b)) poly[m++] = add(crossing(a, b));
+      }
+      if (m < 3) {
+        for (std::size_t k = 0; k < m; ++k) out.loose.push_back(out.points[poly[k]]);
+        continue;
+      }
+      for (std::size_t k = 2; k < m; ++k) out.triangles.push_back({poly[0], poly[k - 1], poly[k]});
+    }
+  }
+  for (const Vec3& p : c.loose)
+    if (keep(p)) out.loose.push_back(p), out.points.push_back(p);
+  return out;
+}
+
+// The cylinder with its axis on the line that encloses the points, of the least length.
+Cylinder housingCylinder(const std::vector<Vec3>& points, const StandoffWeight::Line& line) {
+  const Vec3 u = fit_detail::canonicalAxis(line.direction.normalized());
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const Vec3& p : points) {
+    const double t = (p - line.point).dot(u);
+    lo = std::min(lo, t);
+    hi = std::max(hi, t);
+  }
+  Pose pose = Pose::Identity();
+  pose.linear() = fit_detail::rotationWithZ(u);
+  pose.translation() = line.point + 0.5 * (lo + hi) * u;
+  return encloseCylinder(points, pose);
+}
+
+// Radii a housing about the line may have: where the surface's vertices gather at one distance
+// from the line (a housing's rims and edges lie on its cylinder), the four densest such
+// distances below 0.6 of the farthest vertex's.
+std::vector<double> housingRadii(const Cloud& c, const StandoffWeight::Line& line) {
+  const Vec3 u = line.direction.normalized();
+  std::vector<double> d;
+  for (const Vec3& p : c.points) d.push_back(std::sqrt(lineDistance2(line.point, u, p)));
+  if (d.empty()) return {};
+  const double far = *std::max_element(d.begin(), d.end());
+  constexpr double kBin = 0.001;
+  const auto bins = static_cast<std::size_t>(0.6 * far / kBin) + 1;
+  if (bins < 4) return {};
+  std::vector<int> count(bins, 0);
+  for (double x : d)
+    if (x < 0.6 * far) ++count[static_cast<std::size_t>(x / kBin)];
+  std::vector<std::size_t> order(bins);
+  for (std::size_t i = 0; i < bins; ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return count[a] > count[b]; });
+  std::vector<double> radii;
+  for (std::size_t i : order) {
+    if (radii.size() == 4 || count[i] < 4) break;
+    // The bin's upper edge and a little: all of it inside, vertices on a bin edge too.
+    const double r = (static_cast<double>(i + 1) + 1e-3) * kBin;
+    if (r < 0.1 * far) continue;  // an axle, not a housing
+    if (std::none_of(radii.begin(), radii.end(), [&](double q) { return std::abs(q - r) < 2.5 * kBin; }))
+      radii.push_back(r);
+  }
+  return radii;
+}
+
+// fitPieces(), or housings on some of the joint lines (greedily, one at a time, while each
+// lowers the cost) with the rest of the surface fitted by fitPieces() with the pieces left.
+Pieces fitWithHousings(const Cloud& cloud, int pieces, const FitOptions& options) {
+  Pieces best = fitPieces(cloud, pieces, options);
+  const ConvexHull hull = convexHull(cloud.points);
+  if (hull.triangles.empty() || options.weight.uniform()) return best;
+  // Crossing triangles are split to edges whose chords on the cylinder are within 0.1 % of
+  // the link's size of the arc (sagitta e^2 / 8r).
+  const double tolerance = 0.001 * fit_detail::pointSetScale(hull.vertices);
+  std::vector<Primitive> housings;
+  Cloud rest = cloud;
+  std::vector<bool> used(options.weight.lines.size(), false);
+  while (static_cast<int>(housings.size()) + 1 < pieces) {
+    bool improved = false;
+    std::size_t best_line = 0;
+    Cloud best_rest;
+    Primitive best_housing;
+    for (std::size_t l = 0; l < options.weight.lines.size(); ++l) {
+      if (used[l]) continue;
+      const StandoffWeight::Line& line = options.weight.lines[l];
+      for (const double r : housingRadii(cloud, line)) {
+        const double fine = std::sqrt(8.0 * r * tolerance);
+        const Cloud inner = clipCylinder(rest, line, r, true, fine);
+        if (inner.points.size() < 4) continue;
+        Cloud outer = clipCylinder(rest, line, r, false, fine);
+        std::vector<Primitive> prims = housings;
+        prims.push_back(housingCylinder(inner.points, line));
+        if (outer.points.size() >= 4) {
+          const Pieces p = fitPieces(outer, pieces - static_cast<int>(prims.size()), options);
+          prims.insert(prims.end(), p.primitives.begin(), p.primitives.end());
+        } else if (!outer.points.empty()) {
+          FitOptions single = options;
+          single.allow_split = false;
+          prims.push_back(fitBest(outer.points, single).primitives[0]);
+        }
+        const double cost = fitCost(prims, hull, options.weight);
+        if (cost < best.cost) {
+          best = {prims, cost};
+          improved = true;
+          best_line = l;
+          best_rest = std::move(outer);
+          best_housing = prims[housings.size()];
+        }
+      }
+    }
+    if (!improved || best_rest.points.size() < 4) break;
+    used[best_line] = true;
+    housings.push_back(best_housing);
+    rest = std::move(best_rest);
+  }
+  return best;
+}
+
 }  // namespace
 
 LinkFit fitLinkPrimitives(const RobotModel& model, int link_index, const RobotFitOptions& options) {
@@ -370,7 +575,9 @@ LinkFit fitLinkPrimitives(const RobotModel& model, int link_index, const RobotFi
         fo.preferred_axes.push_back(d);
     }
   }
-  lf.primitives = fitPieces(cloud, std::max(1, options.max_pieces), fo).primitives;
+  lf.primitives = (options.housings ? fitWithHousings(cloud, std::max(1, options.max_pieces), fo)
+                                    : fitPieces(cloud, std::max(1, options.max_pieces), fo))
+                      .primitives;
   for (Primitive& p : lf.primitives) grow(p, options.grow);
   lf.volume = totalVolume(lf.primitives);
   // Margin: over the union's surface (samples inside another primitive are not surface).

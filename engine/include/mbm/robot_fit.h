@@ -41,6 +41,10 @@ struct RobotFitOptions {
   /// the two pieces' primitives are clearly smaller (fit.split_gain) than one, then each piece
   /// again, up to this many pieces (1: one primitive per link).
   int max_pieces = 4;
+  /// Also try a cylinder on a joint's axis line around the part of the link within some
+  /// radius of it (a joint housing: a cylinder about the axis, met by fillets that cuts by
+  /// planes cannot part from it), the rest fitted with the pieces left; kept when cheaper.
+  bool housings = true;
   /// Every primitive grows by this much in every direction (m) after fitting, so that the
   /// written (rounded) shapes still enclose every vertex.
   double grow = 0.001;
