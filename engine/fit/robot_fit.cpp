@@ -359,16 +359,8 @@ Cloud clipCylinder(const Cloud& c, const StandoffWeight::Line& line, double r, b
     return a;
   };
   Cloud out;
-  std::vector<std::size_t> kept(c.points.size(), SIZE_MAX);
-  const auto corner = [&](std::size_t i) {
-    if (kept[i] == SIZE_MAX) {
-      kept[i] = out.points.size();
-      out.points.push_back(c.points[i]);
-    }
-    return kept[i];
-  };
-  // Points made by splitting are shared between the triangles that meet there (a midpoint is
-  // computed with the same bits from both sides).
+  // Corners, and points made by splitting, are shared between the triangles that meet there
+  // (a midpoint is computed with the same bits from both sides).
   std::map<std::array<double, 3>, std::size_t> made;
   const auto add = [&](const Vec3& p) {
     const auto [it, fresh] = made.try_emplace({p.x(), p.y(), p.z()}, out.points.size());
@@ -380,18 +372,7 @@ Cloud clipCylinder(const Cloud& c, const StandoffWeight::Line& line, double r, b
   // (distance is 1-Lipschitz), cannot reach r.
   std::vector<std::array<Vec3, 3>> work;
   for (const auto& t : c.triangles) {
-    const std::array<Vec3, 3> v{c.points[t[0]], c.points[t[1]], c.points[t[2]]};
-    if (dist(v[0]) <= r && dist(v[1]) <= r && dist(v[2]) <= r) {
-      if (keep_inside) out.triangles.push_back({corner(t[0]), corner(t[1]), corner(t[2])});
-      continue;
-    }
-    const Vec3 g = (v[0] + v[1] + v[2]) / 3.0;
-    const double spread = std::max({(v[0] - g).norm(), (v[1] - g).norm(), (v[2] - g).norm()});
-    if (std::abs(dist(g) - r) > spread) {
-      if (keep(g)) out.triangles.push_back({corner(t[0]), corner(t[1]), corner(t[2])});
-      continue;
-    }
-    work.push_back(v);
+    work.push_back({c.points[t[0]], c.points[t[1]], c.points[t[2]]});
     while (!work.empty()) {
       const std::array<Vec3, 3> w = work.back();
       work.pop_back();
