@@ -54,78 +54,69 @@
   </link>
   <link name="upper_arm_link">
     <visual>
-      <origin xyz="-0.000297 7.5e-05 0.288927" rpy="0 0 0"/>
-      <geometry><cylinder length="0.1551" radius="0.059693"/></geometry>
+      <origin xyz="0 0.001668 0.425" rpy="-1.570796 0 0"/>
+      <geometry><cylinder length="0.135737" radius="0.063002"/></geometry>
       <material name="upper_arm_link_colour"><color rgba="0.7 0.7 0.7 1"/></material>
     </visual>
     <visual>
-      <origin xyz="-2.4e-05 0.001668 0.425188" rpy="0 0 0"/>
-      <geometry><box size="0.120999 0.135737 0.121423"/></geometry>
+      <origin xyz="0 0.001699 0" rpy="-1.570796 0 0"/>
+      <geometry><cylinder length="0.135798" radius="0.063002"/></geometry>
       <material name="upper_arm_link_colour"><color rgba="0.7 0.7 0.7 1"/></material>
     </visual>
     <visual>
-      <origin xyz="-0.000206 0.001699 7.3e-05" rpy="0 0 0"/>
-      <geometry><box size="0.121373 0.135798 0.121639"/></geometry>
-      <material name="upper_arm_link_colour"><color rgba="0.7 0.7 0.7 1"/></material>
-    </visual>
-    <visual>
-      <origin xyz="4.4e-05 0.000169 0.136326" rpy="0 0 0"/>
-      <geometry><cylinder length="0.154867" radius="0.05953"/></geometry>
+      <origin xyz="-0.000232 3.2e-05 0.212426" rpy="-0.000162 -0.000129 0"/>
+      <geometry><cylinder length="0.38323" radius="0.059694"/></geometry>
       <material name="upper_arm_link_colour"><color rgba="0.7 0.7 0.7 1"/></material>
     </visual>
     <collision>
-      <origin xyz="-0.000297 7.5e-05 0.288927" rpy="0 0 0"/>
-      <geometry><cylinder length="0.1551" radius="0.059693"/></geometry>
+      <origin xyz="0 0.001668 0.425" rpy="-1.570796 0 0"/>
+      <geometry><cylinder length="0.135737" radius="0.063002"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-2.4e-05 0.001668 0.425188" rpy="0 0 0"/>
-      <geometry><box size="0.120999 0.135737 0.121423"/></geometry>
+      <origin xyz="0 0.001699 0" rpy="-1.570796 0 0"/>
+      <geometry><cylinder length="0.135798" radius="0.063002"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.000206 0.001699 7.3e-05" rpy="0 0 0"/>
-      <geometry><box size="0.121373 0.135798 0.121639"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="4.4e-05 0.000169 0.136326" rpy="0 0 0"/>
-      <geometry><cylinder length="0.154867" radius="0.05953"/></geometry>
+      <origin xyz="-0.000232 3.2e-05 0.212426" rpy="-0.000162 -0.000129 0"/>
+      <geometry><cylinder length="0.38323" radius="0.059694"/></geometry>
     </collision>
   </link>
   <link name="forearm_link">
     <visual>
-      <origin xyz="-5.8e-05 1.3e-05 0.242701" rpy="0.000376 -0.000278 0"/>
-      <geometry><cylinder length="0.223274" radius="0.038882"/></geometry>
+      <origin xyz="0 -0.004838 0.39225" rpy="-1.570796 0 0"/>
+      <geometry><cylinder length="0.106676" radius="0.047002"/></geometry>
       <material name="forearm_link_colour"><color rgba="0.7 0.7 0.7 1"/></material>
     </visual>
     <visual>
-      <origin xyz="-2.9e-05 -0.004838 0.3923" rpy="0 0 1e-06"/>
-      <geometry><box size="0.079802 0.106676 0.07996"/></geometry>
+      <origin xyz="0 0.007428 0" rpy="-1.570796 0 0"/>
+      <geometry><cylinder length="0.096166" radius="0.060002"/></geometry>
       <material name="forearm_link_colour"><color rgba="0.7 0.7 0.7 1"/></material>
     </visual>
     <visual>
-      <origin xyz="-0.000122 0.007428 0.006953" rpy="-1.570796 0 0"/>
-      <geometry><cylinder length="0.096166" radius="0.06614"/></geometry>
+      <origin xyz="6.5e-05 0.00539 0.064599" rpy="-1e-06 2.1e-05 0"/>
+      <geometry><cylinder length="0.050833" radius="0.046122"/></geometry>
       <material name="forearm_link_colour"><color rgba="0.7 0.7 0.7 1"/></material>
     </visual>
     <visual>
-      <origin xyz="0.000194 -0.000882 0.097279" rpy="0.042459 0.002914 6.2e-05"/>
-      <geometry><cylinder length="0.082986" radius="0.041522"/></geometry>
+      <origin xyz="-1.6e-05 1.4e-05 0.227374" rpy="1.9e-05 -7.2e-05 0"/>
+      <geometry><cylinder length="0.278724" radius="0.038936"/></geometry>
       <material name="forearm_link_colour"><color rgba="0.7 0.7 0.7 1"/></material>
     </visual>
     <collision>
-      <origin xyz="-5.8e-05 1.3e-05 0.242701" rpy="0.000376 -0.000278 0"/>
-      <geometry><cylinder length="0.223274" radius="0.038882"/></geometry>
+      <origin xyz="0 -0.004838 0.39225" rpy="-1.570796 0 0"/>
+      <geometry><cylinder length="0.106676" radius="0.047002"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-2.9e-05 -0.004838 0.3923" rpy="0 0 1e-06"/>
-      <geometry><box size="0.079802 0.106676 0.07996"/></geometry>
+      <origin xyz="0 0.007428 0" rpy="-1.570796 0 0"/>
+      <geometry><cylinder length="0.096166" radius="0.060002"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.000122 0.007428 0.006953" rpy="-1.570796 0 0"/>
-      <geometry><cylinder length="0.096166" radius="0.06614"/></geometry>
+      <origin xyz="6.5e-05 0.00539 0.064599" rpy="-1e-06 2.1e-05 0"/>
+      <geometry><cylinder length="0.050833" radius="0.046122"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.000194 -0.000882 0.097279" rpy="0.042459 0.002914 6.2e-05"/>
-      <geometry><cylinder length="0.082986" radius="0.041522"/></geometry>
+      <origin xyz="-1.6e-05 1.4e-05 0.227374" rpy="1.9e-05 -7.2e-05 0"/>
+      <geometry><cylinder length="0.278724" radius="0.038936"/></geometry>
     </collision>
   </link>
   <link name="wrist_1_link">
