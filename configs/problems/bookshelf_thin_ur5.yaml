@@ -1,8 +1,6 @@
 # bookshelf_thin_ur5: the original MotionBenchMaker's bookshelf_thin_ur5 problem for mbm's built-
 # in UR5 + Robotiq in mbm's built-in environment; base and end-effector offsets, group and queries
 # are the original config's.
-# Slow with today's built-in UR5 (about 100 s per problem: most draws time the planner out;
-# configs/README.md).
 robot_description: package://mbm/assets/robots/ur5/ur5.yaml
 ompl_config: package://mbm/configs/ompl/ompl_planning_ur5.yaml
 scene: package://mbm/configs/scenes/bookshelf/scene_thin.yaml

@@ -1,8 +1,6 @@
 # box_ur5: the original MotionBenchMaker's box_ur5 problem for mbm's built-in UR5 + Robotiq in
 # mbm's built-in environment; base and end-effector offsets, group and queries are the original
 # config's. The box is the original's (scene_box.yaml), not mbm's own (assets/scenes/box.yaml).
-# With today's built-in UR5 every IK solution collides with the arm itself (its primitives are
-# fuller than the meshes; configs/README.md); the real UR5 makes problems here.
 robot_description: package://mbm/assets/robots/ur5/ur5.yaml
 ompl_config: package://mbm/configs/ompl/ompl_planning_ur5.yaml
 scene: package://mbm/configs/scenes/box/scene_box.yaml

@@ -4,7 +4,8 @@
 # The five fingertips cannot all meet the queries exactly (not even with the real hand): IK
 # accepts the closest state within 0.5 of the tolerances (`ik_approximate`, mbm's extension of
 # the format; the original's generator accepts such states too; configs/README.md).
-# With today's built-in hand even so no problem is made (its primitives; configs/README.md).
+# With today's built-in hand even so no problem is made: the fingertips' offsets (2 cm apart) put
+# its distal links' primitives into each other (configs/README.md).
 robot_description: package://mbm/assets/robots/shadowhand/shadowhand.yaml
 ompl_config: package://mbm/configs/ompl/ompl_planning_shadowhand.yaml
 scene: package://mbm/configs/scenes/table/scene_table.yaml

@@ -14,7 +14,7 @@ ee_offset:
   orientation: [0, 0, 0, 1]
 ee_dependency: false
 mbm:
-  version: OMPL 1.5.2, mbm 0.1.0 (git a50c57f)
+  version: OMPL 1.5.2, mbm 0.1.0 (git c2afe25)
   source_config: package://mbm/configs/problems/bookshelf_small_ur5.yaml
   robot: package://mbm/assets/robots/ur5/ur5.yaml
   robot_name: ur5_robotiq85

@@ -8,17 +8,17 @@ start_state:
 goal_constraints:
   - joint_constraints:
       - joint_name: shoulder_pan_joint
-        position: -1.0759963096063871
+        position: 0.5309868974580124
       - joint_name: shoulder_lift_joint
-        position: -1.5588186326371178
+        position: -1.4239278696711777
       - joint_name: elbow_joint
-        position: 1.8248983947594726
+        position: 1.2074615641668953
       - joint_name: wrist_1_joint
-        position: -0.2552056522045022
+        position: -2.92142166281697
       - joint_name: wrist_2_joint
-        position: 0.4147956881891332
+        position: -2.5362007381398692
       - joint_name: wrist_3_joint
-        position: -3.14159265
+        position: 0.006991941791203701
 planner_id: RRTConnectkConfigDefault
 group_name: manipulator
 num_planning_attempts: 2

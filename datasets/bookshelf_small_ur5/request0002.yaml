@@ -8,17 +8,17 @@ start_state:
 goal_constraints:
   - joint_constraints:
       - joint_name: shoulder_pan_joint
-        position: -0.3224407831105375
+        position: 1.6312515556741505
       - joint_name: shoulder_lift_joint
-        position: -1.403537310277754
+        position: -2.1703159287636042
       - joint_name: elbow_joint
-        position: 2.2700975843723237
+        position: 1.8649422087598568
       - joint_name: wrist_1_joint
-        position: -0.8623608006574599
+        position: -2.8317260377288753
       - joint_name: wrist_2_joint
-        position: 1.7981435363897855
+        position: -1.6784009601032512
       - joint_name: wrist_3_joint
-        position: -3.14159265
+        position: 0.0054587873867167624
 planner_id: RRTConnectkConfigDefault
 group_name: manipulator
 num_planning_attempts: 2

@@ -8,17 +8,17 @@ start_state:
 goal_constraints:
   - joint_constraints:
       - joint_name: shoulder_pan_joint
-        position: -1.3332628340721435
+        position: 1.3231667760976444
       - joint_name: shoulder_lift_joint
-        position: -1.6180896234232547
+        position: 1.4661470881303664
       - joint_name: elbow_joint
-        position: 2.168984769168241
+        position: -1.8789926058899489
       - joint_name: wrist_1_joint
-        position: -0.5445913640601397
+        position: -2.7237154456608965
       - joint_name: wrist_2_joint
-        position: 1.089049385325717
+        position: -1.6770533505916203
       - joint_name: wrist_3_joint
-        position: -3.138912068198127
+        position: 0.005538942369348284
 planner_id: RRTConnectkConfigDefault
 group_name: manipulator
 num_planning_attempts: 2

@@ -8,17 +8,17 @@ start_state:
 goal_constraints:
   - joint_constraints:
       - joint_name: shoulder_pan_joint
-        position: 0.861920823218328
+        position: 0.4801751101892605
       - joint_name: shoulder_lift_joint
-        position: -1.6433793199987432
+        position: -1.984205913345498
       - joint_name: elbow_joint
-        position: -1.7412923579041717
+        position: 2.419534935469654
       - joint_name: wrist_1_joint
-        position: 0.23926259336258246
+        position: -0.43222236559944927
       - joint_name: wrist_2_joint
-        position: 2.3252659417420167
+        position: 0.9866789559377646
       - joint_name: wrist_3_joint
-        position: -0.00755989640895801
+        position: -3.1382903700596376
 planner_id: RRTConnectkConfigDefault
 group_name: manipulator
 num_planning_attempts: 2

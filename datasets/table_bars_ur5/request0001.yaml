@@ -4,21 +4,21 @@ workspace_parameters:
 start_state:
   joint_state:
     name: [shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint]
-    position: [-1.71507796616948, 0.08173187652239529, -0.6374944505301732, -2.581268367142864, -1.4208356066970529, 0.00432980072903182]
+    position: [-1.7170286760597977, -0.5320759751118613, 0.6523813029298176, 3.0183555949624385, -1.4151460884807388, 0.0029997486553176855]
 goal_constraints:
   - joint_constraints:
       - joint_name: shoulder_pan_joint
-        position: -1.710420233973268
+        position: -1.7104156149711338
       - joint_name: shoulder_lift_joint
-        position: 0.1903506663885028
+        position: 0.19009339629620145
       - joint_name: elbow_joint
-        position: 0.33147070784694405
+        position: 0.3317714903096138
       - joint_name: wrist_1_joint
-        position: 2.6148137959846403
+        position: 2.6169045963760853
       - joint_name: wrist_2_joint
-        position: -1.425389721027832
+        position: -1.4253848513362932
       - joint_name: wrist_3_joint
-        position: 0.0055511085164452805
+        position: 0.002954045983307635
 planner_id: RRTConnectkConfigDefault
 group_name: manipulator
 num_planning_attempts: 2

@@ -4,21 +4,21 @@ workspace_parameters:
 start_state:
   joint_state:
     name: [shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint]
-    position: [-1.7103069160399471, 0.07988601085724015, -0.6359196807972853, -2.5805112128387258, -1.4264098241673235, 0.004282428381708394]
+    position: [-1.7104031080401234, -0.5248359845049623, 0.6369207495267895, 3.0270062166166776, -1.425397041271455, 0.003613301492610654]
 goal_constraints:
   - joint_constraints:
       - joint_name: shoulder_pan_joint
-        position: -1.709359509992443
+        position: -1.7104155795366083
       - joint_name: shoulder_lift_joint
-        position: 0.18707166625938482
+        position: 0.18970960039576465
       - joint_name: elbow_joint
-        position: 0.33829990916867114
+        position: 0.3325238474647424
       - joint_name: wrist_1_joint
-        position: 2.6112017381466184
+        position: 2.616960369514525
       - joint_name: wrist_2_joint
-        position: -1.4363737589786378
+        position: -1.4253850485971427
       - joint_name: wrist_3_joint
-        position: 0.005684676259848873
+        position: 0.003598433231702368
 planner_id: RRTConnectkConfigDefault
 group_name: manipulator
 num_planning_attempts: 2

@@ -55,9 +55,9 @@ world:
         - type: cylinder
           dimensions: [0.905, 0.036]
       primitive_poses:
-        - position: [0.7172, 0.6999227124789142, 0.5955]
+        - position: [0.7172, 0.7751931182663457, 0.5955]
           orientation: [0, 0, 0, 1]
-        - position: [0.8453999999999999, 0.7850227124789143, 0.5955]
+        - position: [0.8453999999999999, 0.8602931182663457, 0.5955]
           orientation: [0, 0, 0, 1]
     - id: right_bars
       primitives:
@@ -66,7 +66,7 @@ world:
         - type: cylinder
           dimensions: [0.905, 0.036]
       primitive_poses:
-        - position: [0.7172, -0.7172247597359072, 0.5955]
+        - position: [0.7172, -0.5293184109314626, 0.5955]
           orientation: [0, 0, 0, 1]
-        - position: [0.8402, -0.8023247597359072, 0.5955]
+        - position: [0.8402, -0.6144184109314625, 0.5955]
           orientation: [0, 0, 0, 1]

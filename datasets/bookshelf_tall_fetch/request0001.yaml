@@ -1,0 +1,31 @@
+workspace_parameters:
+  min_corner: [-1, -1, -1]
+  max_corner: [1, 1, 1]
+start_state:
+  joint_state:
+    name: [l_wheel_joint, r_wheel_joint, torso_lift_joint, bellows_joint, head_pan_joint, head_tilt_joint, shoulder_pan_joint, shoulder_lift_joint, upperarm_roll_joint, elbow_flex_joint, forearm_roll_joint, wrist_flex_joint, wrist_roll_joint, l_gripper_finger_joint, r_gripper_finger_joint]
+    position: [0, 0, 0.1, 0.05, 0, 0, 1.32, 1.4, -0.2, 1.72, 0, 1.66, 0, 0.05, 0.05]
+goal_constraints:
+  - joint_constraints:
+      - joint_name: torso_lift_joint
+        position: 0.2867731042689297
+      - joint_name: shoulder_pan_joint
+        position: 0.04892384058427869
+      - joint_name: shoulder_lift_joint
+        position: -0.24173665820843282
+      - joint_name: upperarm_roll_joint
+        position: -1.5303814503116917
+      - joint_name: elbow_flex_joint
+        position: 1.8078382877694334
+      - joint_name: forearm_roll_joint
+        position: -0.14259469173286718
+      - joint_name: wrist_flex_joint
+        position: -0.8873815973969189
+      - joint_name: wrist_roll_joint
+        position: 1.4497072131056876
+planner_id: RRTConnectkConfigDefault
+group_name: arm_with_torso
+num_planning_attempts: 2
+allowed_planning_time: 60
+max_velocity_scaling_factor: 0
+max_acceleration_scaling_factor: 0

@@ -1,0 +1,40 @@
+robot_description: package://mbm/assets/robots/shadowhand/shadowhand.yaml
+ompl_config: package://mbm/configs/ompl/ompl_planning_shadowhand.yaml
+scene: package://mbm/configs/scenes/cage/scene_cage.yaml
+queries: package://mbm/configs/scenes/cage/queries_cage.yaml
+variation: package://mbm/configs/scenes/cage/variation_cage.yaml
+sensors: package://mbm/configs/scenes/cage/sensors_cage.yaml
+planning_group: all_fingers
+samples: 2
+base_offset:
+  position: [0, 0, -0.7]
+  orientation: [0, 0, 0, 1]
+ee_offset:
+  - position: [0, 0, 0]
+    orientation: [0, 0, -0.7071067811865477, 0.7071067811865475]
+    ee_tip: ffdistal
+  - position: [0.02, 0, 0]
+    orientation: [0, 0, -0.7071067811865477, 0.7071067811865475]
+    ee_tip: mfdistal
+  - position: [0.04, 0, 0]
+    orientation: [0, 0, -0.7071067811865477, 0.7071067811865475]
+    ee_tip: rfdistal
+  - position: [0.06, 0, 0]
+    orientation: [0, 0, -0.7071067811865477, 0.7071067811865475]
+    ee_tip: lfdistal
+  - position: [-0.06, -0.05, 0.05]
+    orientation: [0, 0, 0, 1]
+    ee_tip: thdistal
+ee_dependency: true
+ik_approximate: 0.5
+mbm:
+  version: OMPL 1.5.2, mbm 0.1.0 (git c2afe25)
+  source_config: package://mbm/configs/problems/cage_shadowhand.yaml
+  robot: package://mbm/assets/robots/shadowhand/shadowhand.yaml
+  robot_name: shadowhand
+  seed: 1
+  samples: 2
+  verify: true
+  planner: RRTConnectkConfigDefault
+  planner_timeout: 10
+  max_tries: 500

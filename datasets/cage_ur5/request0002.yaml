@@ -1,0 +1,27 @@
+workspace_parameters:
+  min_corner: [-1, -1, -1]
+  max_corner: [1, 1, 1]
+start_state:
+  joint_state:
+    name: [shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint]
+    position: [1.57, -1.5707, 0, -1.5707, -1.57, 3.14]
+goal_constraints:
+  - joint_constraints:
+      - joint_name: shoulder_pan_joint
+        position: 0.3035015103383449
+      - joint_name: shoulder_lift_joint
+        position: -0.7496114067447817
+      - joint_name: elbow_joint
+        position: 1.4943442040513615
+      - joint_name: wrist_1_joint
+        position: -2.31073790524367
+      - joint_name: wrist_2_joint
+        position: -1.5723530678665734
+      - joint_name: wrist_3_joint
+        position: -0.17849414491070184
+planner_id: RRTConnectkConfigDefault
+group_name: manipulator
+num_planning_attempts: 2
+allowed_planning_time: 60
+max_velocity_scaling_factor: 0
+max_acceleration_scaling_factor: 0

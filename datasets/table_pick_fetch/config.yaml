@@ -1,0 +1,26 @@
+robot_description: package://mbm/assets/robots/fetch/fetch.yaml
+ompl_config: package://mbm/configs/ompl/ompl_planning_fetch.yaml
+scene: package://mbm/configs/scenes/table/scene_table.yaml
+queries: package://mbm/configs/scenes/table/queries_pick_table.yaml
+variation: package://mbm/configs/scenes/table/variation_table.yaml
+sensors: package://mbm/configs/scenes/table/sensors_table.yaml
+planning_group: arm_with_torso
+samples: 2
+base_offset:
+  position: [0, 0, 0]
+  orientation: [0, 0, 0, 1]
+ee_offset:
+  position: [0, 0, 0]
+  orientation: [0, 0, 0, 1]
+ee_dependency: false
+mbm:
+  version: OMPL 1.5.2, mbm 0.1.0 (git c2afe25)
+  source_config: package://mbm/configs/problems/table_pick_fetch.yaml
+  robot: package://mbm/assets/robots/fetch/fetch.yaml
+  robot_name: fetch
+  seed: 1
+  samples: 2
+  verify: true
+  planner: RRTConnectkConfigDefault
+  planner_timeout: 10
+  max_tries: 500
