@@ -108,7 +108,7 @@ TEST(CommittedDatasets, AreValidWithTheirManifestsRobot) {
     }
     ++datasets;
   }
-  EXPECT_GE(datasets, 44);
+  EXPECT_GE(datasets, 45);
   setWarningsEnabled(true);
 }
 
