@@ -106,8 +106,8 @@ CommandRun addRobotCommand(CLI::App& app, const GlobalOptions& global) {
     RobotFit fit = fitRobotPrimitives(*model, options);
     // Links whose primitives touch at the default state (their meshes do not): refit links
     // that are not parent and child with more pieces (every cut that pays kept), three times
-    // at most (8, 12, 16 pieces: the Fetch's torso needs 16 to clear its tucked arm); disable parent-child
-    // pairs that still touch, as MoveIt's setup assistant disables adjacent links.
+    // at most (8, 12, 16 pieces: the Fetch's torso needs 16 to clear its tucked arm); disable
+    // parent-child pairs that still touch, as MoveIt's setup assistant disables adjacent links.
     const auto touching = [&]() {
       const RobotModelPtr fitted = RobotModel::fromStrings(fittedUrdf(*model, fit, options, ""), modelSrdf(*model, ""),
                                                            resolver, "fitted.urdf");
