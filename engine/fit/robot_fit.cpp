@@ -342,31 +342,38 @@ double lineDistance2(const Vec3& point, const Vec3& u, const Vec3& p) {
   return std::max(0.0, w.squaredNorm() - t * t);
 }
 
-// The part of a cloud inside (or outside) the infinite cylinder of radius r about a line.
+// The parts of a cloud inside and outside the infinite cylinder of radius r about a line.
 // Triangles that cross the cylinder are split until their edges are below `fine`, so that
 // their clipped outlines follow the curved boundary closely (the crossing points go to both
 // parts, so the two parts' primitives together cover the surface).
-Cloud clipCylinder(const Cloud& c, const StandoffWeight::Line& line, double r, bool keep_inside, double fine) {
+struct CylinderCut {
+  Cloud inside, outside;
+};
+
+CylinderCut clipCylinder(const Cloud& c, const StandoffWeight::Line& line, double r, double fine) {
   const Vec3 u = line.direction.normalized();
-  const auto dist = [&](const Vec3& p) { return std::sqrt(lineDistance2(line.point, u, p)); };
-  const auto keep = [&](const Vec3& p) { return (dist(p) <= r) == keep_inside; };
-  const auto crossing = [&](Vec3 a, Vec3 b) {  // keep(a) != keep(b): the point between them on the cylinder
-    if (dist(a) > r) std::swap(a, b);
+  const auto in = [&](const Vec3& p) { return lineDistance2(line.point, u, p) <= r * r; };
+  const auto crossing = [&](Vec3 a, Vec3 b) {  // in(a) != in(b): the point between them on the cylinder
+    if (!in(a)) std::swap(a, b);
     for (int i = 0; i < 60; ++i) {
       const Vec3 m = 0.5 * (a + b);
-      (dist(m) <= r ? a : b) = m;
+      (in(m) ? a : b) = m;
     }
     return a;
   };
-  Cloud out;
-  // Corners, and points made by splitting, are shared between the triangles that meet there
-  // (a midpoint is computed with the same bits from both sides).
-  std::map<std::array<double, 3>, std::size_t> made;
-  const auto add = [&](const Vec3& p) {
-    const auto [it, fresh] = made.try_emplace({p.x(), p.y(), p.z()}, out.points.size());
-    if (fresh) out.points.push_back(p);
-    return it->second;
+  // One part: corners, and points made by splitting, are shared between the triangles that
+  // meet there (a midpoint is computed with the same bits from both sides).
+  struct Part {
+    Cloud cloud;
+    std::map<std::array<double, 3>, std::size_t> made;
+    std::size_t add(const Vec3& p) {
+      const auto [it, fresh] = made.try_emplace({p.x(), p.y(), p.z()}, cloud.points.size());
+      if (fresh) cloud.points.push_back(p);
+      return it->second;
+    }
+    void triangle(const std::array<Vec3, 3>& w) { cloud.triangles.push_back({add(w[0]), add(w[1]), add(w[2])}); }
   };
+  std::array<Part, 2> parts;  // inside, outside
   // A triangle lies inside when its corners do (the cylinder is convex), and on one side when
   // its points' distances from the line, which are within its circumradius of the centroid's
   // (distance is 1-Lipschitz), cannot reach r.
@@ -376,14 +383,14 @@ Cloud clipCylinder(const Cloud& c, const StandoffWeight::Line& line, double r, b
     while (!work.empty()) {
       const std::array<Vec3, 3> w = work.back();
       work.pop_back();
-      if (dist(w[0]) <= r && dist(w[1]) <= r && dist(w[2]) <= r) {
-        if (keep_inside) out.triangles.push_back({add(w[0]), add(w[1]), add(w[2])});
+      if (in(w[0]) && in(w[1]) && in(w[2])) {
+        parts[0].triangle(w);
         continue;
       }
-      const Vec3 wg = (w[0] + w[1] + w[2]) / 3.0;
-      const double ws = std::max({(w[0] - wg).norm(), (w[1] - wg).norm(), (w[2] - wg).norm()});
-      if (std::abs(dist(wg) - r) > ws) {
-        if (keep(wg)) out.triangles.push_back({add(w[0]), add(w[1]), add(w[2])});
+      const Vec3 g = (w[0] + w[1] + w[2]) / 3.0;
+      const double spread = std::max({(w[0] - g).norm(), (w[1] - g).norm(), (w[2] - g).norm()});
+      if (std::abs(std::sqrt(lineDistance2(line.point, u, g)) - r) > spread) {
+        parts[in(g) ? 0 : 1].triangle(w);
         continue;
       }
       const double edge = std::max({(w[1] - w[0]).norm(), (w[2] - w[1]).norm(), (w[0] - w[2]).norm()});
@@ -395,24 +402,31 @@ Cloud clipCylinder(const Cloud& c, const StandoffWeight::Line& line, double r, b
         work.push_back({m01, m12, m20});
         continue;
       }
-      std::array<std::size_t, 4> poly{};
-      std::size_t m = 0;
-      for (int k = 0; k < 3; ++k) {
-        const Vec3& a = w[static_cast<std::size_t>(k)];
-        const Vec3& b = w[static_cast<std::size_t>((k + 1) % 3)];
-        if (keep(a)) poly[m++] = add(a);
-        if (keep(a) != keep(b)) poly[m++] = add(crossing(a, b));
+      for (int side = 0; side < 2; ++side) {  // Sutherland-Hodgman against the cylinder, each side
+        Part& part = parts[static_cast<std::size_t>(side)];
+        const auto keep = [&](const Vec3& p) { return in(p) == (side == 0); };
+        std::array<std::size_t, 4> poly{};
+        std::size_t m = 0;
+        for (int k = 0; k < 3; ++k) {
+          const Vec3& a = w[static_cast<std::size_t>(k)];
+          const Vec3& b = w[static_cast<std::size_t>((k + 1) % 3)];
+          if (keep(a)) poly[m++] = part.add(a);
+          if (keep(a) != keep(b)) poly[m++] = part.add(crossing(a, b));
+        }
+        if (m < 3) {
+          for (std::size_t k = 0; k < m; ++k) part.cloud.loose.push_back(part.cloud.points[poly[k]]);
+          continue;
+        }
+        for (std::size_t k = 2; k < m; ++k) part.cloud.triangles.push_back({poly[0], poly[k - 1], poly[k]});
       }
-      if (m < 3) {
-        for (std::size_t k = 0; k < m; ++k) out.loose.push_back(out.points[poly[k]]);
-        continue;
-      }
-      for (std::size_t k = 2; k < m; ++k) out.triangles.push_back({poly[0], poly[k - 1], poly[k]});
     }
   }
-  for (const Vec3& p : c.loose)
-    if (keep(p)) out.loose.push_back(p), out.points.push_back(p);
-  return out;
+  for (const Vec3& p : c.loose) {
+    Cloud& part = parts[in(p) ? 0 : 1].cloud;
+    part.loose.push_back(p);
+    part.points.push_back(p);
+  }
+  return {std::move(parts[0].cloud), std::move(parts[1].cloud)};
 }
 
 // The cylinder with its axis on the line that encloses the points, of the least length.
@@ -481,10 +495,10 @@ Pieces fitWithHousings(const Cloud& cloud, int pieces, const FitOptions& options
       if (used[l]) continue;
       const StandoffWeight::Line& line = options.weight.lines[l];
       for (const double r : housingRadii(cloud, line)) {
-        const double fine = std::sqrt(8.0 * r * tolerance);
-        const Cloud inner = clipCylinder(rest, line, r, true, fine);
+        CylinderCut cut = clipCylinder(rest, line, r, std::sqrt(8.0 * r * tolerance));
+        const Cloud& inner = cut.inside;
+        Cloud& outer = cut.outside;
         if (inner.points.size() < 4) continue;
-        Cloud outer = clipCylinder(rest, line, r, false, fine);
         std::vector<Primitive> prims = housings;
         prims.push_back(housingCylinder(inner.points, line));
         if (outer.points.size() >= 4) {
