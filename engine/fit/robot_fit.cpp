@@ -476,9 +476,9 @@ std::vector<double> housingRadii(const Cloud& c, const StandoffWeight::Line& lin
 
 // fitPieces(), or housings on some of the joint lines (greedily, one at a time, while each
 // lowers the cost) with the rest of the surface fitted by fitPieces() with the pieces left.
-Pieces fitWithHousings(const Cloud& cloud, int pieces, const FitOptions& options) {
+// `hull`: the cloud's convex hull.
+Pieces fitWithHousings(const Cloud& cloud, const ConvexHull& hull, int pieces, const FitOptions& options) {
   Pieces best = fitPieces(cloud, pieces, options);
-  const ConvexHull hull = convexHull(cloud.points);
   if (hull.triangles.empty() || options.weight.uniform()) return best;
   // Crossing triangles are split to edges whose chords on the cylinder are within 0.1 % of
   // the link's size of the arc (sagitta e^2 / 8r).
@@ -570,7 +570,7 @@ LinkFit fitLinkPrimitives(const RobotModel& model, int link_index, const RobotFi
         fo.preferred_axes.push_back(d);
     }
   }
-  lf.primitives = (options.housings ? fitWithHousings(cloud, std::max(1, options.max_pieces), fo)
+  lf.primitives = (options.housings ? fitWithHousings(cloud, hull, std::max(1, options.max_pieces), fo)
                                     : fitPieces(cloud, std::max(1, options.max_pieces), fo))
                       .primitives;
   for (Primitive& p : lf.primitives) grow(p, options.grow);
