@@ -1,12 +1,16 @@
 // Problem configs for the built-in UR5, Baxter, ShadowHand and Fetch in the built-in environments
 // (configs/problems/*_{ur5,baxter,shadowhand,fetch}.yaml): nothing outside the project, every original
-// config of these robots has one here with the original's group and offsets, and each of a quick
+// config of these robots has one here with the original's group and offsets (two ShadowHand
+// thumbs excepted), and each of a quick
 // subset makes 5 verified, valid problems (every config with MBM_SUITE_ALL=1; CI runs the subset).
 #include "fixture.h"
 
+#include <mbm/collision.h>
 #include <mbm/generator.h>
+#include <mbm/kinematics.h>
 #include <mbm/log.h>
 #include <mbm/problem_check.h>
+#include <mbm/scene.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -55,9 +59,45 @@ std::vector<std::string> configsToRun() {
 
 INSTANTIATE_TEST_SUITE_P(Configs, BuiltinRobotConfig, ::testing::ValuesIn(configsToRun()));
 
-// Every problem config of the original for the five built-in robots (not its pregrasp ones) is here, and those of the robots
-// other than the Panda keep its planning group, base and end-effector offsets (the Panda's are
-// described in docs/ENVIRONMENTS.md).
+// The ShadowHand configs whose thumb offset is the built-in hand's own (the original's is out
+// of the thumb's reach; see the configs' comments), and the posture it comes from.
+bool isOwnThumbConfig(const std::string& stem) {
+  return stem == "table_bars_shadowhand" || stem == "table_under_pick_shadowhand";
+}
+
+TEST(BuiltinRobotConfigs, OwnThumbOffsetIsTheThumbInItsPosture) {
+  setWarningsEnabled(false);
+  const ResourceResolver r;
+  const RobotModelPtr hand = loadRobot("shadowhand", r, false);
+  KinematicState s(hand);
+  s.setToDefault();
+  for (const char* f : {"FF", "MF", "RF", "LF"}) {
+    const std::string p(f);
+    s.setNamedPositions({p + "J4", p + "J3", p + "J2", p + "J1"}, {0.0, 1.4, 0.3, 0.1});
+  }
+  s.setNamedPositions({"KTHJ5", "THJ4", "THJ3", "THJ2", "THJ1"}, {-0.89, 1.062, 0.2, -0.45, 1.3});
+  PlanningScene empty;
+  empty.robot_model_name = hand->name();
+  CollisionContext ctx(CollisionWorld::create(hand, empty));
+  EXPECT_TRUE(ctx.isValid(s));  // forward kinematics too; the posture is free of self-collision
+  const Pose thumb = s.linkPose(hand->linkIndex("thdistal")).inverse() * s.linkPose(hand->linkIndex("ffdistal"));
+  for (const char* stem : {"table_bars_shadowhand", "table_under_pick_shadowhand"}) {
+    SCOPED_TRACE(stem);
+    ASSERT_TRUE(isOwnThumbConfig(stem));
+    const ProblemConfig c = loadProblemConfig(test::sourceDir() / "configs/problems" / (std::string(stem) + ".yaml"), r);
+    ASSERT_EQ(c.ee_offsets.size(), 5u);
+    EXPECT_EQ(c.ee_offsets[4].tip, "thdistal");
+    const Pose& o = c.ee_offsets[4].offset;
+    EXPECT_LT((o.translation() - thumb.translation()).norm(), 1e-4);  // 4 decimals
+    EXPECT_LT(Eigen::AngleAxisd(o.linear().transpose() * thumb.linear()).angle(), 1e-3);
+  }
+  setWarningsEnabled(true);
+}
+
+// Every problem config of the original for the five built-in robots (not its pregrasp ones) is
+// here, and those of the robots other than the Panda keep its planning group, base and
+// end-effector offsets (the Panda's are described in docs/ENVIRONMENTS.md), but for the thumbs
+// of isOwnThumbConfig.
 TEST(BuiltinRobotConfigs, EveryOriginalConfigIsHereWithItsOffsets) {
   MBM_REQUIRE_SHARED();
   setWarningsEnabled(false);
@@ -80,7 +120,10 @@ TEST(BuiltinRobotConfigs, EveryOriginalConfigIsHereWithItsOffsets) {
     EXPECT_TRUE(a.base_offset.isApprox(b.base_offset, 1e-9));
     ASSERT_EQ(a.ee_offsets.size(), b.ee_offsets.size());
     for (std::size_t i = 0; i < a.ee_offsets.size(); ++i) {
-      EXPECT_TRUE(a.ee_offsets[i].offset.isApprox(b.ee_offsets[i].offset, 1e-9)) << i;
+      const bool own_thumb = a.ee_offsets[i].tip == "thdistal" && isOwnThumbConfig(stem);
+      if (!own_thumb) {
+        EXPECT_TRUE(a.ee_offsets[i].offset.isApprox(b.ee_offsets[i].offset, 1e-9)) << i;
+      }
       EXPECT_EQ(a.ee_offsets[i].tip, b.ee_offsets[i].tip) << i;
     }
   }
