@@ -2,6 +2,7 @@
 #include "commands.h"
 
 #include <mbm/collision.h>
+#include <mbm/fit_sweep.h>
 #include <mbm/error.h>
 #include <mbm/kinematics.h>
 #include <mbm/paths.h>
@@ -49,7 +50,8 @@ CommandRun addRobotCommand(CLI::App& app, const GlobalOptions& global) {
       "  mbm robot fit-primitives ROBOT.urdf [--srdf ROBOT.srdf] --out DIR [--name NAME]\n"
       "Each link's collision meshes are enclosed by up to --max-pieces capsules, cylinders, boxes or spheres of\n"
       "small volume, tight near the joint axes (there volume costs --joint-weight more), grown by --grow;\n"
-      "kinematics, groups and disabled pairs are kept. Writes DIR/NAME.urdf, NAME.srdf, joint_limits.yaml,\n"
+      "kinematics, groups and disabled pairs are kept; pairs the primitives make touch over the one or two joints\n"
+      "between them where the meshes never do are disabled too. Writes DIR/NAME.urdf, NAME.srdf, joint_limits.yaml,\n"
       "kinematics.yaml and NAME.yaml (a robot description for --robot), and\n"
       "reports per link the shapes, the margin (how far they stand off the mesh at worst) and the volume\n"
       "ratio to the mesh's convex hull.");
@@ -145,13 +147,23 @@ CommandRun addRobotCommand(CLI::App& app, const GlobalOptions& global) {
       const std::string& na = model->link(a).name;
       const std::string& nb = model->link(b).name;
       if (adjacent(a, b)) {
-        fit.adjacent_disabled.emplace_back(na, nb);
+        fit.disabled.push_back({na, nb, "Adjacent"});
         std::fprintf(stderr, "mbm: note: %s and %s (parent and child) touch at the default state: disabled\n", na.c_str(),
                      nb.c_str());
       } else {
         std::fprintf(stderr, "mbm: warning: %s and %s touch at the default state (not adjacent: kept)\n", na.c_str(),
                      nb.c_str());
       }
+    }
+    // Pairs the primitives make touch somewhere over the one or two joints between them where
+    // the meshes never do (a fingertip's box corner dipping into its middle phalanx): disabled,
+    // as the real robot never reports them.
+    const RobotModelPtr fitted = RobotModel::fromStrings(fittedUrdf(*model, fit, options, ""),
+                                                         modelSrdf(*model, "", fit.disabled), resolver, "fitted.urdf");
+    for (const SweptPair& p : pairsOnlyTheFitTouches(model, fitted)) {
+      fit.disabled.push_back({p.link_a, p.link_b, p.adjacent ? "Adjacent" : "Never"});
+      std::fprintf(stderr, "mbm: note: %s and %s touch over the %d joint(s) between them, their meshes never: disabled\n",
+                   p.link_a.c_str(), p.link_b.c_str(), p.joints);
     }
     const std::string name = o->name.empty() ? model->name() : o->name;
     const auto yaml = writeFittedRobot(*model, fit, options, o->out, name,

@@ -719,8 +719,7 @@ std::string fittedUrdf(const RobotModel& model, const RobotFit& fit, const Robot
   return o.str();
 }
 
-std::string modelSrdf(const RobotModel& model, const std::string& comment,
-                      const std::vector<std::pair<std::string, std::string>>& adjacent) {
+std::string modelSrdf(const RobotModel& model, const std::string& comment, const std::vector<DisabledPair>& extra) {
   std::ostringstream o;
   o << "<?xml version=\"1.0\"?>\n" << commentBlock(comment) << "<robot name=\"" << escape(model.name()) << "\">\n";
   const VirtualJoint& vj = model.virtualJoint();
@@ -763,8 +762,9 @@ std::string modelSrdf(const RobotModel& model, const std::string& comment,
   for (const auto& [a, b] : model.disabledCollisions())
     o << "  <disable_collisions link1=\"" << escape(model.link(a).name) << "\" link2=\"" << escape(model.link(b).name)
       << "\" reason=\"Never\"/>\n";
-  for (const auto& [a, b] : adjacent)
-    o << "  <disable_collisions link1=\"" << escape(a) << "\" link2=\"" << escape(b) << "\" reason=\"Adjacent\"/>\n";
+  for (const DisabledPair& d : extra)
+    o << "  <disable_collisions link1=\"" << escape(d.link_a) << "\" link2=\"" << escape(d.link_b) << "\" reason=\""
+      << escape(d.reason) << "\"/>\n";
   o << "</robot>\n";
   return o.str();
 }
@@ -776,7 +776,7 @@ std::filesystem::path writeFittedRobot(const RobotModel& model, const RobotFit& 
   std::filesystem::create_directories(dir, ec);
   if (ec) throw InputError(dir.string(), "", "cannot create the output folder: " + ec.message());
   writeFileAtomic(dir / (name + ".urdf"), fittedUrdf(model, fit, options, comment));
-  writeFileAtomic(dir / (name + ".srdf"), modelSrdf(model, comment, fit.adjacent_disabled));
+  writeFileAtomic(dir / (name + ".srdf"), modelSrdf(model, comment, fit.disabled));
 
   std::ostringstream limits;
   limits << "# Joint limits of " << model.name() << " (MoveIt's joint_limits.yaml); positions are in the URDF.\n";

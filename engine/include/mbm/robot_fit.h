@@ -68,12 +68,20 @@ struct LinkFit {
   double volumeRatio() const { return hull_volume > 0 ? volume / hull_volume : 0.0; }
 };
 
+/// A collision pair the fit disables beyond the model's, with the SRDF's reason.
+struct DisabledPair {
+  std::string link_a, link_b;
+  std::string reason;  // "Adjacent" (parent and child) or "Never"
+};
+
 struct RobotFit {
   std::vector<LinkFit> links;  // one per link of the model, in model order
-  /// Parent-child link pairs whose primitives touch at the default state although their
-  /// meshes do not: disabled as MoveIt's setup assistant disables adjacent links (the SRDF
-  /// gets them with reason "Adjacent"). Filled by the caller (it needs collision checking).
-  std::vector<std::pair<std::string, std::string>> adjacent_disabled;
+  /// Pairs whose primitives touch where their meshes do not: parent and child touching at the
+  /// default state, and pairs only the fit makes touch over the joints between them
+  /// (pairsOnlyTheFitTouches, fit_sweep.h), disabled as MoveIt's setup assistant disables
+  /// adjacent links and pairs that never collide. Filled by the caller (it needs collision
+  /// checking).
+  std::vector<DisabledPair> disabled;
 };
 
 /// Fits every link with collision meshes (primitive collision geometry is kept). Deterministic.
@@ -89,9 +97,9 @@ std::string fittedUrdf(const RobotModel& model, const RobotFit& fit, const Robot
                        const std::string& comment);
 /// An SRDF of the model's semantics: virtual joint, groups (chains, subgroups, links and
 /// joints), group states, end-effectors, passive joints and disabled collision pairs.
-/// `adjacent`: extra disabled pairs (RobotFit::adjacent_disabled).
+/// `extra`: more disabled pairs (RobotFit::disabled).
 std::string modelSrdf(const RobotModel& model, const std::string& comment,
-                      const std::vector<std::pair<std::string, std::string>>& adjacent = {});
+                      const std::vector<DisabledPair>& extra = {});
 
 /// Writes DIR/NAME.urdf, NAME.srdf, joint_limits.yaml, kinematics.yaml (when the model has
 /// solver settings) and NAME.yaml (the original's robot description format, naming the others
