@@ -4,11 +4,14 @@
 
 #include "fixture.h"
 
+#include <mbm/fit_sweep.h>
 #include <mbm/kinematics.h>
 #include <mbm/rng.h>
 #include <mbm/robot_model.h>
 
 #include <algorithm>
+#include <optional>
+#include <string>
 
 namespace mbm::test {
 
@@ -27,7 +30,9 @@ inline bool insideShape(const Vec3& p, const LinkGeometry& g, double tol) {
 }
 
 // Checks a fitted robot against the robot it was fitted to. Returns the number of vertices.
-inline std::size_t compareFitted(const RobotModel& real, const RobotModel& fitted) {
+inline std::size_t compareFitted(const RobotModelPtr& real_ptr, const RobotModelPtr& fitted_ptr) {
+  const RobotModel& real = *real_ptr;
+  const RobotModel& fitted = *fitted_ptr;
   // Kinematics: the same joints, in the same order, with the same frames, axes and limits.
   EXPECT_EQ(fitted.name(), real.name());
   EXPECT_EQ(fitted.links().size(), real.links().size());
@@ -88,13 +93,13 @@ inline std::size_t compareFitted(const RobotModel& real, const RobotModel& fitte
     EXPECT_EQ(names(fitted, h->tips, true), names(real, g.tips, true)) << g.name;
   }
   // Every real disabled pair; extra ones only between a parent and its child (primitives of
-  // adjacent links that touch where the meshes do not, as MoveIt disables adjacent links).
+  // adjacent links that touch where the meshes do not, as MoveIt disables adjacent links) or
+  // between links whose meshes never touch over the one or two joints between them.
   for (const auto& [x, y] : fitted.disabledCollisions()) {
-    const int rx = real.linkIndex(fitted.link(x).name), ry = real.linkIndex(fitted.link(y).name);
-    if (!real.collisionDisabled(rx, ry)) {
-      EXPECT_TRUE(fitted.link(x).parent_link == y || fitted.link(y).parent_link == x)
-          << "extra disabled pair " << fitted.link(x).name << " " << fitted.link(y).name;
-    }
+    const std::string &nx = fitted.link(x).name, &ny = fitted.link(y).name;
+    if (real.collisionDisabled(real.linkIndex(nx), real.linkIndex(ny))) continue;
+    if (fitted.link(x).parent_link == y || fitted.link(y).parent_link == x) continue;
+    EXPECT_EQ(touchesOverJointsBetween(real_ptr, nx, ny), std::optional<bool>(false)) << "extra disabled pair " << nx << " " << ny;
   }
   for (const auto& [x, y] : real.disabledCollisions())
     EXPECT_TRUE(fitted.collisionDisabled(fitted.linkIndex(real.link(x).name), fitted.linkIndex(real.link(y).name)))

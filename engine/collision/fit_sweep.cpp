@@ -113,4 +113,15 @@ std::vector<SweptPair> pairsOnlyTheFitTouches(const RobotModelPtr& reference, co
   return out;
 }
 
+std::optional<bool> touchesOverJointsBetween(const RobotModelPtr& model, const std::string& link_a,
+                                             const std::string& link_b, const SweepOptions& options) {
+  const int a = model->requireLink(link_a), b = model->requireLink(link_b);
+  const std::vector<int> vars = pathVariables(*model, a, b);
+  if (vars.size() > 2) return std::nullopt;
+  CollisionOptions self;
+  self.check_world = false;
+  const LinkPair p{std::min(a, b), std::max(a, b)};
+  return !touchingInSweep(CollisionWorld::create(model, PlanningScene{}, self), vars, {p}, options).empty();
+}
+
 }  // namespace mbm

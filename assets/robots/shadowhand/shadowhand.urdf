@@ -32,259 +32,322 @@
   </link>
   <link name="kuka_arm_1_link">
     <visual>
-      <origin xyz="0 0.005637 0.043745" rpy="0 0 0"/>
-      <geometry><cylinder length="0.072586" radius="0.0672"/></geometry>
+      <origin xyz="0 0.053859 0.2" rpy="-1.570796 0 0"/>
+      <geometry><cylinder length="0.126495" radius="0.062002"/></geometry>
       <material name="kuka_arm_1_link_colour"><color rgba="0.8 0.5 0.2 1"/></material>
     </visual>
     <visual>
-      <origin xyz="0 0.02094 0.094163" rpy="0 0 0"/>
-      <geometry><cylinder length="0.032251" radius="0.064129"/></geometry>
+      <origin xyz="-0.000216 0.076235 0.11476" rpy="-0.266667 0.002567 0.000827"/>
+      <geometry><box size="0.103336 0.02654 0.101641"/></geometry>
       <material name="kuka_arm_1_link_colour"><color rgba="0.8 0.5 0.2 1"/></material>
     </visual>
     <visual>
-      <origin xyz="0 0.044522 0.184916" rpy="0 0 0"/>
-      <geometry><box size="0.125981 0.107821 0.153255"/></geometry>
+      <origin xyz="-8e-06 0.03724 0.142922" rpy="-0.290989 0.00046 0.001524"/>
+      <geometry><box size="0.12598 0.070558 0.125768"/></geometry>
       <material name="kuka_arm_1_link_colour"><color rgba="0.8 0.5 0.2 1"/></material>
     </visual>
     <visual>
-      <origin xyz="0 0.106769 0.19786" rpy="-1.570796 0 0"/>
-      <geometry><cylinder length="0.020675" radius="0.05433"/></geometry>
+      <origin xyz="-5e-06 0.004202 0.053503" rpy="-0.124566 0.006032 -0.000376"/>
+      <geometry><cylinder length="0.107303" radius="0.062526"/></geometry>
       <material name="kuka_arm_1_link_colour"><color rgba="0.8 0.5 0.2 1"/></material>
     </visual>
     <collision>
-      <origin xyz="0 0.005637 0.043745" rpy="0 0 0"/>
-      <geometry><cylinder length="0.072586" radius="0.0672"/></geometry>
+      <origin xyz="0 0.053859 0.2" rpy="-1.570796 0 0"/>
+      <geometry><cylinder length="0.126495" radius="0.062002"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0 0.02094 0.094163" rpy="0 0 0"/>
-      <geometry><cylinder length="0.032251" radius="0.064129"/></geometry>
+      <origin xyz="-0.000216 0.076235 0.11476" rpy="-0.266667 0.002567 0.000827"/>
+      <geometry><box size="0.103336 0.02654 0.101641"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0 0.044522 0.184916" rpy="0 0 0"/>
-      <geometry><box size="0.125981 0.107821 0.153255"/></geometry>
+      <origin xyz="-8e-06 0.03724 0.142922" rpy="-0.290989 0.00046 0.001524"/>
+      <geometry><box size="0.12598 0.070558 0.125768"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0 0.106769 0.19786" rpy="-1.570796 0 0"/>
-      <geometry><cylinder length="0.020675" radius="0.05433"/></geometry>
+      <origin xyz="-5e-06 0.004202 0.053503" rpy="-0.124566 0.006032 -0.000376"/>
+      <geometry><cylinder length="0.107303" radius="0.062526"/></geometry>
     </collision>
   </link>
   <link name="kuka_arm_2_link">
     <visual>
-      <origin xyz="0 -0.062013 -0.004045" rpy="0 0 0"/>
-      <geometry><box size="0.125981 0.109482 0.115024"/></geometry>
+      <origin xyz="0 -0.062013 0" rpy="-1.570796 0 0"/>
+      <geometry><cylinder length="0.109482" radius="0.062002"/></geometry>
       <material name="kuka_arm_2_link_colour"><color rgba="0.8 0.5 0.2 1"/></material>
     </visual>
     <visual>
-      <origin xyz="0 -0.038552 0.076687" rpy="0 0 0"/>
-      <geometry><cylinder length="0.050439" radius="0.060587"/></geometry>
+      <origin xyz="-0.001492 -0.072063 0.085534" rpy="-0.33189 -0.017823 -0.006471"/>
+      <geometry><box size="0.1073 0.02992 0.108204"/></geometry>
       <material name="kuka_arm_2_link_colour"><color rgba="0.8 0.5 0.2 1"/></material>
     </visual>
     <visual>
-      <origin xyz="0 -0.01415 0.117052" rpy="0 0 0"/>
-      <geometry><cylinder length="0.034293" radius="0.066348"/></geometry>
+      <origin xyz="-5e-06 -0.033272 0.05733" rpy="-0.343097 -0.004035 -0.011294"/>
+      <geometry><box size="0.12606 0.067254 0.128155"/></geometry>
       <material name="kuka_arm_2_link_colour"><color rgba="0.8 0.5 0.2 1"/></material>
     </visual>
     <visual>
-      <origin xyz="0 -0.003672 0.170873" rpy="0 0 0"/>
-      <geometry><cylinder length="0.07735" radius="0.065271"/></geometry>
+      <origin xyz="0.000145 -0.002809 0.156557" rpy="-0.094271 -0.006044 0.000285"/>
+      <geometry><cylinder length="0.117344" radius="0.06283"/></geometry>
       <material name="kuka_arm_2_link_colour"><color rgba="0.8 0.5 0.2 1"/></material>
     </visual>
     <collision>
-      <origin xyz="0 -0.062013 -0.004045" rpy="0 0 0"/>
-      <geometry><box size="0.125981 0.109482 0.115024"/></geometry>
+      <origin xyz="0 -0.062013 0" rpy="-1.570796 0 0"/>
+      <geometry><cylinder length="0.109482" radius="0.062002"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0 -0.038552 0.076687" rpy="0 0 0"/>
-      <geometry><cylinder length="0.050439" radius="0.060587"/></geometry>
+      <origin xyz="-0.001492 -0.072063 0.085534" rpy="-0.33189 -0.017823 -0.006471"/>
+      <geometry><box size="0.1073 0.02992 0.108204"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0 -0.01415 0.117052" rpy="0 0 0"/>
-      <geometry><cylinder length="0.034293" radius="0.066348"/></geometry>
+      <origin xyz="-5e-06 -0.033272 0.05733" rpy="-0.343097 -0.004035 -0.011294"/>
+      <geometry><box size="0.12606 0.067254 0.128155"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0 -0.003672 0.170873" rpy="0 0 0"/>
-      <geometry><cylinder length="0.07735" radius="0.065271"/></geometry>
+      <origin xyz="0.000145 -0.002809 0.156557" rpy="-0.094271 -0.006044 0.000285"/>
+      <geometry><cylinder length="0.117344" radius="0.06283"/></geometry>
     </collision>
   </link>
   <link name="kuka_arm_3_link">
     <visual>
-      <origin xyz="0 -0.005637 0.043745" rpy="0 0 0"/>
-      <geometry><cylinder length="0.072586" radius="0.0672"/></geometry>
+      <origin xyz="0 -0.053859 0.2" rpy="-1.570796 0 0"/>
+      <geometry><cylinder length="0.126495" radius="0.062002"/></geometry>
       <material name="kuka_arm_3_link_colour"><color rgba="0.8 0.5 0.2 1"/></material>
     </visual>
     <visual>
-      <origin xyz="0 -0.02094 0.094163" rpy="0 0 0"/>
-      <geometry><cylinder length="0.032251" radius="0.064129"/></geometry>
+      <origin xyz="0.000131 -0.004245 0.05367" rpy="0.125265 -0.002861 -0.000179"/>
+      <geometry><cylinder length="0.107727" radius="0.062531"/></geometry>
       <material name="kuka_arm_3_link_colour"><color rgba="0.8 0.5 0.2 1"/></material>
     </visual>
     <visual>
-      <origin xyz="0 -0.106769 0.19786" rpy="-1.570796 0 0"/>
-      <geometry><cylinder length="0.020675" radius="0.05433"/></geometry>
-      <material name="kuka_arm_3_link_colour"><color rgba="0.8 0.5 0.2 1"/></material>
-    </visual>
-    <visual>
-      <origin xyz="0 -0.044522 0.184916" rpy="0 0 0"/>
-      <geometry><box size="0.125981 0.107821 0.153255"/></geometry>
+      <origin xyz="0 -0.046753 0.139401" rpy="0.36731 0 0"/>
+      <geometry><box size="0.125981 0.094089 0.124219"/></geometry>
       <material name="kuka_arm_3_link_colour"><color rgba="0.8 0.5 0.2 1"/></material>
     </visual>
     <collision>
-      <origin xyz="0 -0.005637 0.043745" rpy="0 0 0"/>
-      <geometry><cylinder length="0.072586" radius="0.0672"/></geometry>
+      <origin xyz="0 -0.053859 0.2" rpy="-1.570796 0 0"/>
+      <geometry><cylinder length="0.126495" radius="0.062002"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0 -0.02094 0.094163" rpy="0 0 0"/>
-      <geometry><cylinder length="0.032251" radius="0.064129"/></geometry>
+      <origin xyz="0.000131 -0.004245 0.05367" rpy="0.125265 -0.002861 -0.000179"/>
+      <geometry><cylinder length="0.107727" radius="0.062531"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0 -0.106769 0.19786" rpy="-1.570796 0 0"/>
-      <geometry><cylinder length="0.020675" radius="0.05433"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="0 -0.044522 0.184916" rpy="0 0 0"/>
-      <geometry><box size="0.125981 0.107821 0.153255"/></geometry>
+      <origin xyz="0 -0.046753 0.139401" rpy="0.36731 0 0"/>
+      <geometry><box size="0.125981 0.094089 0.124219"/></geometry>
     </collision>
   </link>
   <link name="kuka_arm_4_link">
     <visual>
-      <origin xyz="0 0.062367 -0.003991" rpy="0.000796 0 0"/>
-      <geometry><box size="0.125981 0.10945 0.115019"/></geometry>
+      <origin xyz="0 0.062349 0" rpy="-1.570796 0 0"/>
+      <geometry><cylinder length="0.109515" radius="0.062002"/></geometry>
       <material name="kuka_arm_4_link_colour"><color rgba="0.8 0.5 0.2 1"/></material>
     </visual>
     <visual>
-      <origin xyz="0 0.038764 0.076693" rpy="0 0 0"/>
-      <geometry><cylinder length="0.050437" radius="0.06066"/></geometry>
+      <origin xyz="-4.9e-05 0.002908 0.156435" rpy="0.096052 0.006739 0.000324"/>
+      <geometry><cylinder length="0.117622" radius="0.062846"/></geometry>
       <material name="kuka_arm_4_link_colour"><color rgba="0.8 0.5 0.2 1"/></material>
     </visual>
     <visual>
-      <origin xyz="0 0.01428 0.117057" rpy="0 0 0"/>
-      <geometry><cylinder length="0.034291" radius="0.066427"/></geometry>
-      <material name="kuka_arm_4_link_colour"><color rgba="0.8 0.5 0.2 1"/></material>
-    </visual>
-    <visual>
-      <origin xyz="0 0.003747 0.170827" rpy="0.000794 2e-06 0"/>
-      <geometry><cylinder length="0.077352" radius="0.065304"/></geometry>
+      <origin xyz="0 0.045884 0.063382" rpy="0.354188 0 0"/>
+      <geometry><box size="0.125981 0.093832 0.130581"/></geometry>
       <material name="kuka_arm_4_link_colour"><color rgba="0.8 0.5 0.2 1"/></material>
     </visual>
     <collision>
-      <origin xyz="0 0.062367 -0.003991" rpy="0.000796 0 0"/>
-      <geometry><box size="0.125981 0.10945 0.115019"/></geometry>
+      <origin xyz="0 0.062349 0" rpy="-1.570796 0 0"/>
+      <geometry><cylinder length="0.109515" radius="0.062002"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0 0.038764 0.076693" rpy="0 0 0"/>
-      <geometry><cylinder length="0.050437" radius="0.06066"/></geometry>
+      <origin xyz="-4.9e-05 0.002908 0.156435" rpy="0.096052 0.006739 0.000324"/>
+      <geometry><cylinder length="0.117622" radius="0.062846"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0 0.01428 0.117057" rpy="0 0 0"/>
-      <geometry><cylinder length="0.034291" radius="0.066427"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="0 0.003747 0.170827" rpy="0.000794 2e-06 0"/>
-      <geometry><cylinder length="0.077352" radius="0.065304"/></geometry>
+      <origin xyz="0 0.045884 0.063382" rpy="0.354188 0 0"/>
+      <geometry><box size="0.125981 0.093832 0.130581"/></geometry>
     </collision>
   </link>
   <link name="kuka_arm_5_link">
     <visual>
-      <origin xyz="0.000259 0.003539 0.042391" rpy="-0.000799 0 0"/>
-      <geometry><cylinder length="0.069788" radius="0.065066"/></geometry>
+      <origin xyz="0 0.065674 0.19" rpy="-1.570796 0 0"/>
+      <geometry><cylinder length="0.044431" radius="0.062002"/></geometry>
       <material name="kuka_arm_5_link_colour"><color rgba="0.8 0.5 0.2 1"/></material>
     </visual>
     <visual>
-      <origin xyz="-4e-06 0.014882 0.09076" rpy="0 0 0"/>
-      <geometry><cylinder length="0.03105" radius="0.063627"/></geometry>
+      <origin xyz="1.2e-05 0.002071 0.029262" rpy="-0.000793 0 0"/>
+      <geometry><cylinder length="0.043528" radius="0.063608"/></geometry>
       <material name="kuka_arm_5_link_colour"><color rgba="0.8 0.5 0.2 1"/></material>
     </visual>
     <visual>
-      <origin xyz="1e-05 0.042825 0.119809" rpy="0 0 0"/>
-      <geometry><box size="0.120939 0.076116 0.03105"/></geometry>
+      <origin xyz="-2e-06 0.006462 0.063821" rpy="0 0 0"/>
+      <geometry><cylinder length="0.029685" radius="0.064054"/></geometry>
       <material name="kuka_arm_5_link_colour"><color rgba="0.8 0.5 0.2 1"/></material>
     </visual>
     <visual>
-      <origin xyz="0 0.064329 0.190382" rpy="-0.08612 0 0"/>
-      <geometry><box size="0.12312 0.049708 0.118632"/></geometry>
+      <origin xyz="-1e-05 0.012896 0.085078" rpy="0 0 0"/>
+      <geometry><cylinder length="0.016831" radius="0.062953"/></geometry>
+      <material name="kuka_arm_5_link_colour"><color rgba="0.8 0.5 0.2 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="5e-06 0.03007 0.099909" rpy="0 0 8e-05"/>
+      <geometry><box size="0.123444 0.0882 0.016831"/></geometry>
+      <material name="kuka_arm_5_link_colour"><color rgba="0.8 0.5 0.2 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="1.1e-05 0.042186 0.112598" rpy="0 0 0"/>
+      <geometry><box size="0.120527 0.069413 0.012547"/></geometry>
+      <material name="kuka_arm_5_link_colour"><color rgba="0.8 0.5 0.2 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="1.1e-05 0.049959 0.125781" rpy="0 0 8.4e-05"/>
+      <geometry><box size="0.118477 0.059446 0.01782"/></geometry>
+      <material name="kuka_arm_5_link_colour"><color rgba="0.8 0.5 0.2 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="-1.7e-05 0.056018 0.15344" rpy="0.000342 0.000458 0"/>
+      <geometry><box size="0.119292 0.043605 0.041547"/></geometry>
       <material name="kuka_arm_5_link_colour"><color rgba="0.8 0.5 0.2 1"/></material>
     </visual>
     <collision>
-      <origin xyz="0.000259 0.003539 0.042391" rpy="-0.000799 0 0"/>
-      <geometry><cylinder length="0.069788" radius="0.065066"/></geometry>
+      <origin xyz="0 0.065674 0.19" rpy="-1.570796 0 0"/>
+      <geometry><cylinder length="0.044431" radius="0.062002"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-4e-06 0.014882 0.09076" rpy="0 0 0"/>
-      <geometry><cylinder length="0.03105" radius="0.063627"/></geometry>
+      <origin xyz="1.2e-05 0.002071 0.029262" rpy="-0.000793 0 0"/>
+      <geometry><cylinder length="0.043528" radius="0.063608"/></geometry>
     </collision>
     <collision>
-      <origin xyz="1e-05 0.042825 0.119809" rpy="0 0 0"/>
-      <geometry><box size="0.120939 0.076116 0.03105"/></geometry>
+      <origin xyz="-2e-06 0.006462 0.063821" rpy="0 0 0"/>
+      <geometry><cylinder length="0.029685" radius="0.064054"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0 0.064329 0.190382" rpy="-0.08612 0 0"/>
-      <geometry><box size="0.12312 0.049708 0.118632"/></geometry>
+      <origin xyz="-1e-05 0.012896 0.085078" rpy="0 0 0"/>
+      <geometry><cylinder length="0.016831" radius="0.062953"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="5e-06 0.03007 0.099909" rpy="0 0 8e-05"/>
+      <geometry><box size="0.123444 0.0882 0.016831"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="1.1e-05 0.042186 0.112598" rpy="0 0 0"/>
+      <geometry><box size="0.120527 0.069413 0.012547"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="1.1e-05 0.049959 0.125781" rpy="0 0 8.4e-05"/>
+      <geometry><box size="0.118477 0.059446 0.01782"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-1.7e-05 0.056018 0.15344" rpy="0.000342 0.000458 0"/>
+      <geometry><box size="0.119292 0.043605 0.041547"/></geometry>
     </collision>
   </link>
   <link name="kuka_arm_6_link">
     <visual>
-      <origin xyz="-2e-05 -0.07024 0.000792" rpy="-1.570796 0 0"/>
-      <geometry><cylinder length="0.020804" radius="0.04577"/></geometry>
+      <origin xyz="0 -0.074134 0" rpy="-1.570796 0 0"/>
+      <geometry><cylinder length="0.013016" radius="0.033002"/></geometry>
       <material name="kuka_arm_6_link_colour"><color rgba="0.2 0.2 0.2 1"/></material>
     </visual>
     <visual>
-      <origin xyz="9e-06 -0.051436 0.001654" rpy="-1.570796 0 0"/>
-      <geometry><cylinder length="0.020804" radius="0.060405"/></geometry>
+      <origin xyz="-2.2e-05 -0.061552 0.001572" rpy="-1.570796 0 0"/>
+      <geometry><cylinder length="0.019278" radius="0.05333"/></geometry>
       <material name="kuka_arm_6_link_colour"><color rgba="0.2 0.2 0.2 1"/></material>
     </visual>
     <visual>
-      <origin xyz="5.4e-05 0.00184 0.001415" rpy="-1.570796 0 0"/>
-      <geometry><cylinder length="0.08975" radius="0.073072"/></geometry>
+      <origin xyz="1.1e-05 -0.044274 0.001623" rpy="-1.570796 0 0"/>
+      <geometry><cylinder length="0.019278" radius="0.063705"/></geometry>
+      <material name="kuka_arm_6_link_colour"><color rgba="0.2 0.2 0.2 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="5.4e-05 0.00504 0.001415" rpy="-1.570796 0 0"/>
+      <geometry><cylinder length="0.08335" radius="0.073072"/></geometry>
       <material name="kuka_arm_6_link_colour"><color rgba="0.2 0.2 0.2 1"/></material>
     </visual>
     <collision>
-      <origin xyz="-2e-05 -0.07024 0.000792" rpy="-1.570796 0 0"/>
-      <geometry><cylinder length="0.020804" radius="0.04577"/></geometry>
+      <origin xyz="0 -0.074134 0" rpy="-1.570796 0 0"/>
+      <geometry><cylinder length="0.013016" radius="0.033002"/></geometry>
     </collision>
     <collision>
-      <origin xyz="9e-06 -0.051436 0.001654" rpy="-1.570796 0 0"/>
-      <geometry><cylinder length="0.020804" radius="0.060405"/></geometry>
+      <origin xyz="-2.2e-05 -0.061552 0.001572" rpy="-1.570796 0 0"/>
+      <geometry><cylinder length="0.019278" radius="0.05333"/></geometry>
     </collision>
     <collision>
-      <origin xyz="5.4e-05 0.00184 0.001415" rpy="-1.570796 0 0"/>
-      <geometry><cylinder length="0.08975" radius="0.073072"/></geometry>
+      <origin xyz="1.1e-05 -0.044274 0.001623" rpy="-1.570796 0 0"/>
+      <geometry><cylinder length="0.019278" radius="0.063705"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="5.4e-05 0.00504 0.001415" rpy="-1.570796 0 0"/>
+      <geometry><cylinder length="0.08335" radius="0.073072"/></geometry>
     </collision>
   </link>
   <link name="kuka_arm_7_link">
     <visual>
-      <origin xyz="0 -1.6e-05 -0.017525" rpy="0 0 0"/>
-      <geometry><cylinder length="0.007014" radius="0.041006"/></geometry>
+      <origin xyz="0 -1.5e-05 -0.018747" rpy="-0.000793 0 0"/>
+      <geometry><cylinder length="0.004506" radius="0.041006"/></geometry>
       <material name="kuka_arm_7_link_colour"><color rgba="0.2 0.2 0.2 1"/></material>
     </visual>
     <visual>
-      <origin xyz="0 -2.8e-05 -0.012511" rpy="0 0 0"/>
-      <geometry><cylinder length="0.007014" radius="0.038404"/></geometry>
+      <origin xyz="0 -3e-05 -0.016271" rpy="0 0 0"/>
+      <geometry><cylinder length="0.004507" radius="0.039713"/></geometry>
       <material name="kuka_arm_7_link_colour"><color rgba="0.2 0.2 0.2 1"/></material>
     </visual>
     <visual>
-      <origin xyz="0 -2.2e-05 -0.007497" rpy="0 0 0"/>
-      <geometry><cylinder length="0.007014" radius="0.035785"/></geometry>
+      <origin xyz="0 -2.8e-05 -0.013765" rpy="0 0 0"/>
+      <geometry><cylinder length="0.004507" radius="0.038404"/></geometry>
       <material name="kuka_arm_7_link_colour"><color rgba="0.2 0.2 0.2 1"/></material>
     </visual>
     <visual>
-      <origin xyz="0 -1.7e-05 -0.002483" rpy="0 0 0"/>
-      <geometry><cylinder length="0.007014" radius="0.033166"/></geometry>
+      <origin xyz="0 -2.5e-05 -0.011258" rpy="0 0 0"/>
+      <geometry><cylinder length="0.004507" radius="0.037094"/></geometry>
+      <material name="kuka_arm_7_link_colour"><color rgba="0.2 0.2 0.2 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="0 -2.2e-05 -0.008751" rpy="0 0 0"/>
+      <geometry><cylinder length="0.004507" radius="0.035785"/></geometry>
+      <material name="kuka_arm_7_link_colour"><color rgba="0.2 0.2 0.2 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="0 -2e-05 -0.006244" rpy="0 0 0"/>
+      <geometry><cylinder length="0.004507" radius="0.034476"/></geometry>
+      <material name="kuka_arm_7_link_colour"><color rgba="0.2 0.2 0.2 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="0 -1.7e-05 -0.003737" rpy="0 0 0"/>
+      <geometry><cylinder length="0.004507" radius="0.033166"/></geometry>
+      <material name="kuka_arm_7_link_colour"><color rgba="0.2 0.2 0.2 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="0 -1.5e-05 -0.00123" rpy="0 0 0"/>
+      <geometry><cylinder length="0.004507" radius="0.031857"/></geometry>
       <material name="kuka_arm_7_link_colour"><color rgba="0.2 0.2 0.2 1"/></material>
     </visual>
     <collision>
-      <origin xyz="0 -1.6e-05 -0.017525" rpy="0 0 0"/>
-      <geometry><cylinder length="0.007014" radius="0.041006"/></geometry>
+      <origin xyz="0 -1.5e-05 -0.018747" rpy="-0.000793 0 0"/>
+      <geometry><cylinder length="0.004506" radius="0.041006"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0 -2.8e-05 -0.012511" rpy="0 0 0"/>
-      <geometry><cylinder length="0.007014" radius="0.038404"/></geometry>
+      <origin xyz="0 -3e-05 -0.016271" rpy="0 0 0"/>
+      <geometry><cylinder length="0.004507" radius="0.039713"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0 -2.2e-05 -0.007497" rpy="0 0 0"/>
-      <geometry><cylinder length="0.007014" radius="0.035785"/></geometry>
+      <origin xyz="0 -2.8e-05 -0.013765" rpy="0 0 0"/>
+      <geometry><cylinder length="0.004507" radius="0.038404"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0 -1.7e-05 -0.002483" rpy="0 0 0"/>
-      <geometry><cylinder length="0.007014" radius="0.033166"/></geometry>
+      <origin xyz="0 -2.5e-05 -0.011258" rpy="0 0 0"/>
+      <geometry><cylinder length="0.004507" radius="0.037094"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 -2.2e-05 -0.008751" rpy="0 0 0"/>
+      <geometry><cylinder length="0.004507" radius="0.035785"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 -2e-05 -0.006244" rpy="0 0 0"/>
+      <geometry><cylinder length="0.004507" radius="0.034476"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 -1.7e-05 -0.003737" rpy="0 0 0"/>
+      <geometry><cylinder length="0.004507" radius="0.033166"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 -1.5e-05 -0.00123" rpy="0 0 0"/>
+      <geometry><cylinder length="0.004507" radius="0.031857"/></geometry>
     </collision>
   </link>
   <link name="wrist">

@@ -7,6 +7,7 @@
 
 #include <mbm/robot_model.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,5 +31,11 @@ struct SweepOptions {
 /// default positions). Deterministic; in model link order.
 std::vector<SweptPair> pairsOnlyTheFitTouches(const RobotModelPtr& reference, const RobotModelPtr& fitted,
                                               const SweepOptions& options = {});
+
+/// Whether links a and b of `model` touch at some grid value of the joints between them (as
+/// pairsOnlyTheFitTouches sweeps them); nullopt when more than two joints are between them.
+/// Throws InputError for unknown link names.
+std::optional<bool> touchesOverJointsBetween(const RobotModelPtr& model, const std::string& link_a,
+                                             const std::string& link_b, const SweepOptions& options = {});
 
 }  // namespace mbm

@@ -31,7 +31,7 @@ TEST_P(BuiltinRobot, MatchesTheRealRobot) {
   for (const Contact& k : contacts) ADD_FAILURE() << c.name << " default state: " << k.body_a << " touches " << k.body_b;
   MBM_REQUIRE_SHARED();
   const RobotModelPtr real = loadRobot((test::sharedDir() / c.real).string(), test::sharedResolver(), false);
-  EXPECT_GT(test::compareFitted(*real, *builtin), 100u);
+  EXPECT_GT(test::compareFitted(real, builtin), 100u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Assets, BuiltinRobot,

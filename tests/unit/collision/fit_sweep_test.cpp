@@ -5,6 +5,7 @@
 #include <mbm/fit_sweep.h>
 #include <mbm/robot_model.h>
 
+#include <optional>
 #include <string>
 
 namespace mbm {
@@ -44,6 +45,8 @@ TEST(FitSweep, ReportsPairsOnlyTheFitBringsIntoContact) {
   coarse.steps_one = 3;
   EXPECT_EQ(pairsOnlyTheFitTouches(reference, fitted, coarse).size(), 1u);
   EXPECT_TRUE(pairsOnlyTheFitTouches(fitted, fitted).empty());
+  EXPECT_EQ(touchesOverJointsBetween(reference, "base", "arm_a"), std::optional<bool>(false));
+  EXPECT_EQ(touchesOverJointsBetween(fitted, "arm_a", "base"), std::optional<bool>(true));
   // The fitted arms touch each other only through the two joints between them: a longer box on
   // each arm, reaching 0.3 m toward the other along x, meets it when both turn.
   const std::string reach_b = R"(<origin xyz="-0.2 0.05 0"/><geometry><box size="0.2 0.02 0.02"/></geometry>)";

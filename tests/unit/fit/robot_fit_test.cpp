@@ -37,7 +37,7 @@ TEST(RobotFit, RealPandaBecomesPrimitivesWithTheSameKinematics) {
     EXPECT_LE(l.primitives.size(), 2u) << l.link;
   }
   const RobotModelPtr fitted = loadRobot(yaml.string(), r);
-  EXPECT_GT(test::compareFitted(*real, *fitted), 1000u);
+  EXPECT_GT(test::compareFitted(real, fitted), 1000u);
   // The description's default state is the real one's.
   EXPECT_EQ(fitted->defaultPositions(), real->defaultPositions());
   fs::remove_all(dir);
