@@ -28,7 +28,7 @@ ee_offset:
 ee_dependency: true
 ik_approximate: 0.5
 mbm:
-  version: OMPL 1.5.2, mbm 0.1.0 (git c2afe25)
+  version: OMPL 1.5.2, mbm 0.1.0 (git 1233a92)
   source_config: package://mbm/configs/problems/bookshelf_small_shadowhand.yaml
   robot: package://mbm/assets/robots/shadowhand/shadowhand.yaml
   robot_name: shadowhand

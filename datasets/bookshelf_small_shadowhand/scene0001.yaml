@@ -24,17 +24,17 @@ allowed_collision_matrix:
     - [false, false, false, false, false, false, true, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, false, false, true, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, false, false, false, true, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
-    - [false, false, false, false, false, false, false, false, false, true, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
+    - [false, false, false, false, false, false, false, false, false, true, false, true, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, false, false, false, false, false, true, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
-    - [false, false, false, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, true]
-    - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
+    - [false, false, false, false, false, false, false, false, false, false, true, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, true]
+    - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
+    - [false, false, false, false, false, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
+    - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
-    - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
-    - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
-    - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
+    - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, true, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, true, false, false, false, false, true, false, false, false, true, false]
     - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
@@ -53,47 +53,47 @@ world:
         - type: cylinder
           dimensions: [0.14, 0.03]
       primitive_poses:
-        - position: [0.5660461468949554, 0.6752697451393319, 0.7135883354855864]
-          orientation: [0, 0, 0.25397234135839036, 0.967211481437714]
+        - position: [0.5577113959624498, -0.8457826472581259, 0.3608552514835624]
+          orientation: [0, 0, -0.5821451898270439, 0.8130848528666828]
     - id: Can2
       primitives:
         - type: cylinder
           dimensions: [0.14, 0.03]
       primitive_poses:
-        - position: [0.5089075569655458, 0.36947778372101137, 0.7135883354855864]
-          orientation: [0, 0, 0.25397234135839036, 0.967211481437714]
+        - position: [0.3594608480432146, -0.7019929882849388, 0.3608552514835624]
+          orientation: [0, 0, -0.5821451898270439, 0.8130848528666828]
     - id: Can3
       primitives:
         - type: cylinder
           dimensions: [0.14, 0.03]
       primitive_poses:
-        - position: [0.4266292142052933, 0.1082554854825779, 0.7135883354855864]
-          orientation: [0, 0, 0.25397234135839036, 0.967211481437714]
+        - position: [0.451202717588446, -0.45949954366235013, 0.3608552514835624]
+          orientation: [0, 0, -0.5821451898270439, 0.8130848528666828]
     - id: shelf_bottom
       primitives:
         - type: box
           dimensions: [1.2, 1, 0.04]
       primitive_poses:
-        - position: [0.8357844285486926, 0.4006030294890611, 0.6335883354855864]
-          orientation: [0, 0, 0.25397234135839036, 0.967211481437714]
+        - position: [0.40856159162035455, -1.0021820659510337, 0.28085525148356233]
+          orientation: [0, 0, -0.5821451898270439, 0.8130848528666828]
     - id: side_left
       primitives:
         - type: box
           dimensions: [1.2, 0.04, 0.34]
       primitive_poses:
-        - position: [1.0814293930781462, -0.034895020335876104, 0.7835883354855863]
-          orientation: [0, 0, 0.25397234135839036, 0.967211481437714]
+        - position: [-0.06477184439721453, -1.1632890439122687, 0.43085525148356224]
+          orientation: [0, 0, -0.5821451898270439, 0.8130848528666828]
     - id: side_right
       primitives:
         - type: box
           dimensions: [1.2, 0.04, 0.34]
       primitive_poses:
-        - position: [0.5901394640192391, 0.8361010793139982, 0.7835883354855863]
-          orientation: [0, 0, 0.25397234135839036, 0.967211481437714]
+        - position: [0.8818950276379236, -0.8410750879897985, 0.43085525148356224]
+          orientation: [0, 0, -0.5821451898270439, 0.8130848528666828]
     - id: shelf_top
       primitives:
         - type: box
           dimensions: [1.2, 1, 0.04]
       primitive_poses:
-        - position: [0.8357844285486926, 0.4006030294890611, 0.9335883354855864]
-          orientation: [0, 0, 0.25397234135839036, 0.967211481437714]
+        - position: [0.40856159162035455, -1.0021820659510337, 0.5808552514835623]
+          orientation: [0, 0, -0.5821451898270439, 0.8130848528666828]

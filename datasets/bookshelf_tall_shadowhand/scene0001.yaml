@@ -24,17 +24,17 @@ allowed_collision_matrix:
     - [false, false, false, false, false, false, true, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, false, false, true, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, false, false, false, true, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
-    - [false, false, false, false, false, false, false, false, false, true, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
+    - [false, false, false, false, false, false, false, false, false, true, false, true, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, false, false, false, false, false, true, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
-    - [false, false, false, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, true]
-    - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
+    - [false, false, false, false, false, false, false, false, false, false, true, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, true]
+    - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
+    - [false, false, false, false, false, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
+    - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
-    - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
-    - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
-    - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
+    - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, true, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, true, false, false, false, false, true, false, false, false, true, false]
     - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
@@ -53,103 +53,103 @@ world:
         - type: cylinder
           dimensions: [0.14, 0.03]
       primitive_poses:
-        - position: [0.8589270437298188, 0.28847799722396156, 0.6799999999999999]
-          orientation: [0, 0, 0.23125711263664198, 0.9728926702647952]
+        - position: [0.6853237412260387, 0.8248400050792195, 0.6799999999999999]
+          orientation: [0, 0, 0.24256949629999738, 0.9701340317011694]
     - id: Can2
       primitives:
         - type: cylinder
           dimensions: [0.14, 0.03]
       primitive_poses:
-        - position: [0.7560980872034896, 0.04808866520402236, 0.6799999999999999]
-          orientation: [0, 0, 0.23125711263664198, 0.9728926702647952]
+        - position: [0.49749053721635406, 0.7520236792189805, 0.6799999999999999]
+          orientation: [0, 0, 0.24256949629999738, 0.9701340317011694]
     - id: Can3
       primitives:
         - type: cylinder
           dimensions: [0.14, 0.03]
       primitive_poses:
-        - position: [0.5825290914067398, -0.051907385039104637, 0.6799999999999999]
-          orientation: [0, 0, 0.23125711263664198, 0.9728926702647952]
+        - position: [0.3087141832575478, 0.6809754621622657, 0.6799999999999999]
+          orientation: [0, 0, 0.24256949629999738, 0.9701340317011694]
     - id: Can4
       primitives:
         - type: cylinder
           dimensions: [0.14, 0.03]
       primitive_poses:
-        - position: [0.9401779748858523, 0.12722441311424473, 0.08000000000000007]
-          orientation: [0, 0, 0.23125711263664198, 0.9728926702647952]
+        - position: [0.8477935705918096, 0.5202602976039803, 0.08000000000000007]
+          orientation: [0, 0, 0.24256949629999738, 0.9701340317011694]
     - id: Can5
       primitives:
         - type: cylinder
           dimensions: [0.14, 0.03]
       primitive_poses:
-        - position: [0.6460758099639615, 0.2664429201566976, 0.08000000000000007]
-          orientation: [0, 0, 0.23125711263664198, 0.9728926702647952]
+        - position: [0.6116661351873632, 0.5379804296718311, 0.08000000000000007]
+          orientation: [0, 0, 0.24256949629999738, 0.9701340317011694]
     - id: Can6
       primitives:
         - type: cylinder
           dimensions: [0.14, 0.03]
       primitive_poses:
-        - position: [0.47975457044701353, 0.15206270643084924, 0.08000000000000007]
-          orientation: [0, 0, 0.23125711263664198, 0.9728926702647952]
+        - position: [0.4481745748820999, 0.4195311961640558, 0.08000000000000007]
+          orientation: [0, 0, 0.24256949629999738, 0.9701340317011694]
     - id: Can7
       primitives:
         - type: cylinder
           dimensions: [0.14, 0.03]
       primitive_poses:
-        - position: [0.641105085145099, 0.7207754616324796, 0.3800000000000001]
-          orientation: [0, 0, 0.23125711263664198, 0.9728926702647952]
+        - position: [0.9838022798384694, 0.26528684783706613, 0.3800000000000001]
+          orientation: [0, 0, 0.24256949629999738, 0.9701340317011694]
     - id: Can8
       primitives:
         - type: cylinder
           dimensions: [0.14, 0.03]
       primitive_poses:
-        - position: [0.5615886760651744, 0.4341191911667352, 0.3800000000000001]
-          orientation: [0, 0, 0.23125711263664198, 0.9728926702647952]
+        - position: [0.7627538030478596, 0.25473868651430914, 0.3800000000000001]
+          orientation: [0, 0, 0.24256949629999738, 0.9701340317011694]
     - id: Can9
       primitives:
         - type: cylinder
           dimensions: [0.14, 0.03]
       primitive_poses:
-        - position: [0.42474647998563847, 0.2612337844200221, 0.3800000000000001]
-          orientation: [0, 0, 0.23125711263664198, 0.9728926702647952]
+        - position: [0.35952108878886796, 0.5857285324100774, 0.3800000000000001]
+          orientation: [0, 0, 0.24256949629999738, 0.9701340317011694]
     - id: shelf_bottom
       primitives:
         - type: box
           dimensions: [1.2, 1, 0.04]
       primitive_poses:
-        - position: [0.9250822430978578, 0.3794176863776292, 0]
-          orientation: [0, 0, 0.23125711263664198, 0.9728926702647952]
+        - position: [0.9541445012083432, 0.5333580146132535, 0]
+          orientation: [0, 0, 0.24256949629999738, 0.9701340317011694]
     - id: shelf_middle_bottom
       primitives:
         - type: box
           dimensions: [1.2, 1, 0.04]
       primitive_poses:
-        - position: [0.9250822430978578, 0.3794176863776292, 0.30000000000000004]
-          orientation: [0, 0, 0.23125711263664198, 0.9728926702647952]
+        - position: [0.9541445012083432, 0.5333580146132535, 0.30000000000000004]
+          orientation: [0, 0, 0.24256949629999738, 0.9701340317011694]
     - id: shelf_middle_top
       primitives:
         - type: box
           dimensions: [1.2, 1, 0.04]
       primitive_poses:
-        - position: [0.9250822430978578, 0.3794176863776292, 0.6000000000000001]
-          orientation: [0, 0, 0.23125711263664198, 0.9728926702647952]
+        - position: [0.9541445012083432, 0.5333580146132535, 0.6000000000000001]
+          orientation: [0, 0, 0.24256949629999738, 0.9701340317011694]
     - id: shelf_top
       primitives:
         - type: box
           dimensions: [1.2, 1, 0.04]
       primitive_poses:
-        - position: [0.9250822430978578, 0.3794176863776292, 0.9000000000000001]
-          orientation: [0, 0, 0.23125711263664198, 0.9728926702647952]
+        - position: [0.9541445012083432, 0.5333580146132535, 0.9000000000000001]
+          orientation: [0, 0, 0.24256949629999738, 0.9701340317011694]
     - id: side_left
       primitives:
         - type: box
           dimensions: [1.3, 0.04, 1.64]
       primitive_poses:
-        - position: [1.150070592928647, -0.06710246147733427, 0.12]
-          orientation: [0, 0, 0.23125711263664198, 0.9728926702647952]
+        - position: [1.1894694246215816, 0.09219797514848788, 0.12]
+          orientation: [0, 0, 0.24256949629999738, 0.9701340317011694]
     - id: side_right
       primitives:
         - type: box
           dimensions: [1.3, 0.04, 1.64]
       primitive_poses:
-        - position: [0.7000938932670688, 0.8259378342325927, 0.12]
-          orientation: [0, 0, 0.23125711263664198, 0.9728926702647952]
+        - position: [0.7188195777951047, 0.974518054078019, 0.12]
+          orientation: [0, 0, 0.24256949629999738, 0.9701340317011694]

@@ -13,67 +13,67 @@ start_state:
 goal_constraints:
   - joint_constraints:
       - joint_name: kuka_arm_0_joint
-        position: 1.518130612102072
+        position: -2.96705972839
       - joint_name: kuka_arm_1_joint
-        position: 1.0192993671357742
+        position: 1.3046180993408918
       - joint_name: kuka_arm_2_joint
-        position: -1.7028991055729619
+        position: 1.6967373304285824
       - joint_name: kuka_arm_3_joint
-        position: 1.340672079230551
+        position: 0.9375743909038572
       - joint_name: kuka_arm_4_joint
-        position: 0.7450739092587495
+        position: -0.20975699075278098
       - joint_name: kuka_arm_5_joint
-        position: 0.35770288367748215
+        position: -0.43098920252931017
       - joint_name: kuka_arm_6_joint
-        position: 1.0842863906441353
+        position: -1.4375252868044148
       - joint_name: WRJ2
-        position: 0.04384924039183641
+        position: 0.17453292519943295
       - joint_name: WRJ1
-        position: -0.7853981633974483
+        position: 0.37838714452697747
       - joint_name: FFJ4
-        position: 0.025229340723256985
+        position: 0.34651937591308335
       - joint_name: FFJ3
         position: 0
       - joint_name: FFJ2
-        position: 0.2399400804354956
+        position: 0.020566517043927944
       - joint_name: FFJ1
-        position: 0.5260503225461155
+        position: 0.8194474852223637
       - joint_name: KTHJ5
-        position: 1.047
+        position: 0.8596367735090823
       - joint_name: THJ4
-        position: 0.6417557838369891
+        position: 1.100332405543803
       - joint_name: THJ3
-        position: 0.2618
+        position: 0.11888328143280644
       - joint_name: THJ2
-        position: -0.5237
+        position: -0.4407976666884602
       - joint_name: THJ1
-        position: 0.5716571882710715
+        position: 0.4329829147388743
       - joint_name: LFJ5
         position: 0
       - joint_name: LFJ4
-        position: -0.06487457444125755
+        position: -0.36975500332656813
       - joint_name: LFJ3
-        position: 0
+        position: 0.030779797607113274
       - joint_name: LFJ2
-        position: 0.12648038684693455
+        position: 0.20224312502587088
       - joint_name: LFJ1
-        position: 0.7862724500904202
+        position: 0.5454456721656152
       - joint_name: MFJ4
-        position: 0.027548410754800863
+        position: 0.37094766409330043
       - joint_name: MFJ3
         position: 0
       - joint_name: MFJ2
-        position: 0.47154237295534673
+        position: 0.2279062047908775
       - joint_name: MFJ1
-        position: 0.43122776690180686
+        position: 0.5867514967781723
       - joint_name: RFJ4
-        position: -0.04640502617728074
+        position: -0.3652159452310021
       - joint_name: RFJ3
-        position: 0
+        position: 0.06209075103505611
       - joint_name: RFJ2
-        position: 0.3525787705169672
+        position: 0.05107453947038447
       - joint_name: RFJ1
-        position: 0.5854017805872003
+        position: 0.6862080877584321
 planner_id: RRTConnectkConfigDefault
 group_name: all_fingers
 num_planning_attempts: 2

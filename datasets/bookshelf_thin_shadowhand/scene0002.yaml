@@ -24,17 +24,17 @@ allowed_collision_matrix:
     - [false, false, false, false, false, false, true, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, false, false, true, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, false, false, false, true, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
-    - [false, false, false, false, false, false, false, false, false, true, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
+    - [false, false, false, false, false, false, false, false, false, true, false, true, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, false, false, false, false, false, true, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
-    - [false, false, false, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, true]
-    - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
+    - [false, false, false, false, false, false, false, false, false, false, true, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, true]
+    - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
+    - [false, false, false, false, false, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
+    - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
-    - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
-    - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
-    - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
+    - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, true, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, true, false, false, false, false, true, false, false, false, true, false]
     - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
@@ -53,145 +53,145 @@ world:
         - type: cylinder
           dimensions: [0.14, 0.03]
       primitive_poses:
-        - position: [1.096201689269907, -0.5350288311916822, -0.25999999999999995]
-          orientation: [0, 0, -0.34122544938085475, 0.939981485293638]
+        - position: [1.2296127154818208, 0.29362524302832316, -0.25999999999999995]
+          orientation: [0, 0, -0.06785791655653906, 0.9976949950564079]
     - id: Can2
       primitives:
         - type: cylinder
           dimensions: [0.14, 0.03]
       primitive_poses:
-        - position: [0.9291492505146931, -0.26713895874491467, -0.25999999999999995]
-          orientation: [0, 0, -0.34122544938085475, 0.939981485293638]
+        - position: [0.8997099973687256, 0.09522112621549038, -0.25999999999999995]
+          orientation: [0, 0, -0.06785791655653906, 0.9976949950564079]
     - id: Can3
       primitives:
         - type: cylinder
           dimensions: [0.14, 0.03]
       primitive_poses:
-        - position: [0.8774744612600673, -0.7965948514964162, -0.010000000000000009]
-          orientation: [0, 0, -0.34122544938085475, 0.939981485293638]
+        - position: [1.1397580944858205, -0.363872076241706, -0.010000000000000009]
+          orientation: [0, 0, -0.06785791655653906, 0.9976949950564079]
     - id: Can4
       primitives:
         - type: cylinder
           dimensions: [0.14, 0.03]
       primitive_poses:
-        - position: [0.616971214302863, -0.6404585829244984, -0.010000000000000009]
-          orientation: [0, 0, -0.34122544938085475, 0.939981485293638]
+        - position: [0.8286406500809834, -0.42481785237016595, -0.010000000000000009]
+          orientation: [0, 0, -0.06785791655653906, 0.9976949950564079]
     - id: Can5
       primitives:
         - type: cylinder
           dimensions: [0.14, 0.03]
       primitive_poses:
-        - position: [0.9551026486116091, -0.7037628057846692, 0.24]
-          orientation: [0, 0, -0.34122544938085475, 0.939981485293638]
+        - position: [1.1964818841893876, 0.051195499087473464, 0.24]
+          orientation: [0, 0, -0.06785791655653906, 0.9976949950564079]
     - id: Can6
       primitives:
         - type: cylinder
           dimensions: [0.14, 0.03]
       primitive_poses:
-        - position: [0.8554273216121742, -0.3552996862760703, 0.24]
-          orientation: [0, 0, -0.34122544938085475, 0.939981485293638]
+        - position: [0.9139228909519452, 0.1992217811228562, 0.24]
+          orientation: [0, 0, -0.06785791655653906, 0.9976949950564079]
     - id: Can7
       primitives:
         - type: cylinder
           dimensions: [0.14, 0.03]
       primitive_poses:
-        - position: [0.6695458647072163, -1.045247275809274, 0.49]
-          orientation: [0, 0, -0.34122544938085475, 0.939981485293638]
+        - position: [1.1656115457325633, -0.17469343745618968, 0.49]
+          orientation: [0, 0, -0.06785791655653906, 0.9976949950564079]
     - id: Can8
       primitives:
         - type: cylinder
           dimensions: [0.14, 0.03]
       primitive_poses:
-        - position: [0.5394583634737058, -0.7331527028945326, 0.49]
-          orientation: [0, 0, -0.34122544938085475, 0.939981485293638]
+        - position: [0.822749801186226, -0.46792322985209056, 0.49]
+          orientation: [0, 0, -0.06785791655653906, 0.9976949950564079]
     - id: Can9
       primitives:
         - type: cylinder
           dimensions: [0.14, 0.03]
       primitive_poses:
-        - position: [1.1089100722626035, -0.5198314495298137, 0.74]
-          orientation: [0, 0, -0.34122544938085475, 0.939981485293638]
+        - position: [1.2021332471104385, 0.09254847492361148, 0.74]
+          orientation: [0, 0, -0.06785791655653906, 0.9976949950564079]
     - id: Can10
       primitives:
         - type: cylinder
           dimensions: [0.14, 0.03]
       primitive_poses:
-        - position: [0.941128653890992, -0.25281333090573854, 0.74]
-          orientation: [0, 0, -0.34122544938085475, 0.939981485293638]
+        - position: [0.8902366918320946, 0.02590167524103207, 0.74]
+          orientation: [0, 0, -0.06785791655653906, 0.9976949950564079]
     - id: shelf_bottom
       primitives:
         - type: box
           dimensions: [0.62, 1, 0.04]
       primitive_poses:
-        - position: [0.8384278140767395, -0.6874021931008931, -0.35]
-          orientation: [0, 0, -0.34122544938085475, 0.939981485293638]
+        - position: [1.0748271842400898, -0.10045795611848624, -0.35]
+          orientation: [0, 0, -0.06785791655653907, 0.9976949950564079]
     - id: shelf_middle_bottom
       primitives:
         - type: box
           dimensions: [0.62, 1, 0.04]
       primitive_poses:
-        - position: [0.8384278140767395, -0.6874021931008931, -0.09999999999999998]
-          orientation: [0, 0, -0.34122544938085475, 0.939981485293638]
+        - position: [1.0748271842400898, -0.10045795611848624, -0.09999999999999998]
+          orientation: [0, 0, -0.06785791655653907, 0.9976949950564079]
     - id: shelf_middle
       primitives:
         - type: box
           dimensions: [0.62, 1, 0.04]
       primitive_poses:
-        - position: [0.8384278140767395, -0.6874021931008931, 0.15000000000000002]
-          orientation: [0, 0, -0.34122544938085475, 0.939981485293638]
+        - position: [1.0748271842400898, -0.10045795611848624, 0.15000000000000002]
+          orientation: [0, 0, -0.06785791655653907, 0.9976949950564079]
     - id: shelf_middle_top
       primitives:
         - type: box
           dimensions: [0.62, 1, 0.04]
       primitive_poses:
-        - position: [0.8384278140767395, -0.6874021931008931, 0.40000000000000013]
-          orientation: [0, 0, -0.34122544938085475, 0.939981485293638]
+        - position: [1.0748271842400898, -0.10045795611848624, 0.40000000000000013]
+          orientation: [0, 0, -0.06785791655653907, 0.9976949950564079]
     - id: shelf_top
       primitives:
         - type: box
           dimensions: [0.62, 1, 0.04]
       primitive_poses:
-        - position: [0.8384278140767395, -0.6874021931008931, 0.6500000000000001]
-          orientation: [0, 0, -0.34122544938085475, 0.939981485293638]
+        - position: [1.0748271842400898, -0.10045795611848624, 0.6500000000000001]
+          orientation: [0, 0, -0.06785791655653907, 0.9976949950564079]
     - id: shelf_vert
       primitives:
         - type: box
           dimensions: [0.62, 0.04, 1.4]
       primitive_poses:
-        - position: [0.8384278140767395, -0.6874021931008931, 0.20000000000000007]
-          orientation: [0, 0, -0.34122544938085475, 0.939981485293638]
+        - position: [1.0748271842400898, -0.10045795611848624, 0.20000000000000007]
+          orientation: [0, 0, -0.06785791655653907, 0.9976949950564079]
     - id: shelf_top_top
       primitives:
         - type: box
           dimensions: [0.62, 1, 0.04]
       primitive_poses:
-        - position: [0.8384278140767395, -0.6874021931008931, 0.9000000000000001]
-          orientation: [0, 0, -0.34122544938085475, 0.939981485293638]
+        - position: [1.0748271842400898, -0.10045795611848624, 0.9000000000000001]
+          orientation: [0, 0, -0.06785791655653907, 0.9976949950564079]
     - id: leg_fr
       primitives:
         - type: box
           dimensions: [0.04, 0.04, 1.64]
       primitive_poses:
-        - position: [0.9290343031888442, -0.11138963756865634, 0.12]
-          orientation: [0, 0, -0.34122544938085475, 0.939981485293638]
+        - position: [0.8452915060671407, 0.43555824927616815, 0.12]
+          orientation: [0, 0, -0.06785791655653907, 0.9976949950564079]
     - id: leg_fl
       primitives:
         - type: box
           dimensions: [0.04, 0.04, 1.64]
       primitive_poses:
-        - position: [0.2875430937308343, -0.8785200229583239, 0.12]
-          orientation: [0, 0, -0.34122544938085475, 0.939981485293638]
+        - position: [0.709888498620312, -0.5552323570450435, 0.12]
+          orientation: [0, 0, -0.06785791655653907, 0.9976949950564079]
     - id: leg_br
       primitives:
         - type: box
           dimensions: [0.04, 0.04, 1.64]
       primitive_poses:
-        - position: [1.3893125344226447, -0.49628436324346226, 0.12]
-          orientation: [0, 0, -0.34122544938085475, 0.939981485293638]
+        - position: [1.4397658698598677, 0.3543164448080709, 0.12]
+          orientation: [0, 0, -0.06785791655653907, 0.9976949950564079]
     - id: leg_bl
       primitives:
         - type: box
           dimensions: [0.04, 0.04, 1.64]
       primitive_poses:
-        - position: [0.7478213249646348, -1.2634147486331297, 0.12]
-          orientation: [0, 0, -0.34122544938085475, 0.939981485293638]
+        - position: [1.304362862413039, -0.6364741615131406, 0.12]
+          orientation: [0, 0, -0.06785791655653907, 0.9976949950564079]

@@ -13,67 +13,67 @@ start_state:
 goal_constraints:
   - joint_constraints:
       - joint_name: kuka_arm_0_joint
-        position: 2.9622218416218606
+        position: -1.703758846186625
       - joint_name: kuka_arm_1_joint
-        position: 0.9850717725631736
+        position: 1.0206243743174623
       - joint_name: kuka_arm_2_joint
-        position: 0.24020269660498797
+        position: -0.7330642386079802
       - joint_name: kuka_arm_3_joint
-        position: -1.7473915426046025
+        position: -1.8720348780140545
       - joint_name: kuka_arm_4_joint
-        position: -0.7850287469837831
+        position: 2.96705972839
       - joint_name: kuka_arm_5_joint
-        position: -1.1350198316712932
+        position: 1.70439510239
       - joint_name: kuka_arm_6_joint
-        position: -1.4207834582993129
+        position: 2.017244849729712
       - joint_name: WRJ2
-        position: -0.5235987755982988
+        position: -0.4426788498748723
       - joint_name: WRJ1
-        position: -0.765298266272993
+        position: -0.7853981633974483
       - joint_name: FFJ4
-        position: -0.019319643655638923
+        position: 0.08838787583744467
       - joint_name: FFJ3
-        position: 0.24844995920736201
+        position: 1.119288761389747
       - joint_name: FFJ2
-        position: 0.5948637298300598
+        position: 0.03501092992420075
       - joint_name: FFJ1
-        position: 0
+        position: 0.03276958714570976
       - joint_name: KTHJ5
-        position: -0.5955518222046963
+        position: -1.047
       - joint_name: THJ4
-        position: 0.1002742869637224
+        position: 0.42920907331765445
       - joint_name: THJ3
-        position: 0.2618
+        position: 0.2057473304143388
       - joint_name: THJ2
-        position: 0.4796825545102797
+        position: 0.5237
       - joint_name: THJ1
-        position: 0.4512664089281219
+        position: 0.682257012669543
       - joint_name: LFJ5
-        position: 0.006459580464247942
+        position: 0.0006283289297466105
       - joint_name: LFJ4
-        position: 0.015058913028258979
+        position: -0.08819854614973358
       - joint_name: LFJ3
-        position: 0.39035933781673243
+        position: 1.0997897369929015
       - joint_name: LFJ2
-        position: 0
+        position: 0.003613661922887796
       - joint_name: LFJ1
-        position: 0.38302979197081566
+        position: 0.08326006965520465
       - joint_name: MFJ4
-        position: -0.02034555012220575
+        position: 0.08849853928945835
       - joint_name: MFJ3
-        position: 0.1849340046407976
+        position: 1.2157805621424407
       - joint_name: MFJ2
-        position: 0.7651338279505706
+        position: 0
       - joint_name: MFJ1
         position: 0
       - joint_name: RFJ4
-        position: 0.0197838234752318
+        position: -0.0883811512322405
       - joint_name: RFJ3
-        position: 0.2604197087115615
+        position: 1.186288917377621
       - joint_name: RFJ2
-        position: 0.5548965225013279
-      - joint_name: RFJ1
         position: 0
+      - joint_name: RFJ1
+        position: 0.0009619049995256423
 planner_id: RRTConnectkConfigDefault
 group_name: all_fingers
 num_planning_attempts: 2

@@ -24,17 +24,17 @@ allowed_collision_matrix:
     - [false, false, false, false, false, false, true, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, false, false, true, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, false, false, false, true, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
-    - [false, false, false, false, false, false, false, false, false, true, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
+    - [false, false, false, false, false, false, false, false, false, true, false, true, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, false, false, false, false, false, true, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
-    - [false, false, false, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, true]
-    - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
+    - [false, false, false, false, false, false, false, false, false, false, true, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, true]
+    - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
+    - [false, false, false, false, false, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
+    - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
-    - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
-    - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
-    - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
+    - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, true, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, true, false, false, false, false, true, false, false, false, true, false]
     - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
@@ -53,47 +53,47 @@ world:
         - type: cylinder
           dimensions: [0.14, 0.03]
       primitive_poses:
-        - position: [0.7198905665989206, 0.11073581409950983, -0.23856733101437722]
-          orientation: [0, 0, 0.07241027201194465, 0.9973749307593187]
+        - position: [0.35925949386772443, 0.5707962696944333, -0.15504799792018267]
+          orientation: [0, 0, 0.4477366543541364, 0.8941654703396708]
     - id: base
       primitives:
         - type: box
           dimensions: [0.7, 0.7, 0.04]
       primitive_poses:
-        - position: [0.7202113848503162, 0.10853799384826912, -0.34856733101437726]
-          orientation: [0, 0, 0.07241027201194465, 0.9973749307593187]
+        - position: [0.3864734782902841, 0.550435478426161, -0.26504799792018274]
+          orientation: [0, 0, 0.4477366543541364, 0.8941654703396708]
     - id: side_left
       primitives:
         - type: box
           dimensions: [0.7, 0.04, 0.7]
       primitive_poses:
-        - position: [0.7707655178742399, -0.23779173290674016, 0.011432668985622785]
-          orientation: [0, 0, 0.07241027201194465, 0.9973749307593187]
+        - position: [0.6667189375804979, 0.3407631565827258, 0.09495200207981733]
+          orientation: [0, 0, 0.4477366543541364, 0.8941654703396708]
     - id: side_right
       primitives:
         - type: box
           dimensions: [0.7, 0.04, 0.7]
       primitive_poses:
-        - position: [0.6696572518263924, 0.4548677206032784, 0.011432668985622785]
-          orientation: [0, 0, 0.07241027201194465, 0.9973749307593187]
+        - position: [0.10622801900007021, 0.7601078002695962, 0.09495200207981733]
+          orientation: [0, 0, 0.4477366543541364, 0.8941654703396708]
     - id: side_front
       primitives:
         - type: box
           dimensions: [0.04, 0.7, 0.6]
       primitive_poses:
-        - position: [0.3738816580953068, 0.05798386082434538, -0.0885673310143773]
-          orientation: [0, 0, 0.07241027201194465, 0.9973749307593187]
+        - position: [0.1768011564468489, 0.2701900191359471, -0.005047997920182762]
+          orientation: [0, 0, 0.4477366543541364, 0.8941654703396708]
     - id: side_cap
       primitives:
         - type: box
           dimensions: [0.7, 0.7, 0.04]
       primitive_poses:
-        - position: [0.8191627353517474, 0.12298203185510447, 0.5614326689856228]
-          orientation: [-0.02772668847473065, 0.3819058156984682, 0.06689154086331886, 0.9213602446615785]
+        - position: [0.44637985595983704, 0.6305056096519365, 0.6449520020798174]
+          orientation: [-0.17144328268712292, 0.3423857796982087, 0.41361251489008244, 0.8260168679925455]
     - id: side_back
       primitives:
         - type: box
           dimensions: [0.04, 0.7, 0.7]
       primitive_poses:
-        - position: [1.0665411116053254, 0.15909212687219282, 0.011432668985622785]
-          orientation: [0, 0, 0.07241027201194465, 0.9973749307593187]
+        - position: [0.5961458001337192, 0.8306809377163749, 0.09495200207981733]
+          orientation: [0, 0, 0.4477366543541364, 0.8941654703396708]

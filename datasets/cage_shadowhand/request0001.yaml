@@ -13,65 +13,65 @@ start_state:
 goal_constraints:
   - joint_constraints:
       - joint_name: kuka_arm_0_joint
-        position: -0.18081626971501913
+        position: -0.5586132510452761
       - joint_name: kuka_arm_1_joint
         position: -1.57079632679
       - joint_name: kuka_arm_2_joint
-        position: -2.403921779645404
+        position: 0.17491236057861337
       - joint_name: kuka_arm_3_joint
-        position: -1.0955805974489294
+        position: 0.5973335859445956
       - joint_name: kuka_arm_4_joint
-        position: 2.4350022439127796
+        position: -0.880188147575302
       - joint_name: kuka_arm_5_joint
-        position: 0.6910390478687838
+        position: 1.078429246884697
       - joint_name: kuka_arm_6_joint
-        position: 1.26541103971635
+        position: 1.7892709819938124
       - joint_name: WRJ2
-        position: -0.009133331141069928
+        position: -0.5235987755982988
       - joint_name: WRJ1
         position: -0.7853981633974483
       - joint_name: FFJ4
-        position: -0.0034655054477032918
+        position: 0.07798569844398812
       - joint_name: FFJ3
-        position: 0.030097279988922587
+        position: 1.344683369744014
       - joint_name: FFJ2
-        position: 0.7374740954453007
+        position: 0
       - joint_name: FFJ1
         position: 0
       - joint_name: KTHJ5
-        position: -0.5525341739676815
+        position: -0.9991236247876556
       - joint_name: THJ4
-        position: 0.0513122454243915
+        position: 0.9028405834480584
       - joint_name: THJ3
-        position: 0.2618
+        position: -0.2618
       - joint_name: THJ2
-        position: 0.45845488988358507
+        position: 0.5237
       - joint_name: THJ1
-        position: 0.4527786238477348
+        position: 0.5631802448857163
       - joint_name: LFJ5
-        position: 0.000275494762954933
+        position: 0.011050236464409077
       - joint_name: LFJ4
-        position: 0.003691783787703823
+        position: -0.07527275529830345
       - joint_name: LFJ3
-        position: 0.24187868093927417
+        position: 1.2809288419108895
       - joint_name: LFJ2
         position: 0
       - joint_name: LFJ1
-        position: 0.4688347929354947
-      - joint_name: MFJ4
-        position: -0.002078282036040262
-      - joint_name: MFJ3
         position: 0
+      - joint_name: MFJ4
+        position: 0.07934860557092302
+      - joint_name: MFJ3
+        position: 1.4357712475741764
       - joint_name: MFJ2
-        position: 0.9943710019582852
+        position: 0
       - joint_name: MFJ1
         position: 0
       - joint_name: RFJ4
-        position: 0.003053655407408422
+        position: -0.07865456801959637
       - joint_name: RFJ3
-        position: 0
+        position: 1.3965087146022386
       - joint_name: RFJ2
-        position: 0.835632794390622
+        position: 0
       - joint_name: RFJ1
         position: 0
 planner_id: RRTConnectkConfigDefault

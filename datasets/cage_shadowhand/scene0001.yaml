@@ -24,17 +24,17 @@ allowed_collision_matrix:
     - [false, false, false, false, false, false, true, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, false, false, true, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, false, false, false, true, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
-    - [false, false, false, false, false, false, false, false, false, true, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
+    - [false, false, false, false, false, false, false, false, false, true, false, true, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, false, false, false, false, false, true, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
-    - [false, false, false, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, true]
-    - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
+    - [false, false, false, false, false, false, false, false, false, false, true, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, true]
+    - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
+    - [false, false, false, false, false, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
+    - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
-    - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
-    - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
-    - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
+    - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, true, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, true, false, false, false, false, true, false, false, false, true, false]
     - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
@@ -53,54 +53,54 @@ world:
         - type: box
           dimensions: [0.07, 0.07, 0.07]
       primitive_poses:
-        - position: [0.8058207637989495, 0.2785366200940438, -0.09508895302576945]
-          orientation: [0, 0, 0.24080392076197613, 0.9705737848024022]
+        - position: [0.803681703677973, -0.32457264227079996, -0.2699929043645941]
+          orientation: [0, 0, -0.22714325080739428, 0.973861357490197]
     - id: base
       primitives:
         - type: box
           dimensions: [0.7, 0.7, 0.04]
       primitive_poses:
-        - position: [0.8058207637989495, 0.2785366200940438, -0.17508895302576946]
-          orientation: [0, 0, 0.24080392076197613, 0.9705737848024022]
+        - position: [0.803681703677973, -0.32457264227079996, -0.3499929043645941]
+          orientation: [0, 0, -0.22714325080739428, 0.973861357490197]
     - id: side_left
       primitives:
         - type: box
           dimensions: [0.7, 0.04, 0.7]
       primitive_poses:
-        - position: [0.9694233447373958, -0.03087281012791812, 0.18491104697423058]
-          orientation: [0, 0, 0.24080392076197613, 0.9705737848024022]
+        - position: [0.6488374794747552, -0.6384568027996544, 0.010007095635405916]
+          orientation: [0, 0, -0.22714325080739428, 0.973861357490197]
     - id: side_right
       primitives:
         - type: box
           dimensions: [0.7, 0.04, 0.7]
       primitive_poses:
-        - position: [0.6422181828605033, 0.5879460503160058, 0.18491104697423058]
-          orientation: [0, 0, 0.24080392076197613, 0.9705737848024022]
+        - position: [0.9585259278811907, -0.010688481741945532, 0.010007095635405916]
+          orientation: [0, 0, -0.22714325080739428, 0.973861357490197]
     - id: side_frontB
       primitives:
         - type: box
           dimensions: [0.04, 0.7, 0.04]
       primitive_poses:
-        - position: [0.4964113335769875, 0.1149340391555975, 0.28491104697423053]
-          orientation: [0, 0, 0.24080392076197613, 0.9705737848024022]
+        - position: [0.4897975431491185, -0.16972841806758227, 0.1100070956354059]
+          orientation: [0, 0, -0.22714325080739428, 0.973861357490197]
     - id: side_frontA
       primitives:
         - type: box
           dimensions: [0.04, 0.7, 0.04]
       primitive_poses:
-        - position: [0.4964113335769875, 0.1149340391555975, -0.015088953025769486]
-          orientation: [0, 0, 0.24080392076197613, 0.9705737848024022]
+        - position: [0.4897975431491185, -0.16972841806758227, -0.18999290436459415]
+          orientation: [0, 0, -0.22714325080739428, 0.973861357490197]
     - id: side_cap
       primitives:
         - type: box
           dimensions: [0.65, 0.65, 0.04]
       primitive_poses:
-        - position: [0.8500221109735154, 0.30190841737096463, 0.5349110469742304]
-          orientation: [0, 0, 0.24080392076197613, 0.9705737848024022]
+        - position: [0.8485222980392378, -0.3466932457284025, 0.3600070956354058]
+          orientation: [0, 0, -0.22714325080739428, 0.973861357490197]
     - id: side_back
       primitives:
         - type: box
           dimensions: [0.04, 0.7, 0.7]
       primitive_poses:
-        - position: [1.1152301940209113, 0.44213920103249005, 0.18491104697423058]
-          orientation: [0, 0, 0.24080392076197613, 0.9705737848024022]
+        - position: [1.1175658642068271, -0.4794168664740176, 0.010007095635405916]
+          orientation: [0, 0, -0.22714325080739428, 0.973861357490197]

@@ -14,7 +14,7 @@ ee_offset:
   orientation: [0, 0, 0, 1]
 ee_dependency: false
 mbm:
-  version: OMPL 1.5.2, mbm 0.1.0 (git a50c57f)
+  version: OMPL 1.5.2, mbm 0.1.0 (git 1233a92)
   source_config: package://mbm/configs/problems/kitchen_shadowhand.yaml
   robot: package://mbm/assets/robots/shadowhand/shadowhand.yaml
   robot_name: shadowhand

@@ -13,31 +13,31 @@ start_state:
 goal_constraints:
   - joint_constraints:
       - joint_name: kuka_arm_0_joint
-        position: -1.1420328439446277
+        position: -1.1005652028513593
       - joint_name: kuka_arm_1_joint
-        position: -1.4020988959626435
+        position: -1.324547005989498
       - joint_name: kuka_arm_2_joint
-        position: 0.8594346557960373
+        position: 0.7438691770715186
       - joint_name: kuka_arm_3_joint
-        position: 1.7377652435317728
+        position: 1.6958230999739041
       - joint_name: kuka_arm_4_joint
-        position: -2.682996946732848
+        position: -2.61318815346191
       - joint_name: kuka_arm_5_joint
-        position: -0.08655794857753381
+        position: -0.25910941058920245
       - joint_name: kuka_arm_6_joint
-        position: -1.5458470225777905
+        position: -1.5696028784962839
       - joint_name: WRJ2
-        position: -0.33180150911230366
+        position: -0.2656593825800341
       - joint_name: WRJ1
-        position: -0.375902405965328
+        position: 0.010256891666447412
       - joint_name: FFJ4
         position: 0.4363323129985824
       - joint_name: FFJ3
-        position: 0.4200623747336205
+        position: 0.8383789360835291
       - joint_name: FFJ2
-        position: 1.57079632679
+        position: 0.7128744739155023
       - joint_name: FFJ1
-        position: 1.2450123145841185
+        position: 1.57079632679
 planner_id: RRTConnectkConfigDefault
 group_name: finger_ff
 num_planning_attempts: 2

@@ -24,17 +24,17 @@ allowed_collision_matrix:
     - [false, false, false, false, false, false, true, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, false, false, true, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, false, false, false, true, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
-    - [false, false, false, false, false, false, false, false, false, true, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
+    - [false, false, false, false, false, false, false, false, false, true, false, true, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, false, false, false, false, false, true, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
-    - [false, false, false, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, true]
-    - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
+    - [false, false, false, false, false, false, false, false, false, false, true, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, true]
+    - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
+    - [false, false, false, false, false, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
+    - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
-    - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
-    - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
-    - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
+    - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, false, false, false]
     - [false, false, false, false, false, true, false, false, false, false, false, false, false, false, true, false, false, false, false, false, false, true, false, false, false, false, true, false, false, false, true, false]
     - [false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false, false]
@@ -63,17 +63,17 @@ world:
         - type: box
           dimensions: [0.55, 1.461, 0.062]
       primitive_poses:
-        - position: [0.9232689878395766, 0.10294217299371979, 0.6460000000000001]
+        - position: [0.9343452813939409, 0.14257538980937795, 0.6460000000000001]
           orientation: [0, 0, 0, 1]
-        - position: [1.2192689878395764, 0.10294217299371979, 1.0090000000000001]
+        - position: [1.2303452813939408, 0.14257538980937795, 1.0090000000000001]
           orientation: [0, 0, 0, 1]
-        - position: [0.8587689878395766, -0.6860578270062802, 1.0090000000000001]
+        - position: [0.8698452813939409, -0.646424610190622, 1.0090000000000001]
           orientation: [0, 0, 0, 1]
-        - position: [0.8587689878395766, 0.8914421729937199, 1.0090000000000001]
+        - position: [0.8698452813939409, 0.931075389809378, 1.0090000000000001]
           orientation: [0, 0, 0, 1]
-        - position: [0.8587689878395766, 0.10244217299371979, 1.3215000000000001]
+        - position: [0.8698452813939409, 0.14207538980937795, 1.3215000000000001]
           orientation: [0, 0, 0, 1]
-        - position: [0.8797689878395765, 0.10244217299371979, 0.9750000000000001]
+        - position: [0.8908452813939408, 0.14207538980937795, 0.9750000000000001]
           orientation: [0, 0, 0, 1]
     - id: cupboard_door_l
       primitives:
@@ -82,10 +82,10 @@ world:
         - type: cylinder
           dimensions: [0.033, 0.039]
       primitive_poses:
-        - position: [0.2504699935522464, 0.6599091754641848, 0.9839]
-          orientation: [0, 0, -0.39076849470135633, 0.9204889915413638]
-        - position: [-0.020278743698412593, 0.4325489738519112, 0.9848999999999999]
-          orientation: [0.2763155599578529, 0.650885203340597, -0.27631454499599184, 0.650882812510137]
+        - position: [0.4745225701066448, 0.5788003239257895, 0.9839]
+          orientation: [0, 0, -0.10696602292464706, 0.9942626765295396]
+        - position: [0.37556228535310016, 0.23938258419862468, 0.9848999999999999]
+          orientation: [0.07563653908045163, 0.7030511720767437, -0.0756362612524405, 0.7030485896303333]
     - id: cupboard_door_r
       primitives:
         - type: box
@@ -93,17 +93,17 @@ world:
         - type: cylinder
           dimensions: [0.032, 0.039]
       primitive_poses:
-        - position: [0.36166599064648064, -0.3722271161657215, 0.9839]
-          orientation: [0, 0, 0.24063171160012012, 0.9706164944881148]
-        - position: [0.17545115869514294, -0.09681780920363818, 0.9848999999999999]
-          orientation: [-0.17015262754285962, 0.6863307656974245, 0.1701520025385076, 0.686328244668383]
+        - position: [0.29816607797243183, -0.38200074742713397, 0.9839]
+          orientation: [0, 0, 0.34215158170359244, 0.939644770718025]
+        - position: [0.05808282838112455, -0.15203056834802353, 0.9848999999999999]
+          orientation: [-0.24193814795930915, 0.6644304095724182, 0.24193725927250143, 0.664427968987729]
     - id: dishwasher_door
       primitives:
         - type: box
           dimensions: [0.049, 0.828, 0.832]
       primitive_poses:
-        - position: [0.03126035177911757, -0.32556782700628023, -0.6588914983387336]
-          orientation: [0, -0.696080849284195, 0, 0.7179634052371985]
+        - position: [0.15136185199001834, -0.28593461019062205, -0.38872565837383766]
+          orientation: [0, -0.3997882178826291, 0, 0.9166075391585166]
     - id: kitchen_counter
       primitives:
         - type: box
@@ -129,25 +129,25 @@ world:
         - type: box
           dimensions: [0.392, 0.869, 0.196]
       primitive_poses:
-        - position: [0.8722689878395764, -0.3255578270062803, -0.6595]
+        - position: [0.8833452813939408, -0.2859246101906221, -0.6595]
           orientation: [0, 0, 0, 1]
-        - position: [1.1662689878395764, -0.3255578270062803, -0.22149999999999997]
+        - position: [1.177345281393941, -0.2859246101906221, -0.22149999999999997]
           orientation: [0, 0, 0, 1]
-        - position: [0.7517689878395766, -0.3255578270062803, 0.11299999999999999]
+        - position: [0.7628452813939409, -0.2859246101906221, 0.11299999999999999]
           orientation: [0, 0, 0, 1]
-        - position: [0.7517689878395766, -0.7065578270062801, -0.2895]
+        - position: [0.7628452813939409, -0.666924610190622, -0.2895]
           orientation: [0, 0, 0, 1]
-        - position: [0.7517689878395766, 0.0554421729937198, -0.2895]
+        - position: [0.7628452813939409, 0.09507538980937796, -0.2895]
           orientation: [0, 0, 0, 1]
-        - position: [0.7562689878395765, -0.3255578270062803, -0.23699999999999993]
+        - position: [0.7673452813939409, -0.2859246101906221, -0.23699999999999993]
           orientation: [0, 0, 0, 1]
-        - position: [0.8747689878395766, 0.9019421729937198, -0.35649999999999993]
+        - position: [0.8858452813939409, 0.9415753898093779, -0.35649999999999993]
           orientation: [0, 0, 0, 1]
-        - position: [0.5722689878395766, 0.9019421729937198, 0.08000000000000007]
+        - position: [0.5833452813939409, 0.9415753898093779, 0.08000000000000007]
           orientation: [0, 0, 0, 1]
-        - position: [1.1772689878395763, 0.9019421729937198, 0.08000000000000007]
+        - position: [1.1883452813939406, 0.9415753898093779, 0.08000000000000007]
           orientation: [0, 0, 0, 1]
-        - position: [0.8747689878395766, 0.1919421729937198, 0.08000000000000007]
+        - position: [0.8858452813939409, 0.23157538980937795, 0.08000000000000007]
           orientation: [0, 0, 0, 1]
-        - position: [0.8747689878395766, 1.2864421729937199, 0.08000000000000007]
+        - position: [0.8858452813939409, 1.326075389809378, 0.08000000000000007]
           orientation: [0, 0, 0, 1]

@@ -54,7 +54,8 @@ std::vector<std::string> configsToRun() {
   return {"bookshelf_small_baxter", "bookshelf_tall_both_arms_baxter", "bookshelf_tall_both_arms_easy_baxter",
           "bookshelf_tall_both_arms_medium_baxter", "box_baxter", "box_shadowhand", "cage_baxter", "kitchen_baxter",
           "kitchen_shadowhand", "table_pick_baxter", "table_under_pick_baxter", "box_ur5", "kitchen_ur5",
-          "table_pick_ur5", "table_under_pick_ur5", "box_fetch", "kitchen_fetch", "table_bars_fetch", "table_pick_fetch"};
+          "table_pick_ur5", "table_under_pick_ur5", "box_fetch", "kitchen_fetch", "table_bars_fetch", "table_pick_fetch",
+          "table_bars_shadowhand", "table_under_pick_shadowhand"};
 }
 
 INSTANTIATE_TEST_SUITE_P(Configs, BuiltinRobotConfig, ::testing::ValuesIn(configsToRun()));
@@ -151,7 +152,7 @@ TEST(CommittedDatasets, AreValidWithTheirManifestsRobot) {
     }
     ++datasets;
   }
-  EXPECT_GE(datasets, 45);
+  EXPECT_GE(datasets, 47);
   setWarningsEnabled(true);
 }
 

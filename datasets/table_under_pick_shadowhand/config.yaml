@@ -1,0 +1,40 @@
+robot_description: package://mbm/assets/robots/shadowhand/shadowhand.yaml
+ompl_config: package://mbm/configs/ompl/ompl_planning_shadowhand.yaml
+scene: package://mbm/configs/scenes/table/scene_table.yaml
+queries: package://mbm/configs/scenes/table/queries_under_pick_table_shadow.yaml
+variation: package://mbm/configs/scenes/table/variation_table.yaml
+sensors: package://mbm/configs/scenes/table/sensors_table.yaml
+planning_group: all_fingers
+samples: 2
+base_offset:
+  position: [0, 0, -0.3]
+  orientation: [0, 0, 0, 1]
+ee_offset:
+  - position: [0, 0, 0]
+    orientation: [0, 0, 0, 1]
+    ee_tip: ffdistal
+  - position: [0.02, 0, 0]
+    orientation: [0, 0, 0, 1]
+    ee_tip: mfdistal
+  - position: [0.04, 0, 0]
+    orientation: [0, 0, 0, 1]
+    ee_tip: rfdistal
+  - position: [0.06, 0, 0]
+    orientation: [0, 0, 0, 1]
+    ee_tip: lfdistal
+  - position: [-0.0395, -0.1005, 0.0353]
+    orientation: [0.15419803167468846, 0.11879848354703625, 0.859789024863146, 0.47209397375888723]
+    ee_tip: thdistal
+ee_dependency: true
+ik_approximate: 0.5
+mbm:
+  version: OMPL 1.5.2, mbm 0.1.0 (git 1233a92)
+  source_config: package://mbm/configs/problems/table_under_pick_shadowhand.yaml
+  robot: package://mbm/assets/robots/shadowhand/shadowhand.yaml
+  robot_name: shadowhand
+  seed: 1
+  samples: 2
+  verify: true
+  planner: RRTConnectkConfigDefault
+  planner_timeout: 10
+  max_tries: 500
