@@ -108,13 +108,18 @@ class BuiltinRobotTables : public ::testing::TestWithParam<const char*> {};
 TEST_P(BuiltinRobotTables, NeverClearAPairInCollision) {
   ResourceResolver resolver;
   const RobotModelPtr model = loadRobot(GetParam(), resolver);
+  std::size_t hits = 0;
   for (double pad : {0.0, 0.01}) {
     const Counts c = checkTables(model, pad, 2000, 11);
     SCOPED_TRACE(std::string(GetParam()) + " padding " + std::to_string(pad));
     EXPECT_GT(c.tables, 0u);
     EXPECT_GT(c.cleared, 0u);
-    EXPECT_GT(c.hits, 0u);  // the samples reach collisions: the check could fail
+    hits += c.hits;
   }
+  // The samples reach collisions, so the check could fail: with 1 cm of padding at least (the
+  // ShadowHand's tabled pairs, all across one or two joints, never touch unpadded: the pairs
+  // that did are disabled, assets/robots/README.md).
+  EXPECT_GT(hits, 0u);
 }
 
 // The fast path with its tables against the general path, self collision only, at random
