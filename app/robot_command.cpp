@@ -156,7 +156,7 @@ CommandRun addRobotCommand(CLI::App& app, const GlobalOptions& global) {
       }
     }
     // Pairs the primitives make touch somewhere over the one or two joints between them where
-    // the meshes never do (a fingertip's box corner dipping into its middle phalanx): disabled,
+    // the meshes never do (a fingertip's cylinder rim dipping into its middle phalanx): disabled,
     // as the real robot never reports them.
     const RobotModelPtr fitted = RobotModel::fromStrings(fittedUrdf(*model, fit, options, ""),
                                                          modelSrdf(*model, "", fit.disabled), resolver, "fitted.urdf");

@@ -1,5 +1,5 @@
-# table_under_pick_shadowhand: the original MotionBenchMaker's table_under_pick_shadowhand problem for mbm's
-# built-in KUKA + ShadowHand in mbm's built-in environment; base offset, the fingers'
+# table_under_pick_shadowhand: the original MotionBenchMaker's table_under_pick_shadowhand problem
+# for mbm's built-in KUKA + ShadowHand in mbm's built-in environment; base offset, the fingers'
 # offsets, group and queries are the original config's; the thumb's offset is the hand's own.
 # The five fingertips cannot all meet the queries exactly (not even with the real hand): IK
 # accepts the closest state within 0.5 of the tolerances (`ik_approximate`, mbm's extension of
