@@ -65,6 +65,7 @@ ConvexHull convexHull(const std::vector<Vec3>& points) {
   }
 
   std::vector<Face> faces;
+  std::vector<int> alive;  // ids of the faces alive, ascending (dead ones dropped as met)
   std::unordered_map<std::uint64_t, int> edge_face;  // directed edge -> face holding it
   const Vec3 interior = 0.25 * (points[i0] + points[i1] + points[i2] + points[i3]);
   const auto addFace = [&](int a, int b, int c) {
@@ -76,6 +77,7 @@ ConvexHull convexHull(const std::vector<Vec3>& points) {
     f.offset = f.normal.dot(points[a]);
     const int id = static_cast<int>(faces.size());
     faces.push_back(f);
+    alive.push_back(id);
     edge_face[edgeKey(a, b)] = id;
     edge_face[edgeKey(b, c)] = id;
     edge_face[edgeKey(c, a)] = id;
@@ -96,12 +98,16 @@ ConvexHull convexHull(const std::vector<Vec3>& points) {
     if (p == i0 || p == i1 || p == i2 || p == i3) continue;
     const Vec3& x = points[p];
     // The face seeing x most; none above eps means x is inside (or on) the hull.
+    // Faces in ascending id order, as a scan of all faces would meet them (same ties).
     int start = -1;
     double top = eps;
-    for (int f = 0; f < static_cast<int>(faces.size()); ++f) {
+    std::size_t kept = 0;
+    for (const int f : alive) {
       if (!faces[f].alive) continue;
+      alive[kept++] = f;
       if (double d = faces[f].normal.dot(x) - faces[f].offset; d > top) top = d, start = f;
     }
+    alive.resize(kept);
     if (start < 0) continue;
     // Flood the visible region from there, so it stays connected whatever the round-off.
     seen.assign(faces.size(), 0);
