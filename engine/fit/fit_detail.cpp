@@ -240,15 +240,21 @@ std::vector<Vec3> surfaceSamples(const Primitive& p, int n) {
   return out;
 }
 
-double hullDistance(const ConvexHull& hull, const Vec3& p) {
-  double d = 0.0;
+HullPlanes::HullPlanes(const ConvexHull& hull) {
   for (const auto& t : hull.triangles) {
     const Vec3& a = hull.vertices[static_cast<std::size_t>(t[0])];
     const Vec3 n = (hull.vertices[static_cast<std::size_t>(t[1])] - a).cross(hull.vertices[static_cast<std::size_t>(t[2])] - a);
     const double len = n.norm();
     if (len < 1e-15) continue;
-    d = std::max(d, n.dot(p - a) / len);
+    points_.push_back(a);
+    normals_.push_back(n);
+    lengths_.push_back(len);
   }
+}
+
+double HullPlanes::distance(const Vec3& p) const {
+  double d = 0.0;
+  for (std::size_t i = 0; i < normals_.size(); ++i) d = std::max(d, normals_[i].dot(p - points_[i]) / lengths_[i]);
   return d;
 }
 

@@ -77,9 +77,18 @@ Box boxAlongHull(const std::vector<Vec3>& hull, const Vec3& axis);
 /// or per side and cap.
 std::vector<Vec3> surfaceSamples(const Primitive& p, int n = 24);
 
-/// Distance from p to a convex hull, from outside (0 inside): the largest signed distance to
-/// its face planes (exact where the nearest feature is a face, a lower bound otherwise).
-double hullDistance(const ConvexHull& hull, const Vec3& p);
+/// The face planes of a convex hull, computed once for many distance queries.
+class HullPlanes {
+ public:
+  explicit HullPlanes(const ConvexHull& hull);
+  /// Distance from p to the hull, from outside (0 inside): the largest signed distance to its
+  /// face planes (exact where the nearest feature is a face, a lower bound otherwise).
+  double distance(const Vec3& p) const;
+
+ private:
+  std::vector<Vec3> points_, normals_;  // a vertex of each face, its unnormalised normal
+  std::vector<double> lengths_;         // the normal's length
+};
 
 /// Relative padding added to fitted dimensions against floating-point round-off.
 inline constexpr double kRoundOffPad = 1e-12;

@@ -49,13 +49,14 @@ double fitCost(const std::vector<Primitive>& primitives, const ConvexHull& hull,
     samples.insert(samples.end(), s.begin(), s.end());
   }
   std::vector<double> outside(samples.size(), -1.0);  // hull distances, computed when needed
+  const HullPlanes planes(hull);
   double sum = 0.0;
   for (const StandoffWeight::Line& line : weight.lines) {
     double standoff = 0.0;
     for (std::size_t i = 0; i < samples.size(); ++i) {
       const double g = weight.nearness(line, samples[i]);
       if (g < 1e-3) continue;
-      if (outside[i] < 0) outside[i] = hullDistance(hull, samples[i]);
+      if (outside[i] < 0) outside[i] = planes.distance(samples[i]);
       standoff = std::max(standoff, g * outside[i]);
     }
     sum += standoff;

@@ -576,13 +576,14 @@ LinkFit fitLinkPrimitives(const RobotModel& model, int link_index, const RobotFi
   for (Primitive& p : lf.primitives) grow(p, options.grow);
   lf.volume = totalVolume(lf.primitives);
   // Margin: over the union's surface (samples inside another primitive are not surface).
+  const fit_detail::HullPlanes planes(hull);
   for (std::size_t i = 0; i < lf.primitives.size(); ++i)
     for (const Vec3& s : fit_detail::surfaceSamples(lf.primitives[i])) {
       bool covered = false;
       for (std::size_t j = 0; j < lf.primitives.size() && !covered; ++j) {
         if (j != i) covered = inside(s, lf.primitives[j], -1e-9);
       }
-      if (!covered && !hull.triangles.empty()) lf.margin = std::max(lf.margin, fit_detail::hullDistance(hull, s));
+      if (!covered && !hull.triangles.empty()) lf.margin = std::max(lf.margin, planes.distance(s));
     }
   return lf;
 }
