@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -105,7 +106,11 @@ CommandRun addRobotCommand(CLI::App& app, const GlobalOptions& global) {
     options.fit.allow_sphere = t.find("sphere") != std::string::npos;
     if (!options.fit.allow_capsule && !options.fit.allow_cylinder && !options.fit.allow_box && !options.fit.allow_sphere)
       throw InputError("--shapes", "", "expected some of capsule, cylinder, box, sphere; got '" + t + "'");
-    RobotFit fit = fitRobotPrimitives(*model, options);
+    const auto start = std::chrono::steady_clock::now();
+    RobotFit fit = fitRobotPrimitives(*model, options, [&](const std::string& link, std::size_t done, std::size_t total) {
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      std::fprintf(stderr, "mbm: fitting %s (%zu of %zu links with meshes, %.0f s so far)\n", link.c_str(), done + 1, total, s);
+    });
     // Links whose primitives touch at the default state (their meshes do not): refit links
     // that are not parent and child with more pieces (every cut that pays kept), three times
     // at most (8, 12, 16 pieces: the Fetch's torso needs 16 to clear its tucked arm); disable

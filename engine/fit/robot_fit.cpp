@@ -588,10 +588,20 @@ LinkFit fitLinkPrimitives(const RobotModel& model, int link_index, const RobotFi
   return lf;
 }
 
-RobotFit fitRobotPrimitives(const RobotModel& model, const RobotFitOptions& options) {
+RobotFit fitRobotPrimitives(const RobotModel& model, const RobotFitOptions& options, const FitProgress& progress) {
+  const auto has_mesh = [](const LinkModel& link) {
+    return std::any_of(link.collision.begin(), link.collision.end(),
+                       [](const LinkGeometry& g) { return g.shape.type == Shape::Type::Mesh; });
+  };
+  const std::size_t total = static_cast<std::size_t>(std::count_if(model.links().begin(), model.links().end(), has_mesh));
+  std::size_t done = 0;
   RobotFit fit;
-  for (std::size_t l = 0; l < model.links().size(); ++l)
+  for (std::size_t l = 0; l < model.links().size(); ++l) {
+    const bool mesh = has_mesh(model.links()[l]);
+    if (mesh && progress) progress(model.links()[l].name, done, total);
     fit.links.push_back(fitLinkPrimitives(model, static_cast<int>(l), options));
+    done += mesh ? 1 : 0;
+  }
   return fit;
 }
 

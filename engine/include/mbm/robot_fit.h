@@ -13,6 +13,7 @@
 #include <mbm/robot_model.h>
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -84,8 +85,13 @@ struct RobotFit {
   std::vector<DisabledPair> disabled;
 };
 
+/// Called before each link with collision meshes is fitted: its name, how many such links were
+/// fitted before it, and how many there are.
+using FitProgress = std::function<void(const std::string& link, std::size_t done, std::size_t total)>;
+
 /// Fits every link with collision meshes (primitive collision geometry is kept). Deterministic.
-RobotFit fitRobotPrimitives(const RobotModel& model, const RobotFitOptions& options = {});
+RobotFit fitRobotPrimitives(const RobotModel& model, const RobotFitOptions& options = {},
+                            const FitProgress& progress = {});
 /// Fits one link (index into model.links()), as fitRobotPrimitives() does: to refit a link
 /// with other options (more pieces where it touches a neighbour its meshes do not).
 LinkFit fitLinkPrimitives(const RobotModel& model, int link, const RobotFitOptions& options = {});

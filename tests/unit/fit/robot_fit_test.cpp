@@ -23,7 +23,16 @@ TEST(RobotFit, RealPandaBecomesPrimitivesWithTheSameKinematics) {
       loadRobot((test::sharedDir() / "packages/motion_bench_maker/configs/robots/panda.yaml").string(), r);
   RobotFitOptions o;
   o.max_pieces = 2;
-  const RobotFit fit = fitRobotPrimitives(*real, o);
+  std::vector<std::string> progress;  // "link done/total", one per link with meshes
+  const RobotFit fit = fitRobotPrimitives(*real, o, [&](const std::string& link, std::size_t done, std::size_t total) {
+    progress.push_back(link + " " + std::to_string(done) + "/" + std::to_string(total));
+  });
+  std::vector<std::string> expected;
+  for (const LinkFit& l : fit.links)
+    if (!l.primitives.empty() && !l.kept) expected.push_back(l.link);
+  ASSERT_EQ(progress.size(), expected.size());
+  for (std::size_t i = 0; i < expected.size(); ++i)
+    EXPECT_EQ(progress[i], expected[i] + " " + std::to_string(i) + "/" + std::to_string(expected.size()));
   const fs::path dir = fs::temp_directory_path() / ("mbm_robot_fit_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   const fs::path yaml = writeFittedRobot(*real, fit, o, dir, "panda", "test");
