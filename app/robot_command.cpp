@@ -111,13 +111,17 @@ CommandRun addRobotCommand(CLI::App& app, const GlobalOptions& global) {
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       std::fprintf(stderr, "mbm: fitting %s (%zu of %zu links with meshes, %.0f s so far)\n", link.c_str(), done + 1, total, s);
     });
+    // The robot as fitted so far, with the pairs disabled so far.
+    const auto fittedModel = [&]() {
+      return RobotModel::fromStrings(fittedUrdf(*model, fit, options, ""), modelSrdf(*model, "", fit.disabled), resolver,
+                                     "fitted.urdf");
+    };
     // Links whose primitives touch at the default state (their meshes do not): refit links
     // that are not parent and child with more pieces (every cut that pays kept), three times
     // at most (8, 12, 16 pieces: the Fetch's torso needs 16 to clear its tucked arm); disable
     // parent-child pairs that still touch, as MoveIt's setup assistant disables adjacent links.
     const auto touching = [&]() {
-      const RobotModelPtr fitted = RobotModel::fromStrings(fittedUrdf(*model, fit, options, ""), modelSrdf(*model, ""),
-                                                           resolver, "fitted.urdf");
+      const RobotModelPtr fitted = fittedModel();
       KinematicState state(fitted);
       state.setPositions(VecX::Map(model->defaultPositions().data(), static_cast<Eigen::Index>(model->defaultPositions().size())));
       forwardKinematics(*fitted, state);
@@ -163,9 +167,7 @@ CommandRun addRobotCommand(CLI::App& app, const GlobalOptions& global) {
     // Pairs the primitives make touch somewhere over the one or two joints between them where
     // the meshes never do (a fingertip's cylinder rim dipping into its middle phalanx): disabled,
     // as the real robot never reports them.
-    const RobotModelPtr fitted = RobotModel::fromStrings(fittedUrdf(*model, fit, options, ""),
-                                                         modelSrdf(*model, "", fit.disabled), resolver, "fitted.urdf");
-    for (const SweptPair& p : pairsOnlyTheFitTouches(model, fitted)) {
+    for (const SweptPair& p : pairsOnlyTheFitTouches(model, fittedModel())) {
       fit.disabled.push_back({p.link_a, p.link_b, p.adjacent ? "Adjacent" : "Never"});
       std::fprintf(stderr, "mbm: note: %s and %s touch over the %d joint(s) between them, their meshes never: disabled\n",
                    p.link_a.c_str(), p.link_b.c_str(), p.joints);
