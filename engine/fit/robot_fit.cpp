@@ -486,6 +486,8 @@ Pieces fitWithHousings(const Cloud& cloud, const ConvexHull& hull, int pieces, c
   std::vector<Primitive> housings;
   Cloud rest = cloud;
   std::vector<bool> used(options.weight.lines.size(), false);
+  std::vector<std::vector<double>> radii;  // per line, of the whole cloud: the same every round
+  for (const StandoffWeight::Line& line : options.weight.lines) radii.push_back(housingRadii(cloud, line));
   while (static_cast<int>(housings.size()) + 1 < pieces) {
     bool improved = false;
     std::size_t best_line = 0;
@@ -494,7 +496,7 @@ Pieces fitWithHousings(const Cloud& cloud, const ConvexHull& hull, int pieces, c
     for (std::size_t l = 0; l < options.weight.lines.size(); ++l) {
       if (used[l]) continue;
       const StandoffWeight::Line& line = options.weight.lines[l];
-      for (const double r : housingRadii(cloud, line)) {
+      for (const double r : radii[l]) {
         CylinderCut cut = clipCylinder(rest, line, r, std::sqrt(8.0 * r * tolerance));
         const Cloud& inner = cut.inside;
         Cloud& outer = cut.outside;
