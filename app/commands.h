@@ -27,6 +27,11 @@ CommandRun addGenerateCommand(CLI::App& app, const GlobalOptions& global);
 CommandRun addRobotCommand(CLI::App& app, const GlobalOptions& global);
 CommandRun addSuiteCommand(CLI::App& app, const GlobalOptions& global);
 CommandRun addDemoCommand(CLI::App& app, const GlobalOptions& global);
+CommandRun addRenderCommand(CLI::App& app, const GlobalOptions& global);
+
+/// Writes sceneNNNN.png beside every problem of a dataset folder that lacks one (generate and
+/// suite generate --render). Returns the number written.
+int renderDatasetFolder(const std::string& dir, const std::string& robot, const ResourceResolver& resolver);
 
 /// The resolver for package:// URIs: --packages folders first, then $MBM_PACKAGE_PATH.
 ResourceResolver makeResolver(const GlobalOptions& global);

@@ -30,6 +30,7 @@ struct GenerateCli {
   double ik_approximate = 0.05;
   CLI::Option* ik_approximate_option = nullptr;
   bool json = false;
+  bool render = false;
 };
 
 std::string failuresText(const std::map<std::string, std::size_t>& m) {
@@ -69,6 +70,7 @@ CommandRun addGenerateCommand(CLI::App& app, const GlobalOptions& global) {
                       "Several end-effectors: accept IK states this close to the query tolerances (m + rad per tip) "
                       "when none meets them all; 0: exact only (default: the config's ik_approximate, else 0.05)");
   cmd->add_flag("--json", o->json, "Print the per-stage counts as JSON on stdout");
+  cmd->add_flag("--render", o->render, "Write sceneNNNN.png (start and goal) beside each problem");
   return [o, &global]() {
     const ResourceResolver resolver = makeResolver(global);
     const ProblemConfig config = loadProblemConfig(o->config, resolver, o->robot);
@@ -145,6 +147,10 @@ CommandRun addGenerateCommand(CLI::App& app, const GlobalOptions& global) {
     if (s.interrupted) {
       std::fprintf(stderr, "mbm: interrupted; run the same command again to continue\n");
       return 130;
+    }
+    if (o->render) {
+      const int n = renderDatasetFolder(o->out, opts.robot, resolver);
+      if (!o->json) std::printf("  pictures: %d written (sceneNNNN.png)\n", n);
     }
     if (!s.failed.empty()) {
       std::string list;

@@ -3,6 +3,7 @@
 #include "commands.h"
 
 #include <mbm/error.h>
+#include <mbm/render.h>
 
 #include <cstdio>
 #include <exception>
@@ -28,6 +29,7 @@ int main(int argc, char** argv) {
   add(mbm::app::addRobotCommand);
   add(mbm::app::addSuiteCommand);
   add(mbm::app::addDemoCommand);
+  add(mbm::app::addRenderCommand);
 
   try {
     app.parse(argc, argv);
@@ -40,6 +42,9 @@ int main(int argc, char** argv) {
       if (sub->parsed()) return run();
   } catch (const mbm::InputError& e) {
     std::fprintf(stderr, "mbm: error: %s\n", e.what());
+    return 2;
+  } catch (const mbm::RenderError& e) {
+    std::fprintf(stderr, "mbm: error: cannot draw: %s\n", e.what());
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "mbm: internal error: %s\n", e.what());

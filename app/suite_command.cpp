@@ -44,6 +44,7 @@ struct SuiteCli {
   unsigned jobs = 0;
   double timeout = 10.0;
   int max_tries = 500;
+  bool render = false;
 };
 
 fs::path configsFolder(const SuiteCli& o) {
@@ -74,6 +75,7 @@ CommandRun addSuiteCommand(CLI::App& app, const GlobalOptions& global) {
   gen->add_option("-j,--jobs", o->jobs, "Worker threads (default: one per core)");
   gen->add_option("--timeout", o->timeout, "Seconds per verification")->capture_default_str();
   gen->add_option("--max-tries", o->max_tries, "Attempts per problem before giving up on it")->capture_default_str();
+  gen->add_flag("--render", o->render, "Write sceneNNNN.png beside each problem (complete datasets too, where missing)");
   return [o, &global, list]() {
     const ResourceResolver resolver = makeResolver(global);
     const auto entries = selectSuite(listSuite(configsFolder(*o), resolver), splitList(o->robots), splitList(o->scenes));
@@ -95,6 +97,11 @@ CommandRun addSuiteCommand(CLI::App& app, const GlobalOptions& global) {
       const fs::path dir = fs::path(o->out) / e.name;
       if (datasetProblems(dir) >= samples && fs::exists(dir / "config.yaml")) {
         std::printf("[%zu/%zu] %s: complete, skipped\n", i + 1, entries.size(), e.name.c_str());
+        if (o->render) {
+          const ProblemConfig config = loadProblemConfig(e.config, resolver);
+          const int n = renderDatasetFolder(dir.string(), config.robot_file.string(), resolver);
+          if (n) std::printf("    %d pictures written\n", n);
+        }
         continue;
       }
       std::printf("[%zu/%zu] %s: generating %d problems\n", i + 1, entries.size(), e.name.c_str(), samples);
@@ -122,6 +129,7 @@ CommandRun addSuiteCommand(CLI::App& app, const GlobalOptions& global) {
         std::fprintf(stderr, "mbm: interrupted; run the same command again to continue\n");
         return 130;
       }
+      if (o->render) std::printf("    %d pictures written\n", renderDatasetFolder(dir.string(), opts.robot, resolver));
     }
     if (failed) {
       std::fprintf(stderr, "mbm: %d dataset(s) have problems that could not be made (see above)\n", failed);

@@ -65,3 +65,20 @@ target_compile_definitions(mbm_benchmark PRIVATE MBM_VERSION="${PROJECT_VERSION}
 # Dataset generation. It writes the manifest with the scene component's YAML helpers.
 mbm_component(generate DEPS mbm_planning PRIVATE_DEPS yaml-cpp)
 target_include_directories(mbm_generate PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/scene)
+
+# Pictures without OpenGL: RGBA images, PNG (libpng), animated GIF (giflib), text (stb_truetype
+# from Debian's libstb, with the DejaVu Sans of fonts-dejavu-core), image comparison.
+find_package(PNG REQUIRED)
+find_package(GIF REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+mbm_component(image DEPS mbm_core PRIVATE_DEPS PNG::PNG GIF::GIF PkgConfig::STB)
+
+# The OpenGL renderer (engine/render; the only engine code that calls GL): meshes, cameras, an
+# OSMesa offscreen context loaded at run time (dlopen), so that no command but drawing needs it.
+# GL entry points come from the context's GetProcAddress: the headers only (libgl-dev,
+# libosmesa6-dev), no GL library linked.
+mbm_component(render DEPS mbm_image PRIVATE_DEPS assimp::assimp ${CMAKE_DL_LIBS})
+
+# Pictures of problems (what `mbm render` draws): robots, scenes, start and goal, paths, contact
+# sheets and path frames, on the renderer; collisions from the collision engine.
+mbm_component(pictures DEPS mbm_render mbm_planning)

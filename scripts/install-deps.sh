@@ -10,6 +10,7 @@ packages=(
   libcli11-dev libfcl-dev libgtest-dev libgmock-dev libbenchmark-dev
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   nlohmann-json3-dev sqlite3 ompl-demos
+  libosmesa6-dev libgl-dev libpng-dev libgif-dev libstb-dev fonts-dejavu-core
 )
 
 missing=()

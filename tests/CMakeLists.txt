@@ -14,7 +14,8 @@ function(mbm_test name dir)
   target_compile_definitions(${name} PRIVATE
     MBM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     MBM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    MBM_CLI_PATH="$<TARGET_FILE:mbm>")
+    MBM_CLI_PATH="$<TARGET_FILE:mbm>"
+    MBM_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-pictures")
   mbm_target_options(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
@@ -30,10 +31,13 @@ mbm_test(test_planning unit/planning mbm_planning)
 mbm_test(test_integration integration mbm_planning)
 mbm_test(test_benchmark unit/benchmark mbm_benchmark)
 mbm_test(test_generate unit/generate mbm_generate)
+mbm_test(test_image unit/image mbm_image)
+mbm_test(test_render unit/render mbm_pictures mbm_generate)
 target_link_libraries(test_assets PRIVATE urdfdom::urdfdom_model mbm_fit)
 # The collision tests reach into the engine's internal headers (the fast path, its tables).
 target_include_directories(test_collision PRIVATE ${PROJECT_SOURCE_DIR}/engine/collision)
 target_link_libraries(test_collision PRIVATE PkgConfig::BULLET)
 if(TARGET test_integration)
+  target_link_libraries(test_integration PRIVATE mbm_image)
   add_dependencies(test_integration mbm)
 endif()

@@ -77,10 +77,10 @@ void addObjectGeoms(std::vector<GeomRef>& out, int body, const CollisionObject& 
   }
 }
 
-// The pose of a frame named in a scene: world, a robot link (at the scene's state), or a
-// fixed frame transform.
-Pose framePose(const std::string& frame, const RobotModel& model, const KinematicState& state,
-               const PlanningScene& scene) {
+}  // namespace
+
+Pose sceneFramePose(const std::string& frame, const RobotModel& model, const KinematicState& state,
+                    const PlanningScene& scene) {
   if (frame.empty() || frame == "world" || frame == model.virtualJoint().parent_frame) return Pose::Identity();
   const int link = model.linkIndex(frame);
   if (link >= 0) return state.linkPose(link);
@@ -89,8 +89,6 @@ Pose framePose(const std::string& frame, const RobotModel& model, const Kinemati
   // Unknown frames (the original's configs say base_link for the world) are the world.
   return Pose::Identity();
 }
-
-}  // namespace
 
 std::shared_ptr<const CollisionWorld> CollisionWorld::create(RobotModelPtr model,
                                                              const PlanningScene& scene,
@@ -155,7 +153,7 @@ std::shared_ptr<const CollisionWorld> CollisionWorld::create(RobotModelPtr model
     const std::string& frame = a.object.frame_id;
     const Pose frame_in_link = (frame.empty() || frame == a.link_name)
                                    ? Pose::Identity()
-                                   : state.linkPose(link).inverse() * framePose(frame, m, state, scene);
+                                   : state.linkPose(link).inverse() * sceneFramePose(frame, m, state, scene);
     addObjectGeoms(w.robot_geoms, rb.body, a.object, frame_in_link);
     finishRobotBody(rb);
   }
@@ -165,7 +163,7 @@ std::shared_ptr<const CollisionWorld> CollisionWorld::create(RobotModelPtr model
     WorldBody wb;
     wb.body = static_cast<int>(w.bodies.size()) - 1;
     wb.first = static_cast<int>(w.world_geoms.size());
-    addObjectGeoms(w.world_geoms, wb.body, o, framePose(o.frame_id, m, state, scene));
+    addObjectGeoms(w.world_geoms, wb.body, o, sceneFramePose(o.frame_id, m, state, scene));
     wb.last = static_cast<int>(w.world_geoms.size());
     wb.lo = Vec3::Constant(inf);
     wb.hi = -wb.lo;

@@ -140,6 +140,7 @@ std::optional<LinkGeometry> RobotModelBuilder::convertGeometry(const urdf::Geome
         warn(urdf_name_ + ": " + field + ": visual " + msg + "; the visual is left out");
         return std::nullopt;
       }
+      out.shape.mesh_file = file;
       if (!collision && !visual_meshes_) break;  // located; read only when drawn
       try {
         out.shape.mesh = loadMeshFile(file, out.shape.mesh_scale);
@@ -186,7 +187,11 @@ void RobotModelBuilder::buildTree(const urdf::ModelInterface& urdf) {
           g->name = v->name;
           urdf::MaterialSharedPtr mat = v->material;
           if (mat && urdf.getMaterial(v->material_name)) mat = urdf.getMaterial(v->material_name);
-          if (mat) g->rgba = {mat->color.r, mat->color.g, mat->color.b, mat->color.a};
+          // A material that only names a texture leaves its colour at zero: the mesh's then.
+          if (mat && (mat->color.r > 0 || mat->color.g > 0 || mat->color.b > 0 || mat->texture_filename.empty())) {
+            g->rgba = {mat->color.r, mat->color.g, mat->color.b, mat->color.a};
+            g->has_colour = true;
+          }
           lm.visual.push_back(std::move(*g));
         }
         m.link_index_[lm.name] = index;

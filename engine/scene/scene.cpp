@@ -42,6 +42,12 @@ std::optional<bool> AllowedCollisionMatrix::allowed(const std::string& a,
   return result;
 }
 
+const ObjectColor* PlanningScene::findColor(const std::string& id) const {
+  for (const auto& c : object_colors)
+    if (c.id == id) return &c;
+  return nullptr;
+}
+
 const CollisionObject* PlanningScene::findObject(const std::string& id) const {
   for (const auto& o : objects)
     if (o.id == id) return &o;
@@ -124,7 +130,24 @@ PlanningScene parsePlanningScene(const std::string& text, const std::string& nam
   scene.acm = readAcm(root["allowed_collision_matrix"]);
   for (const char* key : {"link_padding", "link_scale"})
     if (root[key].size() > 0) warnIgnored(root[key], "not supported yet, ignored");
-  root["object_colors"].size();  // colours do not change collisions
+  // Colours do not change collisions; the renderer draws with them.
+  const Yaml colors = root["object_colors"];
+  for (std::size_t i = 0; i < colors.size(); ++i) {
+    const Yaml c = colors[i];
+    c.warnUnknownKeys({"id", "color"});
+    ObjectColor oc;
+    oc.id = c["id"].asString();
+    const Yaml rgba = c["color"];
+    if (!rgba.isMap()) rgba.failExpected("a colour {r, g, b, a}");
+    rgba.warnUnknownKeys({"r", "g", "b", "a"});
+    const char* keys[] = {"r", "g", "b", "a"};
+    for (int k = 0; k < 4; ++k) {
+      const double v = rgba[keys[k]].asDouble(k == 3 ? 1.0 : 0.0);
+      if (!(v >= 0.0 && v <= 1.0)) rgba[keys[k]].failExpected("a number in [0, 1]");
+      oc.rgba[static_cast<std::size_t>(k)] = v;
+    }
+    scene.object_colors.push_back(std::move(oc));
+  }
 
   if (const Yaml world = root["world"]; world.defined()) {
     if (!world.isMap()) world.failExpected("a map with collision_objects");
@@ -196,6 +219,22 @@ std::string planningSceneToYaml(const PlanningScene& scene) {
     out << YAML::Key << "collision_objects" << YAML::Value << YAML::BeginSeq;
     for (const auto& o : scene.objects) msg::emitCollisionObject(out, o);
     out << YAML::EndSeq << YAML::EndMap;
+  }
+  if (!scene.object_colors.empty()) {
+    out << YAML::Key << "object_colors" << YAML::Value << YAML::BeginSeq;
+    for (const auto& c : scene.object_colors) {
+      out << YAML::BeginMap << YAML::Key << "id" << YAML::Value;
+      msg::emitString(out, c.id);
+      out << YAML::Key << "color" << YAML::Value << YAML::Flow << YAML::BeginMap;
+      const char* keys[] = {"r", "g", "b", "a"};
+      for (int k = 0; k < 4; ++k)
+      {
+        out << YAML::Key << keys[k] << YAML::Value;
+        msg::emitDouble(out, c.rgba[static_cast<std::size_t>(k)]);
+      }
+      out << YAML::EndMap << YAML::EndMap;
+    }
+    out << YAML::EndSeq;
   }
   if (scene.is_diff) out << YAML::Key << "is_diff" << YAML::Value << true;
   out << YAML::EndMap;

@@ -47,6 +47,13 @@ struct Contact {
   Vec3 point = Vec3::Zero();  // world frame, on body_b's surface
 };
 
+/// The world pose of a frame a scene names (an object's frame_id): the world (empty, "world" or
+/// the virtual joint's parent frame), a robot link at `state` (forward kinematics done), or a
+/// fixed frame transform; any other name is the world (the original's configs say base_link).
+/// As the collision world places objects, so the renderer does.
+Pose sceneFramePose(const std::string& frame, const RobotModel& model, const KinematicState& state,
+                    const PlanningScene& scene);
+
 class CollisionWorldImpl;
 
 /// The robot's and the scene's collision shapes and the pairs to test. Immutable once

@@ -30,6 +30,8 @@ struct Shape {
   /// For meshes loaded from a file: the URI as written, and the scale; kept for writing back.
   std::string mesh_resource;
   Vec3 mesh_scale = Vec3::Ones();
+  /// For meshes loaded from a file: the file it resolved to (the renderer reads its materials).
+  std::filesystem::path mesh_file;
   /// For Type::Plane: coefficients a, b, c, d of a*x + b*y + c*z + d = 0.
   std::array<double, 4> plane{0, 0, 1, 0};
 };

@@ -61,6 +61,7 @@ struct LinkGeometry {
   Pose origin = Pose::Identity();
   std::string name;  // the URDF <collision name="..."> / <visual name="...">, may be empty
   std::array<float, 4> rgba{0.7f, 0.7f, 0.7f, 1.0f};  // visual colour (visuals only)
+  bool has_colour = false;  // the URDF gave the visual a material colour (else: the mesh's own)
 };
 
 struct LinkModel {

@@ -75,6 +75,12 @@ struct FixedFrameTransform {
   Pose transform = Pose::Identity();
 };
 
+/// moveit_msgs/ObjectColor: how a viewer draws an object (collisions ignore it).
+struct ObjectColor {
+  std::string id;
+  std::array<double, 4> rgba{0.5, 0.5, 0.5, 1.0};
+};
+
 /// moveit_msgs/PlanningScene, the fields mbm uses.
 struct PlanningScene {
   std::string name;
@@ -83,9 +89,12 @@ struct PlanningScene {
   std::vector<FixedFrameTransform> fixed_frame_transforms;
   AllowedCollisionMatrix acm;
   std::vector<CollisionObject> objects;
+  std::vector<ObjectColor> object_colors;  // written back only when there are some
   bool is_diff = false;
 
   const CollisionObject* findObject(const std::string& id) const;
+  /// The colour the scene gives an object, if any.
+  const ObjectColor* findColor(const std::string& id) const;
 };
 
 /// Reads a PlanningScene YAML file (the original's sceneNNNN.yaml and configs/scenes/*.yaml).

@@ -450,3 +450,31 @@ TEST(SceneYaml, RandomRotationsRoundTripExactly) {
         << first.objects[i].id;
   expectSame(first, roundTrip(first, "random.yaml", resolver));
 }
+
+// object_colors (moveit_msgs/ObjectColor) are read for drawing and written back unchanged.
+TEST(SceneYaml, ObjectColorsRoundTrip) {
+  const std::string text = R"(world:
+  collision_objects:
+    - id: shelf
+      primitives: [{type: box, dimensions: [0.5, 0.5, 0.1]}]
+      primitive_poses: [{position: [1, 0, 0.5], orientation: [0, 0, 0, 1]}]
+object_colors:
+  - {id: shelf, color: {r: 0.25, g: 0.5, b: 0.75, a: 1}}
+  - {id: other, color: {r: 1, g: 0, b: 0}}
+)";
+  const mbm::ResourceResolver none;
+  const mbm::PlanningScene s = mbm::parsePlanningScene(text, "colours.yaml", none);
+  ASSERT_EQ(s.object_colors.size(), 2u);
+  ASSERT_NE(s.findColor("shelf"), nullptr);
+  EXPECT_EQ(s.findColor("shelf")->rgba, (std::array<double, 4>{0.25, 0.5, 0.75, 1}));
+  EXPECT_EQ(s.findColor("other")->rgba[3], 1.0) << "alpha defaults to 1";
+  EXPECT_EQ(s.findColor("absent"), nullptr);
+  const std::string yaml = mbm::planningSceneToYaml(s);
+  const mbm::PlanningScene again = mbm::parsePlanningScene(yaml, "again.yaml", none);
+  EXPECT_EQ(mbm::planningSceneToYaml(again), yaml);
+  EXPECT_EQ(again.findColor("shelf")->rgba, s.findColor("shelf")->rgba);
+  // A scene without colours writes none (the original's files stay as they were).
+  EXPECT_EQ(mbm::planningSceneToYaml(mbm::PlanningScene{}).find("object_colors"), std::string::npos);
+  EXPECT_INPUT_ERROR(mbm::parsePlanningScene("object_colors: [{id: a, color: {r: 2}}]", "bad.yaml", none), "bad.yaml",
+                     "object_colors[0].color.r", "[0, 1]");
+}

@@ -1,0 +1,214 @@
+// The renderer on OSMesa: golden pictures of fixed scenes, silhouettes against projections,
+// framing, determinism, bad input.
+#include "render_fixture.h"
+
+#include <mbm/render.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace mbm {
+namespace {
+
+using test::renderer;
+
+Shape box(double x, double y, double z) {
+  Shape s;
+  s.type = Shape::Type::Box;
+  s.dimensions = {x, y, z};
+  return s;
+}
+
+Shape primitive(Shape::Type type, std::vector<double> dims) {
+  Shape s;
+  s.type = type;
+  s.dimensions = std::move(dims);
+  return s;
+}
+
+Pose at(double x, double y, double z) {
+  Pose p = Pose::Identity();
+  p.translation() = Vec3(x, y, z);
+  return p;
+}
+
+DrawList primitivesScene() {
+  DrawList list;
+  list.items.push_back({meshForShape(box(0.4, 0.3, 0.2)), at(0, 0, 0.1), Vec3::Ones(), {0.85f, 0.35f, 0.2f, 1}});
+  list.items.push_back({meshForShape(primitive(Shape::Type::Sphere, {0.15})), at(0.5, 0.2, 0.15), Vec3::Ones(),
+                        {0.2f, 0.6f, 0.85f, 1}});
+  list.items.push_back({meshForShape(primitive(Shape::Type::Cylinder, {0.4, 0.1})), at(-0.4, 0.3, 0.2), Vec3::Ones(),
+                        {0.3f, 0.75f, 0.3f, 1}});
+  list.items.push_back({meshForShape(primitive(Shape::Type::Cone, {0.3, 0.12})), at(0.1, -0.45, 0.15), Vec3::Ones(),
+                        {0.8f, 0.75f, 0.2f, 1}});
+  // A translucent ghost over the box.
+  list.items.push_back({meshForShape(box(0.3, 0.3, 0.3)), at(0.1, 0.1, 0.45), Vec3::Ones(), {0.1f, 0.7f, 0.6f, 0.4f},
+                        false, 1});
+  for (std::size_t i = 0; i < list.items.size(); ++i) list.items[i].id = static_cast<std::uint32_t>(i + 1);
+  return list;
+}
+
+Camera fixedCamera() {
+  Camera c;
+  c.eye = Vec3(1.6, -1.3, 1.2);
+  c.target = Vec3(0, 0, 0.15);
+  return c;
+}
+
+TEST(Renderer, PrimitivesMatchTheGoldenPicture) {
+  const Image img = renderer().render(primitivesScene(), fixedCamera(), {160, 120, 4});
+  test::expectMatchesGolden(img, "primitives_light.png");
+}
+
+TEST(Renderer, DarkBackgroundMatchesTheGoldenPicture) {
+  DrawList list = primitivesScene();
+  list.background = DrawList::Background::Dark;
+  const Image img = renderer().render(list, fixedCamera(), {160, 120, 4});
+  test::expectMatchesGolden(img, "primitives_dark.png");
+  // Dark means dark: the corner (background) is darker than a light picture's.
+  const Image light = renderer().render(primitivesScene(), fixedCamera(), {160, 120, 4});
+  EXPECT_LT(img.at(2, 2)[0] + 60, light.at(2, 2)[0]);
+}
+
+TEST(Renderer, SamePicturesGiveTheSameBytes) {
+  const Image a = renderer().render(primitivesScene(), fixedCamera(), {320, 240, 4});
+  const Image b = renderer().render(primitivesScene(), fixedCamera(), {320, 240, 4});
+  EXPECT_EQ(encodePng(a), encodePng(b));
+}
+
+// Pixels whose centre lies more than a pixel inside a box's projected outline belong to the
+// box; those more than a pixel outside do not.
+TEST(Renderer, BoxSilhouetteCoversItsProjection) {
+  const int w = 200, h = 150;
+  for (const Camera& camera : {fixedCamera(), Camera{Vec3(0.3, -2.0, 0.6), Vec3(0, 0, 0.2)},
+                               Camera{Vec3(0.5, 0.4, 2.5), Vec3(0, 0, 0)}}) {
+    DrawList list;
+    list.grid = false;
+    Pose pose = at(0.05, -0.02, 0.2);
+    pose.linear() = rotationFromRPY(0.3, -0.2, 0.7);
+    const Vec3 size(0.5, 0.3, 0.25);
+    list.items.push_back({meshForShape(box(size.x(), size.y(), size.z())), pose, Vec3::Ones(), {1, 1, 1, 1}});
+    list.items.back().id = 7;
+    const std::vector<std::uint32_t> ids = renderer().renderIds(list, camera, w, h);
+    std::vector<Eigen::Vector2d> pts;
+    for (int k = 0; k < 8; ++k) {
+      const Vec3 c(k & 1 ? 0.5 : -0.5, k & 2 ? 0.5 : -0.5, k & 4 ? 0.5 : -0.5);
+      pts.push_back(*projectToPixel(camera, pose * c.cwiseProduct(size), w, h));
+    }
+    // Convex hull (monotone chain), counter-clockwise in pixel coordinates.
+    std::sort(pts.begin(), pts.end(), [](auto& a, auto& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+    auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+      return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
+    };
+    std::vector<Eigen::Vector2d> hull(16);
+    int k = 0;
+    for (int i = 0; i < 8; ++i) {
+      while (k >= 2 && cross(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
+      hull[k++] = pts[i];
+    }
+    for (int i = 6, t = k + 1; i >= 0; --i) {
+      while (k >= t && cross(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
+      hull[k++] = pts[i];
+    }
+    hull.resize(k - 1);
+    int inside = 0, checked = 0, wrong = 0;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const Eigen::Vector2d p(x + 0.5, y + 0.5);
+        double signed_distance = 1e9;  // > 0 inside
+        for (std::size_t e = 0; e < hull.size(); ++e) {
+          const Eigen::Vector2d a = hull[e], b = hull[(e + 1) % hull.size()];
+          const Eigen::Vector2d d = (b - a).normalized();
+          signed_distance = std::min(signed_distance, d.x() * (p - a).y() - d.y() * (p - a).x());
+        }
+        if (std::abs(signed_distance) <= 1.0) continue;
+        ++checked;
+        const bool covered = ids[static_cast<std::size_t>(y) * w + x] == 7;
+        if (signed_distance > 0) ++inside;
+        if (covered != (signed_distance > 0)) ++wrong;
+      }
+    EXPECT_GT(inside, 500);
+    EXPECT_EQ(wrong, 0) << "of " << checked << " pixels";
+  }
+}
+
+TEST(Renderer, FramedBoxFillsThePicture) {
+  const Vec3 lo(-0.3, -0.8, 0.0), hi(1.2, 0.5, 1.6);
+  for (NamedView view : {NamedView::Front, NamedView::Side, NamedView::Top, NamedView::Iso}) {
+    for (bool ortho : {false, true}) {
+      const Camera c = frameBox(view, lo, hi, 16.0 / 9.0, ortho);
+      double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
+      for (int k = 0; k < 8; ++k) {
+        const Vec3 p(k & 1 ? hi.x() : lo.x(), k & 2 ? hi.y() : lo.y(), k & 4 ? hi.z() : lo.z());
+        const auto px = projectToPixel(c, p, 1600, 900);
+        ASSERT_TRUE(px.has_value());
+        x0 = std::min(x0, px->x());
+        x1 = std::max(x1, px->x());
+        y0 = std::min(y0, px->y());
+        y1 = std::max(y1, px->y());
+      }
+      SCOPED_TRACE(to_string(view) + (ortho ? " ortho" : ""));
+      EXPECT_GE(x0, -1);
+      EXPECT_LE(x1, 1601);
+      EXPECT_GE(y0, -1);
+      EXPECT_LE(y1, 901);
+      // Tight in one direction at least, and centred.
+      EXPECT_GT(std::max((x1 - x0) / 1600, (y1 - y0) / 900), 0.85);
+      EXPECT_NEAR(0.5 * (x0 + x1), 800, 40);
+      EXPECT_NEAR(0.5 * (y0 + y1), 450, 40);
+    }
+  }
+}
+
+TEST(Renderer, GhostShowsOnlyItsNearestSurface) {
+  // Two overlapping boxes of one ghost: where they overlap the colour is that of one layer.
+  DrawList list;
+  list.grid = false;
+  const Camera c{Vec3(0, -3, 0), Vec3(0, 0, 0)};
+  const std::array<float, 4> ghost{0.1f, 0.7f, 0.6f, 0.4f};
+  list.items.push_back({meshForShape(box(0.6, 0.6, 0.6)), at(-0.15, 0, 0), Vec3::Ones(), ghost, false, 1});
+  list.items.push_back({meshForShape(box(0.6, 0.6, 0.6)), at(0.15, 0.3, 0), Vec3::Ones(), ghost, false, 1});
+  const Image img = renderer().render(list, c, {200, 200, 1});
+  test::keepPicture(img, "ghost.png");
+  const std::uint8_t* only_first = img.at(62, 100);  // left of the overlap: one box
+  const std::uint8_t* overlap = img.at(100, 100);
+  for (int ch = 0; ch < 3; ++ch) EXPECT_NEAR(only_first[ch], overlap[ch], 6) << "channel " << ch;
+}
+
+TEST(Renderer, RejectsSizesOutOfRange) {
+  EXPECT_INPUT_ERROR(renderer().render(primitivesScene(), fixedCamera(), {0, 120, 4}), "picture size", "0 x 120");
+  EXPECT_INPUT_ERROR(renderer().render(primitivesScene(), fixedCamera(), {100, 20000, 4}), "16384");
+}
+
+TEST(Camera, ParsesSpecsAndRejectsBadOnes) {
+  const Camera c = parseCamera("1,2,3,0,0,0.5,50");
+  EXPECT_EQ(c.eye, Vec3(1, 2, 3));
+  EXPECT_EQ(c.target, Vec3(0, 0, 0.5));
+  EXPECT_DOUBLE_EQ(c.fov_y_deg, 50);
+  EXPECT_DOUBLE_EQ(parseCamera("1,2,3,0,0,0").fov_y_deg, Camera{}.fov_y_deg);
+  EXPECT_INPUT_ERROR(parseCamera("1,2,3"), "--camera", "eye_x,eye_y,eye_z", "got '1,2,3'");
+  EXPECT_INPUT_ERROR(parseCamera("1,2,x,0,0,0"), "--camera", "got '1,2,x,0,0,0'");
+  EXPECT_INPUT_ERROR(parseCamera("1,1,1,1,1,1"), "--camera", "same point");
+  EXPECT_INPUT_ERROR(parseCamera("1,2,3,0,0,0,190"), "--camera", "field of view");
+  EXPECT_EQ(parseView("top"), NamedView::Top);
+  EXPECT_INPUT_ERROR(parseView("diagonal"), "--view", "front, side, top or iso", "got 'diagonal'");
+}
+
+TEST(Meshes, ShapesAreClosedAndSized) {
+  const RenderMeshPtr b = meshForShape(box(0.4, 0.2, 0.1));
+  EXPECT_TRUE(b->lo.isApprox(Eigen::Vector3f(-0.2f, -0.1f, -0.05f)));
+  EXPECT_TRUE(b->hi.isApprox(Eigen::Vector3f(0.2f, 0.1f, 0.05f)));
+  EXPECT_EQ(meshForShape(box(0.4, 0.2, 0.1)), b) << "shared per parameters";
+  const RenderMeshPtr s = meshForShape(primitive(Shape::Type::Sphere, {0.3}));
+  for (std::size_t i = 0; i < s->positions.size(); ++i) {
+    EXPECT_NEAR(s->positions[i].norm(), 0.3f, 1e-5f);
+    EXPECT_GT(s->normals[i].dot(s->positions[i].normalized()), 0.999f);
+  }
+  const RenderMeshPtr cyl = meshForShape(primitive(Shape::Type::Cylinder, {0.5, 0.1}));
+  EXPECT_NEAR(cyl->hi.z(), 0.25f, 1e-6f);
+  EXPECT_NEAR(cyl->hi.x(), 0.1f, 1e-6f);
+  EXPECT_EQ(b->indices.size() % 3, 0u);
+}
+
+}  // namespace
+}  // namespace mbm
