@@ -62,7 +62,10 @@ void KinematicState::setNamedPositions(const std::vector<std::string>& names,
     if (!std::isfinite(x))
       throw InputError(source, "joint_state.position[" + std::to_string(i) + "]",
                        "expected a finite number for joint '" + names[i] + "'");
-    if (!j.wraps() && (x < j.lower - 1e-9 || x > j.upper + 1e-9))
+    // Out of limits is worth a warning, except where the robot description's own default
+    // state puts the joint there on purpose (the Panda's fingers at 0.065, as the original).
+    const bool description_default = x == model_->defaultPositions()[static_cast<std::size_t>(v)];
+    if (!j.wraps() && !description_default && (x < j.lower - 1e-9 || x > j.upper + 1e-9))
       warnOnce("limits:" + model_->name() + ":" + names[i],
                source + ": joint '" + names[i] + "' = " + std::to_string(x) +
                    " is outside its limits [" + std::to_string(j.lower) + ", " +

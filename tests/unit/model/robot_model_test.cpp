@@ -325,5 +325,21 @@ TEST_F(DescriptionFile, UnknownPackageNamesEveryPlaceTried) {
                      "/tmp/second/no_such_pkg/robot.urdf", "/tmp/first/no_such_pkg/robot.urdf");
 }
 
+// A joint outside its limits gets a warning, except at the robot description's own default
+// (the built-in Panda keeps its fingers at 0.065 as the original's problems do).
+TEST(KinematicState, WarnsOutOfLimitsButNotAtTheDescriptionsDefault) {
+  auto resolver = ResourceResolver::fromEnvironment();
+  const auto model = RobotModel::load(
+      loadRobotDescription(test::sourceDir() / "assets/robots/panda/panda.yaml", resolver), resolver);
+  KinematicState state(model);
+  const int before = warningCount();
+  state.setNamedPositions({"panda_finger_joint1"}, {0.065}, "default.yaml");
+  EXPECT_EQ(warningCount(), before);
+  setWarningsEnabled(false);
+  state.setNamedPositions({"panda_finger_joint1"}, {0.07}, "other.yaml");
+  setWarningsEnabled(true);
+  EXPECT_EQ(warningCount(), before + 1);
+}
+
 }  // namespace
 }  // namespace mbm
