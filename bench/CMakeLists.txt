@@ -46,3 +46,13 @@ target_compile_definitions(planning_bench PRIVATE
   MBM_VERSION="${PROJECT_VERSION}"
   MBM_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 mbm_target_options(planning_bench)
+
+# Pictures of problems on OSMesa: per picture, per PNG, per contact sheet, real meshes.
+add_executable(render_bench render_bench.cpp)
+target_link_libraries(render_bench PRIVATE mbm_pictures mbm_generate benchmark::benchmark)
+target_compile_definitions(render_bench PRIVATE
+  MBM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  MBM_GIT_REVISION="${mbm_git_revision}"
+  MBM_VERSION="${PROJECT_VERSION}"
+  MBM_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+mbm_target_options(render_bench)

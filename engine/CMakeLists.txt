@@ -76,8 +76,10 @@ mbm_component(image DEPS mbm_core PRIVATE_DEPS PNG::PNG GIF::GIF PkgConfig::STB)
 # The OpenGL renderer (engine/render; the only engine code that calls GL): meshes, cameras, an
 # OSMesa offscreen context loaded at run time (dlopen), so that no command but drawing needs it.
 # GL entry points come from the context's GetProcAddress: the headers only (libgl-dev,
-# libosmesa6-dev), no GL library linked.
-mbm_component(render DEPS mbm_image PRIVATE_DEPS assimp::assimp ${CMAKE_DL_LIBS})
+# libosmesa6-dev), no GL library linked. meshoptimizer (libmeshoptimizer-dev) makes coarser
+# versions of large visual meshes, drawn where their detail is below a pixel.
+find_package(meshoptimizer REQUIRED)
+mbm_component(render DEPS mbm_image PRIVATE_DEPS assimp::assimp meshoptimizer::meshoptimizer ${CMAKE_DL_LIBS})
 
 # Pictures of problems (what `mbm render` draws): robots, scenes, start and goal, paths, contact
 # sheets and path frames, on the renderer; collisions from the collision engine.

@@ -11,6 +11,7 @@
 #include <array>
 #include <memory>
 #include <mutex>
+#include <vector>
 
 namespace mbm {
 
@@ -41,13 +42,24 @@ std::string encodePngNamed(const Image& image, const std::string& file) {
   png.version = PNG_IMAGE_VERSION;
   png.width = static_cast<png_uint_32>(image.width);
   png.height = static_cast<png_uint_32>(image.height);
-  png.format = PNG_FORMAT_RGBA;
+  // Opaque pictures (all that the renderer makes) are written as RGB: a quarter less to
+  // compress, and smaller files.
+  bool opaque = true;
+  for (std::size_t i = 3; i < image.pixels.size() && opaque; i += 4) opaque = image.pixels[i] == 255;
+  std::vector<std::uint8_t> rgb;
+  if (opaque) {
+    rgb.resize(image.pixels.size() / 4 * 3);
+    for (std::size_t i = 0, j = 0; i < image.pixels.size(); i += 4, j += 3)
+      std::copy_n(image.pixels.data() + i, 3, rgb.data() + j);
+  }
+  png.format = opaque ? PNG_FORMAT_RGB : PNG_FORMAT_RGBA;
   png.flags = 0;  // default zlib level and filters: fixed, so the same pixels give the same bytes
+  const void* pixels = opaque ? static_cast<const void*>(rgb.data()) : image.pixels.data();
   png_alloc_size_t size = PNG_IMAGE_PNG_SIZE_MAX(png);
   std::string out(size, '\0');
   for (int attempt = 0; attempt < 2; ++attempt) {
     const png_alloc_size_t capacity = size;
-    if (png_image_write_to_memory(&png, out.data(), &size, 0, image.pixels.data(), 0, nullptr)) {
+    if (png_image_write_to_memory(&png, out.data(), &size, 0, pixels, 0, nullptr)) {
       png_image_free(&png);
       out.resize(size);
       return out;

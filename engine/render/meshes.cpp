@@ -7,6 +7,7 @@
 #include <assimp/material.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <meshoptimizer.h>
 
 #include <cmath>
 #include <map>
@@ -36,7 +37,7 @@ class MeshBuilder {
     triangle(a, b, c);
     triangle(a, c, d);
   }
-  RenderMeshPtr finish() {
+  std::shared_ptr<RenderMesh> finish() {
     RenderMesh& m = *out_;
     if (!m.positions.empty()) {
       m.lo = m.hi = m.positions.front();
@@ -173,7 +174,7 @@ RenderMeshPtr makePlane(const std::array<double, 4>& plane) {
 
 // Triangles over shared positions, per-triangle colours: vertices split so that each corner's
 // normal averages only the faces around it within `crease` of its own face.
-RenderMeshPtr smoothTriangles(const std::vector<V3>& positions,
+std::shared_ptr<RenderMesh> smoothTriangles(const std::vector<V3>& positions,
                               const std::vector<std::array<std::uint32_t, 3>>& triangles,
                               const std::vector<std::array<float, 4>>* triangle_colours) {
   const float crease_cos = std::cos(30.0f * kPi / 180.0f);
@@ -205,6 +206,82 @@ RenderMeshPtr smoothTriangles(const std::vector<V3>& positions,
   return b.finish();
 }
 
+// Meshes with fewer triangles are drawn as they are.
+constexpr std::size_t kDetailMinTriangles = 2000;
+
+// Triangles ready for meshoptimizer: one vertex per (position, colour), so that regions of
+// different materials meet along seams that simplification keeps.
+struct SimplifyInput {
+  std::vector<float> xyz;              // three per vertex
+  std::vector<std::uint32_t> origin;   // the position each vertex came from
+  std::vector<std::uint32_t> group;    // its colour, an index into palette
+  std::vector<std::array<float, 4>> palette;
+  std::vector<std::uint32_t> indices;  // three per triangle
+};
+
+SimplifyInput simplifyInput(const std::vector<V3>& positions, const std::vector<std::array<std::uint32_t, 3>>& triangles,
+                            const std::vector<std::array<float, 4>>* colours) {
+  SimplifyInput in;
+  std::vector<std::uint32_t> triangle_group(triangles.size(), 0);
+  if (colours) {
+    std::map<std::array<float, 4>, std::uint32_t> group_of;
+    for (std::size_t t = 0; t < triangles.size(); ++t) {
+      auto [it, inserted] = group_of.emplace((*colours)[t], static_cast<std::uint32_t>(in.palette.size()));
+      if (inserted) in.palette.push_back((*colours)[t]);
+      triangle_group[t] = it->second;
+    }
+  }
+  // split[v]: the vertices made of position v so far, one per colour (usually one).
+  std::vector<std::vector<std::uint32_t>> split(positions.size());
+  in.indices.reserve(triangles.size() * 3);
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+    for (std::uint32_t v : triangles[t]) {
+      std::uint32_t id = UINT32_MAX;
+      for (std::uint32_t s : split[v])
+        if (in.group[s] == triangle_group[t]) id = s;
+      if (id == UINT32_MAX) {
+        id = static_cast<std::uint32_t>(in.origin.size());
+        split[v].push_back(id);
+        in.origin.push_back(v);
+        in.group.push_back(triangle_group[t]);
+        in.xyz.insert(in.xyz.end(), {positions[v].x(), positions[v].y(), positions[v].z()});
+      }
+      in.indices.push_back(id);
+    }
+  return in;
+}
+
+// The mesh with its normals, plus coarser versions at growing errors (each simplified from
+// the one before, so an error bounds the sum of the steps) while each still cuts the triangles
+// of the one before to 60 % or fewer.
+RenderMeshPtr meshWithDetails(const std::vector<V3>& positions, const std::vector<std::array<std::uint32_t, 3>>& triangles,
+                              const std::vector<std::array<float, 4>>* colours) {
+  std::shared_ptr<RenderMesh> full = smoothTriangles(positions, triangles, colours);
+  if (triangles.size() < kDetailMinTriangles) return full;
+  const SimplifyInput in = simplifyInput(positions, triangles, colours);
+  const std::size_t vertices = in.origin.size();
+  const float scale = meshopt_simplifyScale(in.xyz.data(), vertices, sizeof(float) * 3);
+  if (!(scale > 0)) return full;
+  std::vector<std::uint32_t> current = in.indices, next(in.indices.size());
+  float done = 0;
+  for (const float error : {0.0004f, 0.0015f, 0.006f}) {
+    next.resize(current.size());
+    next.resize(meshopt_simplify(next.data(), current.data(), current.size(), in.xyz.data(), vertices,
+                                 sizeof(float) * 3, 0, (error - done) / scale, 0, nullptr));
+    if (next.empty() || next.size() > current.size() * 6 / 10) continue;
+    done = error;
+    current.swap(next);
+    std::vector<std::array<std::uint32_t, 3>> fewer;
+    std::vector<std::array<float, 4>> fewer_colours;
+    for (std::size_t i = 0; i + 2 < current.size(); i += 3) {
+      fewer.push_back({in.origin[current[i]], in.origin[current[i + 1]], in.origin[current[i + 2]]});
+      if (colours) fewer_colours.push_back(in.palette[in.group[current[i]]]);
+    }
+    full->coarser.push_back({error, smoothTriangles(positions, fewer, colours ? &fewer_colours : nullptr)});
+  }
+  return full;
+}
+
 template <class Make>
 RenderMeshPtr cached(const std::string& key, Make make) {
   static std::mutex mutex;
@@ -231,6 +308,13 @@ double dim(const Shape& shape, std::size_t i) {
 }
 
 }  // namespace
+
+RenderMeshPtr meshDetailFor(const RenderMeshPtr& mesh, double pixels_per_metre) {
+  const RenderMeshPtr* best = &mesh;
+  for (const RenderMesh::Detail& d : mesh->coarser)
+    if (d.error * pixels_per_metre <= 0.5) best = &d.mesh;
+  return *best;
+}
 
 RenderMeshPtr capsuleMesh(double length, double radius) {
   return cached(numbersKey("capsule", {length, radius}),
@@ -265,7 +349,7 @@ RenderMeshPtr meshForShape(const Shape& shape) {
         std::vector<V3> positions;
         positions.reserve(shape.mesh->vertices.size());
         for (const auto& v : shape.mesh->vertices) positions.push_back(v.cast<float>());
-        return smoothTriangles(positions, shape.mesh->triangles, nullptr);
+        return meshWithDetails(positions, shape.mesh->triangles, nullptr);
       });
     }
   }
@@ -338,7 +422,7 @@ RenderMeshPtr loadVisualMesh(const std::filesystem::path& file, const Vec3& scal
     collectNode(scene, scene->mRootNode, aiMatrix4x4(), scale, c);
     if (c.triangles.empty()) throw InputError(file.string(), "", "mesh has no triangles");
     // Formats without materials (STL) give no colours: the draw item's colour alone then.
-    return smoothTriangles(c.positions, c.triangles, c.any_material_colour ? &c.colours : nullptr);
+    return meshWithDetails(c.positions, c.triangles, c.any_material_colour ? &c.colours : nullptr);
   });
 }
 

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <set>
 #include <string>
 
@@ -161,6 +162,7 @@ struct Renderer::Impl {
   std::map<const RenderMesh*, GpuMesh> meshes;
   Framebuffer msaa, resolve, ids;
   int max_samples = 1;
+  std::size_t triangles_drawn = 0;
   std::map<std::pair<GLuint, std::string>, GLint> uniforms;
 
   GLint uniform(GLuint program, const char* name) {
@@ -274,6 +276,8 @@ struct Renderer::Impl {
     Eigen::Matrix4f view_projection;
     Vec3 eye, forward, right, up;
     bool ortho = false;
+    double near_m = 0.01;
+    double pixels_per_metre = 1000;  // at 1 m from the eye (perspective), or anywhere (orthographic)
   };
 
   Frame setupFrame(const DrawList& list, const Camera& camera, int width, int height) {
@@ -312,11 +316,27 @@ struct Renderer::Impl {
     f.right = forward.cross(up).normalized();
     f.up = f.right.cross(forward);
     f.ortho = camera.orthographic;
+    f.near_m = std::max(near_m, 1e-3);
+    f.pixels_per_metre = camera.orthographic
+                             ? height / std::max(camera.ortho_height, 1e-6)
+                             : height / (2.0 * std::tan(camera.fov_y_deg * std::numbers::pi / 360.0));
     return f;
   }
 
-  void drawItem(const DrawItem& item, bool ids) {
-    const GpuMesh& g = upload(item.mesh);
+  // The item's mesh at the detail its size on screen needs (its nearest point's distance).
+  RenderMeshPtr meshToDraw(const DrawItem& item, const Frame& f) const {
+    if (item.mesh->coarser.empty()) return item.mesh;
+    const Vec3 lo = item.mesh->lo.cast<double>().cwiseProduct(item.scale);
+    const Vec3 hi = item.mesh->hi.cast<double>().cwiseProduct(item.scale);
+    const Vec3 centre = item.pose * (0.5 * (lo + hi));
+    double ppm = f.pixels_per_metre;
+    if (!f.ortho) ppm /= std::max((centre - f.eye).dot(f.forward) - 0.5 * (hi - lo).norm(), f.near_m);
+    return meshDetailFor(item.mesh, ppm * item.scale.cwiseAbs().maxCoeff());
+  }
+
+  void drawItem(const DrawItem& item, const Frame& f, bool ids) {
+    const RenderMeshPtr mesh = meshToDraw(item, f);
+    const GpuMesh& g = upload(mesh);
     const Eigen::Matrix4f model = itemMatrix(item);
     const Eigen::Matrix3f normal = model.block<3, 3>(0, 0).inverse().transpose();
     gl.UniformMatrix4fv(uniform(mesh_program, "u_model"), 1, GL_FALSE, model.data());
@@ -327,6 +347,7 @@ struct Renderer::Impl {
     if (ids) gl.Uniform1ui(uniform(mesh_program, "u_id"), item.id);
     gl.BindVertexArray(g.vao);
     gl.DrawElements(GL_TRIANGLES, g.count, GL_UNSIGNED_INT, nullptr);
+    triangles_drawn += static_cast<std::size_t>(g.count) / 3;
   }
 
   void useMeshProgram(const Frame& f, bool ids) {
@@ -347,6 +368,7 @@ struct Renderer::Impl {
 
   void draw(const DrawList& list, const Camera& camera, int width, int height) {
     const Frame f = setupFrame(list, camera, width, height);
+    triangles_drawn = 0;
     gl.Viewport(0, 0, width, height);
     gl.Disable(GL_CULL_FACE);
     gl.Disable(GL_BLEND);
@@ -397,7 +419,7 @@ struct Renderer::Impl {
       if (!item.mesh || item.mesh->indices.empty()) continue;
       if (item.ghost > 0) ghosts[item.ghost].push_back(&item);
       else if (item.colour[3] < 1.0f) translucent.push_back(&item);
-      else drawItem(item, false);
+      else drawItem(item, f, false);
     }
     gl.Enable(GL_BLEND);
     gl.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
@@ -405,18 +427,18 @@ struct Renderer::Impl {
       gl.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
       gl.DepthFunc(GL_LESS);
       gl.DepthMask(GL_TRUE);
-      for (const DrawItem* item : items) drawItem(*item, false);
+      for (const DrawItem* item : items) drawItem(*item, f, false);
       gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
       gl.DepthFunc(GL_LEQUAL);
       gl.DepthMask(GL_FALSE);
-      for (const DrawItem* item : items) drawItem(*item, false);
+      for (const DrawItem* item : items) drawItem(*item, f, false);
     }
     gl.DepthFunc(GL_LESS);
     gl.DepthMask(GL_FALSE);
     std::stable_sort(translucent.begin(), translucent.end(), [&](const DrawItem* a, const DrawItem* b) {
       return (a->pose.translation() - f.eye).dot(f.forward) > (b->pose.translation() - f.eye).dot(f.forward);
     });
-    for (const DrawItem* item : translucent) drawItem(*item, false);
+    for (const DrawItem* item : translucent) drawItem(*item, f, false);
     gl.DepthMask(GL_TRUE);
     gl.Disable(GL_BLEND);
     gl.BindVertexArray(0);
@@ -506,6 +528,8 @@ void Renderer::renderTo(unsigned fbo, const DrawList& list, const Camera& camera
   r.draw(list, camera, width, height);
 }
 
+std::size_t Renderer::trianglesDrawn() const { return impl_->triangles_drawn; }
+
 std::vector<std::uint32_t> Renderer::renderIds(const DrawList& list, const Camera& camera, int width, int height) {
   Impl& r = *impl_;
   r.checkSize(width, height);
@@ -522,8 +546,9 @@ std::vector<std::uint32_t> Renderer::renderIds(const DrawList& list, const Camer
   r.gl.ClearColor(0, 0, 0, 0);
   r.gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   r.useMeshProgram(f, true);
+  r.triangles_drawn = 0;
   for (const DrawItem& item : list.items)
-    if (item.mesh && !item.mesh->indices.empty()) r.drawItem(item, true);
+    if (item.mesh && !item.mesh->indices.empty()) r.drawItem(item, f, true);
   const Image img = r.readBack(r.ids.fbo, width, height);
   r.gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
   std::vector<std::uint32_t> out(static_cast<std::size_t>(width) * height);

@@ -41,8 +41,22 @@ struct RenderMesh {
   std::vector<std::uint32_t> indices;              // three per triangle
   bool has_colours = false;                        // the file gave colours (materials)
   Eigen::Vector3f lo = Eigen::Vector3f::Zero(), hi = Eigen::Vector3f::Zero();  // bounds
+
+  /// Coarser versions of a large mesh (meshoptimizer's simplifier), finest first, each with
+  /// about how far its surface strays from this one's, in metres (the simplifier's estimate). The renderer draws the coarsest
+  /// whose error covers under half a pixel where the item is, so a fine CAD mesh seen whole
+  /// costs what it shows, and a close-up (the editor) gets every triangle. Empty for small meshes.
+  struct Detail {
+    float error = 0;
+    std::shared_ptr<const RenderMesh> mesh;
+  };
+  std::vector<Detail> coarser;
 };
 using RenderMeshPtr = std::shared_ptr<const RenderMesh>;
+
+/// The version of `mesh` to draw when one metre at the item covers `pixels_per_metre` pixels
+/// (the mesh itself, or one of its coarser versions whose error stays under half a pixel).
+RenderMeshPtr meshDetailFor(const RenderMeshPtr& mesh, double pixels_per_metre);
 
 /// Triangles of a shape (box, sphere, cylinder, cone, mesh; a plane as a 10 m square), smooth
 /// where the surface is curved. Shared per shape parameters. Mesh shapes keep their triangles,
@@ -144,6 +158,10 @@ class Renderer {
   /// Each pixel's item id (DrawItem::id; 0 where nothing is drawn), no multisampling: which
   /// item covers which pixel, for tests and picking. Translucent items count too.
   std::vector<std::uint32_t> renderIds(const DrawList& list, const Camera& camera, int width, int height);
+
+  /// Triangles drawn by the last render, renderTo or renderIds (each pass counted; coarser
+  /// versions of meshes where they were drawn).
+  std::size_t trianglesDrawn() const;
 
   /// The GL_RENDERER and GL_VERSION strings of the context.
   std::string describe() const;

@@ -210,5 +210,76 @@ TEST(Meshes, ShapesAreClosedAndSized) {
   EXPECT_EQ(b->indices.size() % 3, 0u);
 }
 
+// A finely tessellated sphere (40,000 triangles) as a mesh shape.
+Shape fineSphere(double r) {
+  auto mesh = std::make_shared<Mesh>();
+  const int rings = 100, segments = 200;
+  for (int i = 0; i <= rings; ++i)
+    for (int j = 0; j < segments; ++j) {
+      const double th = M_PI * i / rings, ph = 2 * M_PI * j / segments;
+      mesh->vertices.emplace_back(r * std::sin(th) * std::cos(ph), r * std::sin(th) * std::sin(ph), r * std::cos(th));
+    }
+  auto v = [&](int i, int j) { return static_cast<std::uint32_t>(i * segments + (j % segments)); };
+  for (int i = 0; i < rings; ++i)
+    for (int j = 0; j < segments; ++j) {
+      if (i > 0) mesh->triangles.push_back({v(i, j), v(i + 1, j), v(i, j + 1)});
+      if (i < rings - 1) mesh->triangles.push_back({v(i, j + 1), v(i + 1, j), v(i + 1, j + 1)});
+    }
+  Shape s;
+  s.type = Shape::Type::Mesh;
+  s.mesh = mesh;
+  return s;
+}
+
+// Large meshes get coarser versions whose surface stays within their stated error, and the
+// renderer draws them only where that error is under half a pixel: the picture barely changes.
+TEST(Meshes, FineMeshesGetCoarserVersionsWithinTheirError) {
+  const double r = 0.1;
+  const RenderMeshPtr fine = meshForShape(fineSphere(r));
+  ASSERT_GE(fine->coarser.size(), 2u);
+  std::size_t previous = fine->indices.size();
+  for (const auto& d : fine->coarser) {
+    EXPECT_LE(d.mesh->indices.size(), previous * 6 / 10);
+    previous = d.mesh->indices.size();
+    // Triangle centres lie near the sphere: within twice the error (meshoptimizer's estimate,
+    // not a strict bound; the fine mesh's own sag is < 0.1 mm).
+    for (std::size_t i = 0; i < d.mesh->indices.size(); i += 3) {
+      const Eigen::Vector3f c = (d.mesh->positions[d.mesh->indices[i]] + d.mesh->positions[d.mesh->indices[i + 1]] +
+                                 d.mesh->positions[d.mesh->indices[i + 2]]) / 3.0f;
+      ASSERT_LE(std::abs(c.norm() - r), d.error * 2 + 1e-4) << "error " << d.error;
+    }
+  }
+  EXPECT_EQ(meshDetailFor(fine, 1e6), fine) << "a close-up draws every triangle";
+  EXPECT_EQ(meshDetailFor(fine, 1.0), fine->coarser.back().mesh);
+  EXPECT_TRUE(meshForShape(box(0.1, 0.1, 0.1))->coarser.empty()) << "small meshes stay as they are";
+}
+
+TEST(Renderer, CoarserMeshesLookTheSameAndCostLess) {
+  const RenderMeshPtr fine = meshForShape(fineSphere(0.1));
+  auto full_only = std::make_shared<RenderMesh>(*fine);
+  full_only->coarser.clear();
+  DrawList with, without;
+  for (int k = 0; k < 3; ++k) {
+    with.items.push_back({fine, at(0.25 * k, 0, 0.1), Vec3::Ones(), {0.7f, 0.7f, 0.75f, 1}});
+    without.items.push_back({full_only, at(0.25 * k, 0, 0.1), Vec3::Ones(), {0.7f, 0.7f, 0.75f, 1}});
+  }
+  Camera far;
+  far.eye = Vec3(2.5, -2.5, 1.8);
+  far.target = Vec3(0.25, 0, 0.1);
+  const Image a = renderer().render(with, far, {640, 360, 4});
+  const std::size_t drawn = renderer().trianglesDrawn();
+  const Image b = renderer().render(without, far, {640, 360, 4});
+  const std::size_t all = renderer().trianglesDrawn();
+  test::keepPicture(a, "coarser_spheres.png");
+  EXPECT_LT(drawn * 4, all) << "far away, coarser versions are drawn";
+  const ImageDifference d = compareImages(a, b, 24);
+  EXPECT_LT(d.differing_fraction, 0.002) << "max delta " << d.max_delta;
+  Camera close;
+  close.eye = Vec3(0.25, -0.2, 0.1);
+  close.target = Vec3(0, 0, 0.1);
+  renderer().render(with, close, {640, 360, 4});
+  EXPECT_GT(renderer().trianglesDrawn(), fine->indices.size() / 3) << "a close-up draws the nearest sphere whole";
+}
+
 }  // namespace
 }  // namespace mbm
