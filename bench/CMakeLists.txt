@@ -22,14 +22,20 @@ if(NOT git_result EQUAL 0 OR NOT mbm_git_revision)
   set(mbm_git_revision "unknown")
 endif()
 
-add_executable(collision_bench collision_bench.cpp)
-target_link_libraries(collision_bench PRIVATE mbm_fcl_baseline mbm_collision benchmark::benchmark)
-target_compile_definitions(collision_bench PRIVATE
-  MBM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  MBM_GIT_REVISION="${mbm_git_revision}"
-  MBM_VERSION="${PROJECT_VERSION}"
-  MBM_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
-mbm_target_options(collision_bench)
+# A benchmark program: its sources, the libraries it links, and where and what it was built from.
+function(mbm_bench name)
+  cmake_parse_arguments(B "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${B_SOURCES})
+  target_link_libraries(${name} PRIVATE ${B_LIBS} benchmark::benchmark)
+  target_compile_definitions(${name} PRIVATE
+    MBM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    MBM_GIT_REVISION="${mbm_git_revision}"
+    MBM_VERSION="${PROJECT_VERSION}"
+    MBM_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+  mbm_target_options(${name})
+endfunction()
+
+mbm_bench(collision_bench SOURCES collision_bench.cpp LIBS mbm_fcl_baseline mbm_collision)
 
 # tests/ is processed before bench/: give the integration tests the baseline.
 if(TARGET test_integration)
@@ -38,21 +44,7 @@ if(TARGET test_integration)
 endif()
 
 # Planning times with mbm's checker and the FCL baseline, and the runner's throughput.
-add_executable(planning_bench planning_bench.cpp fcl_planning.cpp)
-target_link_libraries(planning_bench PRIVATE mbm_fcl_baseline mbm_benchmark mbm_planning benchmark::benchmark)
-target_compile_definitions(planning_bench PRIVATE
-  MBM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  MBM_GIT_REVISION="${mbm_git_revision}"
-  MBM_VERSION="${PROJECT_VERSION}"
-  MBM_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
-mbm_target_options(planning_bench)
+mbm_bench(planning_bench SOURCES planning_bench.cpp fcl_planning.cpp LIBS mbm_fcl_baseline mbm_benchmark mbm_planning)
 
 # Pictures of problems on OSMesa: per picture, per PNG, per contact sheet, real meshes.
-add_executable(render_bench render_bench.cpp)
-target_link_libraries(render_bench PRIVATE mbm_pictures mbm_generate benchmark::benchmark)
-target_compile_definitions(render_bench PRIVATE
-  MBM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  MBM_GIT_REVISION="${mbm_git_revision}"
-  MBM_VERSION="${PROJECT_VERSION}"
-  MBM_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
-mbm_target_options(render_bench)
+mbm_bench(render_bench SOURCES render_bench.cpp LIBS mbm_pictures mbm_generate)
