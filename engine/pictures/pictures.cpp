@@ -630,10 +630,15 @@ Image contactSheet(Renderer& renderer, const std::vector<ProblemData>& problems,
   o.height = tile_height;
   o.legend = false;
   const TextPainter* text = TextPainter::standard();
-  const float px = std::clamp(static_cast<float>(tile_height) / 14.0f, 10.0f, 28.0f);
+  const float label_px = std::clamp(static_cast<float>(tile_height) / 14.0f, 10.0f, 28.0f);
   for (std::size_t i = 0; i < problems.size(); ++i) {
     Image tile = renderProblem(renderer, problems[i], o);
     if (text) {
+      // A long label shrinks to fit the tile (down to 8 px), then is cut by the tile's edge.
+      float px = label_px;
+      const float fit = px * static_cast<float>(tile_width) * 0.96f /
+                        static_cast<float>(std::max(1, text->textWidth(labels[i], px) + static_cast<int>(px * 0.7f)));
+      px = std::max(8.0f, std::min(px, fit));
       const int pad = static_cast<int>(px * 0.35f);
       const int w = text->textWidth(labels[i], px);
       fillRect(tile, 0, 0, w + 2 * pad, static_cast<int>(px * 1.3f) + pad, dark ? Rgba8{20, 22, 26, 200} : Rgba8{255, 255, 255, 210});
