@@ -20,6 +20,7 @@
 #include <mbm/scene.h>
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,23 @@ struct Contact {
 /// As the collision world places objects, so the renderer does.
 Pose sceneFramePose(const std::string& frame, const RobotModel& model, const KinematicState& state,
                     const PlanningScene& scene);
+
+/// Where a ray first meets a body (castRay).
+struct RayHit {
+  std::string body;           // a link name or object id
+  bool robot = false;         // a robot link or an attached object (false: a world object)
+  double distance = 0.0;      // from the ray's origin (m)
+  Vec3 point = Vec3::Zero();  // world frame
+};
+
+class CollisionWorld;
+
+/// The first body of `world` that the ray from `origin` along `direction` meets within
+/// `max_distance`: robot links at `state` (forward kinematics done), attached objects, world
+/// objects, each with its collision shapes as checked (hulls, exact meshes, planes). For
+/// picking in the editor: the engine's own geometry, not a second scene. Thread-safe.
+std::optional<RayHit> castRay(const CollisionWorld& world, const KinematicState& state, const Vec3& origin,
+                              const Vec3& direction, double max_distance = 1e3);
 
 class CollisionWorldImpl;
 

@@ -131,6 +131,48 @@ TEST_F(BallRobot, ConcaveMeshesAreExactNotHulls) {
   EXPECT_TRUE(collides(scene, Vec3(0.25, 0.75, 0.3)));
 }
 
+// Rays meet the nearest body: primitives at their analytic distances, a concave mesh through
+// its notch, the robot's link where it is, nothing when they miss.
+TEST_F(BallRobot, RaysMeetTheNearestBody) {
+  PlanningScene scene;
+  Pose at = Pose::Identity();
+  at.translation() = Vec3(2, 0, 0);
+  scene.objects.push_back(object("wall", box(0.2, 2, 2), at));
+  at.translation() = Vec3(1, 0, 0);
+  scene.objects.push_back(object("ball", sphere(0.25), at));
+  at.translation() = Vec3(0, 3, 0);
+  scene.objects.push_back(object("L", lShapeMesh(), at));
+  const auto world = CollisionWorld::create(model_, scene);
+  KinematicState s(model_);
+  s.setPosition(0, -1.0);  // the robot's ball at (-1, 0, 0)
+  forwardKinematics(*model_, s);
+  auto hit = castRay(*world, s, Vec3(0, 0, 0), Vec3(1, 0, 0));
+  ASSERT_TRUE(hit);
+  EXPECT_EQ(hit->body, "ball");
+  EXPECT_FALSE(hit->robot);
+  EXPECT_NEAR(hit->distance, 0.75, 1e-3);
+  EXPECT_NEAR(hit->point.x(), 0.75, 1e-3);
+  hit = castRay(*world, s, Vec3(0, 0, 0.5), Vec3(1, 0, 0));  // above the ball: the wall
+  ASSERT_TRUE(hit);
+  EXPECT_EQ(hit->body, "wall");
+  EXPECT_NEAR(hit->distance, 1.9, 1e-3);
+  EXPECT_FALSE(castRay(*world, s, Vec3(0, 0, 0.5), Vec3(1, 0, 0), 1.5)) << "beyond max_distance";
+  hit = castRay(*world, s, Vec3(0, 0, 0), Vec3(-1, 0, 0));
+  ASSERT_TRUE(hit);
+  EXPECT_EQ(hit->body, "ball") << "the robot's link is named after its link";
+  EXPECT_TRUE(hit->robot);
+  EXPECT_NEAR(hit->distance, 0.9, 1e-3);
+  // Down into the L's notch (x, y in [0.5, 1] of its square) it passes; beside it, it hits the top.
+  hit = castRay(*world, s, Vec3(0.75, 3.75, 5), Vec3(0, 0, -1));
+  EXPECT_FALSE(hit && hit->body == "L");
+  hit = castRay(*world, s, Vec3(0.25, 3.75, 5), Vec3(0, 0, -1));
+  ASSERT_TRUE(hit);
+  EXPECT_EQ(hit->body, "L");
+  EXPECT_NEAR(hit->distance, 4.0, 1e-6);
+  EXPECT_FALSE(castRay(*world, s, Vec3(0, -5, 0), Vec3(0, -1, 0)));
+  EXPECT_FALSE(castRay(*world, s, Vec3(0, 0, 0), Vec3(0, 0, 0))) << "no direction";
+}
+
 TEST_F(BallRobot, ConvexMeshBecomesAHull) {
   // A closed box mesh is convex: it becomes a hull and behaves like the box.
   auto m = std::make_shared<Mesh>();
