@@ -13,7 +13,7 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(MBM_BUILD_TESTS "Build the tests" ON)
 option(MBM_BUILD_BENCH "Build the benchmarks (needs Google Benchmark and FCL)" ON)
-option(MBM_BUILD_GUI "Build the editor (needs Dear ImGui, GLFW, OpenGL)" OFF)
+option(MBM_BUILD_GUI "Build the editor, mbm editor (needs Dear ImGui, GLFW, OpenGL)" ON)
 option(MBM_WERROR "Treat warnings as errors" OFF)
 option(MBM_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 
@@ -32,6 +32,9 @@ find_package(ompl REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
 add_subdirectory(engine)
+if(MBM_BUILD_GUI)
+  add_subdirectory(ui)
+endif()
 add_subdirectory(app)
 
 # The C++ API as a CMake package: `find_package(mbm)` then link mbm::benchmark (or any other

@@ -28,6 +28,7 @@ CommandRun addRobotCommand(CLI::App& app, const GlobalOptions& global);
 CommandRun addSuiteCommand(CLI::App& app, const GlobalOptions& global);
 CommandRun addDemoCommand(CLI::App& app, const GlobalOptions& global);
 CommandRun addRenderCommand(CLI::App& app, const GlobalOptions& global);
+CommandRun addEditorCommand(CLI::App& app, const GlobalOptions& global);
 
 /// Writes sceneNNNN.png beside every problem of a dataset folder that lacks one (generate and
 /// suite generate --render). Returns the number written.

@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   add(mbm::app::addSuiteCommand);
   add(mbm::app::addDemoCommand);
   add(mbm::app::addRenderCommand);
+  add(mbm::app::addEditorCommand);
 
   try {
     app.parse(argc, argv);

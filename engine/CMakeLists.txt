@@ -84,3 +84,7 @@ mbm_component(render DEPS mbm_image PRIVATE_DEPS assimp::assimp meshoptimizer::m
 # Pictures of problems (what `mbm render` draws): robots, scenes, start and goal, paths, contact
 # sheets and path frames, on the renderer; collisions from the collision engine.
 mbm_component(pictures DEPS mbm_render mbm_planning)
+
+# The editor's document model (no GUI): config, scene, queries, variation, undo, saving changed files.
+mbm_component(editor DEPS mbm_generate PRIVATE_DEPS yaml-cpp)
+target_include_directories(mbm_editor PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/scene)

@@ -391,13 +391,23 @@ Picture composeProblem(const ProblemData& p, const PictureOptions& o) {
   if (want_path && p.path.empty())
     throw InputError(p.label.empty() ? "problem" : p.label, "--state path", "the problem has no stored path (pathNNNN.yaml)");
 
-  auto world = CollisionWorld::create(p.model, scene);
-  CollisionContext ctx(world);
   Composer c(p, o);
   Picture& out = c.picture();
   out.list.background = o.background;
-  out.start_collisions = collidingBodies(ctx, start);
-  if (has_goal) out.goal_collisions = collidingBodies(ctx, goal);
+  // The collision world is made only when something needs checking (not when the caller
+  // knows the collisions and there is no path to draw).
+  std::optional<CollisionContext> context;
+  const auto ctx = [&]() -> CollisionContext& {
+    if (!context) context.emplace(CollisionWorld::create(p.model, scene));
+    return *context;
+  };
+  if (o.known_start_collisions && (!has_goal || o.known_goal_collisions)) {
+    out.start_collisions = *o.known_start_collisions;
+    if (has_goal) out.goal_collisions = *o.known_goal_collisions;
+  } else {
+    out.start_collisions = collidingBodies(ctx(), start);
+    if (has_goal) out.goal_collisions = collidingBodies(ctx(), goal);
+  }
 
   const bool show_start = o.state != PictureState::Goal;
   const bool show_goal = has_goal && o.state != PictureState::Start;
@@ -425,7 +435,7 @@ Picture composeProblem(const ProblemData& p, const PictureOptions& o) {
       for (int k = 1; k <= o.path_ghosts; ++k) {
         sampler.apply(s, sampler.at(static_cast<double>(k) / (o.path_ghosts + 1)));
         forwardKinematics(model, s);
-        c.addRobot(s, "path:" + std::to_string(k), kPathGhost, 10 + k, collidingBodies(ctx, s), scene, scene_state,
+        c.addRobot(s, "path:" + std::to_string(k), kPathGhost, 10 + k, collidingBodies(ctx(), s), scene, scene_state,
                    &start);
       }
       for (int tip : tips) {

@@ -16,6 +16,7 @@ namespace mbm {
   X(PFNGLGETINTEGERVPROC, GetIntegerv)                                        \
   X(PFNGLGETERRORPROC, GetError)                                              \
   X(PFNGLVIEWPORTPROC, Viewport)                                              \
+  X(PFNGLSCISSORPROC, Scissor)                                                \
   X(PFNGLCLEARCOLORPROC, ClearColor)                                          \
   X(PFNGLCLEARPROC, Clear)                                                    \
   X(PFNGLCLEARDEPTHPROC, ClearDepth)                                          \

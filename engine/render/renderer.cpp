@@ -161,6 +161,7 @@ struct Renderer::Impl {
   GLuint empty_vao = 0;
   std::map<const RenderMesh*, GpuMesh> meshes;
   Framebuffer msaa, resolve, ids;
+  Framebuffer view_msaa, view_single;  // a window's viewport (renderViewport)
   int max_samples = 1;
   std::size_t triangles_drawn = 0;
   std::map<std::pair<GLuint, std::string>, GLint> uniforms;
@@ -366,10 +367,12 @@ struct Renderer::Impl {
     gl.Uniform3fv(uniform(mesh_program, "u_view_dir"), 1, dir.data());
   }
 
-  void draw(const DrawList& list, const Camera& camera, int width, int height) {
+  void draw(const DrawList& list, const Camera& camera, int width, int height, int x = 0, int y = 0) {
     const Frame f = setupFrame(list, camera, width, height);
     triangles_drawn = 0;
-    gl.Viewport(0, 0, width, height);
+    gl.Viewport(x, y, width, height);
+    gl.Enable(GL_SCISSOR_TEST);  // the clear stays inside the viewport (a window's panels)
+    gl.Scissor(x, y, width, height);
     gl.Disable(GL_CULL_FACE);
     gl.Disable(GL_BLEND);
     gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
@@ -441,6 +444,7 @@ struct Renderer::Impl {
     for (const DrawItem* item : translucent) drawItem(*item, f, false);
     gl.DepthMask(GL_TRUE);
     gl.Disable(GL_BLEND);
+    gl.Disable(GL_SCISSOR_TEST);
     gl.BindVertexArray(0);
   }
 
@@ -492,6 +496,8 @@ Renderer::~Renderer() {
   r.destroyFramebuffer(r.msaa);
   r.destroyFramebuffer(r.resolve);
   r.destroyFramebuffer(r.ids);
+  r.destroyFramebuffer(r.view_msaa);
+  r.destroyFramebuffer(r.view_single);
   r.gl.DeleteVertexArrays(1, &r.empty_vao);
   r.gl.DeleteProgram(r.mesh_program);
   r.gl.DeleteProgram(r.background_program);
@@ -521,11 +527,44 @@ Image Renderer::render(const DrawList& list, const Camera& camera, const RenderS
   return out;
 }
 
-void Renderer::renderTo(unsigned fbo, const DrawList& list, const Camera& camera, int width, int height) {
+void Renderer::renderTo(unsigned fbo, const DrawList& list, const Camera& camera, int width, int height, int x,
+                        int y) {
   Impl& r = *impl_;
   r.checkSize(width, height);
   r.gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+  r.draw(list, camera, width, height, x, y);
+}
+
+void Renderer::renderViewport(unsigned fbo, const DrawList& list, const Camera& camera, int width, int height, int x,
+                              int y, int samples) {
+  Impl& r = *impl_;
+  r.checkSize(width, height);
+  samples = std::clamp(samples, 1, std::max(1, r.max_samples));
+  r.ensureFramebuffer(r.view_single, width, height, 1, GL_RGBA8, true);
+  if (samples > 1) {
+    r.ensureFramebuffer(r.view_msaa, width, height, samples, GL_RGBA8, true);
+    r.gl.BindFramebuffer(GL_FRAMEBUFFER, r.view_msaa.fbo);
+  } else {
+    r.gl.BindFramebuffer(GL_FRAMEBUFFER, r.view_single.fbo);
+  }
   r.draw(list, camera, width, height);
+  if (samples > 1) {  // resolve into the single-sample copy that presentViewport shows again
+    r.gl.BindFramebuffer(GL_READ_FRAMEBUFFER, r.view_msaa.fbo);
+    r.gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, r.view_single.fbo);
+    r.gl.BlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  }
+  presentViewport(fbo, x, y);
+}
+
+bool Renderer::presentViewport(unsigned fbo, int x, int y) {
+  Impl& r = *impl_;
+  if (!r.view_single.fbo) return false;
+  r.gl.BindFramebuffer(GL_READ_FRAMEBUFFER, r.view_single.fbo);
+  r.gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo);
+  r.gl.BlitFramebuffer(0, 0, r.view_single.width, r.view_single.height, x, y, x + r.view_single.width,
+                       y + r.view_single.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  r.gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+  return true;
 }
 
 std::size_t Renderer::trianglesDrawn() const { return impl_->triangles_drawn; }

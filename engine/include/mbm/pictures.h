@@ -76,6 +76,9 @@ struct PictureOptions {
   std::optional<Camera> camera;     // replaces the view's framing
   bool orthographic = false;
   int path_ghosts = 5;              // robot states drawn between a path's ends (state path)
+  /// Bodies known to be in collision at the start (goal), e.g. found by the editor's worker
+  /// thread: composeProblem then builds no collision world of its own. Unset: it checks.
+  std::optional<std::set<std::string>> known_start_collisions, known_goal_collisions;
 };
 
 /// What a picture shows, before drawing: the items, the camera, the legend, and which bodies

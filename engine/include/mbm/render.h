@@ -153,8 +153,19 @@ class Renderer {
   /// Draws into an offscreen framebuffer of the renderer's and reads the picture back.
   /// Throws InputError for sizes outside 1..kMaxPictureSide.
   Image render(const DrawList& list, const Camera& camera, const RenderSettings& settings);
-  /// Draws into framebuffer `fbo` (0: the window's) of the given size, for a window's frame.
-  void renderTo(unsigned fbo, const DrawList& list, const Camera& camera, int width, int height);
+  /// Draws into framebuffer `fbo` (0: the window's), into the width x height rectangle whose
+  /// lower-left corner is (x, y) (GL's window coordinates), for a window's viewport. Nothing
+  /// outside the rectangle is touched.
+  void renderTo(unsigned fbo, const DrawList& list, const Camera& camera, int width, int height, int x = 0, int y = 0);
+  /// A window's viewport: draws with `samples`-fold multisampling into the renderer's own
+  /// framebuffer, keeps the result and copies it into `fbo` at (x, y) (GL's window
+  /// coordinates). A window without a multisampled framebuffer gets smooth edges where it
+  /// wants them (at rest) and fast frames where it does not (while dragging: samples 1).
+  void renderViewport(unsigned fbo, const DrawList& list, const Camera& camera, int width, int height, int x, int y,
+                      int samples);
+  /// Copies the last renderViewport picture into `fbo` at (x, y) again, drawing nothing (an
+  /// unchanged view). False when there is none.
+  bool presentViewport(unsigned fbo, int x, int y);
   /// Each pixel's item id (DrawItem::id; 0 where nothing is drawn), no multisampling: which
   /// item covers which pixel, for tests and picking. Translucent items count too.
   std::vector<std::uint32_t> renderIds(const DrawList& list, const Camera& camera, int width, int height);

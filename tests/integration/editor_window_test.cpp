@@ -1,0 +1,120 @@
+// The editor's real window under Xvfb (no display needed: xvfb-run starts one), driven by a
+// script: select and move an object, move a grasp offset and undo it, click in the viewport,
+// save as, capture the window. Checks the saved files and the captures' content; the captures
+// are kept in build/test-pictures/editor/ (docs/EDITOR.md's screenshots come from there).
+#include "cli_runner.h"
+
+#include <mbm/generator.h>
+#include <mbm/image.h>
+#include <mbm/paths.h>
+#include <mbm/problem_config.h>
+#include <mbm/scene.h>
+#include <mbm/scene_sampler.h>
+
+#include <fstream>
+#include <set>
+
+namespace mbm {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool haveXvfb() { return test::shellRun("command -v xvfb-run >/dev/null").status == 0; }
+
+fs::path outDir() {
+  const fs::path d = fs::path(MBM_TEST_OUTPUT_DIR) / "editor";
+  fs::create_directories(d);
+  return d;
+}
+
+test::CliRun runEditor(const std::string& args, const fs::path& script) {
+  return test::shellRun("cd '" + test::sourceDir().string() + "' && xvfb-run -a -s '-screen 0 1600x900x24' '" +
+                        test::cliPath().string() + "' editor " + args + " --script " + test::quote(script) +
+                        " --width 1440 --height 810");
+}
+
+// Distinct colours and the share of pixels that differ from the most common one.
+void expectPictureWithContent(const fs::path& file, double min_share) {
+  ASSERT_TRUE(fs::exists(file)) << file;
+  const Image img = loadPng(file);
+  std::map<std::uint32_t, int> counts;
+  for (std::size_t i = 0; i < img.pixels.size(); i += 4)
+    ++counts[img.pixels[i] | (img.pixels[i + 1] << 8) | (img.pixels[i + 2] << 16)];
+  int most = 0;
+  for (const auto& [c, n] : counts) most = std::max(most, n);
+  const double other = 1.0 - static_cast<double>(most) / (img.width * img.height);
+  EXPECT_GT(counts.size(), 200u) << file;
+  EXPECT_GT(other, min_share) << file;
+}
+
+TEST(EditorWindow, ScriptedEditsSaveAndCapture) {
+  if (!haveXvfb()) GTEST_SKIP() << "xvfb-run is not installed (Debian: xvfb)";
+  const fs::path out = outDir();
+  const fs::path work = fs::temp_directory_path() / ("mbm_editor_" + std::to_string(::getpid()));
+  fs::remove_all(work);
+  fs::create_directories(work);
+  const fs::path script = work / "flow.txt";
+  std::ofstream(script) << "# the flow docs/EDITOR.md shows\n"
+                           "wait 3\n"
+                           "capture " << (out / "01_open.png").string() << "\n"
+                           "select can\n"
+                           "expect-selected can\n"
+                           "move can 0.05 0 0\n"
+                           "query-offset goal 0 -0.05 0 0.03\n"
+                           "undo\n"
+                           "capture " << (out / "02_moved.png").string() << "\n"
+                           "joint panda_joint2 0.9\n"
+                           "joint panda_joint4 -1.2\n"
+                           "capture " << (out / "03_collision.png").string() << "\n"
+                           "expect-contacts 3\n"
+                           "undo\n"
+                           "undo\n"
+                           "expect-contacts 0\n"
+                           "save-as " << (work / "edited.yaml").string() << "\n"
+                           "expect-clean\n"
+                           "screenshot " << (out / "viewport.png").string() << " 960 540\n"
+                           "quit\n";
+  const auto r = runEditor("configs/problems/box_panda.yaml", script);
+  ASSERT_EQ(r.status, 0) << r.err;
+
+  // The saved config generates-ready: its scene has the can 5 cm further along x; its queries
+  // are the original's (the offset edit was undone).
+  const ResourceResolver resolver = ResourceResolver::fromEnvironment();
+  const ProblemConfig saved = loadProblemConfig(work / "edited.yaml", resolver);
+  const ProblemConfig original = loadProblemConfig(test::sourceDir() / "configs/problems/box_panda.yaml", resolver);
+  const PlanningScene a = loadPlanningScene(original.scene_file, resolver);
+  const PlanningScene b = loadPlanningScene(saved.scene_file, resolver);
+  ASSERT_TRUE(a.findObject("can") && b.findObject("can"));
+  const Vec3 moved = objectPose(*b.findObject("can")).translation() - objectPose(*a.findObject("can")).translation();
+  EXPECT_NEAR(moved.x(), 0.05, 1e-9);
+  EXPECT_NEAR(moved.y(), 0.0, 1e-9);
+  const QuerySet qa = loadQueries(original.queries_file), qb = loadQueries(saved.queries_file);
+  ASSERT_EQ(qa.goal.size(), qb.goal.size());
+  EXPECT_TRUE(qa.goal[0].offset.isApprox(qb.goal[0].offset));
+
+  for (const char* name : {"01_open.png", "02_moved.png", "03_collision.png"}) expectPictureWithContent(out / name, 0.3);
+  expectPictureWithContent(out / "viewport.png", 0.15);
+  // The arm pushed into the box shows red links in the capture.
+  const Image hit = loadPng(out / "03_collision.png");
+  int red = 0;
+  for (std::size_t i = 0; i < hit.pixels.size(); i += 4)
+    if (hit.pixels[i] > 170 && hit.pixels[i + 1] < 70 && hit.pixels[i + 2] < 70) ++red;
+  EXPECT_GT(red, 500) << "links in collision are drawn red";
+  fs::remove_all(work);
+}
+
+TEST(EditorWindow, BadFilesGiveTheCliError) {
+  if (!haveXvfb()) GTEST_SKIP() << "xvfb-run is not installed (Debian: xvfb)";
+  const fs::path work = fs::temp_directory_path() / ("mbm_editor_bad_" + std::to_string(::getpid()));
+  fs::create_directories(work);
+  std::ofstream(work / "broken.yaml") << "robot_description: [unclosed\n";
+  std::ofstream(work / "quit.txt") << "quit\n";
+  const auto r = runEditor(test::quote(work / "broken.yaml"), work / "quit.txt");
+  test::expectCliError(r, {"broken.yaml"});
+  const auto missing = test::mbmRun("editor /nonexistent/config.yaml");
+  test::expectCliError(missing, {"/nonexistent/config.yaml", "no such file"});
+  fs::remove_all(work);
+}
+
+}  // namespace
+}  // namespace mbm

@@ -1,0 +1,1295 @@
+// The editor's window: GLFW for the window and its OpenGL 3.3 context, Dear ImGui 1.86 for the
+// panels, engine/render for the viewport (the same renderer as `mbm render`). The document,
+// the collision worker and the camera live in scene_view.h and mbm/editor_document.h; this
+// file only lays out panels and turns input into document calls.
+#include "editor.h"
+
+#include "scene_view.h"
+
+#include <mbm/error.h>
+#include <mbm/image.h>
+#include <mbm/log.h>
+#include <mbm/paths.h>
+#include <mbm/pictures.h>
+#include <mbm/render.h>
+#include <mbm/scene_sampler.h>
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <numbers>
+#include <sstream>
+
+namespace mbm::ui {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr float kLeftWidth = 340.0f, kRightWidth = 360.0f;
+
+std::string trim(const std::string& s) {
+  const auto a = s.find_first_not_of(" \t\r\n");
+  if (a == std::string::npos) return "";
+  return s.substr(a, s.find_last_not_of(" \t\r\n") - a + 1);
+}
+
+Vec3 rpyOf(const Pose& p) {
+  // Rx(roll) Ry(pitch) Rz(yaw), the variation files' convention (scene_sampler.h).
+  const Eigen::Matrix3d R = p.linear();
+  const double pitch = std::asin(std::clamp(R(0, 2), -1.0, 1.0));
+  double roll, yaw;
+  if (std::abs(R(0, 2)) < 0.999999) {
+    roll = std::atan2(-R(1, 2), R(2, 2));
+    yaw = std::atan2(-R(0, 1), R(0, 0));
+  } else {
+    roll = std::atan2(R(2, 1), R(1, 1));
+    yaw = 0;
+  }
+  return Vec3(roll, pitch, yaw);
+}
+
+Pose poseOf(const Vec3& xyz, const Vec3& rpy) {
+  Pose p = Pose::Identity();
+  p.linear() = (Eigen::AngleAxisd(rpy.x(), Vec3::UnitX()) * Eigen::AngleAxisd(rpy.y(), Vec3::UnitY()) *
+                Eigen::AngleAxisd(rpy.z(), Vec3::UnitZ()))
+                   .toRotationMatrix();
+  p.translation() = xyz;
+  return p;
+}
+
+// The most recently opened files, newest first, in $XDG_CONFIG_HOME/mbm/recent (or ~/.config).
+fs::path recentFile() {
+  if (const char* x = std::getenv("XDG_CONFIG_HOME"); x && *x) return fs::path(x) / "mbm" / "recent";
+  if (const char* h = std::getenv("HOME"); h && *h) return fs::path(h) / ".config" / "mbm" / "recent";
+  return {};
+}
+
+std::vector<std::string> loadRecent() {
+  std::vector<std::string> out;
+  std::ifstream in(recentFile());
+  for (std::string line; std::getline(in, line) && out.size() < 10;)
+    if (!trim(line).empty()) out.push_back(trim(line));
+  return out;
+}
+
+void rememberRecent(const std::string& file) {
+  const fs::path f = recentFile();
+  if (f.empty() || file.empty()) return;
+  std::vector<std::string> list = loadRecent();
+  const std::string abs = fs::absolute(file).lexically_normal().string();
+  list.erase(std::remove(list.begin(), list.end(), abs), list.end());
+  list.insert(list.begin(), abs);
+  if (list.size() > 10) list.resize(10);
+  std::string text;
+  for (const auto& l : list) text += l + "\n";
+  std::error_code ec;
+  fs::create_directories(f.parent_path(), ec);
+  try {
+    writeFileAtomic(f, text);
+  } catch (const std::exception&) {
+    // Recent files are a convenience: a read-only home is not an error.
+  }
+}
+
+struct Gizmo {
+  int axis = -1;  // 0..2 while dragging
+  double start_x = 0, start_y = 0;
+  Pose start_world = Pose::Identity();
+  std::string object;
+};
+
+class Editor {
+ public:
+  explicit Editor(const EditorOptions& o) : options_(o), resolver_(o.resolver) {}
+  int run();
+
+ private:
+  // Loading and saving.
+  bool open(const std::string& file, const std::string& robot = "", const std::string& scene = "");
+  void adopt(EditorDocument doc);
+  void save();
+  void saveAs(const std::string& file);
+  void screenshot(const std::string& file, int width, int height);
+  void captureWindow(const std::string& file);
+
+  // Per frame.
+  void refresh();
+  void drawMenu();
+  void drawScenePanel();
+  void drawInspector();
+  void drawRightPanel();
+  void drawRobotTab();
+  void drawQueriesTab();
+  void drawVariationTab();
+  void drawStatusBar();
+  void drawModals();
+  void viewportInput();
+  void drawGizmo();
+  void shortcuts();
+  void frameAll(NamedView view);
+  void frameSelection();
+  bool stepScript();
+
+  // Edits through the document, errors shown in the window.
+  template <class F>
+  void edit(F&& f) {
+    if (!doc_) return;
+    try {
+      f(*doc_);
+    } catch (const std::exception& e) {
+      error_ = e.what();
+    }
+  }
+  int objectIndex(const std::string& id) const;
+  Pose objectWorldPose(const std::string& id) const;
+  void setObjectWorldPose(const std::string& id, const Pose& world, const std::string& merge);
+
+  EditorOptions options_;
+  ResourceResolver resolver_;
+  GLFWwindow* window_ = nullptr;
+  std::unique_ptr<Renderer> renderer_;
+  std::optional<EditorDocument> doc_;
+  RobotModelPtr model_;
+  std::shared_ptr<const RobotLook> look_;
+  // A URDF scene (the kitchen): its links as objects at joint values the scene panel's
+  // sliders set (a view setting: the URDF itself is not edited).
+  std::shared_ptr<const ArticulatedScene> articulated_;
+  VecX urdf_joints_;
+  CollisionWorker worker_;
+  std::optional<CheckResult> check_;
+  std::uint64_t submitted_ = UINT64_MAX, composed_ = UINT64_MAX;
+  std::uint64_t ticket_ = 0, first_ticket_ = 1;
+  std::uint64_t compose_count_ = 0;
+  // The viewport is drawn fast (no multisampling) while it changes, then once smooth (4x)
+  // when it has rested a moment; an unchanged view is only copied to the window again.
+  std::vector<double> view_key_;
+  std::chrono::steady_clock::time_point view_changed_;
+  bool view_smooth_ = false;
+  void drawViewport();  // numbers the worker's jobs across documents (results of an old one are not taken)
+  bool checkCurrent() const { return check_ && check_->revision == ticket_; }
+  std::uint64_t composed_check_ = 0;
+  PlanningScene world_scene_;
+  std::vector<Pose> frames_;
+  Picture picture_;
+  OrbitCamera camera_;
+  bool framed_ = false;
+  std::string selected_;   // an object id or a link name
+  bool selected_is_link_ = false;
+  std::string rename_buffer_;
+  std::string error_;      // shown in a modal, one line as the CLI prints it
+  std::string status_;
+  std::vector<std::string> recent_;
+  bool want_quit_ = false, ask_quit_ = false, open_popup_ = false, save_as_popup_ = false;
+  std::string path_buffer_;
+  bool collision_geometry_ = false, dark_ = false, local_frame_ = false;
+  double snap_ = 0.01;
+  Gizmo gizmo_;
+  bool dragging_view_ = false;
+  double press_x_ = 0, press_y_ = 0;
+  int shot_width_ = 1920, shot_height_ = 1080, shot_count_ = 0;
+  std::string group_;
+  // Script.
+  std::vector<std::string> script_;
+  std::size_t script_line_ = 0;
+  int wait_frames_ = 0;
+  int script_status_ = 0;
+  bool script_quit_ = false;
+  std::string capture_request_;
+  double fps_ = 0;
+  int measure_frames_ = 0, measure_left_ = 0;  // script's measure-fps
+  bool measure_orbit_ = false;
+  std::chrono::steady_clock::time_point measure_start_;
+  int fb_width_ = 1, fb_height_ = 1;
+  // The viewport: the window between the panels (top-left origin, pixels).
+  int vx_ = 0, vy_ = 0, vw_ = 1, vh_ = 1;
+};
+
+int Editor::objectIndex(const std::string& id) const {
+  for (std::size_t i = 0; i < world_scene_.objects.size(); ++i)
+    if (world_scene_.objects[i].id == id) return static_cast<int>(i);
+  return -1;
+}
+
+Pose Editor::objectWorldPose(const std::string& id) const {
+  const int i = objectIndex(id);
+  return i < 0 ? Pose::Identity() : objectPose(world_scene_.objects[static_cast<std::size_t>(i)]);
+}
+
+void Editor::setObjectWorldPose(const std::string& id, const Pose& world, const std::string& merge) {
+  const int i = objectIndex(id);
+  if (i < 0) return;
+  const Pose file = frames_[static_cast<std::size_t>(i)].inverse() * world;
+  edit([&](EditorDocument& d) { d.setObjectPose(id, file, merge); });
+}
+
+bool Editor::open(const std::string& file, const std::string& robot, const std::string& scene) {
+  try {
+    if (!file.empty()) {
+      fs::path f = file;
+      if (fs::is_directory(f)) f /= "config.yaml";  // a dataset: its manifest is a problem config
+      adopt(EditorDocument::openConfig(f, resolver_));
+      rememberRecent(f.string());
+    } else if (!scene.empty()) {
+      adopt(EditorDocument::openScene(robot, scene, resolver_));
+      rememberRecent(scene);
+    } else {
+      adopt(EditorDocument::create(robot.empty() ? "panda" : robot));
+    }
+    recent_ = loadRecent();
+    return true;
+  } catch (const std::exception& e) {
+    error_ = e.what();  // the document stays as it was
+    return false;
+  }
+}
+
+void Editor::adopt(EditorDocument doc) {
+  RobotModelPtr model = loadRobot(doc.robot(), resolver_, /*visual_meshes=*/false);
+  auto look = RobotLook::create(*model);
+  std::shared_ptr<const ArticulatedScene> articulated;
+  if (doc.sceneIsUrdf() && doc.config()) articulated = ArticulatedScene::load(doc.config()->scene_file, resolver_);
+  articulated_ = std::move(articulated);
+  if (articulated_) {
+    const auto& d = articulated_->model().defaultPositions();
+    urdf_joints_ = Eigen::Map<const VecX>(d.data(), static_cast<Eigen::Index>(d.size()));
+  }
+  doc_.emplace(std::move(doc));
+  model_ = std::move(model);
+  look_ = std::move(look);
+  check_.reset();
+  submitted_ = composed_ = UINT64_MAX;
+  first_ticket_ = ticket_ + 1;
+  selected_.clear();
+  framed_ = false;
+  group_.clear();
+  if (doc_->config()) group_ = doc_->config()->planning_group;
+  if (group_.empty() && !model_->groups().empty()) group_ = model_->groups().front().name;
+  status_ = "opened " + (doc_->file().empty() ? std::string("a new document") : doc_->file().string());
+}
+
+void Editor::save() {
+  if (!doc_) return;
+  if (doc_->file().empty()) {
+    save_as_popup_ = true;
+    return;
+  }
+  try {
+    doc_->save();
+    status_ = "saved " + doc_->file().string();
+  } catch (const std::exception& e) {
+    error_ = e.what();
+  }
+}
+
+void Editor::saveAs(const std::string& file) {
+  if (!doc_ || file.empty()) return;
+  try {
+    doc_->saveAs(file);
+    rememberRecent(file);
+    recent_ = loadRecent();
+    status_ = "saved " + file;
+  } catch (const std::exception& e) {
+    error_ = e.what();
+  }
+}
+
+// F12: the viewport's picture at any size, through the same renderer and composition as
+// `mbm render` (no panels).
+void Editor::screenshot(const std::string& file, int width, int height) {
+  try {
+    Camera c = camera_.camera();
+    const Image img = renderer_->render(picture_.list, c, {width, height, 4});
+    savePng(img, file);
+    status_ = "screenshot " + file + " (" + std::to_string(width) + " x " + std::to_string(height) + ")";
+  } catch (const std::exception& e) {
+    error_ = e.what();
+  }
+}
+
+// The whole window as it is on screen (panels included), read back from the frame just drawn.
+void Editor::captureWindow(const std::string& file) {
+  using ReadPixels = void (*)(int, int, int, int, unsigned, unsigned, void*);
+  using PixelStore = void (*)(unsigned, int);
+  using ReadBuffer = void (*)(unsigned);
+  auto read = reinterpret_cast<ReadPixels>(glfwGetProcAddress("glReadPixels"));
+  auto store = reinterpret_cast<PixelStore>(glfwGetProcAddress("glPixelStorei"));
+  auto buffer = reinterpret_cast<ReadBuffer>(glfwGetProcAddress("glReadBuffer"));
+  const unsigned kBack = 0x0405, kRgba = 0x1908, kUnsignedByte = 0x1401, kPackAlignment = 0x0D05;
+  buffer(kBack);
+  store(kPackAlignment, 1);
+  std::vector<std::uint8_t> rows(static_cast<std::size_t>(fb_width_) * fb_height_ * 4);
+  read(0, 0, fb_width_, fb_height_, kRgba, kUnsignedByte, rows.data());
+  Image img(fb_width_, fb_height_);
+  const std::size_t row = static_cast<std::size_t>(fb_width_) * 4;
+  for (int y = 0; y < fb_height_; ++y)
+    std::copy_n(rows.data() + static_cast<std::size_t>(fb_height_ - 1 - y) * row, row, img.at(0, y));
+  for (std::size_t i = 3; i < img.pixels.size(); i += 4) img.pixels[i] = 255;
+  try {
+    savePng(img, file);
+  } catch (const std::exception& e) {
+    error_ = e.what();
+  }
+}
+
+// After an edit: a new world scene, a collision check on the worker, and a new draw list
+// (with the newest collisions the worker has given).
+void Editor::refresh() {
+  if (!doc_) return;
+  if (auto r = worker_.take(std::max(first_ticket_, check_ ? check_->revision + 1 : 0))) {
+    check_ = std::move(r);
+  }
+  const std::uint64_t rev = doc_->revision();
+  if (submitted_ != rev) {
+    try {
+      world_scene_ = worldScene(*doc_, model_, &frames_);
+      if (articulated_) {
+        PlanningScene links = articulated_->at(urdf_joints_);
+        const Pose& base = doc_->contents().base_offset;
+        for (CollisionObject& o : links.objects) {
+          moveObjectGlobal(o, base);
+          world_scene_.objects.push_back(std::move(o));
+        }
+        frames_.resize(world_scene_.objects.size(), Pose::Identity());
+      }
+      worker_.submit(++ticket_, model_, world_scene_);
+    } catch (const std::exception& e) {
+      error_ = e.what();
+    }
+    submitted_ = rev;
+  }
+  const std::uint64_t check_rev = check_ ? check_->revision : 0;
+  if (composed_ != rev || composed_check_ != check_rev) {
+    ProblemData p;
+    p.model = model_;
+    p.look = look_;
+    p.scene = world_scene_;
+    p.label = doc_->file().filename().string();
+    PictureOptions o;
+    o.state = PictureState::Start;
+    o.collision_geometry = collision_geometry_;
+    o.legend = false;
+    o.background = dark_ ? DrawList::Background::Dark : DrawList::Background::Light;
+    o.known_start_collisions = check_ ? check_->colliding : std::set<std::string>{};
+    try {
+      picture_ = composeProblem(p, o);
+    } catch (const std::exception& e) {
+      error_ = e.what();
+    }
+    // The selection, tinted blue.
+    if (!selected_.empty())
+      for (DrawItem& item : picture_.list.items) {
+        if (item.id == 0 || item.id > picture_.id_names.size()) continue;
+        const std::string& n = picture_.id_names[item.id - 1];
+        if (n == "object:" + selected_ || n == "start:" + selected_ || n == "attached:" + selected_) {
+          item.colour = {0.25f, 0.55f, 0.95f, item.colour[3]};
+          item.mesh_colours = false;
+        }
+      }
+    composed_ = rev;
+    composed_check_ = check_rev;
+    ++compose_count_;
+    if (!framed_) {
+      frameAll(NamedView::Iso);
+      framed_ = true;
+    }
+  }
+}
+
+void Editor::drawViewport() {
+  const Camera c = camera_.camera();
+  std::vector<double> key{static_cast<double>(compose_count_), c.eye.x(), c.eye.y(), c.eye.z(), c.target.x(),
+                          c.target.y(), c.target.z(), c.orthographic ? 1.0 : 0.0, static_cast<double>(vw_),
+                          static_cast<double>(vh_), static_cast<double>(vx_), static_cast<double>(vy_),
+                          static_cast<double>(fb_height_)};
+  const auto now = std::chrono::steady_clock::now();
+  const int gl_y = fb_height_ - vy_ - vh_;
+  if (key != view_key_) {
+    view_key_ = std::move(key);
+    view_changed_ = now;
+    view_smooth_ = false;
+    renderer_->renderViewport(0, picture_.list, c, vw_, vh_, vx_, gl_y, 1);
+  } else if (!view_smooth_ && now - view_changed_ > std::chrono::milliseconds(250)) {
+    view_smooth_ = true;
+    renderer_->renderViewport(0, picture_.list, c, vw_, vh_, vx_, gl_y, 4);
+  } else {
+    renderer_->presentViewport(0, vx_, gl_y);
+  }
+}
+
+void Editor::frameAll(NamedView view) {
+  camera_.frame(view, picture_.lo, picture_.hi, static_cast<double>(vw_) / vh_);
+}
+
+void Editor::frameSelection() {
+  if (selected_.empty() || selected_is_link_) {
+    frameAll(NamedView::Iso);
+    return;
+  }
+  const int i = objectIndex(selected_);
+  if (i < 0) return;
+  Vec3 lo = Vec3::Constant(1e9), hi = Vec3::Constant(-1e9);
+  const CollisionObject& o = world_scene_.objects[static_cast<std::size_t>(i)];
+  for (std::size_t s = 0; s < o.shapes.size(); ++s) {
+    const Vec3 c = (o.pose * o.shape_poses[s]).translation();
+    double r = 0.1;
+    if (!o.shapes[s].dimensions.empty())
+      r = *std::max_element(o.shapes[s].dimensions.begin(), o.shapes[s].dimensions.end());
+    lo = lo.cwiseMin(c - Vec3::Constant(r));
+    hi = hi.cwiseMax(c + Vec3::Constant(r));
+  }
+  camera_.frame(lo, hi, static_cast<double>(vw_) / vh_);
+}
+
+void Editor::drawMenu() {
+  if (!ImGui::BeginMainMenuBar()) return;
+  if (ImGui::BeginMenu("File")) {
+    if (ImGui::MenuItem("New")) open("", model_ ? doc_->robot() : "panda");
+    if (ImGui::MenuItem("Open...", "Ctrl+O")) open_popup_ = true;
+    if (ImGui::BeginMenu("Open recent", !recent_.empty())) {
+      for (const std::string& r : recent_)
+        if (ImGui::MenuItem(r.c_str())) open(r);
+      ImGui::EndMenu();
+    }
+    if (ImGui::MenuItem("Save", "Ctrl+S", false, doc_.has_value())) save();
+    if (ImGui::MenuItem("Save as...", "Ctrl+Shift+S", false, doc_.has_value())) save_as_popup_ = true;
+    ImGui::Separator();
+    if (ImGui::MenuItem("Screenshot", "F12")) {
+      const std::string f = "mbm-screenshot-" + std::to_string(++shot_count_) + ".png";
+      screenshot(f, shot_width_, shot_height_);
+    }
+    ImGui::Separator();
+    if (ImGui::MenuItem("Quit", "Ctrl+Q")) want_quit_ = true;
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Edit")) {
+    const std::string u = doc_ && doc_->canUndo() ? "Undo " + doc_->undoLabel() : "Undo";
+    const std::string r = doc_ && doc_->canRedo() ? "Redo " + doc_->redoLabel() : "Redo";
+    if (ImGui::MenuItem(u.c_str(), "Ctrl+Z", false, doc_ && doc_->canUndo())) doc_->undo();
+    if (ImGui::MenuItem(r.c_str(), "Ctrl+Shift+Z", false, doc_ && doc_->canRedo())) doc_->redo();
+    ImGui::Separator();
+    const bool obj = !selected_.empty() && !selected_is_link_;
+    if (ImGui::MenuItem("Duplicate", "Ctrl+D", false, obj))
+      edit([&](EditorDocument& d) { selected_ = d.duplicateObject(selected_); });
+    if (ImGui::MenuItem("Delete", "Del", false, obj)) {
+      edit([&](EditorDocument& d) { d.deleteObject(selected_); });
+      selected_.clear();
+    }
+    ImGui::Separator();
+    ImGui::SetNextItemWidth(100);
+    float snap_cm = static_cast<float>(snap_ * 100);
+    if (ImGui::InputFloat("snap (cm)", &snap_cm, 0.5f, 1.0f, "%.1f")) snap_ = std::max(0.0f, snap_cm) / 100.0;
+    ImGui::Checkbox("gizmo in the object's frame", &local_frame_);
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("View")) {
+    if (ImGui::MenuItem("Iso", "1")) frameAll(NamedView::Iso);
+    if (ImGui::MenuItem("Front", "2")) frameAll(NamedView::Front);
+    if (ImGui::MenuItem("Side", "3")) frameAll(NamedView::Side);
+    if (ImGui::MenuItem("Top", "4")) frameAll(NamedView::Top);
+    if (ImGui::MenuItem("Frame selection", "F")) frameSelection();
+    ImGui::Separator();
+    ImGui::MenuItem("Orthographic", "5", &camera_.orthographic);
+    if (ImGui::MenuItem("Collision geometry", nullptr, &collision_geometry_)) composed_ = UINT64_MAX;
+    if (ImGui::MenuItem("Dark background", nullptr, &dark_)) composed_ = UINT64_MAX;
+    ImGui::Separator();
+    ImGui::SetNextItemWidth(120);
+    ImGui::InputInt("screenshot width", &shot_width_, 0);
+    ImGui::SetNextItemWidth(120);
+    ImGui::InputInt("screenshot height", &shot_height_, 0);
+    shot_width_ = std::clamp(shot_width_, 16, kMaxPictureSide);
+    shot_height_ = std::clamp(shot_height_, 16, kMaxPictureSide);
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Help")) {
+    ImGui::TextUnformatted("Viewport: left-drag orbits, right- or middle-drag pans, wheel zooms;");
+    ImGui::TextUnformatted("click selects an object or a link; drag the arrows to move the selection.");
+    ImGui::TextUnformatted("Keys: F frame selection, 1-4 views, 5 orthographic, arrows orbit, +/- zoom,");
+    ImGui::TextUnformatted("Ctrl+Z undo, Ctrl+Shift+Z redo, Ctrl+S save, Ctrl+D duplicate, Del delete, F12 screenshot.");
+    ImGui::EndMenu();
+  }
+  ImGui::EndMainMenuBar();
+}
+
+void Editor::drawScenePanel() {
+  const float top = ImGui::GetFrameHeight();
+  ImGui::SetNextWindowPos(ImVec2(0, top));
+  ImGui::SetNextWindowSize(ImVec2(kLeftWidth, static_cast<float>(fb_height_) - top - ImGui::GetFrameHeight()));
+  ImGui::Begin("Scene", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  if (!doc_) {
+    ImGui::TextUnformatted("No document: File > Open");
+    ImGui::End();
+    return;
+  }
+  const bool urdf = doc_->sceneIsUrdf();
+  ImGui::TextDisabled("%s", doc_->file().empty() ? "(new)" : doc_->file().filename().string().c_str());
+  if (urdf) ImGui::TextWrapped("A URDF scene: its links are shown; edit the URDF to change them.");
+  if (!urdf) {
+    const auto add = [&](Shape::Type type, std::vector<double> dims, const char* name) {
+      Shape s;
+      s.type = type;
+      s.dimensions = std::move(dims);
+      Pose at = Pose::Identity();
+      at.translation() = camera_.target;
+      edit([&](EditorDocument& d) {
+        const int n = static_cast<int>(d.scene().objects.size());
+        (void)n;
+        selected_ = d.addObject(s, at, name);
+        selected_is_link_ = false;
+      });
+    };
+    if (ImGui::Button("+ box")) add(Shape::Type::Box, {0.1, 0.1, 0.1}, "box");
+    ImGui::SameLine();
+    if (ImGui::Button("+ sphere")) add(Shape::Type::Sphere, {0.05}, "sphere");
+    ImGui::SameLine();
+    if (ImGui::Button("+ cylinder")) add(Shape::Type::Cylinder, {0.12, 0.03}, "cylinder");
+  }
+  ImGui::Separator();
+  ImGui::BeginChild("objects", ImVec2(0, ImGui::GetContentRegionAvail().y * 0.45f), true);
+  for (const CollisionObject& o : doc_->scene().objects) {
+    const bool hit = check_ && check_->colliding.count(o.id);
+    if (hit) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.9f, 0.2f, 0.15f, 1));
+    if (ImGui::Selectable(o.id.c_str(), selected_ == o.id && !selected_is_link_)) {
+      selected_ = o.id;
+      selected_is_link_ = false;
+      composed_ = UINT64_MAX;
+    }
+    if (hit) ImGui::PopStyleColor();
+  }
+  if (urdf)
+    for (const CollisionObject& o : world_scene_.objects) ImGui::BulletText("%s", o.id.c_str());
+  ImGui::EndChild();
+  if (articulated_) {
+    ImGui::TextUnformatted("Scene joints (doors, drawers)");
+    const RobotModel& m = articulated_->model();
+    for (int v = 0; v < m.variableCount(); ++v) {
+      const JointModel& j = m.joint(m.variableJoint(v));
+      double q = urdf_joints_[v], lo = j.lower, hi = j.upper;
+      if (ImGui::SliderScalar(j.name.c_str(), ImGuiDataType_Double, &q, &lo, &hi, "%.2f")) {
+        urdf_joints_[v] = q;
+        submitted_ = UINT64_MAX;  // a new world scene and collision check
+      }
+    }
+  }
+  drawInspector();
+  ImGui::End();
+}
+
+void Editor::drawInspector() {
+  ImGui::TextUnformatted("Inspector");
+  ImGui::Separator();
+  if (selected_.empty()) {
+    ImGui::TextDisabled("Click an object or a link to select it.");
+    return;
+  }
+  if (selected_is_link_) {
+    ImGui::Text("robot link %s", selected_.c_str());
+    return;
+  }
+  const CollisionObject* o = doc_->scene().findObject(selected_);
+  if (!o) {
+    ImGui::TextDisabled("%s is not an object of the scene", selected_.c_str());
+    return;
+  }
+  if (rename_buffer_.empty()) rename_buffer_ = o->id;
+  ImGui::SetNextItemWidth(200);
+  if (ImGui::InputText("name", &rename_buffer_, ImGuiInputTextFlags_EnterReturnsTrue) && rename_buffer_ != o->id) {
+    const std::string old = o->id, now = rename_buffer_;
+    edit([&](EditorDocument& d) {
+      d.renameObject(old, now);
+      selected_ = now;
+    });
+    return;
+  }
+  if (!ImGui::IsItemActive()) rename_buffer_ = o->id;
+  // Pose in the scene file's frame: xyz (m) and rpy (degrees).
+  const Pose p = objectPose(*o);
+  Vec3 xyz = p.translation();
+  Vec3 rpy = rpyOf(p) / kDeg;
+  bool changed = ImGui::DragScalarN("xyz (m)", ImGuiDataType_Double, xyz.data(), 3, 0.002f, nullptr, nullptr, "%.3f");
+  changed |= ImGui::DragScalarN("rpy (deg)", ImGuiDataType_Double, rpy.data(), 3, 0.5f, nullptr, nullptr, "%.1f");
+  if (changed) {
+    const std::string id = o->id;
+    edit([&](EditorDocument& d) { d.setObjectPose(id, poseOf(xyz, rpy * kDeg), "inspect " + id); });
+    o = doc_->scene().findObject(selected_);
+    if (!o) return;
+  }
+  if (ImGui::IsItemDeactivatedAfterEdit()) doc_->endMerge();
+  for (std::size_t s = 0; s < o->shapes.size(); ++s) {
+    const Shape& sh = o->shapes[s];
+    ImGui::PushID(static_cast<int>(s));
+    ImGui::Text("shape %zu: %s", s + 1, to_string(sh.type).c_str());
+    if (sh.type != Shape::Type::Mesh && sh.type != Shape::Type::Plane && !sh.dimensions.empty()) {
+      std::vector<double> dims = sh.dimensions;
+      const char* label = sh.type == Shape::Type::Box ? "size x y z" : sh.type == Shape::Type::Sphere ? "radius" : "height, radius";
+      if (ImGui::DragScalarN(label, ImGuiDataType_Double, dims.data(), static_cast<int>(dims.size()), 0.002f, nullptr,
+                             nullptr, "%.3f")) {
+        for (double& d : dims) d = std::max(d, 0.001);
+        const std::string id = o->id;
+        edit([&](EditorDocument& d) { d.setShapeDimensions(id, s, dims, "size " + id); });
+        o = doc_->scene().findObject(selected_);
+      }
+      if (ImGui::IsItemDeactivatedAfterEdit()) doc_->endMerge();
+    } else if (sh.type == Shape::Type::Mesh) {
+      ImGui::TextDisabled("%s", sh.mesh_file.empty() ? "(inline mesh)" : sh.mesh_file.filename().string().c_str());
+    }
+    ImGui::PopID();
+    if (!o) return;
+  }
+  if (ImGui::Button("Duplicate")) edit([&](EditorDocument& d) { selected_ = d.duplicateObject(selected_); });
+  ImGui::SameLine();
+  if (ImGui::Button("Delete")) {
+    edit([&](EditorDocument& d) { d.deleteObject(selected_); });
+    selected_.clear();
+  }
+}
+
+void Editor::drawRightPanel() {
+  const float top = ImGui::GetFrameHeight();
+  ImGui::SetNextWindowPos(ImVec2(static_cast<float>(fb_width_) - kRightWidth, top));
+  ImGui::SetNextWindowSize(ImVec2(kRightWidth, static_cast<float>(fb_height_) - top - ImGui::GetFrameHeight()));
+  ImGui::Begin("Problem", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  if (doc_ && ImGui::BeginTabBar("tabs")) {
+    if (ImGui::BeginTabItem("Robot")) {
+      drawRobotTab();
+      ImGui::EndTabItem();
+    }
+    if (ImGui::BeginTabItem("Queries")) {
+      drawQueriesTab();
+      ImGui::EndTabItem();
+    }
+    if (ImGui::BeginTabItem("Variation")) {
+      drawVariationTab();
+      ImGui::EndTabItem();
+    }
+    ImGui::EndTabBar();
+  }
+  ImGui::End();
+}
+
+void Editor::drawRobotTab() {
+  ImGui::Text("%s (%d joints)", model_->name().c_str(), static_cast<int>(model_->variableCount()));
+  if (ImGui::BeginCombo("group", group_.c_str())) {
+    for (const GroupModel& g : model_->groups())
+      if (ImGui::Selectable(g.name.c_str(), g.name == group_)) group_ = g.name;
+    ImGui::EndCombo();
+  }
+  const GroupModel* group = model_->findGroup(group_);
+  // The scene's robot state, joint by joint (a scene edit: undo takes it back).
+  KinematicState state(model_);
+  if (!doc_->scene().robot_state.empty()) {
+    setWarningsEnabled(false);
+    state.apply(doc_->scene().robot_state, "scene robot_state");
+    setWarningsEnabled(true);
+  }
+  if (group) {
+    for (std::size_t k = 0; k < group->active_joints.size(); ++k) {
+      const JointModel& j = model_->joint(group->active_joints[k]);
+      const int v = group->variables[k];
+      double q = state.position(v);
+      double lo = j.wraps() ? -std::numbers::pi : j.lower, hi = j.wraps() ? std::numbers::pi : j.upper;
+      if (ImGui::SliderScalar(j.name.c_str(), ImGuiDataType_Double, &q, &lo, &hi, "%.3f")) {
+        const std::string name = j.name;
+        edit([&](EditorDocument& d) { d.setRobotJoints({name}, {q}, "joint " + name); });
+      }
+      if (ImGui::IsItemDeactivatedAfterEdit()) doc_->endMerge();
+    }
+    for (const GroupState& s : model_->groupStates()) {
+      if (s.group != group_) continue;
+      if (ImGui::Button(s.name.c_str())) {
+        std::vector<std::string> names;
+        std::vector<double> values;
+        for (const auto& [n, val] : s.values) {
+          names.push_back(n);
+          values.push_back(val);
+        }
+        edit([&](EditorDocument& d) { d.setRobotJoints(names, values); });
+      }
+      ImGui::SameLine();
+    }
+    ImGui::NewLine();
+  }
+  ImGui::Separator();
+  ImGui::TextUnformatted("base_offset (moves the scene)");
+  const Pose b = doc_->contents().base_offset;
+  Vec3 xyz = b.translation(), rpy = rpyOf(b) / kDeg;
+  bool changed = ImGui::DragScalarN("xyz##base", ImGuiDataType_Double, xyz.data(), 3, 0.002f, nullptr, nullptr, "%.3f");
+  changed |= ImGui::DragScalarN("rpy##base", ImGuiDataType_Double, rpy.data(), 3, 0.5f, nullptr, nullptr, "%.1f");
+  if (changed) edit([&](EditorDocument& d) { d.setBaseOffset(poseOf(xyz, rpy * kDeg), "base offset"); });
+  if (ImGui::IsItemDeactivatedAfterEdit()) doc_->endMerge();
+  ImGui::Separator();
+  if (!checkCurrent()) ImGui::TextDisabled("checking collisions...");
+  else if (check_->contacts.empty()) ImGui::TextColored(ImVec4(0.1f, 0.6f, 0.3f, 1), "no contacts (%.0f ms)", check_->seconds * 1e3);
+  else ImGui::TextColored(ImVec4(0.85f, 0.15f, 0.1f, 1), "%zu contacts", check_->contacts.size());
+  if (check_)
+    for (const Contact& c : check_->contacts)
+      ImGui::BulletText("%s - %s  %.1f mm", c.body_a.c_str(), c.body_b.c_str(), c.depth * 1e3);
+}
+
+void Editor::drawQueriesTab() {
+  for (int list = 0; list < 2; ++list) {
+    const bool goal = list == 0;
+    const auto& qs = goal ? doc_->queries().goal : doc_->queries().start;
+    ImGui::Text("%s queries (%zu)", goal ? "goal" : "start", qs.size());
+    for (std::size_t i = 0; i < qs.size(); ++i) {
+      ObjectQuery q = qs[i];
+      ImGui::PushID(list * 1000 + static_cast<int>(i));
+      if (ImGui::TreeNode("q", "%s / %s", q.object.c_str(), q.tag.c_str())) {
+        Vec3 xyz = q.offset.translation(), rpy = rpyOf(q.offset) / kDeg;
+        bool changed = ImGui::DragScalarN("offset xyz", ImGuiDataType_Double, xyz.data(), 3, 0.002f, nullptr, nullptr, "%.3f");
+        changed |= ImGui::DragScalarN("offset rpy", ImGuiDataType_Double, rpy.data(), 3, 0.5f, nullptr, nullptr, "%.1f");
+        changed |= ImGui::DragScalarN("position tol", ImGuiDataType_Double, q.position_tolerance.data(), 3, 0.001f, nullptr,
+                                      nullptr, "%.3f");
+        changed |= ImGui::DragScalarN("orientation tol", ImGuiDataType_Double, q.orientation_tolerance.data(), 3, 0.005f,
+                                      nullptr, nullptr, "%.3f");
+        if (changed) {
+          q.offset = poseOf(xyz, rpy * kDeg);
+          q.position_tolerance = q.position_tolerance.cwiseMax(0.0);
+          q.orientation_tolerance = q.orientation_tolerance.cwiseMax(0.0);
+          edit([&](EditorDocument& d) { d.setQuery(goal, i, q, "query " + q.name()); });
+        }
+        if (ImGui::IsItemDeactivatedAfterEdit()) doc_->endMerge();
+        ImGui::TreePop();
+      }
+      ImGui::PopID();
+    }
+  }
+  ImGui::Separator();
+  ImGui::TextWrapped("Live IK while a grasp frame moves comes with the query gizmo (next step of the editor).");
+}
+
+void Editor::drawVariationTab() {
+  const auto& vs = doc_->variations();
+  for (std::size_t i = 0; i < vs.size(); ++i) {
+    Variation v = vs[i];
+    ImGui::PushID(static_cast<int>(i));
+    std::string names;
+    for (const auto& n : v.names) names += (names.empty() ? "" : ", ") + n;
+    if (ImGui::TreeNode("v", "%s (%s)", names.c_str(), v.type == Variation::Type::Uniform ? "uniform" : "gaussian")) {
+      bool changed = ImGui::DragScalarN("position (m)", ImGuiDataType_Double, v.position.data(), 3, 0.002f, nullptr,
+                                        nullptr, "%.3f");
+      changed |= ImGui::DragScalarN("rpy (rad)", ImGuiDataType_Double, v.orientation.data(), 3, 0.005f, nullptr, nullptr,
+                                    "%.3f");
+      int type = v.type == Variation::Type::Uniform ? 0 : 1;
+      changed |= ImGui::Combo("type", &type, "uniform\0gaussian\0");
+      if (changed) {
+        v.type = type == 0 ? Variation::Type::Uniform : Variation::Type::Gaussian;
+        v.position = v.position.cwiseMax(0.0);
+        v.orientation = v.orientation.cwiseMax(0.0);
+        edit([&](EditorDocument& d) { d.setVariation(i, v, "variation " + std::to_string(i)); });
+      }
+      if (ImGui::IsItemDeactivatedAfterEdit()) doc_->endMerge();
+      if (ImGui::Button("remove")) edit([&](EditorDocument& d) { d.deleteVariation(i); });
+      ImGui::TreePop();
+    }
+    ImGui::PopID();
+  }
+  if (!selected_.empty() && !selected_is_link_ && ImGui::Button("+ variation of the selection")) {
+    Variation v;
+    v.names = {selected_};
+    v.position = Vec3(0.05, 0.05, 0);
+    edit([&](EditorDocument& d) { d.addVariation(v); });
+  }
+}
+
+void Editor::drawStatusBar() {
+  const float h = ImGui::GetFrameHeight();
+  ImGui::SetNextWindowPos(ImVec2(0, static_cast<float>(fb_height_) - h));
+  ImGui::SetNextWindowSize(ImVec2(static_cast<float>(fb_width_), h));
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(8, 2));
+  ImGui::Begin("status", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
+                   ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoBringToFrontOnFocus);
+  if (doc_)
+    ImGui::Text("%s%s   |   %s   |   %.0f fps", doc_->file().empty() ? "(new)" : doc_->file().string().c_str(),
+                doc_->dirty() ? " *" : "", status_.c_str(), fps_);
+  ImGui::End();
+  ImGui::PopStyleVar();
+}
+
+void Editor::drawModals() {
+  if (!error_.empty()) ImGui::OpenPopup("Error");
+  if (ImGui::BeginPopupModal("Error", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::PushTextWrapPos(600);
+    ImGui::TextUnformatted(error_.c_str());
+    ImGui::PopTextWrapPos();
+    if (ImGui::Button("OK") || ImGui::IsKeyPressed(GLFW_KEY_ENTER)) {
+      error_.clear();
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  }
+  if (open_popup_) {
+    ImGui::OpenPopup("Open");
+    open_popup_ = false;
+    path_buffer_.clear();
+  }
+  if (ImGui::BeginPopupModal("Open", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::TextUnformatted("A problem config (configs/problems/*.yaml) or a dataset folder:");
+    ImGui::SetNextItemWidth(520);
+    const bool enter = ImGui::InputText("##path", &path_buffer_, ImGuiInputTextFlags_EnterReturnsTrue);
+    if (enter || ImGui::Button("Open")) {
+      open(path_buffer_);
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+  if (save_as_popup_) {
+    ImGui::OpenPopup("Save as");
+    save_as_popup_ = false;
+    path_buffer_ = doc_ && !doc_->file().empty() ? doc_->file().string() : "my_problem.yaml";
+  }
+  if (ImGui::BeginPopupModal("Save as", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::TextUnformatted("Problem config to write (its scene, queries and variation go beside it):");
+    ImGui::SetNextItemWidth(520);
+    const bool enter = ImGui::InputText("##path", &path_buffer_, ImGuiInputTextFlags_EnterReturnsTrue);
+    if (enter || ImGui::Button("Save")) {
+      saveAs(path_buffer_);
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+  if (ask_quit_) ImGui::OpenPopup("Unsaved changes");
+  if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::TextUnformatted("The document has changes that are not saved.");
+    if (ImGui::Button("Save and quit")) {
+      save();
+      if (doc_ && !doc_->dirty()) glfwSetWindowShouldClose(window_, GLFW_TRUE);
+      ask_quit_ = false;
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Quit without saving")) {
+      glfwSetWindowShouldClose(window_, GLFW_TRUE);
+      ask_quit_ = false;
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) {
+      ask_quit_ = false;
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  }
+}
+
+void Editor::drawGizmo() {
+  if (selected_.empty() || selected_is_link_ || !doc_ || doc_->sceneIsUrdf() || objectIndex(selected_) < 0) return;
+  const int vw = vw_, vh = vh_;
+  const float ox0 = static_cast<float>(vx_), oy0 = static_cast<float>(vy_);
+  const Pose P = objectWorldPose(selected_);
+  const double L = 0.15 * camera_.distance;
+  double ox, oy;
+  if (!camera_.project(P.translation(), vw, vh, ox, oy)) return;
+  ox += ox0;
+  oy += oy0;
+  ImDrawList* dl = ImGui::GetBackgroundDrawList();
+  const ImU32 colours[3] = {IM_COL32(225, 50, 40, 255), IM_COL32(40, 170, 60, 255), IM_COL32(40, 90, 230, 255)};
+  const ImGuiIO& io = ImGui::GetIO();
+  int hover = -1;
+  for (int a = 0; a < 3; ++a) {
+    const Vec3 axis = local_frame_ ? Vec3(P.linear().col(a)) : Vec3(Vec3::Unit(a));
+    double ex, ey;
+    if (!camera_.project(P.translation() + L * axis, vw, vh, ex, ey)) continue;
+    ex += ox0;
+    ey += oy0;
+    // Distance from the mouse to the handle's segment.
+    const double sx = ex - ox, sy = ey - oy, len2 = sx * sx + sy * sy;
+    const double t = len2 > 0 ? std::clamp(((io.MousePos.x - ox) * sx + (io.MousePos.y - oy) * sy) / len2, 0.0, 1.0) : 0;
+    const double dx = io.MousePos.x - (ox + t * sx), dy = io.MousePos.y - (oy + t * sy);
+    const bool near = dx * dx + dy * dy < 64 && t > 0.2;
+    if (near && gizmo_.axis < 0) hover = a;
+    const bool lit = gizmo_.axis == a || hover == a;
+    dl->AddLine(ImVec2(static_cast<float>(ox), static_cast<float>(oy)), ImVec2(static_cast<float>(ex), static_cast<float>(ey)),
+                lit ? IM_COL32(255, 200, 40, 255) : colours[a], lit ? 5.0f : 3.0f);
+    dl->AddCircleFilled(ImVec2(static_cast<float>(ex), static_cast<float>(ey)), lit ? 8.0f : 6.0f,
+                        lit ? IM_COL32(255, 200, 40, 255) : colours[a]);
+  }
+  dl->AddCircleFilled(ImVec2(static_cast<float>(ox), static_cast<float>(oy)), 4.0f, IM_COL32(250, 250, 250, 255));
+  if (io.WantCaptureMouse) return;
+  if (hover >= 0 && ImGui::IsMouseClicked(0)) {
+    gizmo_.axis = hover;
+    gizmo_.start_x = io.MousePos.x;
+    gizmo_.start_y = io.MousePos.y;
+    gizmo_.start_world = P;
+    gizmo_.object = selected_;
+  }
+  if (gizmo_.axis >= 0) {
+    const int a = gizmo_.axis;
+    const Pose& P0 = gizmo_.start_world;
+    const Vec3 axis = local_frame_ ? Vec3(P0.linear().col(a)) : Vec3(Vec3::Unit(a));
+    double sx0, sy0, ex, ey;
+    camera_.project(P0.translation(), vw, vh, sx0, sy0);
+    camera_.project(P0.translation() + L * axis, vw, vh, ex, ey);
+    const double ax = ex - sx0, ay = ey - sy0, len2 = std::max(ax * ax + ay * ay, 1.0);
+    double metres = ((io.MousePos.x - gizmo_.start_x) * ax + (io.MousePos.y - gizmo_.start_y) * ay) / len2 * L;
+    if (snap_ > 0) metres = std::round(metres / snap_) * snap_;
+    Pose W = P0;
+    W.translation() += metres * axis;
+    setObjectWorldPose(gizmo_.object, W, "move " + gizmo_.object);
+    status_ = "move " + gizmo_.object + " " + std::to_string(metres).substr(0, 6) + " m";
+    if (!ImGui::IsMouseDown(0)) {
+      gizmo_.axis = -1;
+      doc_->endMerge();
+    }
+  }
+}
+
+void Editor::viewportInput() {
+  ImGuiIO& io = ImGui::GetIO();
+  const bool over_panels = io.WantCaptureMouse || io.MousePos.x < vx_ || io.MousePos.x >= vx_ + vw_ ||
+                           io.MousePos.y < vy_ || io.MousePos.y >= vy_ + vh_;
+  if (gizmo_.axis >= 0) return;
+  if (!over_panels) {
+    if (ImGui::IsMouseClicked(0) || ImGui::IsMouseClicked(1) || ImGui::IsMouseClicked(2)) {
+      dragging_view_ = true;
+      press_x_ = io.MousePos.x;
+      press_y_ = io.MousePos.y;
+    }
+    if (io.MouseWheel != 0) camera_.zoom(std::pow(0.88, io.MouseWheel));
+  }
+  if (dragging_view_) {
+    const double dx = io.MouseDelta.x, dy = io.MouseDelta.y;
+    if (io.MouseDown[0]) camera_.orbit(-dx * 0.008, dy * 0.008);
+    else if (io.MouseDown[1] || io.MouseDown[2]) camera_.pan(dx / vh_, -dy / vh_);
+    if (ImGui::IsMouseReleased(0)) {
+      // A click (no drag): select what is under the mouse, by the engine's ray query.
+      const double moved = std::hypot(io.MousePos.x - press_x_, io.MousePos.y - press_y_);
+      if (moved < 4 && check_ && check_->world && check_->state) {
+        Vec3 o, d;
+        camera_.ray(io.MousePos.x - vx_, io.MousePos.y - vy_, vw_, vh_, o, d);
+        const auto hit = castRay(*check_->world, *check_->state, o, d);
+        if (hit) {
+          selected_ = hit->body;
+          selected_is_link_ = hit->robot && !doc_->scene().findObject(hit->body);
+          status_ = "selected " + selected_ + (selected_is_link_ ? " (robot link)" : "");
+        } else {
+          selected_.clear();
+        }
+        rename_buffer_.clear();
+        composed_ = UINT64_MAX;
+      }
+    }
+    if (!io.MouseDown[0] && !io.MouseDown[1] && !io.MouseDown[2]) dragging_view_ = false;
+  }
+}
+
+void Editor::shortcuts() {
+  ImGuiIO& io = ImGui::GetIO();
+  if (io.WantTextInput) return;
+  const bool ctrl = io.KeyCtrl, shift = io.KeyShift;
+  auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
+  if (ctrl && pressed(GLFW_KEY_Z) && doc_) {
+    if (shift && doc_->canRedo()) doc_->redo();
+    else if (!shift && doc_->canUndo()) doc_->undo();
+  }
+  if (ctrl && pressed(GLFW_KEY_Y) && doc_ && doc_->canRedo()) doc_->redo();
+  if (ctrl && pressed(GLFW_KEY_S)) {
+    if (shift) save_as_popup_ = true;
+    else save();
+  }
+  if (ctrl && pressed(GLFW_KEY_O)) open_popup_ = true;
+  if (ctrl && pressed(GLFW_KEY_Q)) want_quit_ = true;
+  if (ctrl && pressed(GLFW_KEY_D) && !selected_.empty() && !selected_is_link_)
+    edit([&](EditorDocument& d) { selected_ = d.duplicateObject(selected_); });
+  if (!ctrl && pressed(GLFW_KEY_DELETE) && !selected_.empty() && !selected_is_link_) {
+    edit([&](EditorDocument& d) { d.deleteObject(selected_); });
+    selected_.clear();
+  }
+  if (!ctrl && pressed(GLFW_KEY_F)) frameSelection();
+  if (!ctrl && pressed(GLFW_KEY_1)) frameAll(NamedView::Iso);
+  if (!ctrl && pressed(GLFW_KEY_2)) frameAll(NamedView::Front);
+  if (!ctrl && pressed(GLFW_KEY_3)) frameAll(NamedView::Side);
+  if (!ctrl && pressed(GLFW_KEY_4)) frameAll(NamedView::Top);
+  if (!ctrl && pressed(GLFW_KEY_5)) camera_.orthographic = !camera_.orthographic;
+  if (ImGui::IsKeyDown(GLFW_KEY_LEFT)) camera_.orbit(0.03, 0);
+  if (ImGui::IsKeyDown(GLFW_KEY_RIGHT)) camera_.orbit(-0.03, 0);
+  if (ImGui::IsKeyDown(GLFW_KEY_UP)) camera_.orbit(0, 0.02);
+  if (ImGui::IsKeyDown(GLFW_KEY_DOWN)) camera_.orbit(0, -0.02);
+  if (ImGui::IsKeyDown(GLFW_KEY_EQUAL) || ImGui::IsKeyDown(GLFW_KEY_KP_ADD)) camera_.zoom(0.97);
+  if (ImGui::IsKeyDown(GLFW_KEY_MINUS) || ImGui::IsKeyDown(GLFW_KEY_KP_SUBTRACT)) camera_.zoom(1.03);
+  if (pressed(GLFW_KEY_F12)) screenshot("mbm-screenshot-" + std::to_string(++shot_count_) + ".png", shot_width_, shot_height_);
+}
+
+// One script line per call (waits count frames). Returns false when the script is done.
+// Commands: docs/EDITOR.md ("Scripts").
+bool Editor::stepScript() {
+  if (wait_frames_ > 0 || measure_left_ > 0) {
+    if (wait_frames_ > 0) --wait_frames_;
+    return true;
+  }
+  // Wait for the collision worker before each step, so steps see the scene they changed.
+  if (worker_.busy() || (doc_ && !checkCurrent())) return true;
+  while (script_line_ < script_.size()) {
+    const std::string line = trim(script_[script_line_++]);
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream in(line);
+    std::string cmd;
+    in >> cmd;
+    const auto fail = [&](const std::string& why) {
+      std::cerr << "mbm editor: script line " << script_line_ << ": " << line << ": " << why << "\n";
+      script_status_ = 1;
+    };
+    try {
+      if (cmd == "wait") {
+        in >> wait_frames_;
+      } else if (cmd == "open") {
+        std::string f;
+        in >> f;
+        if (!open(f)) fail(error_);
+      } else if (cmd == "select") {
+        in >> selected_;
+        selected_is_link_ = doc_ && !doc_->scene().findObject(selected_) && model_->linkIndex(selected_) >= 0;
+        if (!selected_is_link_ && (!doc_ || !doc_->scene().findObject(selected_))) fail("no such object or link");
+        composed_ = UINT64_MAX;
+      } else if (cmd == "move") {  // move ID DX DY DZ: as a gizmo drag, in the world frame
+        std::string id;
+        Vec3 d;
+        in >> id >> d.x() >> d.y() >> d.z();
+        Pose w = objectWorldPose(id);
+        w.translation() += d;
+        setObjectWorldPose(id, w, "move " + id);
+        doc_->endMerge();
+      } else if (cmd == "query-offset") {  // query-offset goal|start INDEX X Y Z
+        std::string which;
+        std::size_t i;
+        Vec3 p;
+        in >> which >> i >> p.x() >> p.y() >> p.z();
+        const auto& list = which == "start" ? doc_->queries().start : doc_->queries().goal;
+        if (i >= list.size()) throw std::runtime_error("no such query");
+        ObjectQuery q = list[i];
+        q.offset.translation() = p;
+        doc_->setQuery(which != "start", i, q);
+      } else if (cmd == "joint") {
+        std::string name;
+        double v;
+        in >> name >> v;
+        doc_->setRobotJoints({name}, {v});
+      } else if (cmd == "undo") {
+        doc_->undo();
+      } else if (cmd == "redo") {
+        doc_->redo();
+      } else if (cmd == "save") {
+        save();
+      } else if (cmd == "save-as") {
+        std::string f;
+        in >> f;
+        saveAs(f);
+      } else if (cmd == "view") {
+        std::string v;
+        in >> v;
+        frameAll(parseView(v, "view"));
+      } else if (cmd == "orbit") {
+        double a, b;
+        in >> a >> b;
+        camera_.orbit(a * kDeg, b * kDeg);
+      } else if (cmd == "zoom") {
+        double f;
+        in >> f;
+        camera_.zoom(f);
+      } else if (cmd == "click") {  // click X Y: a real click, through ImGui's input queue
+        double x, y;
+        in >> x >> y;
+        glfwSetCursorPos(window_, x, y);
+        ImGuiIO& io = ImGui::GetIO();
+        io.MousePos = ImVec2(static_cast<float>(x), static_cast<float>(y));
+        io.MouseDown[0] = true;
+        wait_frames_ = 1;
+        script_.insert(script_.begin() + static_cast<long>(script_line_), "release");
+        return true;
+      } else if (cmd == "release") {
+        ImGui::GetIO().MouseDown[0] = false;
+        wait_frames_ = 1;
+        return true;
+      } else if (cmd == "screenshot") {  // screenshot FILE [W H]: the viewport through mbm render's code
+        std::string f;
+        int w = shot_width_, h = shot_height_;
+        in >> f;
+        if (!(in >> w >> h)) {
+          w = shot_width_;
+          h = shot_height_;
+        }
+        screenshot(f, w, h);
+      } else if (cmd == "capture") {  // capture FILE: the whole window, panels included
+        in >> capture_request_;
+        return true;
+      } else if (cmd == "expect-selected") {
+        std::string id;
+        in >> id;
+        if (selected_ != id) fail("selected is '" + selected_ + "'");
+      } else if (cmd == "expect-contacts") {
+        int n;
+        in >> n;
+        const int have = check_ ? static_cast<int>(check_->contacts.size()) : -1;
+        if (have != n) fail("contacts: " + std::to_string(have));
+      } else if (cmd == "expect-clean") {
+        if (doc_->dirty()) fail("the document has unsaved changes");
+      } else if (cmd == "measure-fps" || cmd == "measure-orbit") {
+        // measure-fps N: the mean frame time of the next N frames; measure-orbit N: the same
+        // while the camera turns 1 degree a frame (every frame drawn anew).
+        measure_orbit_ = cmd == "measure-orbit";
+        in >> measure_frames_;
+        measure_frames_ = std::max(1, measure_frames_);
+        measure_left_ = measure_frames_;
+        measure_start_ = std::chrono::steady_clock::now();
+        return true;
+      } else if (cmd == "quit") {
+        script_quit_ = true;
+        return false;
+      } else {
+        fail("unknown command");
+      }
+    } catch (const std::exception& e) {
+      fail(e.what());
+    }
+    if (!error_.empty()) {
+      fail(error_);
+      error_.clear();
+    }
+    wait_frames_ = 1;  // one frame between steps, so each step is drawn
+    return true;
+  }
+  return false;
+}
+
+int Editor::run() {
+  if (!options_.script.empty()) {
+    std::ifstream in(options_.script);
+    if (!in) {
+      std::cerr << "mbm: error: " << options_.script << ": --script: cannot read the file\n";
+      return 2;
+    }
+    for (std::string line; std::getline(in, line);) script_.push_back(line);
+  }
+  glfwSetErrorCallback([](int, const char* what) { std::cerr << "mbm editor: GLFW: " << what << "\n"; });
+  if (!glfwInit()) {
+    std::cerr << "mbm: error: cannot open a window: no display (is DISPLAY set? under ssh, use xvfb-run or mbm render)\n";
+    return 2;
+  }
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  glfwWindowHint(GLFW_SAMPLES, 0);  // the viewport is multisampled by the renderer when the view rests
+  window_ = glfwCreateWindow(options_.width, options_.height, "mbm editor", nullptr, nullptr);
+  if (!window_) {
+    std::cerr << "mbm: error: cannot open a window with OpenGL 3.3\n";
+    glfwTerminate();
+    return 2;
+  }
+  glfwMakeContextCurrent(window_);
+  glfwSwapInterval(script_.empty() ? 1 : 0);
+  int status = 0;
+  try {
+    renderer_ = std::make_unique<Renderer>(reinterpret_cast<Renderer::ProcLoader>(&glfwGetProcAddress));
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;  // the layout is fixed: no imgui.ini beside the user's files
+    ImGui::StyleColorsLight();
+    ImGui::GetStyle().WindowRounding = 0;
+    ImGui_ImplGlfw_InitForOpenGL(window_, true);
+    ImGui_ImplOpenGL3_Init("#version 330 core");
+    recent_ = loadRecent();
+    if (!open(options_.file, options_.robot, options_.scene) && !doc_) open("", options_.robot.empty() ? "panda" : options_.robot);
+    if (!error_.empty() && !script_.empty()) {
+      std::cerr << "mbm: error: " << error_ << "\n";
+      status = 2;
+    }
+    using ClearColor = void (*)(float, float, float, float);
+    using Clear = void (*)(unsigned);
+    const auto clear_colour = reinterpret_cast<ClearColor>(glfwGetProcAddress("glClearColor"));
+    const auto clear = reinterpret_cast<Clear>(glfwGetProcAddress("glClear"));
+    auto last = std::chrono::steady_clock::now();
+    while (!glfwWindowShouldClose(window_) && status != 2) {
+      glfwPollEvents();
+      glfwGetFramebufferSize(window_, &fb_width_, &fb_height_);
+      fb_width_ = std::max(fb_width_, 1);
+      fb_height_ = std::max(fb_height_, 1);
+      refresh();
+      if (measure_left_ > 0 && measure_orbit_) camera_.orbit(kDeg, 0);
+      ImGui_ImplOpenGL3_NewFrame();
+      ImGui_ImplGlfw_NewFrame();
+      ImGui::NewFrame();
+      const int bar = static_cast<int>(ImGui::GetFrameHeight());
+      vx_ = static_cast<int>(kLeftWidth);
+      vy_ = bar;
+      vw_ = std::max(16, fb_width_ - static_cast<int>(kLeftWidth + kRightWidth));
+      vh_ = std::max(16, fb_height_ - 2 * bar);
+      drawMenu();
+      drawScenePanel();
+      drawRightPanel();
+      drawStatusBar();
+      drawModals();
+      drawGizmo();
+      viewportInput();
+      shortcuts();
+      if (want_quit_) {
+        want_quit_ = false;
+        if (doc_ && doc_->dirty()) ask_quit_ = true;
+        else glfwSetWindowShouldClose(window_, GLFW_TRUE);
+      }
+      ImGui::Render();
+      clear_colour(0.93f, 0.93f, 0.94f, 1.0f);
+      clear(0x00004000 | 0x00000100);  // GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT: under the panels too
+      drawViewport();
+      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      if (!capture_request_.empty()) {
+        captureWindow(capture_request_);
+        capture_request_.clear();
+      }
+      glfwSwapBuffers(window_);
+      const auto now = std::chrono::steady_clock::now();
+      const double dt = std::chrono::duration<double>(now - last).count();
+      last = now;
+      fps_ = fps_ * 0.9 + (dt > 0 ? 1.0 / dt : 0) * 0.1;
+      if (measure_left_ > 0 && --measure_left_ == 0) {
+        const double s = std::chrono::duration<double>(now - measure_start_).count();
+        std::printf("editor: %d frames of %d x %d, %.1f ms a frame (%.1f fps)\n", measure_frames_, vw_, vh_,
+                    1e3 * s / measure_frames_, measure_frames_ / s);
+        std::fflush(stdout);
+      }
+      if (!script_.empty() && !stepScript()) {
+        if (script_quit_) break;
+        script_.clear();
+      }
+    }
+    if (script_status_ != 0) status = script_status_;
+  } catch (const std::exception& e) {
+    std::cerr << "mbm: error: " << e.what() << "\n";
+    status = 2;
+  }
+  renderer_.reset();
+  if (ImGui::GetCurrentContext()) {
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+  }
+  glfwDestroyWindow(window_);
+  glfwTerminate();
+  return status;
+}
+
+}  // namespace
+
+int runEditor(const EditorOptions& options) {
+  Editor editor(options);
+  return editor.run();
+}
+
+}  // namespace mbm::ui
