@@ -86,5 +86,5 @@ mbm_component(render DEPS mbm_image PRIVATE_DEPS assimp::assimp meshoptimizer::m
 mbm_component(pictures DEPS mbm_render mbm_planning)
 
 # The editor's document model (no GUI): config, scene, queries, variation, undo, saving changed files.
-mbm_component(editor DEPS mbm_generate PRIVATE_DEPS yaml-cpp)
+mbm_component(editor DEPS mbm_generate mbm_benchmark PRIVATE_DEPS yaml-cpp)
 target_include_directories(mbm_editor PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/scene)

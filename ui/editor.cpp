@@ -178,7 +178,22 @@ class Editor {
   std::vector<double> view_key_;
   std::chrono::steady_clock::time_point view_changed_;
   bool view_smooth_ = false;
-  void drawViewport();  // numbers the worker's jobs across documents (results of an old one are not taken)
+  void drawViewport();
+  // Dataset browser (a DATASET folder opened): one problem shown, its path played back.
+  std::filesystem::path dataset_dir_;
+  std::vector<int> dataset_numbers_;
+  int dataset_problem_ = 0;  // 0: the document (editing), else the problem shown
+  std::optional<ProblemData> problem_;
+  double play_t_ = 0;  // 0..1 along the stored path
+  bool playing_ = false;
+  double speed_ = 1.0;
+  void showProblem(int n);
+  void drawDatasetTab();
+  // Gizmo mode: translate (W) or rotate (R); rotation snap in degrees.
+  bool rotate_mode_ = false;
+  double snap_deg_ = 5.0;
+  bool mesh_popup_ = false;
+  void addMesh(const std::string& uri);  // numbers the worker's jobs across documents (results of an old one are not taken)
   bool checkCurrent() const { return check_ && check_->revision == ticket_; }
   std::uint64_t composed_check_ = 0;
   PlanningScene world_scene_;
@@ -198,7 +213,8 @@ class Editor {
   double snap_ = 0.01;
   Gizmo gizmo_;
   bool dragging_view_ = false;
-  double press_x_ = 0, press_y_ = 0;
+  double press_x_ = 0, press_y_ = 0, last_x_ = 0, last_y_ = 0;
+  bool drag_moved_ = false;
   int shot_width_ = 1920, shot_height_ = 1080, shot_count_ = 0;
   std::string group_;
   // Script.
@@ -211,6 +227,10 @@ class Editor {
   double fps_ = 0;
   int measure_frames_ = 0, measure_left_ = 0;  // script's measure-fps
   bool measure_orbit_ = false;
+  std::chrono::steady_clock::time_point sleep_until_;
+  // A script's mouse (click X Y): fed to ImGui after the GLFW backend has read the real one.
+  bool inject_ = false, inject_down_ = false;
+  double inject_x_ = 0, inject_y_ = 0;
   std::chrono::steady_clock::time_point measure_start_;
   int fb_width_ = 1, fb_height_ = 1;
   // The viewport: the window between the panels (top-left origin, pixels).
@@ -239,9 +259,15 @@ bool Editor::open(const std::string& file, const std::string& robot, const std::
   try {
     if (!file.empty()) {
       fs::path f = file;
-      if (fs::is_directory(f)) f /= "config.yaml";  // a dataset: its manifest is a problem config
+      const bool dataset = fs::is_directory(f);
+      if (dataset) f /= "config.yaml";  // a dataset: its manifest is a problem config
       adopt(EditorDocument::openConfig(f, resolver_));
-      rememberRecent(f.string());
+      rememberRecent(dataset ? file : f.string());
+      if (dataset) {
+        dataset_dir_ = file;
+        dataset_numbers_ = datasetProblemNumbers(dataset_dir_);
+        if (!dataset_numbers_.empty()) showProblem(dataset_numbers_.front());
+      }
     } else if (!scene.empty()) {
       adopt(EditorDocument::openScene(robot, scene, resolver_));
       rememberRecent(scene);
@@ -270,6 +296,11 @@ void Editor::adopt(EditorDocument doc) {
   model_ = std::move(model);
   look_ = std::move(look);
   check_.reset();
+  dataset_dir_.clear();
+  dataset_numbers_.clear();
+  dataset_problem_ = 0;
+  problem_.reset();
+  playing_ = false;
   submitted_ = composed_ = UINT64_MAX;
   first_ticket_ = ticket_ + 1;
   selected_.clear();
@@ -371,6 +402,47 @@ void Editor::refresh() {
     submitted_ = rev;
   }
   const std::uint64_t check_rev = check_ ? check_->revision : 0;
+  if (dataset_problem_ > 0 && problem_) {
+    if (composed_ != rev || playing_ || composed_check_ != UINT64_MAX - 1) {
+      ProblemData p = *problem_;
+      PictureOptions o;
+      o.state = PictureState::Both;
+      o.collision_geometry = collision_geometry_;
+      o.legend = false;
+      o.background = dark_ ? DrawList::Background::Dark : DrawList::Background::Light;
+      if (!p.path.empty() && p.request && play_t_ > 0) {
+        // The robot at play_t_ along the stored path (equal time per waypoint), goal as a ghost.
+        const double u = play_t_ * static_cast<double>(p.path.size() - 1);
+        const std::size_t i = std::min(static_cast<std::size_t>(u), p.path.size() - 1);
+        const std::size_t j = std::min(i + 1, p.path.size() - 1);
+        const VecX q = p.path[i] + (u - static_cast<double>(i)) * (p.path[j] - p.path[i]);
+        RobotStateMsg& st = p.request->start_state;
+        for (std::size_t k = 0; k < p.path_joints.size(); ++k) {
+          const auto it = std::find(st.joint_names.begin(), st.joint_names.end(), p.path_joints[k]);
+          if (it == st.joint_names.end()) {
+            st.joint_names.push_back(p.path_joints[k]);
+            st.joint_positions.push_back(q[static_cast<Eigen::Index>(k)]);
+          } else {
+            st.joint_positions[static_cast<std::size_t>(it - st.joint_names.begin())] = q[static_cast<Eigen::Index>(k)];
+          }
+        }
+      }
+      try {
+        picture_ = composeProblem(p, o);
+      } catch (const std::exception& e) {
+        error_ = e.what();
+        dataset_problem_ = 0;
+      }
+      composed_ = rev;
+      composed_check_ = UINT64_MAX - 1;
+      ++compose_count_;
+      if (!framed_) {
+        frameAll(NamedView::Iso);
+        framed_ = true;
+      }
+    }
+    return;
+  }
   if (composed_ != rev || composed_check_ != check_rev) {
     ProblemData p;
     p.model = model_;
@@ -406,6 +478,72 @@ void Editor::refresh() {
       framed_ = true;
     }
   }
+}
+
+// A mesh object at the view's centre, its file as written (a path or package:// URI).
+void Editor::addMesh(const std::string& uri) {
+  if (!doc_ || uri.empty()) return;
+  try {
+    Shape s;
+    s.type = Shape::Type::Mesh;
+    s.mesh_resource = uri;
+    s.mesh_file = resolver_.resolve(uri, doc_->file().empty() ? fs::current_path() / "x" : doc_->file());
+    s.mesh = loadMeshFile(s.mesh_file);
+    Pose at = Pose::Identity();
+    at.translation() = camera_.target;
+    edit([&](EditorDocument& d) { selected_ = d.addObject(s, at, fs::path(s.mesh_file).stem().string()); });
+    selected_is_link_ = false;
+  } catch (const std::exception& e) {
+    error_ = e.what();
+  }
+}
+
+void Editor::showProblem(int n) {
+  try {
+    problem_ = loadDatasetProblem(dataset_dir_, n, resolver_, model_, look_);
+    dataset_problem_ = n;
+    play_t_ = 0;
+    playing_ = false;
+    composed_ = UINT64_MAX;
+    status_ = problem_->label + (problem_->path.empty() ? " (no stored path)" : "");
+  } catch (const std::exception& e) {
+    error_ = e.what();
+  }
+}
+
+void Editor::drawDatasetTab() {
+  ImGui::TextWrapped("%s: %zu problems", dataset_dir_.filename().string().c_str(), dataset_numbers_.size());
+  if (ImGui::RadioButton("edit the config", dataset_problem_ == 0)) {
+    dataset_problem_ = 0;
+    playing_ = false;
+    composed_ = UINT64_MAX;
+  }
+  ImGui::BeginChild("problems", ImVec2(0, 180), true);
+  for (int n : dataset_numbers_) {
+    const std::string label = "problem " + std::to_string(n);
+    if (ImGui::Selectable(label.c_str(), dataset_problem_ == n)) showProblem(n);
+  }
+  ImGui::EndChild();
+  if (dataset_problem_ == 0 || !problem_) return;
+  ImGui::TextUnformatted("start solid, goal as a teal ghost");
+  if (problem_->path.empty()) {
+    ImGui::TextDisabled("no stored path (pathNNNN.yaml)");
+    return;
+  }
+  ImGui::Text("path: %zu waypoints", problem_->path.size());
+  float t = static_cast<float>(play_t_);
+  if (ImGui::SliderFloat("timeline", &t, 0.0f, 1.0f, "%.2f")) {
+    play_t_ = t;
+    playing_ = false;
+  }
+  if (ImGui::Button(playing_ ? "Pause" : "Play")) {
+    if (!playing_ && play_t_ >= 1.0) play_t_ = 0;
+    playing_ = !playing_;
+  }
+  ImGui::SameLine();
+  float sp = static_cast<float>(speed_);
+  ImGui::SetNextItemWidth(140);
+  if (ImGui::SliderFloat("speed", &sp, 0.1f, 4.0f, "%.1fx")) speed_ = sp;
 }
 
 void Editor::drawViewport() {
@@ -491,7 +629,12 @@ void Editor::drawMenu() {
     ImGui::SetNextItemWidth(100);
     float snap_cm = static_cast<float>(snap_ * 100);
     if (ImGui::InputFloat("snap (cm)", &snap_cm, 0.5f, 1.0f, "%.1f")) snap_ = std::max(0.0f, snap_cm) / 100.0;
+    ImGui::SetNextItemWidth(100);
+    float snap_deg = static_cast<float>(snap_deg_);
+    if (ImGui::InputFloat("snap (deg)", &snap_deg, 1.0f, 5.0f, "%.0f")) snap_deg_ = std::max(0.0f, snap_deg);
     ImGui::Checkbox("gizmo in the object's frame", &local_frame_);
+    if (ImGui::MenuItem("Move gizmo", "W", !rotate_mode_)) rotate_mode_ = false;
+    if (ImGui::MenuItem("Rotate gizmo", "R", rotate_mode_)) rotate_mode_ = true;
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("View")) {
@@ -516,7 +659,7 @@ void Editor::drawMenu() {
   if (ImGui::BeginMenu("Help")) {
     ImGui::TextUnformatted("Viewport: left-drag orbits, right- or middle-drag pans, wheel zooms;");
     ImGui::TextUnformatted("click selects an object or a link; drag the arrows to move the selection.");
-    ImGui::TextUnformatted("Keys: F frame selection, 1-4 views, 5 orthographic, arrows orbit, +/- zoom,");
+    ImGui::TextUnformatted("Keys: W move / R rotate gizmo, F frame selection, 1-4 views, 5 orthographic, arrows orbit, +/- zoom,");
     ImGui::TextUnformatted("Ctrl+Z undo, Ctrl+Shift+Z redo, Ctrl+S save, Ctrl+D duplicate, Del delete, F12 screenshot.");
     ImGui::EndMenu();
   }
@@ -555,6 +698,11 @@ void Editor::drawScenePanel() {
     if (ImGui::Button("+ sphere")) add(Shape::Type::Sphere, {0.05}, "sphere");
     ImGui::SameLine();
     if (ImGui::Button("+ cylinder")) add(Shape::Type::Cylinder, {0.12, 0.03}, "cylinder");
+    ImGui::SameLine();
+    if (ImGui::Button("+ mesh")) {
+      mesh_popup_ = true;
+      path_buffer_.clear();
+    }
   }
   ImGui::Separator();
   ImGui::BeginChild("objects", ImVec2(0, ImGui::GetContentRegionAvail().y * 0.45f), true);
@@ -662,6 +810,10 @@ void Editor::drawRightPanel() {
   ImGui::SetNextWindowSize(ImVec2(kRightWidth, static_cast<float>(fb_height_) - top - ImGui::GetFrameHeight()));
   ImGui::Begin("Problem", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
   if (doc_ && ImGui::BeginTabBar("tabs")) {
+    if (!dataset_dir_.empty() && ImGui::BeginTabItem("Dataset")) {
+      drawDatasetTab();
+      ImGui::EndTabItem();
+    }
     if (ImGui::BeginTabItem("Robot")) {
       drawRobotTab();
       ImGui::EndTabItem();
@@ -865,6 +1017,22 @@ void Editor::drawModals() {
     if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
   }
+  if (mesh_popup_) {
+    ImGui::OpenPopup("Add a mesh");
+    mesh_popup_ = false;
+  }
+  if (ImGui::BeginPopupModal("Add a mesh", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::TextUnformatted("A mesh file (STL, DAE, OBJ; a path or package://NAME/...):");
+    ImGui::SetNextItemWidth(520);
+    const bool enter = ImGui::InputText("##mesh", &path_buffer_, ImGuiInputTextFlags_EnterReturnsTrue);
+    if (enter || ImGui::Button("Add")) {
+      addMesh(path_buffer_);
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
   if (ask_quit_) ImGui::OpenPopup("Unsaved changes");
   if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     ImGui::TextUnformatted("The document has changes that are not saved.");
@@ -889,65 +1057,107 @@ void Editor::drawModals() {
   }
 }
 
+// The move gizmo of the selected object: three arrows (translate, W) or three rings (rotate,
+// R) about the world axes or the object's own; a drag is one undo step, snapped to the steps
+// of Edit > snap.
 void Editor::drawGizmo() {
-  if (selected_.empty() || selected_is_link_ || !doc_ || doc_->sceneIsUrdf() || objectIndex(selected_) < 0) return;
+  if (selected_.empty() || selected_is_link_ || !doc_ || doc_->sceneIsUrdf() || objectIndex(selected_) < 0 ||
+      dataset_problem_ > 0)
+    return;
   const int vw = vw_, vh = vh_;
-  const float ox0 = static_cast<float>(vx_), oy0 = static_cast<float>(vy_);
-  const Pose P = objectWorldPose(selected_);
+  const double ox0 = vx_, oy0 = vy_;
+  const Pose P = gizmo_.axis >= 0 ? gizmo_.start_world : objectWorldPose(selected_);
   const double L = 0.15 * camera_.distance;
+  const auto screen = [&](const Vec3& p, double& x, double& y) {
+    if (!camera_.project(p, vw, vh, x, y)) return false;
+    x += ox0;
+    y += oy0;
+    return true;
+  };
   double ox, oy;
-  if (!camera_.project(P.translation(), vw, vh, ox, oy)) return;
-  ox += ox0;
-  oy += oy0;
+  if (!screen(P.translation(), ox, oy)) return;
   ImDrawList* dl = ImGui::GetBackgroundDrawList();
   const ImU32 colours[3] = {IM_COL32(225, 50, 40, 255), IM_COL32(40, 170, 60, 255), IM_COL32(40, 90, 230, 255)};
+  const ImU32 lit_colour = IM_COL32(255, 200, 40, 255);
   const ImGuiIO& io = ImGui::GetIO();
+  const double mx = io.MousePos.x, my = io.MousePos.y;
+  const auto segmentDistance2 = [&](double x0, double y0, double x1, double y1, double& t) {
+    const double sx = x1 - x0, sy = y1 - y0, len2 = sx * sx + sy * sy;
+    t = len2 > 0 ? std::clamp(((mx - x0) * sx + (my - y0) * sy) / len2, 0.0, 1.0) : 0;
+    const double dx = mx - (x0 + t * sx), dy = my - (y0 + t * sy);
+    return dx * dx + dy * dy;
+  };
+  const auto axisOf = [&](const Pose& pose, int a) {
+    return local_frame_ ? Vec3(pose.linear().col(a)) : Vec3(Vec3::Unit(a));
+  };
   int hover = -1;
   for (int a = 0; a < 3; ++a) {
-    const Vec3 axis = local_frame_ ? Vec3(P.linear().col(a)) : Vec3(Vec3::Unit(a));
-    double ex, ey;
-    if (!camera_.project(P.translation() + L * axis, vw, vh, ex, ey)) continue;
-    ex += ox0;
-    ey += oy0;
-    // Distance from the mouse to the handle's segment.
-    const double sx = ex - ox, sy = ey - oy, len2 = sx * sx + sy * sy;
-    const double t = len2 > 0 ? std::clamp(((io.MousePos.x - ox) * sx + (io.MousePos.y - oy) * sy) / len2, 0.0, 1.0) : 0;
-    const double dx = io.MousePos.x - (ox + t * sx), dy = io.MousePos.y - (oy + t * sy);
-    const bool near = dx * dx + dy * dy < 64 && t > 0.2;
-    if (near && gizmo_.axis < 0) hover = a;
-    const bool lit = gizmo_.axis == a || hover == a;
-    dl->AddLine(ImVec2(static_cast<float>(ox), static_cast<float>(oy)), ImVec2(static_cast<float>(ex), static_cast<float>(ey)),
-                lit ? IM_COL32(255, 200, 40, 255) : colours[a], lit ? 5.0f : 3.0f);
-    dl->AddCircleFilled(ImVec2(static_cast<float>(ex), static_cast<float>(ey)), lit ? 8.0f : 6.0f,
-                        lit ? IM_COL32(255, 200, 40, 255) : colours[a]);
+    const Vec3 axis = axisOf(P, a);
+    const bool active = gizmo_.axis == a;
+    if (!rotate_mode_) {
+      double ex, ey, t;
+      if (!screen(P.translation() + L * axis, ex, ey)) continue;
+      if (gizmo_.axis < 0 && segmentDistance2(ox, oy, ex, ey, t) < 64 && t > 0.2) hover = a;
+      const bool lit = active || hover == a;
+      dl->AddLine(ImVec2(static_cast<float>(ox), static_cast<float>(oy)), ImVec2(static_cast<float>(ex), static_cast<float>(ey)),
+                  lit ? lit_colour : colours[a], lit ? 5.0f : 3.0f);
+      dl->AddCircleFilled(ImVec2(static_cast<float>(ex), static_cast<float>(ey)), lit ? 8.0f : 6.0f, lit ? lit_colour : colours[a]);
+    } else {
+      // A ring of radius L about the axis, as a polyline.
+      const Vec3 u = axis.unitOrthogonal(), v = axis.cross(u);
+      std::vector<ImVec2> ring;
+      bool near = false;
+      double px = 0, py = 0;
+      for (int k = 0; k <= 48; ++k) {
+        const double th = 2 * std::numbers::pi * k / 48;
+        double x, y, t;
+        if (!screen(P.translation() + L * (std::cos(th) * u + std::sin(th) * v), x, y)) continue;
+        if (k > 0 && segmentDistance2(px, py, x, y, t) < 49) near = true;
+        px = x;
+        py = y;
+        ring.emplace_back(static_cast<float>(x), static_cast<float>(y));
+      }
+      if (gizmo_.axis < 0 && near) hover = a;
+      const bool lit = active || hover == a;
+      dl->AddPolyline(ring.data(), static_cast<int>(ring.size()), lit ? lit_colour : colours[a], 0, lit ? 4.0f : 2.5f);
+    }
   }
   dl->AddCircleFilled(ImVec2(static_cast<float>(ox), static_cast<float>(oy)), 4.0f, IM_COL32(250, 250, 250, 255));
-  if (io.WantCaptureMouse) return;
+  if (io.WantCaptureMouse && gizmo_.axis < 0) return;
   if (hover >= 0 && ImGui::IsMouseClicked(0)) {
     gizmo_.axis = hover;
-    gizmo_.start_x = io.MousePos.x;
-    gizmo_.start_y = io.MousePos.y;
+    gizmo_.start_x = mx;
+    gizmo_.start_y = my;
     gizmo_.start_world = P;
     gizmo_.object = selected_;
   }
-  if (gizmo_.axis >= 0) {
-    const int a = gizmo_.axis;
-    const Pose& P0 = gizmo_.start_world;
-    const Vec3 axis = local_frame_ ? Vec3(P0.linear().col(a)) : Vec3(Vec3::Unit(a));
-    double sx0, sy0, ex, ey;
-    camera_.project(P0.translation(), vw, vh, sx0, sy0);
-    camera_.project(P0.translation() + L * axis, vw, vh, ex, ey);
-    const double ax = ex - sx0, ay = ey - sy0, len2 = std::max(ax * ax + ay * ay, 1.0);
-    double metres = ((io.MousePos.x - gizmo_.start_x) * ax + (io.MousePos.y - gizmo_.start_y) * ay) / len2 * L;
+  if (gizmo_.axis < 0) return;
+  const int a = gizmo_.axis;
+  const Pose& P0 = gizmo_.start_world;
+  const Vec3 axis = axisOf(P0, a);
+  Pose W = P0;
+  if (!rotate_mode_) {
+    double ex, ey;
+    screen(P0.translation() + L * axis, ex, ey);
+    const double ax = ex - ox, ay = ey - oy, len2 = std::max(ax * ax + ay * ay, 1.0);
+    double metres = ((mx - gizmo_.start_x) * ax + (my - gizmo_.start_y) * ay) / len2 * L;
     if (snap_ > 0) metres = std::round(metres / snap_) * snap_;
-    Pose W = P0;
     W.translation() += metres * axis;
-    setObjectWorldPose(gizmo_.object, W, "move " + gizmo_.object);
     status_ = "move " + gizmo_.object + " " + std::to_string(metres).substr(0, 6) + " m";
-    if (!ImGui::IsMouseDown(0)) {
-      gizmo_.axis = -1;
-      doc_->endMerge();
-    }
+  } else {
+    // The angle the mouse turned about the object's centre on screen; its sign from whether
+    // the axis faces the camera (screen y points down).
+    double angle = std::atan2(my - oy, mx - ox) - std::atan2(gizmo_.start_y - oy, gizmo_.start_x - ox);
+    angle = std::remainder(angle, 2 * std::numbers::pi);
+    if (axis.dot(camera_.camera().eye - P0.translation()) > 0) angle = -angle;
+    if (snap_deg_ > 0) angle = std::round(angle / (snap_deg_ * kDeg)) * snap_deg_ * kDeg;
+    W.linear() = Eigen::AngleAxisd(angle, axis).toRotationMatrix() * P0.linear();
+    status_ = "turn " + gizmo_.object + " " + std::to_string(angle / kDeg).substr(0, 6) + " deg";
+  }
+  setObjectWorldPose(gizmo_.object, W, (rotate_mode_ ? "turn " : "move ") + gizmo_.object);
+  if (!ImGui::IsMouseDown(0)) {
+    gizmo_.axis = -1;
+    doc_->endMerge();
   }
 }
 
@@ -959,22 +1169,36 @@ void Editor::viewportInput() {
   if (!over_panels) {
     if (ImGui::IsMouseClicked(0) || ImGui::IsMouseClicked(1) || ImGui::IsMouseClicked(2)) {
       dragging_view_ = true;
+      drag_moved_ = false;
       press_x_ = io.MousePos.x;
       press_y_ = io.MousePos.y;
     }
     if (io.MouseWheel != 0) camera_.zoom(std::pow(0.88, io.MouseWheel));
   }
   if (dragging_view_) {
-    const double dx = io.MouseDelta.x, dy = io.MouseDelta.y;
-    if (io.MouseDown[0]) camera_.orbit(-dx * 0.008, dy * 0.008);
-    else if (io.MouseDown[1] || io.MouseDown[2]) camera_.pan(dx / vh_, -dy / vh_);
+    // The view moves once the mouse has left the press point by a few pixels (a click stays a
+    // click), by the mouse's motion since the last frame.
+    if (!drag_moved_ && std::hypot(io.MousePos.x - press_x_, io.MousePos.y - press_y_) > 3) {
+      drag_moved_ = true;
+      last_x_ = press_x_;
+      last_y_ = press_y_;
+    }
+    if (drag_moved_) {
+      const double dx = io.MousePos.x - last_x_, dy = io.MousePos.y - last_y_;
+      last_x_ = io.MousePos.x;
+      last_y_ = io.MousePos.y;
+      if (io.MouseDown[0]) camera_.orbit(-dx * 0.008, dy * 0.008);
+      else if (io.MouseDown[1] || io.MouseDown[2]) camera_.pan(dx / vh_, -dy / vh_);
+    }
     if (ImGui::IsMouseReleased(0)) {
       // A click (no drag): select what is under the mouse, by the engine's ray query.
-      const double moved = std::hypot(io.MousePos.x - press_x_, io.MousePos.y - press_y_);
-      if (moved < 4 && check_ && check_->world && check_->state) {
+      if (!drag_moved_ && check_ && check_->world && check_->state) {
         Vec3 o, d;
         camera_.ray(io.MousePos.x - vx_, io.MousePos.y - vy_, vw_, vh_, o, d);
         const auto hit = castRay(*check_->world, *check_->state, o, d);
+        if (std::getenv("MBM_DEBUG_PICK") && hit)
+          std::fprintf(stderr, "pick at %.1f %.1f (view %d %d %d %d): o %.3f %.3f %.3f d %.3f %.3f %.3f -> %s at %.3f (%.3f %.3f %.3f)\n", io.MousePos.x, io.MousePos.y, vx_, vy_, vw_, vh_, o.x(), o.y(), o.z(),
+                       d.x(), d.y(), d.z(), hit->body.c_str(), hit->distance, hit->point.x(), hit->point.y(), hit->point.z());
         if (hit) {
           selected_ = hit->body;
           selected_is_link_ = hit->robot && !doc_->scene().findObject(hit->body);
@@ -1013,6 +1237,8 @@ void Editor::shortcuts() {
     selected_.clear();
   }
   if (!ctrl && pressed(GLFW_KEY_F)) frameSelection();
+  if (!ctrl && pressed(GLFW_KEY_W)) rotate_mode_ = false;
+  if (!ctrl && pressed(GLFW_KEY_R)) rotate_mode_ = true;
   if (!ctrl && pressed(GLFW_KEY_1)) frameAll(NamedView::Iso);
   if (!ctrl && pressed(GLFW_KEY_2)) frameAll(NamedView::Front);
   if (!ctrl && pressed(GLFW_KEY_3)) frameAll(NamedView::Side);
@@ -1030,6 +1256,7 @@ void Editor::shortcuts() {
 // One script line per call (waits count frames). Returns false when the script is done.
 // Commands: docs/EDITOR.md ("Scripts").
 bool Editor::stepScript() {
+  if (std::chrono::steady_clock::now() < sleep_until_) return true;
   if (wait_frames_ > 0 || measure_left_ > 0) {
     if (wait_frames_ > 0) --wait_frames_;
     return true;
@@ -1049,6 +1276,11 @@ bool Editor::stepScript() {
     try {
       if (cmd == "wait") {
         in >> wait_frames_;
+      } else if (cmd == "sleep") {  // sleep SECONDS: wall-clock time (frames keep being drawn), e.g. for xdotool
+        double sec = 0;
+        in >> sec;
+        sleep_until_ = std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long>(sec * 1000));
+        return true;
       } else if (cmd == "open") {
         std::string f;
         in >> f;
@@ -1066,6 +1298,23 @@ bool Editor::stepScript() {
         w.translation() += d;
         setObjectWorldPose(id, w, "move " + id);
         doc_->endMerge();
+      } else if (cmd == "turn") {  // turn ID x|y|z DEGREES: as the rotate gizmo, about the world axis
+        std::string id, ax;
+        double deg = 0;
+        in >> id >> ax >> deg;
+        const int a = ax == "x" ? 0 : ax == "y" ? 1 : 2;
+        Pose w = objectWorldPose(id);
+        w.linear() = Eigen::AngleAxisd(deg * kDeg, Vec3::Unit(a)).toRotationMatrix() * w.linear();
+        setObjectWorldPose(id, w, "turn " + id);
+        doc_->endMerge();
+      } else if (cmd == "add-mesh") {  // add-mesh FILE
+        std::string f;
+        in >> f;
+        addMesh(f);
+      } else if (cmd == "gizmo") {  // gizmo move|rotate
+        std::string m;
+        in >> m;
+        rotate_mode_ = m == "rotate";
       } else if (cmd == "query-offset") {  // query-offset goal|start INDEX X Y Z
         std::string which;
         std::size_t i;
@@ -1106,17 +1355,36 @@ bool Editor::stepScript() {
       } else if (cmd == "click") {  // click X Y: a real click, through ImGui's input queue
         double x, y;
         in >> x >> y;
-        glfwSetCursorPos(window_, x, y);
-        ImGuiIO& io = ImGui::GetIO();
-        io.MousePos = ImVec2(static_cast<float>(x), static_cast<float>(y));
-        io.MouseDown[0] = true;
+        inject_ = true;
+        inject_x_ = x;
+        inject_y_ = y;
+        inject_down_ = true;
         wait_frames_ = 1;
         script_.insert(script_.begin() + static_cast<long>(script_line_), "release");
         return true;
-      } else if (cmd == "release") {
-        ImGui::GetIO().MouseDown[0] = false;
-        wait_frames_ = 1;
+      } else if (cmd == "click-object") {  // click-object ID: a click where the object's centre is drawn
+        std::string id;
+        in >> id;
+        double x, y;
+        if (objectIndex(id) < 0 || !camera_.project(objectWorldPose(id).translation(), vw_, vh_, x, y))
+          throw std::runtime_error("no object '" + id + "' in view");
+        script_.insert(script_.begin() + static_cast<long>(script_line_),
+                       "click " + std::to_string(x + vx_) + " " + std::to_string(y + vy_));
+        if (std::getenv("MBM_DEBUG_PICK")) {
+          Vec3 o, d;
+          camera_.ray(x, y, vw_, vh_, o, d);
+          const Vec3 p = objectWorldPose(id).translation();
+          std::fprintf(stderr, "click-object %s at %.1f %.1f (view %d x %d); off the ray by %.4f m\n", id.c_str(), x + vx_,
+                       y + vy_, vw_, vh_, ((p - o) - (p - o).dot(d) * d).norm());
+        }
         return true;
+      } else if (cmd == "release") {
+        inject_down_ = false;
+        wait_frames_ = 1;
+        script_.insert(script_.begin() + static_cast<long>(script_line_), "end-inject");
+        return true;
+      } else if (cmd == "end-inject") {
+        inject_ = false;
       } else if (cmd == "screenshot") {  // screenshot FILE [W H]: the viewport through mbm render's code
         std::string f;
         int w = shot_width_, h = shot_height_;
@@ -1129,6 +1397,24 @@ bool Editor::stepScript() {
       } else if (cmd == "capture") {  // capture FILE: the whole window, panels included
         in >> capture_request_;
         return true;
+      } else if (cmd == "problem") {  // problem N: show problem N of the dataset
+        int n = 0;
+        in >> n;
+        if (dataset_dir_.empty()) throw std::runtime_error("no dataset is open");
+        showProblem(n);
+      } else if (cmd == "seek") {  // seek T: the path at T in [0, 1]
+        in >> play_t_;
+        play_t_ = std::clamp(play_t_, 0.0, 1.0);
+        playing_ = false;
+        composed_ = UINT64_MAX;
+      } else if (cmd == "play") {  // play: until the path's end
+        play_t_ = 0;
+        playing_ = true;
+      } else if (cmd == "wait-played") {
+        if (playing_) {
+          --script_line_;
+          return true;
+        }
       } else if (cmd == "expect-selected") {
         std::string id;
         in >> id;
@@ -1225,6 +1511,11 @@ int Editor::run() {
       if (measure_left_ > 0 && measure_orbit_) camera_.orbit(kDeg, 0);
       ImGui_ImplOpenGL3_NewFrame();
       ImGui_ImplGlfw_NewFrame();
+      if (inject_) {
+        ImGuiIO& io = ImGui::GetIO();
+        io.MousePos = ImVec2(static_cast<float>(inject_x_), static_cast<float>(inject_y_));
+        io.MouseDown[0] = inject_down_;
+      }
       ImGui::NewFrame();
       const int bar = static_cast<int>(ImGui::GetFrameHeight());
       vx_ = static_cast<int>(kLeftWidth);
@@ -1258,6 +1549,10 @@ int Editor::run() {
       const double dt = std::chrono::duration<double>(now - last).count();
       last = now;
       fps_ = fps_ * 0.9 + (dt > 0 ? 1.0 / dt : 0) * 0.1;
+      if (playing_) {  // a path plays in 3 s at speed 1
+        play_t_ = std::min(1.0, play_t_ + std::min(dt, 0.1) * speed_ / 3.0);
+        if (play_t_ >= 1.0) playing_ = false;
+      }
       if (measure_left_ > 0 && --measure_left_ == 0) {
         const double s = std::chrono::duration<double>(now - measure_start_).count();
         std::printf("editor: %d frames of %d x %d, %.1f ms a frame (%.1f fps)\n", measure_frames_, vw_, vh_,

@@ -57,7 +57,7 @@ TEST(EditorWindow, ScriptedEditsSaveAndCapture) {
   std::ofstream(script) << "# the flow docs/EDITOR.md shows\n"
                            "wait 3\n"
                            "capture " << (out / "01_open.png").string() << "\n"
-                           "select can\n"
+                           "click-object can\n"
                            "expect-selected can\n"
                            "move can 0.05 0 0\n"
                            "query-offset goal 0 -0.05 0 0.03\n"
@@ -73,6 +73,18 @@ TEST(EditorWindow, ScriptedEditsSaveAndCapture) {
                            "save-as " << (work / "edited.yaml").string() << "\n"
                            "expect-clean\n"
                            "screenshot " << (out / "viewport.png").string() << " 960 540\n"
+                           "gizmo rotate\n"
+                           "turn can z 30\n"
+                           "sleep 0.4\n"
+                           "capture " << (out / "04_rotate.png").string() << "\n"
+                           "undo\n"
+                           "open datasets/box_panda\n"
+                           "problem 1\n"
+                           "seek 0.5\n"
+                           "sleep 0.4\n"
+                           "capture " << (out / "05_dataset.png").string() << "\n"
+                           "play\n"
+                           "wait-played\n"
                            "quit\n";
   const auto r = runEditor("configs/problems/box_panda.yaml", script);
   ASSERT_EQ(r.status, 0) << r.err;
@@ -92,7 +104,8 @@ TEST(EditorWindow, ScriptedEditsSaveAndCapture) {
   ASSERT_EQ(qa.goal.size(), qb.goal.size());
   EXPECT_TRUE(qa.goal[0].offset.isApprox(qb.goal[0].offset));
 
-  for (const char* name : {"01_open.png", "02_moved.png", "03_collision.png"}) expectPictureWithContent(out / name, 0.3);
+  for (const char* name : {"01_open.png", "02_moved.png", "03_collision.png", "04_rotate.png", "05_dataset.png"})
+    expectPictureWithContent(out / name, 0.3);
   expectPictureWithContent(out / "viewport.png", 0.15);
   // The arm pushed into the box shows red links in the capture.
   const Image hit = loadPng(out / "03_collision.png");

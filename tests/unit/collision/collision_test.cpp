@@ -171,6 +171,24 @@ TEST_F(BallRobot, RaysMeetTheNearestBody) {
   EXPECT_NEAR(hit->distance, 4.0, 1e-6);
   EXPECT_FALSE(castRay(*world, s, Vec3(0, -5, 0), Vec3(0, -1, 0)));
   EXPECT_FALSE(castRay(*world, s, Vec3(0, 0, 0), Vec3(0, 0, 0))) << "no direction";
+  // A cylinder (its axis along z) from the side and from above.
+  PlanningScene can;
+  at.translation() = Vec3(0.6, 0.1, 0.1);
+  can.objects.push_back(object("can", cylinder(0.12, 0.033), at));
+  const auto can_world = CollisionWorld::create(model_, can);
+  hit = castRay(*can_world, s, Vec3(0, 0.1, 0.1), Vec3(1, 0, 0));
+  ASSERT_TRUE(hit);
+  EXPECT_EQ(hit->body, "can");
+  EXPECT_NEAR(hit->distance, 0.6 - 0.033, 1e-3);
+  hit = castRay(*can_world, s, Vec3(0.6, 0.1, 2), Vec3(0, 0, -1));
+  ASSERT_TRUE(hit);
+  EXPECT_NEAR(hit->distance, 2 - 0.16, 1e-3);
+  // Obliquely, from far away (the editor's camera), through the can's centre.
+  const Vec3 eye(-1.433, -1.419, 1.036);
+  hit = castRay(*can_world, s, eye, Vec3(0.6, 0.1, 0.1) - eye);
+  ASSERT_TRUE(hit) << "an oblique ray through the centre";
+  EXPECT_EQ(hit->body, "can");
+  EXPECT_LT(hit->distance, (Vec3(0.6, 0.1, 0.1) - eye).norm());
 }
 
 TEST_F(BallRobot, ConvexMeshBecomesAHull) {
