@@ -6,6 +6,7 @@
 
 #include "scene_view.h"
 
+#include <mbm/editor_jobs.h>
 #include <mbm/error.h>
 #include <mbm/image.h>
 #include <mbm/log.h>
@@ -193,6 +194,36 @@ class Editor {
   bool rotate_mode_ = false;
   double snap_deg_ = 5.0;
   bool mesh_popup_ = false;
+  std::string want_tab_;
+  // Queries: the one being edited, its live IK (newest request wins, off the UI thread).
+  bool query_goal_ = true;
+  int query_index_ = -1;  // -1: none selected
+  bool gizmo_on_query_ = false;  // the gizmo moves the grasp frame, not the selected object
+  QueryProbe probe_;
+  std::uint64_t probe_ticket_ = 0, probe_shown_ = 0, probe_revision_ = UINT64_MAX;
+  std::optional<QueryProbe::Result> probe_result_;
+  std::chrono::steady_clock::time_point probe_sent_;
+  double probe_latency_ = 0;  // seconds from the edit to the result shown
+  void updateProbe();
+  void addQueryItems();
+  Pose queryWorldPose() const;
+  void setQueryWorldPose(const Pose& world, const std::string& merge);
+  // Variation preview: N sampled scenes as ghosts, IK success per query.
+  VariationPreview preview_;
+  int preview_n_ = 10, preview_seed_ = 1;
+  bool preview_ghosts_ = true;
+  std::size_t preview_shown_ = 0;
+  // Run: generation and benchmarks in the background, as the CLI runs them.
+  GenerateJob generate_;
+  BenchmarkJob benchmark_;
+  int gen_samples_ = 10, gen_seed_ = 1, gen_jobs_ = 2;
+  bool gen_verify_ = true;
+  std::string gen_out_, bench_planners_ = "RRTConnect,BiEST", bench_dir_;
+  int bench_runs_ = 5;
+  double bench_timeout_ = 5.0;
+  void drawRunTab();
+  void startGenerate();
+  void startBenchmark();  // a tab of the right panel to bring forward (a dataset opened, a script)
   void addMesh(const std::string& uri);  // numbers the worker's jobs across documents (results of an old one are not taken)
   bool checkCurrent() const { return check_ && check_->revision == ticket_; }
   std::uint64_t composed_check_ = 0;
@@ -266,6 +297,7 @@ bool Editor::open(const std::string& file, const std::string& robot, const std::
       if (dataset) {
         dataset_dir_ = file;
         dataset_numbers_ = datasetProblemNumbers(dataset_dir_);
+        want_tab_ = "Dataset";
         if (!dataset_numbers_.empty()) showProblem(dataset_numbers_.front());
       }
     } else if (!scene.empty()) {
@@ -401,6 +433,8 @@ void Editor::refresh() {
     }
     submitted_ = rev;
   }
+  updateProbe();
+  if (preview_ghosts_ && preview_.done() != preview_shown_) composed_ = UINT64_MAX;
   const std::uint64_t check_rev = check_ ? check_->revision : 0;
   if (dataset_problem_ > 0 && problem_) {
     if (composed_ != rev || playing_ || composed_check_ != UINT64_MAX - 1) {
@@ -459,6 +493,20 @@ void Editor::refresh() {
       picture_ = composeProblem(p, o);
     } catch (const std::exception& e) {
       error_ = e.what();
+    }
+    addQueryItems();
+    if (preview_ghosts_) {
+      // The variation preview's sampled scenes: their objects as one translucent ghost each.
+      const VariationPreview::Results pr = preview_.results();
+      int ghost = 20;
+      for (const auto& sample : pr.samples) {
+        ++ghost;
+        for (const CollisionObject& o : sample.scene.objects)
+          for (std::size_t k = 0; k < o.shapes.size(); ++k)
+            picture_.list.items.push_back({meshForShape(o.shapes[k]), o.pose * o.shape_poses[k], Vec3::Ones(),
+                                           {0.35f, 0.45f, 0.85f, 0.12f}, false, ghost, 0, false});
+      }
+      preview_shown_ = pr.samples.size();
     }
     // The selection, tinted blue.
     if (!selected_.empty())
@@ -810,20 +858,30 @@ void Editor::drawRightPanel() {
   ImGui::SetNextWindowSize(ImVec2(kRightWidth, static_cast<float>(fb_height_) - top - ImGui::GetFrameHeight()));
   ImGui::Begin("Problem", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
   if (doc_ && ImGui::BeginTabBar("tabs")) {
-    if (!dataset_dir_.empty() && ImGui::BeginTabItem("Dataset")) {
+    const auto tab = [&](const char* name) {
+      const bool select = want_tab_ == name;
+      const bool open = ImGui::BeginTabItem(name, nullptr, select ? ImGuiTabItemFlags_SetSelected : 0);
+      if (select) want_tab_.clear();
+      return open;
+    };
+    if (!dataset_dir_.empty() && tab("Dataset")) {
       drawDatasetTab();
       ImGui::EndTabItem();
     }
-    if (ImGui::BeginTabItem("Robot")) {
+    if (tab("Robot")) {
       drawRobotTab();
       ImGui::EndTabItem();
     }
-    if (ImGui::BeginTabItem("Queries")) {
+    if (tab("Queries")) {
       drawQueriesTab();
       ImGui::EndTabItem();
     }
-    if (ImGui::BeginTabItem("Variation")) {
+    if (tab("Variation")) {
       drawVariationTab();
+      ImGui::EndTabItem();
+    }
+    if (tab("Run")) {
+      drawRunTab();
       ImGui::EndTabItem();
     }
     ImGui::EndTabBar();
@@ -891,35 +949,154 @@ void Editor::drawRobotTab() {
 }
 
 void Editor::drawQueriesTab() {
+  if (!doc_->config()) {
+    ImGui::TextWrapped("Queries need a problem config (its planning group and end-effector offset): File > Save as.");
+    return;
+  }
   for (int list = 0; list < 2; ++list) {
     const bool goal = list == 0;
     const auto& qs = goal ? doc_->queries().goal : doc_->queries().start;
     ImGui::Text("%s queries (%zu)", goal ? "goal" : "start", qs.size());
     for (std::size_t i = 0; i < qs.size(); ++i) {
-      ObjectQuery q = qs[i];
-      ImGui::PushID(list * 1000 + static_cast<int>(i));
-      if (ImGui::TreeNode("q", "%s / %s", q.object.c_str(), q.tag.c_str())) {
-        Vec3 xyz = q.offset.translation(), rpy = rpyOf(q.offset) / kDeg;
-        bool changed = ImGui::DragScalarN("offset xyz", ImGuiDataType_Double, xyz.data(), 3, 0.002f, nullptr, nullptr, "%.3f");
-        changed |= ImGui::DragScalarN("offset rpy", ImGuiDataType_Double, rpy.data(), 3, 0.5f, nullptr, nullptr, "%.1f");
-        changed |= ImGui::DragScalarN("position tol", ImGuiDataType_Double, q.position_tolerance.data(), 3, 0.001f, nullptr,
-                                      nullptr, "%.3f");
-        changed |= ImGui::DragScalarN("orientation tol", ImGuiDataType_Double, q.orientation_tolerance.data(), 3, 0.005f,
-                                      nullptr, nullptr, "%.3f");
-        if (changed) {
-          q.offset = poseOf(xyz, rpy * kDeg);
-          q.position_tolerance = q.position_tolerance.cwiseMax(0.0);
-          q.orientation_tolerance = q.orientation_tolerance.cwiseMax(0.0);
-          edit([&](EditorDocument& d) { d.setQuery(goal, i, q, "query " + q.name()); });
-        }
-        if (ImGui::IsItemDeactivatedAfterEdit()) doc_->endMerge();
-        ImGui::TreePop();
+      const std::string label = qs[i].object + " / " + qs[i].tag + "##" + std::to_string(list) + "_" + std::to_string(i);
+      if (ImGui::Selectable(label.c_str(), query_goal_ == goal && query_index_ == static_cast<int>(i))) {
+        query_goal_ = goal;
+        query_index_ = static_cast<int>(i);
+        gizmo_on_query_ = true;
+        probe_revision_ = UINT64_MAX;  // ask again
       }
-      ImGui::PopID();
     }
   }
+  const auto& qs = query_goal_ ? doc_->queries().goal : doc_->queries().start;
+  if (query_index_ < 0 || query_index_ >= static_cast<int>(qs.size())) {
+    ImGui::TextDisabled("Select a query to place its grasp frame and see IK reach it.");
+    return;
+  }
   ImGui::Separator();
-  ImGui::TextWrapped("Live IK while a grasp frame moves comes with the query gizmo (next step of the editor).");
+  const std::size_t i = static_cast<std::size_t>(query_index_);
+  ObjectQuery q = qs[i];
+  ImGui::Text("%s query %s", query_goal_ ? "goal" : "start", q.name().c_str());
+  ImGui::Checkbox("gizmo moves the grasp frame", &gizmo_on_query_);
+  ImGui::TextDisabled("offset: the grasp frame in %s's frame", q.object.c_str());
+  Vec3 xyz = q.offset.translation(), rpy = rpyOf(q.offset) / kDeg;
+  bool changed = ImGui::DragScalarN("offset xyz", ImGuiDataType_Double, xyz.data(), 3, 0.002f, nullptr, nullptr, "%.3f");
+  changed |= ImGui::DragScalarN("offset rpy", ImGuiDataType_Double, rpy.data(), 3, 0.5f, nullptr, nullptr, "%.1f");
+  changed |= ImGui::DragScalarN("position tol (m)", ImGuiDataType_Double, q.position_tolerance.data(), 3, 0.001f, nullptr,
+                                nullptr, "%.3f");
+  changed |= ImGui::DragScalarN("orientation tol (rad)", ImGuiDataType_Double, q.orientation_tolerance.data(), 3, 0.005f,
+                                nullptr, nullptr, "%.3f");
+  if (changed) {
+    q.offset = poseOf(xyz, rpy * kDeg);
+    q.position_tolerance = q.position_tolerance.cwiseMax(0.0);
+    q.orientation_tolerance = q.orientation_tolerance.cwiseMax(0.0);
+    edit([&](EditorDocument& d) { d.setQuery(query_goal_, i, q, "query " + q.name()); });
+  }
+  if (ImGui::IsItemDeactivatedAfterEdit()) doc_->endMerge();
+  const auto& ee = doc_->contents().ee_offsets;
+  if (!ee.empty()) {
+    EeOffset e = ee.front();
+    Vec3 ex = e.offset.translation(), er = rpyOf(e.offset) / kDeg;
+    bool ec = ImGui::DragScalarN("ee_offset xyz", ImGuiDataType_Double, ex.data(), 3, 0.002f, nullptr, nullptr, "%.3f");
+    ec |= ImGui::DragScalarN("ee_offset rpy", ImGuiDataType_Double, er.data(), 3, 0.5f, nullptr, nullptr, "%.1f");
+    if (ec) {
+      e.offset = poseOf(ex, er * kDeg);
+      edit([&](EditorDocument& d) { d.setEeOffset(0, e, "ee_offset"); });
+    }
+    if (ImGui::IsItemDeactivatedAfterEdit()) doc_->endMerge();
+  }
+  ImGui::Separator();
+  if (!probe_result_ || probe_revision_ != doc_->revision() || probe_shown_ != probe_ticket_) {
+    ImGui::TextDisabled("solving IK...");
+  } else if (probe_result_->ok) {
+    ImGui::TextColored(ImVec4(0.1f, 0.6f, 0.25f, 1), "IK: reached (%d restarts, %.0f ms)", probe_result_->attempts,
+                       probe_latency_ * 1e3);
+  } else {
+    ImGui::TextColored(ImVec4(0.85f, 0.15f, 0.1f, 1), "IK: %s", probe_result_->reason.c_str());
+  }
+}
+
+// Asks the probe for the selected query after every edit; takes its newest answer.
+void Editor::updateProbe() {
+  if (!doc_ || !doc_->config() || query_index_ < 0 || dataset_problem_ > 0) return;
+  if (probe_revision_ != doc_->revision()) {
+    try {
+      if (auto problem = editorProblem(*doc_, resolver_, model_)) {
+        QueryProbe::Request r;
+        r.ticket = ++probe_ticket_;
+        r.problem = std::move(*problem);
+        r.goal = query_goal_;
+        r.index = static_cast<std::size_t>(query_index_);
+        // No seed state: IK starts from the robot's default state, as generation does (the
+        // scene's own robot state may hold other finger positions).
+        probe_.submit(std::move(r));
+        probe_sent_ = std::chrono::steady_clock::now();
+      }
+    } catch (const std::exception& e) {
+      error_ = e.what();
+    }
+    probe_revision_ = doc_->revision();
+  }
+  if (auto r = probe_.take(probe_shown_ + 1)) {
+    probe_shown_ = r->ticket;
+    probe_result_ = std::move(r);
+    if (probe_shown_ == probe_ticket_)
+      probe_latency_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - probe_sent_).count();
+    composed_ = UINT64_MAX;  // draw the answer
+  }
+}
+
+Pose Editor::queryWorldPose() const {
+  const auto& qs = query_goal_ ? doc_->queries().goal : doc_->queries().start;
+  if (query_index_ < 0 || query_index_ >= static_cast<int>(qs.size())) return Pose::Identity();
+  const ObjectQuery& q = qs[static_cast<std::size_t>(query_index_)];
+  return objectWorldPose(q.object) * q.offset;
+}
+
+void Editor::setQueryWorldPose(const Pose& world, const std::string& merge) {
+  const auto& qs = query_goal_ ? doc_->queries().goal : doc_->queries().start;
+  if (query_index_ < 0 || query_index_ >= static_cast<int>(qs.size())) return;
+  ObjectQuery q = qs[static_cast<std::size_t>(query_index_)];
+  q.offset = objectWorldPose(q.object).inverse() * world;
+  edit([&](EditorDocument& d) { d.setQuery(query_goal_, static_cast<std::size_t>(query_index_), q, merge); });
+}
+
+// The selected query on the picture: its grasp frame, the tolerance box, and the robot where
+// IK put it (a green ghost when reached, red with the reason otherwise).
+void Editor::addQueryItems() {
+  const auto& qs = query_goal_ ? doc_->queries().goal : doc_->queries().start;
+  if (query_index_ < 0 || query_index_ >= static_cast<int>(qs.size()) || dataset_problem_ > 0) return;
+  const ObjectQuery& q = qs[static_cast<std::size_t>(query_index_)];
+  const Pose T = queryWorldPose();
+  const double L = 0.08;
+  for (int a = 0; a < 3; ++a) {
+    Shape cyl;
+    cyl.type = Shape::Type::Cylinder;
+    cyl.dimensions = {L, 0.004};
+    Pose p = T;
+    const Vec3 axis = T.linear().col(a);
+    p.linear() = T.linear() * Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), Vec3::Unit(a)).toRotationMatrix();
+    p.translation() = T.translation() + 0.5 * L * axis;
+    std::array<float, 4> c{a == 0 ? 0.9f : 0.1f, a == 1 ? 0.75f : 0.1f, a == 2 ? 0.9f : 0.1f, 1.0f};
+    picture_.list.items.push_back({meshForShape(cyl), p, Vec3::Ones(), c, false, 0, 0, true});
+  }
+  Shape box;
+  box.type = Shape::Type::Box;
+  box.dimensions = {std::max(q.position_tolerance.x(), 0.004), std::max(q.position_tolerance.y(), 0.004),
+                    std::max(q.position_tolerance.z(), 0.004)};
+  Pose region = Pose::Identity();  // axis-aligned in the world, as the original's IK region
+  region.translation() = T.translation();
+  picture_.list.items.push_back({meshForShape(box), region, Vec3::Ones(), {0.98f, 0.82f, 0.1f, 0.45f}});
+  if (!probe_result_ || probe_result_->joint_names.empty()) return;
+  KinematicState s(model_);
+  s.setNamedPositions(probe_result_->joint_names, probe_result_->joint_values, "IK");
+  forwardKinematics(*model_, s);
+  const std::array<float, 4> colour = probe_result_->ok ? std::array<float, 4>{0.15f, 0.8f, 0.3f, 0.45f}
+                                                        : std::array<float, 4>{0.9f, 0.15f, 0.1f, 0.45f};
+  const auto& pieces = collision_geometry_ ? look_->collision() : look_->visual();
+  for (std::size_t l = 0; l < pieces.size(); ++l)
+    for (const LinkPiece& piece : pieces[l])
+      picture_.list.items.push_back(
+          {piece.mesh, s.linkPose(static_cast<int>(l)) * piece.origin, Vec3::Ones(), colour, false, 7, 0, false});
 }
 
 void Editor::drawVariationTab() {
@@ -948,11 +1125,156 @@ void Editor::drawVariationTab() {
     }
     ImGui::PopID();
   }
+  ImGui::Separator();
+  ImGui::TextUnformatted("Preview: scenes drawn from the variation, as generation draws them");
+  ImGui::SetNextItemWidth(90);
+  ImGui::InputInt("samples", &preview_n_);
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(90);
+  ImGui::InputInt("seed", &preview_seed_);
+  preview_n_ = std::clamp(preview_n_, 1, 200);
+  const bool running = preview_.state() == JobState::Running;
+  if (!running && ImGui::Button("Preview") && doc_->config()) {
+    if (auto problem = editorProblem(*doc_, resolver_, model_))
+      preview_.start(std::move(*problem), static_cast<std::size_t>(preview_n_), static_cast<std::uint64_t>(preview_seed_));
+    preview_shown_ = 0;
+  }
+  if (running) {
+    ImGui::ProgressBar(static_cast<float>(preview_.done()) / std::max<std::size_t>(1, preview_.total()), ImVec2(200, 0));
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel##preview")) preview_.cancel();
+  }
+  if (ImGui::Checkbox("show the samples as ghosts", &preview_ghosts_)) composed_ = UINT64_MAX;
+  const VariationPreview::Results pr = preview_.results();
+  if (!pr.error.empty()) ImGui::TextColored(ImVec4(0.85f, 0.15f, 0.1f, 1), "%s", pr.error.c_str());
+  if (!pr.samples.empty()) {
+    ImGui::Text("IK success over %zu samples:", pr.samples.size());
+    if (ImGui::BeginTable("ik", 2, ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg)) {
+      for (const auto& qc : pr.queries) {
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::Text("%s %s", qc.goal ? "goal" : "start", qc.name.c_str());
+        ImGui::TableNextColumn();
+        const double share = static_cast<double>(qc.successes) / pr.samples.size();
+        ImGui::TextColored(share > 0.5 ? ImVec4(0.1f, 0.55f, 0.25f, 1) : ImVec4(0.8f, 0.3f, 0.1f, 1), "%zu / %zu",
+                           qc.successes, pr.samples.size());
+      }
+      ImGui::EndTable();
+    }
+  }
   if (!selected_.empty() && !selected_is_link_ && ImGui::Button("+ variation of the selection")) {
     Variation v;
     v.names = {selected_};
     v.position = Vec3(0.05, 0.05, 0);
     edit([&](EditorDocument& d) { d.addVariation(v); });
+  }
+}
+
+void Editor::startGenerate() {
+  if (!doc_ || doc_->file().empty() || !doc_->config()) {
+    error_ = "generation needs a saved problem config: File > Save as";
+    return;
+  }
+  if (doc_->dirty()) save();  // generation reads the files, as mbm generate does
+  if (doc_->dirty()) return;  // the save failed: its error is shown
+  GenerateJob::Request r;
+  r.config = doc_->file();
+  r.resolver = resolver_;
+  r.generator.verify = gen_verify_;
+  r.samples = gen_samples_;
+  r.seed = static_cast<std::uint64_t>(std::max(gen_seed_, 0));
+  r.threads = static_cast<unsigned>(std::max(gen_jobs_, 1));
+  if (gen_out_.empty()) gen_out_ = (doc_->file().parent_path() / (doc_->file().stem().string() + "_dataset")).string();
+  r.out_dir = gen_out_;
+  generate_.start(std::move(r));
+  status_ = "generating into " + gen_out_;
+}
+
+void Editor::startBenchmark() {
+  if (bench_dir_.empty()) bench_dir_ = gen_out_;
+  BenchmarkJob::Request r;
+  r.dataset = bench_dir_;
+  r.resolver = resolver_;
+  std::stringstream in(bench_planners_);
+  for (std::string p; std::getline(in, p, ',');)
+    if (!trim(p).empty()) r.planners.push_back(trim(p));
+  r.runs = std::max(bench_runs_, 1);
+  r.timeout = std::max(bench_timeout_, 0.1);
+  r.threads = static_cast<unsigned>(std::max(gen_jobs_, 1));
+  benchmark_.start(std::move(r));
+  status_ = "benchmarking " + bench_dir_;
+}
+
+// Generation and benchmarks on background threads, through the engine calls the CLI makes.
+void Editor::drawRunTab() {
+  ImGui::TextUnformatted("Generate a dataset (mbm generate)");
+  ImGui::SetNextItemWidth(100);
+  ImGui::InputInt("problems", &gen_samples_);
+  gen_samples_ = std::clamp(gen_samples_, 1, 100000);
+  ImGui::SetNextItemWidth(100);
+  ImGui::InputInt("seed##gen", &gen_seed_);
+  ImGui::SetNextItemWidth(100);
+  ImGui::InputInt("jobs", &gen_jobs_);
+  gen_jobs_ = std::clamp(gen_jobs_, 1, 64);
+  ImGui::Checkbox("verify with a planner", &gen_verify_);
+  ImGui::SetNextItemWidth(260);
+  ImGui::InputText("output folder", &gen_out_);
+  const JobState gs = generate_.state();
+  if (gs == JobState::Running) {
+    const GenerateProgress p = generate_.progress();
+    ImGui::ProgressBar(p.total ? static_cast<float>(p.done) / p.total : 0.0f, ImVec2(220, 0));
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel##gen")) generate_.cancel();
+    ImGui::Text("%zu of %zu problems, %zu given up", p.done, p.total, p.failed);
+  } else {
+    if (ImGui::Button("Generate")) startGenerate();
+    if (gs == JobState::Failed) ImGui::TextColored(ImVec4(0.85f, 0.15f, 0.1f, 1), "%s", generate_.error().c_str());
+    if (const auto sum = generate_.summary()) {
+      ImGui::Text("%s: %zu problems in %.1f s%s", gs == JobState::Cancelled ? "cancelled" : "done", sum->progress.done,
+                  sum->seconds, sum->failed.empty() ? "" : " (some given up)");
+      if (ImGui::Button("Browse the dataset")) open(gen_out_);
+    }
+  }
+  ImGui::Separator();
+  ImGui::TextUnformatted("Benchmark planners on a dataset (mbm benchmark)");
+  ImGui::SetNextItemWidth(260);
+  ImGui::InputText("dataset", &bench_dir_);
+  if (bench_dir_.empty() && !dataset_dir_.empty()) bench_dir_ = dataset_dir_.string();
+  ImGui::SetNextItemWidth(260);
+  ImGui::InputText("planners", &bench_planners_);
+  ImGui::SetNextItemWidth(100);
+  ImGui::InputInt("runs", &bench_runs_);
+  ImGui::SetNextItemWidth(100);
+  ImGui::InputDouble("timeout (s)", &bench_timeout_, 1.0, 5.0, "%.1f");
+  const JobState bs = benchmark_.state();
+  if (bs == JobState::Running) {
+    const BenchmarkProgress p = benchmark_.progress();
+    ImGui::ProgressBar(p.total ? static_cast<float>(p.done) / p.total : 0.0f, ImVec2(220, 0));
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel##bench")) benchmark_.cancel();
+  } else {
+    if (ImGui::Button("Benchmark")) startBenchmark();
+    if (bs == JobState::Failed) ImGui::TextColored(ImVec4(0.85f, 0.15f, 0.1f, 1), "%s", benchmark_.error().c_str());
+    if (const auto out = benchmark_.outcome()) {
+      ImGui::Text("%zu problems; results in %s", out->problems, out->out_dir.string().c_str());
+      if (ImGui::BeginTable("results", 3, ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg)) {
+        ImGui::TableSetupColumn("planner");
+        ImGui::TableSetupColumn("solved");
+        ImGui::TableSetupColumn("median time");
+        ImGui::TableHeadersRow();
+        for (const auto& row : out->table) {
+          ImGui::TableNextRow();
+          ImGui::TableNextColumn();
+          ImGui::TextUnformatted(row.planner.c_str());
+          ImGui::TableNextColumn();
+          ImGui::Text("%zu / %zu", row.successes, row.runs);
+          ImGui::TableNextColumn();
+          if (std::isnan(row.median_time)) ImGui::TextDisabled("-");
+          else ImGui::Text("%.3f s", row.median_time);
+        }
+        ImGui::EndTable();
+      }
+    }
   }
 }
 
@@ -1061,12 +1383,14 @@ void Editor::drawModals() {
 // R) about the world axes or the object's own; a drag is one undo step, snapped to the steps
 // of Edit > snap.
 void Editor::drawGizmo() {
-  if (selected_.empty() || selected_is_link_ || !doc_ || doc_->sceneIsUrdf() || objectIndex(selected_) < 0 ||
-      dataset_problem_ > 0)
+  const bool on_query = gizmo_on_query_ && query_index_ >= 0 && doc_ && dataset_problem_ == 0 &&
+                        query_index_ < static_cast<int>((query_goal_ ? doc_->queries().goal : doc_->queries().start).size());
+  if (!on_query && (selected_.empty() || selected_is_link_ || !doc_ || doc_->sceneIsUrdf() || objectIndex(selected_) < 0 ||
+                    dataset_problem_ > 0))
     return;
   const int vw = vw_, vh = vh_;
   const double ox0 = vx_, oy0 = vy_;
-  const Pose P = gizmo_.axis >= 0 ? gizmo_.start_world : objectWorldPose(selected_);
+  const Pose P = gizmo_.axis >= 0 ? gizmo_.start_world : on_query ? queryWorldPose() : objectWorldPose(selected_);
   const double L = 0.15 * camera_.distance;
   const auto screen = [&](const Vec3& p, double& x, double& y) {
     if (!camera_.project(p, vw, vh, x, y)) return false;
@@ -1129,7 +1453,7 @@ void Editor::drawGizmo() {
     gizmo_.start_x = mx;
     gizmo_.start_y = my;
     gizmo_.start_world = P;
-    gizmo_.object = selected_;
+    gizmo_.object = on_query ? std::string() : selected_;
   }
   if (gizmo_.axis < 0) return;
   const int a = gizmo_.axis;
@@ -1154,7 +1478,8 @@ void Editor::drawGizmo() {
     W.linear() = Eigen::AngleAxisd(angle, axis).toRotationMatrix() * P0.linear();
     status_ = "turn " + gizmo_.object + " " + std::to_string(angle / kDeg).substr(0, 6) + " deg";
   }
-  setObjectWorldPose(gizmo_.object, W, (rotate_mode_ ? "turn " : "move ") + gizmo_.object);
+  if (gizmo_.object.empty()) setQueryWorldPose(W, "grasp frame");
+  else setObjectWorldPose(gizmo_.object, W, (rotate_mode_ ? "turn " : "move ") + gizmo_.object);
   if (!ImGui::IsMouseDown(0)) {
     gizmo_.axis = -1;
     doc_->endMerge();
@@ -1311,6 +1636,69 @@ bool Editor::stepScript() {
         std::string f;
         in >> f;
         addMesh(f);
+      } else if (cmd == "select-query") {  // select-query goal|start INDEX
+        std::string which;
+        int i = 0;
+        in >> which >> i;
+        query_goal_ = which != "start";
+        query_index_ = i;
+        gizmo_on_query_ = true;
+        probe_revision_ = UINT64_MAX;
+        want_tab_ = "Queries";
+      } else if (cmd == "move-query") {  // move-query DX DY DZ: the grasp frame, as the gizmo (world frame)
+        Vec3 d;
+        in >> d.x() >> d.y() >> d.z();
+        Pose w = queryWorldPose();
+        w.translation() += d;
+        setQueryWorldPose(w, "grasp frame");
+        doc_->endMerge();
+      } else if (cmd == "wait-ik") {  // until the probe has answered the current document
+        if (probe_.busy() || probe_shown_ != probe_ticket_ || probe_revision_ != doc_->revision()) {
+          --script_line_;
+          return true;
+        }
+      } else if (cmd == "expect-ik") {  // expect-ik ok|fail [WORDS]: the answer, and words of its reason
+        std::string want, words;
+        in >> want;
+        std::getline(in, words);
+        words = trim(words);
+        if (!probe_result_) fail("no IK answer");
+        else if ((want == "ok") != probe_result_->ok) fail("IK " + std::string(probe_result_->ok ? "reached" : probe_result_->reason));
+        else if (!words.empty() && probe_result_->reason.find(words) == std::string::npos)
+          fail("IK reason: " + probe_result_->reason);
+        std::printf("editor: IK %s in %.0f ms%s%s\n", probe_result_ && probe_result_->ok ? "reached" : "failed",
+                    probe_latency_ * 1e3, probe_result_ && !probe_result_->ok ? ": " : "",
+                    probe_result_ && !probe_result_->ok ? probe_result_->reason.c_str() : "");
+      } else if (cmd == "preview") {  // preview N [SEED]
+        int n = 10, seed = 1;
+        in >> n >> seed;
+        if (auto problem = editorProblem(*doc_, resolver_, model_))
+          preview_.start(std::move(*problem), static_cast<std::size_t>(n), static_cast<std::uint64_t>(seed));
+      } else if (cmd == "wait-preview") {
+        if (preview_.state() == JobState::Running) {
+          --script_line_;
+          return true;
+        }
+      } else if (cmd == "generate") {  // generate N OUT_DIR [noverify]
+        std::string outdir, flag;
+        in >> gen_samples_ >> outdir >> flag;
+        gen_out_ = outdir;
+        gen_verify_ = flag != "noverify";
+        startGenerate();
+      } else if (cmd == "benchmark") {  // benchmark PLANNERS RUNS TIMEOUT [DATASET]
+        std::string dir;
+        in >> bench_planners_ >> bench_runs_ >> bench_timeout_ >> dir;
+        bench_dir_ = dir.empty() ? gen_out_ : dir;
+        startBenchmark();
+      } else if (cmd == "wait-jobs") {
+        if (generate_.state() == JobState::Running || benchmark_.state() == JobState::Running) {
+          --script_line_;
+          return true;
+        }
+        if (generate_.state() == JobState::Failed) fail("generation: " + generate_.error());
+        if (benchmark_.state() == JobState::Failed) fail("benchmark: " + benchmark_.error());
+      } else if (cmd == "tab") {  // tab Robot|Queries|Variation|Dataset|Run
+        in >> want_tab_;
       } else if (cmd == "gizmo") {  // gizmo move|rotate
         std::string m;
         in >> m;
