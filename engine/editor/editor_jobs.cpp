@@ -541,7 +541,8 @@ void QueryProbe::wait() const {
 
 namespace {
 
-// One background run at a time: start() stops and joins the previous one.
+// One background run at a time: start() stops and joins the previous one. The owner calls
+// start() and stop() under its own control mutex (they reassign the thread).
 class Worker {
  public:
   ~Worker() { stop(); }
@@ -586,6 +587,7 @@ class Worker {
 // ---- VariationPreview -------------------------------------------------------------------------
 
 struct VariationPreview::Impl {
+  std::mutex control;  // start() against start() and the destructor
   mutable std::mutex mutex;
   Results results;
   std::atomic<JobState> state{JobState::Idle};
@@ -666,9 +668,13 @@ void VariationPreview::Impl::run(const EditorProblem& p, std::size_t n, std::uin
 }
 
 VariationPreview::VariationPreview() : impl_(std::make_unique<Impl>()) {}
-VariationPreview::~VariationPreview() { impl_->worker.stop(); }
+VariationPreview::~VariationPreview() {
+  std::lock_guard<std::mutex> lock(impl_->control);
+  impl_->worker.stop();
+}
 
 void VariationPreview::start(EditorProblem problem, std::size_t n, std::uint64_t seed) {
+  std::lock_guard<std::mutex> control(impl_->control);
   impl_->worker.stop();
   {
     std::lock_guard<std::mutex> lock(impl_->mutex);
@@ -695,6 +701,7 @@ void VariationPreview::wait() const { impl_->worker.wait(); }
 // ---- GenerateJob ------------------------------------------------------------------------------
 
 struct GenerateJob::Impl {
+  std::mutex control;  // start() against start() and the destructor
   mutable std::mutex mutex;
   GenerateProgress progress;
   std::optional<GenerationSummary> summary;
@@ -741,9 +748,13 @@ void GenerateJob::Impl::run(const Request& req) {
 }
 
 GenerateJob::GenerateJob() : impl_(std::make_unique<Impl>()) {}
-GenerateJob::~GenerateJob() { impl_->worker.stop(); }
+GenerateJob::~GenerateJob() {
+  std::lock_guard<std::mutex> lock(impl_->control);
+  impl_->worker.stop();
+}
 
 void GenerateJob::start(Request request) {
+  std::lock_guard<std::mutex> control(impl_->control);
   impl_->worker.stop();
   {
     std::lock_guard<std::mutex> lock(impl_->mutex);
@@ -791,6 +802,7 @@ double median(std::vector<double> v) {
 }  // namespace
 
 struct BenchmarkJob::Impl {
+  std::mutex control;  // start() against start() and the destructor
   mutable std::mutex mutex;
   BenchmarkProgress progress;
   std::optional<Outcome> outcome;
@@ -883,9 +895,13 @@ void BenchmarkJob::Impl::run(const Request& req) {
 }
 
 BenchmarkJob::BenchmarkJob() : impl_(std::make_unique<Impl>()) {}
-BenchmarkJob::~BenchmarkJob() { impl_->worker.stop(); }
+BenchmarkJob::~BenchmarkJob() {
+  std::lock_guard<std::mutex> lock(impl_->control);
+  impl_->worker.stop();
+}
 
 void BenchmarkJob::start(Request request) {
+  std::lock_guard<std::mutex> control(impl_->control);
   impl_->worker.stop();
   {
     std::lock_guard<std::mutex> lock(impl_->mutex);

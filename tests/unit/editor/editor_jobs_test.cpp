@@ -16,6 +16,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -239,20 +240,61 @@ TEST(QueryProbe, BadQueriesGiveTheInputErrorText) {
 TEST(QueryProbe, NewestRequestWins) {
   const EditorProblem p = boxProblem();
   EditorProblem far = p;
-  far.contents.queries.goal[0].offset.translation() += Vec3(3, 0, 0);  // 200 attempts: slow
+  far.contents.queries.goal[0].offset.translation() += Vec3(3, 0, 0);
+  far.options.ik_attempts = 100000;  // tens of seconds unless abandoned
   QueryProbe probe;
   probe.submit(goalRequest(1, far));
-  probe.submit(goalRequest(2, far));
-  probe.submit(goalRequest(3, p, 1));
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));  // the worker is solving it
   EXPECT_TRUE(probe.busy());
-  probe.wait();
-  EXPECT_FALSE(probe.busy());
+  probe.submit(goalRequest(2, far));  // replaces nothing waiting; abandons 1
+  probe.submit(goalRequest(3, p, 1));  // replaces 2 (or abandons it)
+  std::vector<std::uint64_t> seen;
+  const auto t0 = std::chrono::steady_clock::now();
+  while (probe.busy()) {
+    if (auto r = probe.take(); r && (seen.empty() || seen.back() != r->ticket)) seen.push_back(r->ticket);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const auto r = probe.take();
   ASSERT_TRUE(r.has_value());
   EXPECT_EQ(r->ticket, 3u);
   EXPECT_TRUE(r->ok) << r->reason;
+  for (std::uint64_t t : seen) EXPECT_EQ(t, 3u) << "an abandoned request was reported";
   EXPECT_FALSE(probe.take(4).has_value());
   EXPECT_TRUE(probe.take(3).has_value());  // take() leaves the result
+  std::printf("QueryProbe: two abandoned requests, newest answered after %.1f ms\n", 1000 * seconds);
+}
+
+// Several end-effectors: the query is one object query per tip, grouped as the generator
+// groups them (both of Baxter's arms on different objects; a hand's five fingertips on one);
+// and a URDF scene (the kitchen), whose objects are its links at their default joints.
+TEST(QueryProbe, MultiTipAndUrdfScenesGroundAsTheGenerator) {
+  for (const char* name : {"bookshelf_tall_both_arms_easy_baxter", "box_shadowhand", "kitchen_panda"}) {
+    SCOPED_TRACE(name);
+    const fs::path file = test::sourceDir() / "configs/problems" / (std::string(name) + ".yaml");
+    const EditorDocument doc = EditorDocument::openConfig(file, ResourceResolver());
+    const auto p = editorProblem(doc, ResourceResolver());
+    ASSERT_TRUE(p.has_value());
+    GeneratorOptions o;
+    o.verify = false;
+    const auto gen = ProblemGenerator::create(*doc.config(), ResourceResolver(), o);
+    const std::vector<Query> grouped =
+        groupQueries(doc.queries().goal, gen->tips().size(), doc.config()->ee_dependency);
+    ASSERT_EQ(grouped.size(), gen->goalQueries().size());
+    for (std::size_t i = 0; i < grouped.size(); ++i) EXPECT_EQ(queryName(grouped[i]), queryName(gen->goalQueries()[i]));
+
+    QueryProbe probe;
+    const QueryProbe::Result r = probeOnce(probe, goalRequest(1, *p, 0));
+    ASSERT_EQ(r.targets.size(), gen->tips().size());
+    const auto it = std::find_if(gen->goalQueries().begin(), gen->goalQueries().end(),
+                                 [&](const Query& q) { return queryName(q) == r.query_name; });
+    ASSERT_NE(it, gen->goalQueries().end()) << r.query_name;
+    EXPECT_EQ(it->front().name(), doc.queries().goal[0].name());
+    const std::vector<IkTarget> targets = gen->targets(*it, gen->sampler().nominal());
+    for (std::size_t k = 0; k < targets.size(); ++k) EXPECT_TRUE(r.targets[k].pose.isApprox(targets[k].pose, 1e-12)) << k;
+    std::printf("QueryProbe %s: %s %s (%s) in %.1f ms, %d attempts\n", name, r.query_name.c_str(),
+                r.ok ? "ok" : "failed", r.reason.c_str(), 1000 * r.seconds, r.attempts);
+  }
 }
 
 // ---- VariationPreview -------------------------------------------------------------------------
