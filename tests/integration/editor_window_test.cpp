@@ -28,9 +28,9 @@ fs::path outDir() {
 }
 
 test::CliRun runEditor(const std::string& args, const fs::path& script) {
-  return test::shellRun("cd '" + test::sourceDir().string() + "' && xvfb-run -a -s '-screen 0 1600x900x24' '" +
+  return test::shellRun("cd '" + test::sourceDir().string() + "' && xvfb-run -a -s '-screen 0 1280x720x24' '" +
                         test::cliPath().string() + "' editor " + args + " --script " + test::quote(script) +
-                        " --width 1440 --height 810");
+                        " --width 1280 --height 720");
 }
 
 // Distinct colours and the share of pixels that differ from the most common one.
@@ -78,8 +78,32 @@ TEST(EditorWindow, ScriptedEditsSaveAndCapture) {
                            "sleep 0.4\n"
                            "capture " << (out / "04_rotate.png").string() << "\n"
                            "undo\n"
-                           "open datasets/box_panda\n"
-                           "problem 1\n"
+                           "gizmo move\n"
+                           "select-query goal 1\n"
+                           "wait-ik\n"
+                           "expect-ik ok\n"
+                           "sleep 0.4\n"
+                           "capture " << (out / "06_query.png").string() << "\n"
+                           "move-query 0 0 1.5\n"
+                           "wait-ik\n"
+                           "expect-ik fail no IK solution\n"
+                           "undo\n"
+                           "wait-ik\n"
+                           "expect-ik ok\n"
+                           "tab Variation\n"
+                           "preview 10 1\n"
+                           "wait-preview\n"
+                           "sleep 0.4\n"
+                           "capture " << (out / "07_variation.png").string() << "\n"
+                           "tab Run\n"
+                           "generate 3 " << (work / "data").string() << "\n"
+                           "wait-jobs\n"
+                           "benchmark RRTConnect,BiEST 2 5\n"
+                           "wait-jobs\n"
+                           "sleep 0.4\n"
+                           "capture " << (out / "08_run.png").string() << "\n"
+                           "open " << (work / "data").string() << "\n"
+                           "problem 2\n"
                            "seek 0.5\n"
                            "sleep 0.4\n"
                            "capture " << (out / "05_dataset.png").string() << "\n"
@@ -104,8 +128,23 @@ TEST(EditorWindow, ScriptedEditsSaveAndCapture) {
   ASSERT_EQ(qa.goal.size(), qb.goal.size());
   EXPECT_TRUE(qa.goal[0].offset.isApprox(qb.goal[0].offset));
 
-  for (const char* name : {"01_open.png", "02_moved.png", "03_collision.png", "04_rotate.png", "05_dataset.png"})
+  for (const char* name : {"01_open.png", "02_moved.png", "03_collision.png", "04_rotate.png", "05_dataset.png",
+                           "06_query.png", "07_variation.png", "08_run.png"})
     expectPictureWithContent(out / name, 0.3);
+  // The grasp frame reached: a green ghost of the robot.
+  const Image query = loadPng(out / "06_query.png");
+  int green = 0;
+  for (std::size_t i = 0; i < query.pixels.size(); i += 4)
+    if (query.pixels[i + 1] > 150 && query.pixels[i] < 170 && query.pixels[i + 2] < 170 &&
+        query.pixels[i + 1] > query.pixels[i] + 40)
+      ++green;
+  EXPECT_GT(green, 2000) << "the IK ghost is green when the query is reached";
+  // Generation made 3 problems from the saved config (the can moved 5 cm), with a manifest;
+  // the benchmark wrote its database.
+  for (const char* f : {"config.yaml", "scene0001.yaml", "request0003.yaml", "benchmark-1/results.db"})
+    EXPECT_TRUE(fs::exists(work / "data" / f)) << f;
+  const PlanningScene generated = loadPlanningScene(work / "data" / "scene0001.yaml", resolver);
+  EXPECT_TRUE(generated.findObject("can"));
   expectPictureWithContent(out / "viewport.png", 0.15);
   // The arm pushed into the box shows red links in the capture.
   const Image hit = loadPng(out / "03_collision.png");
