@@ -12,7 +12,7 @@ packages=(
   nlohmann-json3-dev sqlite3 ompl-demos
   libosmesa6-dev libgl-dev libpng-dev libgif-dev libstb-dev fonts-dejavu-core
   libmeshoptimizer-dev
-  libimgui-dev libglfw3-dev libgl1-mesa-dri xvfb xauth
+  libimgui-dev libglfw3-dev libgl1-mesa-dri xvfb xauth xdotool
 )
 
 missing=()

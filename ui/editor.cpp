@@ -238,9 +238,10 @@ class Editor {
   std::string error_;      // shown in a modal, one line as the CLI prints it
   std::string status_;
   std::vector<std::string> recent_;
+  bool force_quit_ = false;
   bool want_quit_ = false, ask_quit_ = false, open_popup_ = false, save_as_popup_ = false;
   std::string path_buffer_;
-  bool collision_geometry_ = false, dark_ = false, local_frame_ = false;
+  bool collision_geometry_ = false, dark_ = false, local_frame_ = false, grid_ = true;
   double snap_ = 0.01;
   Gizmo gizmo_;
   bool dragging_view_ = false;
@@ -467,6 +468,7 @@ void Editor::refresh() {
         error_ = e.what();
         dataset_problem_ = 0;
       }
+      picture_.list.grid = grid_;
       composed_ = rev;
       composed_check_ = UINT64_MAX - 1;
       ++compose_count_;
@@ -518,6 +520,7 @@ void Editor::refresh() {
           item.mesh_colours = false;
         }
       }
+    picture_.list.grid = grid_;
     composed_ = rev;
     composed_check_ = check_rev;
     ++compose_count_;
@@ -695,6 +698,7 @@ void Editor::drawMenu() {
     ImGui::MenuItem("Orthographic", "5", &camera_.orthographic);
     if (ImGui::MenuItem("Collision geometry", nullptr, &collision_geometry_)) composed_ = UINT64_MAX;
     if (ImGui::MenuItem("Dark background", nullptr, &dark_)) composed_ = UINT64_MAX;
+    if (ImGui::MenuItem("Floor grid", "G", &grid_)) composed_ = UINT64_MAX;
     ImGui::Separator();
     ImGui::SetNextItemWidth(120);
     ImGui::InputInt("screenshot width", &shot_width_, 0);
@@ -993,16 +997,20 @@ void Editor::drawQueriesTab() {
   }
   if (ImGui::IsItemDeactivatedAfterEdit()) doc_->endMerge();
   const auto& ee = doc_->contents().ee_offsets;
-  if (!ee.empty()) {
-    EeOffset e = ee.front();
+  for (std::size_t k = 0; k < ee.size(); ++k) {
+    // One per end-effector (several for multi-tip configs: each tip's own offset).
+    EeOffset e = ee[k];
+    ImGui::PushID(static_cast<int>(k) + 500);
+    ImGui::TextDisabled("ee_offset%s%s", e.tip.empty() ? "" : " of ", e.tip.c_str());
     Vec3 ex = e.offset.translation(), er = rpyOf(e.offset) / kDeg;
-    bool ec = ImGui::DragScalarN("ee_offset xyz", ImGuiDataType_Double, ex.data(), 3, 0.002f, nullptr, nullptr, "%.3f");
-    ec |= ImGui::DragScalarN("ee_offset rpy", ImGuiDataType_Double, er.data(), 3, 0.5f, nullptr, nullptr, "%.1f");
+    bool ec = ImGui::DragScalarN("xyz##ee", ImGuiDataType_Double, ex.data(), 3, 0.002f, nullptr, nullptr, "%.3f");
+    ec |= ImGui::DragScalarN("rpy##ee", ImGuiDataType_Double, er.data(), 3, 0.5f, nullptr, nullptr, "%.1f");
     if (ec) {
       e.offset = poseOf(ex, er * kDeg);
-      edit([&](EditorDocument& d) { d.setEeOffset(0, e, "ee_offset"); });
+      edit([&](EditorDocument& d) { d.setEeOffset(k, e, "ee_offset " + std::to_string(k)); });
     }
     if (ImGui::IsItemDeactivatedAfterEdit()) doc_->endMerge();
+    ImGui::PopID();
   }
   ImGui::Separator();
   if (!probe_result_ || probe_revision_ != doc_->revision() || probe_shown_ != probe_ticket_) {
@@ -1160,6 +1168,15 @@ void Editor::drawVariationTab() {
                            qc.successes, pr.samples.size());
       }
       ImGui::EndTable();
+    }
+    if (ImGui::TreeNode("samples", "the %zu samples and their seeds", pr.samples.size())) {
+      for (const auto& sm : pr.samples) {
+        std::string marks;
+        for (bool ok : sm.solved) marks += ok ? "+" : "-";
+        ImGui::Text("%2d  seed %llu  %s", sm.index, static_cast<unsigned long long>(sm.seed),
+                    sm.scene_ok ? marks.c_str() : "(no collision-free scene)");
+      }
+      ImGui::TreePop();
     }
   }
   if (!selected_.empty() && !selected_is_link_ && ImGui::Button("+ variation of the selection")) {
@@ -1366,6 +1383,7 @@ void Editor::drawModals() {
     }
     ImGui::SameLine();
     if (ImGui::Button("Quit without saving")) {
+      force_quit_ = true;
       glfwSetWindowShouldClose(window_, GLFW_TRUE);
       ask_quit_ = false;
       ImGui::CloseCurrentPopup();
@@ -1562,6 +1580,10 @@ void Editor::shortcuts() {
     selected_.clear();
   }
   if (!ctrl && pressed(GLFW_KEY_F)) frameSelection();
+  if (!ctrl && pressed(GLFW_KEY_G)) {
+    grid_ = !grid_;
+    composed_ = UINT64_MAX;
+  }
   if (!ctrl && pressed(GLFW_KEY_W)) rotate_mode_ = false;
   if (!ctrl && pressed(GLFW_KEY_R)) rotate_mode_ = true;
   if (!ctrl && pressed(GLFW_KEY_1)) frameAll(NamedView::Iso);
@@ -1812,6 +1834,8 @@ bool Editor::stepScript() {
         in >> n;
         const int have = check_ ? static_cast<int>(check_->contacts.size()) : -1;
         if (have != n) fail("contacts: " + std::to_string(have));
+      } else if (cmd == "expect-asking") {  // the unsaved-changes prompt is up (after Ctrl+Q or the close button)
+        if (!ask_quit_) fail("no unsaved-changes prompt");
       } else if (cmd == "expect-clean") {
         if (doc_->dirty()) fail("the document has unsaved changes");
       } else if (cmd == "measure-fps" || cmd == "measure-orbit") {
@@ -1890,8 +1914,18 @@ int Editor::run() {
     const auto clear_colour = reinterpret_cast<ClearColor>(glfwGetProcAddress("glClearColor"));
     const auto clear = reinterpret_cast<Clear>(glfwGetProcAddress("glClear"));
     auto last = std::chrono::steady_clock::now();
-    while (!glfwWindowShouldClose(window_) && status != 2) {
+    for (;;) {
       glfwPollEvents();
+      if (glfwWindowShouldClose(window_) || status == 2) {
+        // The window's close button asks first when there are unsaved changes (a script's
+        // quit does not come here).
+        if (status != 2 && doc_ && doc_->dirty() && !force_quit_) {
+          glfwSetWindowShouldClose(window_, GLFW_FALSE);
+          ask_quit_ = true;
+        } else {
+          break;
+        }
+      }
       glfwGetFramebufferSize(window_, &fb_width_, &fb_height_);
       fb_width_ = std::max(fb_width_, 1);
       fb_height_ = std::max(fb_height_, 1);

@@ -155,6 +155,22 @@ TEST(EditorWindow, ScriptedEditsSaveAndCapture) {
   fs::remove_all(work);
 }
 
+// Real X input (xdotool against the window): Ctrl+Q with unsaved changes asks first.
+TEST(EditorWindow, RealKeysAskBeforeQuittingWithUnsavedChanges) {
+  if (!haveXvfb()) GTEST_SKIP() << "xvfb-run is not installed (Debian: xvfb)";
+  if (test::shellRun("command -v xdotool >/dev/null").status != 0) GTEST_SKIP() << "xdotool is not installed";
+  const fs::path work = fs::temp_directory_path() / ("mbm_editor_keys_" + std::to_string(::getpid()));
+  fs::create_directories(work);
+  std::ofstream(work / "keys.txt") << "wait 3\nmove can 0.05 0 0\nsleep 4\nexpect-asking\nquit\n";
+  const std::string editor = "'" + test::cliPath().string() + "' editor configs/problems/box_panda.yaml --script " +
+                             test::quote(work / "keys.txt") + " --width 1280 --height 720";
+  const auto r = test::shellRun("cd '" + test::sourceDir().string() + "' && xvfb-run -a -s '-screen 0 1280x720x24' sh -c \"" +
+                                editor + " & sleep 2; w=\\$(xdotool search --name 'mbm editor' | head -1); " +
+                                "xdotool mousemove --window \\$w 600 400 key --window \\$w ctrl+q; wait \\$!\"");
+  EXPECT_EQ(r.status, 0) << r.err;
+  fs::remove_all(work);
+}
+
 TEST(EditorWindow, BadFilesGiveTheCliError) {
   if (!haveXvfb()) GTEST_SKIP() << "xvfb-run is not installed (Debian: xvfb)";
   const fs::path work = fs::temp_directory_path() / ("mbm_editor_bad_" + std::to_string(::getpid()));
