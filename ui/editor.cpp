@@ -110,6 +110,8 @@ struct Gizmo {
   double start_x = 0, start_y = 0;
   Pose start_world = Pose::Identity();
   std::string object;
+  // Every object the drag moves (the selection) and where each was when it began.
+  std::vector<std::pair<std::string, Pose>> moving;
 };
 
 class Editor {
@@ -155,6 +157,15 @@ class Editor {
     }
   }
   int objectIndex(const std::string& id) const;
+  void selectAll() {
+    also_selected_.clear();
+    selected_is_link_ = false;
+    for (const CollisionObject& o : doc_->scene().objects) {
+      if (selected_.empty() || selected_ == o.id) selected_ = o.id;
+      else also_selected_.insert(o.id);
+    }
+    composed_ = UINT64_MAX;
+  }
   Pose objectWorldPose(const std::string& id) const;
   void setObjectWorldPose(const std::string& id, const Pose& world, const std::string& merge);
 
@@ -235,6 +246,23 @@ class Editor {
   std::string selected_;   // an object id or a link name
   bool selected_is_link_ = false;
   std::string rename_buffer_;
+  // More selected objects (Shift+click, Ctrl+A): the gizmo moves them with the selection as one.
+  std::set<std::string> also_selected_;
+  bool isSelected(const std::string& id) const { return id == selected_ || also_selected_.count(id) > 0; }
+  void selectAlso(const std::string& id) {
+    if (selected_.empty() || selected_is_link_) {
+      selected_ = id;
+      selected_is_link_ = false;
+    } else if (id == selected_) {  // deselect the first one: another takes its place
+      if (!also_selected_.empty()) {
+        selected_ = *also_selected_.begin();
+        also_selected_.erase(also_selected_.begin());
+      }
+    } else if (!also_selected_.erase(id)) {
+      also_selected_.insert(id);
+    }
+    composed_ = UINT64_MAX;
+  }
   std::string error_;      // shown in a modal, one line as the CLI prints it
   std::string status_;
   std::vector<std::string> recent_;
@@ -515,7 +543,8 @@ void Editor::refresh() {
       for (DrawItem& item : picture_.list.items) {
         if (item.id == 0 || item.id > picture_.id_names.size()) continue;
         const std::string& n = picture_.id_names[item.id - 1];
-        if (n == "object:" + selected_ || n == "start:" + selected_ || n == "attached:" + selected_) {
+        const bool object = n.rfind("object:", 0) == 0 && also_selected_.count(n.substr(7));
+        if (object || n == "object:" + selected_ || n == "start:" + selected_ || n == "attached:" + selected_) {
           item.colour = {0.25f, 0.55f, 0.95f, item.colour[3]};
           item.mesh_colours = false;
         }
@@ -670,6 +699,7 @@ void Editor::drawMenu() {
     if (ImGui::MenuItem(r.c_str(), "Ctrl+Shift+Z", false, doc_ && doc_->canRedo())) doc_->redo();
     ImGui::Separator();
     const bool obj = !selected_.empty() && !selected_is_link_;
+    if (ImGui::MenuItem("Select all objects", "Ctrl+A", false, doc_ && !doc_->sceneIsUrdf())) selectAll();
     if (ImGui::MenuItem("Duplicate", "Ctrl+D", false, obj))
       edit([&](EditorDocument& d) { selected_ = d.duplicateObject(selected_); });
     if (ImGui::MenuItem("Delete", "Del", false, obj)) {
@@ -761,10 +791,15 @@ void Editor::drawScenePanel() {
   for (const CollisionObject& o : doc_->scene().objects) {
     const bool hit = check_ && check_->colliding.count(o.id);
     if (hit) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.9f, 0.2f, 0.15f, 1));
-    if (ImGui::Selectable(o.id.c_str(), selected_ == o.id && !selected_is_link_)) {
-      selected_ = o.id;
-      selected_is_link_ = false;
-      composed_ = UINT64_MAX;
+    if (ImGui::Selectable(o.id.c_str(), isSelected(o.id) && !selected_is_link_)) {
+      if (ImGui::GetIO().KeyShift || ImGui::GetIO().KeyCtrl) {
+        selectAlso(o.id);
+      } else {
+        selected_ = o.id;
+        also_selected_.clear();
+        selected_is_link_ = false;
+        composed_ = UINT64_MAX;
+      }
     }
     if (hit) ImGui::PopStyleColor();
   }
@@ -803,6 +838,9 @@ void Editor::drawInspector() {
     ImGui::TextDisabled("%s is not an object of the scene", selected_.c_str());
     return;
   }
+  if (!also_selected_.empty())
+    ImGui::TextColored(ImVec4(0.2f, 0.45f, 0.85f, 1), "%zu objects selected: the gizmo moves them together",
+                       also_selected_.size() + 1);
   if (rename_buffer_.empty()) rename_buffer_ = o->id;
   ImGui::SetNextItemWidth(200);
   if (ImGui::InputText("name", &rename_buffer_, ImGuiInputTextFlags_EnterReturnsTrue) && rename_buffer_ != o->id) {
@@ -1472,6 +1510,12 @@ void Editor::drawGizmo() {
     gizmo_.start_y = my;
     gizmo_.start_world = P;
     gizmo_.object = on_query ? std::string() : selected_;
+    gizmo_.moving.clear();
+    if (!on_query) {
+      gizmo_.moving.emplace_back(selected_, P);
+      for (const std::string& id : also_selected_)
+        if (objectIndex(id) >= 0) gizmo_.moving.emplace_back(id, objectWorldPose(id));
+    }
   }
   if (gizmo_.axis < 0) return;
   const int a = gizmo_.axis;
@@ -1496,8 +1540,15 @@ void Editor::drawGizmo() {
     W.linear() = Eigen::AngleAxisd(angle, axis).toRotationMatrix() * P0.linear();
     status_ = "turn " + gizmo_.object + " " + std::to_string(angle / kDeg).substr(0, 6) + " deg";
   }
-  if (gizmo_.object.empty()) setQueryWorldPose(W, "grasp frame");
-  else setObjectWorldPose(gizmo_.object, W, (rotate_mode_ ? "turn " : "move ") + gizmo_.object);
+  if (gizmo_.object.empty()) {
+    setQueryWorldPose(W, "grasp frame");
+  } else {
+    // The selection moves as one: each object by the transform that takes the gizmo's object
+    // from where it started to W (one undo step for all of them).
+    const Pose delta = W * P0.inverse();
+    const std::string label = (rotate_mode_ ? "turn " : "move ") + gizmo_.object + (gizmo_.moving.size() > 1 ? " and others" : "");
+    for (const auto& [id, start] : gizmo_.moving) setObjectWorldPose(id, delta * start, label);
+  }
   if (!ImGui::IsMouseDown(0)) {
     gizmo_.axis = -1;
     doc_->endMerge();
@@ -1542,12 +1593,17 @@ void Editor::viewportInput() {
         if (std::getenv("MBM_DEBUG_PICK") && hit)
           std::fprintf(stderr, "pick at %.1f %.1f (view %d %d %d %d): o %.3f %.3f %.3f d %.3f %.3f %.3f -> %s at %.3f (%.3f %.3f %.3f)\n", io.MousePos.x, io.MousePos.y, vx_, vy_, vw_, vh_, o.x(), o.y(), o.z(),
                        d.x(), d.y(), d.z(), hit->body.c_str(), hit->distance, hit->point.x(), hit->point.y(), hit->point.z());
-        if (hit) {
+        const bool object_hit = hit && doc_->scene().findObject(hit->body);
+        if (hit && io.KeyShift && object_hit) {
+          selectAlso(hit->body);
+        } else if (hit) {
+          also_selected_.clear();
           selected_ = hit->body;
           selected_is_link_ = hit->robot && !doc_->scene().findObject(hit->body);
           status_ = "selected " + selected_ + (selected_is_link_ ? " (robot link)" : "");
         } else {
           selected_.clear();
+          also_selected_.clear();
         }
         rename_buffer_.clear();
         composed_ = UINT64_MAX;
@@ -1572,6 +1628,7 @@ void Editor::shortcuts() {
     else save();
   }
   if (ctrl && pressed(GLFW_KEY_O)) open_popup_ = true;
+  if (ctrl && pressed(GLFW_KEY_A) && doc_ && !doc_->sceneIsUrdf()) selectAll();
   if (ctrl && pressed(GLFW_KEY_Q)) want_quit_ = true;
   if (ctrl && pressed(GLFW_KEY_D) && !selected_.empty() && !selected_is_link_)
     edit([&](EditorDocument& d) { selected_ = d.duplicateObject(selected_); });
@@ -1633,10 +1690,29 @@ bool Editor::stepScript() {
         in >> f;
         if (!open(f)) fail(error_);
       } else if (cmd == "select") {
+        also_selected_.clear();
         in >> selected_;
         selected_is_link_ = doc_ && !doc_->scene().findObject(selected_) && model_->linkIndex(selected_) >= 0;
         if (!selected_is_link_ && (!doc_ || !doc_->scene().findObject(selected_))) fail("no such object or link");
         composed_ = UINT64_MAX;
+      } else if (cmd == "select-also") {  // select-also ID: as Shift+click
+        std::string id;
+        in >> id;
+        if (!doc_->scene().findObject(id)) fail("no such object");
+        selectAlso(id);
+      } else if (cmd == "select-all") {
+        selectAll();
+      } else if (cmd == "move-selection") {  // move-selection DX DY DZ: the gizmo drag of every selected object
+        Vec3 d;
+        in >> d.x() >> d.y() >> d.z();
+        std::vector<std::string> ids{selected_};
+        ids.insert(ids.end(), also_selected_.begin(), also_selected_.end());
+        for (const std::string& id : ids) {
+          Pose w = objectWorldPose(id);
+          w.translation() += d;
+          setObjectWorldPose(id, w, "move selection");
+        }
+        doc_->endMerge();
       } else if (cmd == "move") {  // move ID DX DY DZ: as a gizmo drag, in the world frame
         std::string id;
         Vec3 d;
