@@ -191,6 +191,25 @@ class Editor {
   std::chrono::steady_clock::time_point view_changed_;
   bool view_smooth_ = false;
   void drawViewport();
+  // The robot's joints: a scene edit (robot_state), or for a URDF scene a view setting.
+  RobotStateMsg view_robot_;
+  void setJoints(const std::vector<std::string>& names, const std::vector<double>& values, const std::string& merge) {
+    if (!doc_) return;
+    if (!doc_->sceneIsUrdf()) {
+      edit([&](EditorDocument& d) { d.setRobotJoints(names, values, merge); });
+      return;
+    }
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      const auto it = std::find(view_robot_.joint_names.begin(), view_robot_.joint_names.end(), names[i]);
+      if (it == view_robot_.joint_names.end()) {
+        view_robot_.joint_names.push_back(names[i]);
+        view_robot_.joint_positions.push_back(values[i]);
+      } else {
+        view_robot_.joint_positions[static_cast<std::size_t>(it - view_robot_.joint_names.begin())] = values[i];
+      }
+    }
+    submitted_ = UINT64_MAX;  // a new world scene, check and picture
+  }
   // Dataset browser (a DATASET folder opened): one problem shown, its path played back.
   std::filesystem::path dataset_dir_;
   std::vector<int> dataset_numbers_;
@@ -267,6 +286,12 @@ class Editor {
   std::string status_;
   std::vector<std::string> recent_;
   bool force_quit_ = false;
+  // Opening another file with unsaved changes asks first.
+  std::optional<std::pair<std::string, std::string>> pending_open_;  // file, robot
+  void requestOpen(const std::string& file, const std::string& robot = "") {
+    if (doc_ && doc_->dirty()) pending_open_ = std::make_pair(file, robot);
+    else open(file, robot);
+  }
   bool want_quit_ = false, ask_quit_ = false, open_popup_ = false, save_as_popup_ = false;
   std::string path_buffer_;
   bool collision_geometry_ = false, dark_ = false, local_frame_ = false, grid_ = true;
@@ -286,7 +311,7 @@ class Editor {
   std::string capture_request_;
   double fps_ = 0;
   int measure_frames_ = 0, measure_left_ = 0;  // script's measure-fps
-  bool measure_orbit_ = false;
+  bool measure_orbit_ = false, measure_drag_ = false;
   std::chrono::steady_clock::time_point sleep_until_;
   // A script's mouse (click X Y): fed to ImGui after the GLFW backend has read the real one.
   bool inject_ = false, inject_down_ = false;
@@ -357,6 +382,7 @@ void Editor::adopt(EditorDocument doc) {
   model_ = std::move(model);
   look_ = std::move(look);
   check_.reset();
+  view_robot_ = RobotStateMsg{};
   dataset_dir_.clear();
   dataset_numbers_.clear();
   dataset_problem_ = 0;
@@ -447,6 +473,18 @@ void Editor::refresh() {
   if (submitted_ != rev) {
     try {
       world_scene_ = worldScene(*doc_, model_, &frames_);
+      if (!view_robot_.empty()) {
+        for (std::size_t i = 0; i < view_robot_.joint_names.size(); ++i) {
+          auto& rs = world_scene_.robot_state;
+          const auto it = std::find(rs.joint_names.begin(), rs.joint_names.end(), view_robot_.joint_names[i]);
+          if (it == rs.joint_names.end()) {
+            rs.joint_names.push_back(view_robot_.joint_names[i]);
+            rs.joint_positions.push_back(view_robot_.joint_positions[i]);
+          } else {
+            rs.joint_positions[static_cast<std::size_t>(it - rs.joint_names.begin())] = view_robot_.joint_positions[i];
+          }
+        }
+      }
       if (articulated_) {
         PlanningScene links = articulated_->at(urdf_joints_);
         const Pose& base = doc_->contents().base_offset;
@@ -674,11 +712,11 @@ void Editor::frameSelection() {
 void Editor::drawMenu() {
   if (!ImGui::BeginMainMenuBar()) return;
   if (ImGui::BeginMenu("File")) {
-    if (ImGui::MenuItem("New")) open("", model_ ? doc_->robot() : "panda");
+    if (ImGui::MenuItem("New")) requestOpen("", model_ ? doc_->robot() : "panda");
     if (ImGui::MenuItem("Open...", "Ctrl+O")) open_popup_ = true;
     if (ImGui::BeginMenu("Open recent", !recent_.empty())) {
       for (const std::string& r : recent_)
-        if (ImGui::MenuItem(r.c_str())) open(r);
+        if (ImGui::MenuItem(r.c_str())) requestOpen(r);
       ImGui::EndMenu();
     }
     if (ImGui::MenuItem("Save", "Ctrl+S", false, doc_.has_value())) save();
@@ -941,11 +979,12 @@ void Editor::drawRobotTab() {
   const GroupModel* group = model_->findGroup(group_);
   // The scene's robot state, joint by joint (a scene edit: undo takes it back).
   KinematicState state(model_);
-  if (!doc_->scene().robot_state.empty()) {
+  if (!world_scene_.robot_state.empty()) {
     setWarningsEnabled(false);
-    state.apply(doc_->scene().robot_state, "scene robot_state");
+    state.apply(world_scene_.robot_state, "scene robot_state");
     setWarningsEnabled(true);
   }
+  if (doc_->sceneIsUrdf()) ImGui::TextDisabled("a URDF scene keeps no robot state: the joints are a view");
   if (group) {
     for (std::size_t k = 0; k < group->active_joints.size(); ++k) {
       const JointModel& j = model_->joint(group->active_joints[k]);
@@ -954,7 +993,7 @@ void Editor::drawRobotTab() {
       double lo = j.wraps() ? -std::numbers::pi : j.lower, hi = j.wraps() ? std::numbers::pi : j.upper;
       if (ImGui::SliderScalar(j.name.c_str(), ImGuiDataType_Double, &q, &lo, &hi, "%.3f")) {
         const std::string name = j.name;
-        edit([&](EditorDocument& d) { d.setRobotJoints({name}, {q}, "joint " + name); });
+        setJoints({name}, {q}, "joint " + name);
       }
       if (ImGui::IsItemDeactivatedAfterEdit()) doc_->endMerge();
     }
@@ -967,7 +1006,7 @@ void Editor::drawRobotTab() {
           names.push_back(n);
           values.push_back(val);
         }
-        edit([&](EditorDocument& d) { d.setRobotJoints(names, values); });
+        setJoints(names, values, "");
       }
       ImGui::SameLine();
     }
@@ -1287,7 +1326,7 @@ void Editor::drawRunTab() {
     if (const auto sum = generate_.summary()) {
       ImGui::Text("%s: %zu problems in %.1f s%s", gs == JobState::Cancelled ? "cancelled" : "done", sum->progress.done,
                   sum->seconds, sum->failed.empty() ? "" : " (some given up)");
-      if (ImGui::Button("Browse the dataset")) open(gen_out_);
+      if (ImGui::Button("Browse the dataset")) requestOpen(gen_out_);
     }
   }
   ImGui::Separator();
@@ -1370,7 +1409,7 @@ void Editor::drawModals() {
     ImGui::SetNextItemWidth(520);
     const bool enter = ImGui::InputText("##path", &path_buffer_, ImGuiInputTextFlags_EnterReturnsTrue);
     if (enter || ImGui::Button("Open")) {
-      open(path_buffer_);
+      requestOpen(path_buffer_);
       ImGui::CloseCurrentPopup();
     }
     ImGui::SameLine();
@@ -1408,6 +1447,28 @@ void Editor::drawModals() {
     }
     ImGui::SameLine();
     if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+  if (pending_open_) ImGui::OpenPopup("Discard changes?");
+  if (ImGui::BeginPopupModal("Discard changes?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::TextUnformatted("The document has changes that are not saved.");
+    const auto go = [&] {
+      const auto p = *pending_open_;
+      pending_open_.reset();
+      ImGui::CloseCurrentPopup();
+      open(p.first, p.second);
+    };
+    if (ImGui::Button("Save, then open")) {
+      save();
+      if (doc_ && !doc_->dirty()) go();
+    }
+    ImGui::SameLine();
+    if (pending_open_ && ImGui::Button("Discard them")) go();
+    ImGui::SameLine();
+    if (pending_open_ && ImGui::Button("Cancel")) {
+      pending_open_.reset();
+      ImGui::CloseCurrentPopup();
+    }
     ImGui::EndPopup();
   }
   if (ask_quit_) ImGui::OpenPopup("Unsaved changes");
@@ -1815,7 +1876,7 @@ bool Editor::stepScript() {
         std::string name;
         double v;
         in >> name >> v;
-        doc_->setRobotJoints({name}, {v});
+        setJoints({name}, {v}, "");
       } else if (cmd == "undo") {
         doc_->undo();
       } else if (cmd == "redo") {
@@ -1914,10 +1975,11 @@ bool Editor::stepScript() {
         if (!ask_quit_) fail("no unsaved-changes prompt");
       } else if (cmd == "expect-clean") {
         if (doc_->dirty()) fail("the document has unsaved changes");
-      } else if (cmd == "measure-fps" || cmd == "measure-orbit") {
+      } else if (cmd == "measure-fps" || cmd == "measure-orbit" || cmd == "measure-drag") {
         // measure-fps N: the mean frame time of the next N frames; measure-orbit N: the same
         // while the camera turns 1 degree a frame (every frame drawn anew).
         measure_orbit_ = cmd == "measure-orbit";
+        measure_drag_ = cmd == "measure-drag";  // the selection moves 1 mm a frame: an edit every frame
         in >> measure_frames_;
         measure_frames_ = std::max(1, measure_frames_);
         measure_left_ = measure_frames_;
@@ -2007,6 +2069,11 @@ int Editor::run() {
       fb_height_ = std::max(fb_height_, 1);
       refresh();
       if (measure_left_ > 0 && measure_orbit_) camera_.orbit(kDeg, 0);
+      if (measure_left_ > 0 && measure_drag_ && objectIndex(selected_) >= 0) {
+        Pose w = objectWorldPose(selected_);
+        w.translation().x() += 0.001;
+        setObjectWorldPose(selected_, w, "measure drag");
+      }
       ImGui_ImplOpenGL3_NewFrame();
       ImGui_ImplGlfw_NewFrame();
       if (inject_) {
