@@ -1164,6 +1164,22 @@ void Editor::addQueryItems() {
     std::array<float, 4> c{a == 0 ? 0.9f : 0.1f, a == 1 ? 0.75f : 0.1f, a == 2 ? 0.9f : 0.1f, 1.0f};
     picture_.list.items.push_back({meshForShape(cyl), p, Vec3::Ones(), c, false, 0, 0, true});
   }
+  // The orientation tolerance: about each axis of the frame, a translucent cone around the
+  // two other axes, as far as they may turn (the tolerance's angle, at least 2 degrees).
+  for (int a = 0; a < 3; ++a) {
+    const double tol = std::clamp(std::max(q.orientation_tolerance[(a + 1) % 3], q.orientation_tolerance[(a + 2) % 3]),
+                                  2 * kDeg, 80 * kDeg);
+    const double h = 0.06;
+    Shape cone;
+    cone.type = Shape::Type::Cone;
+    cone.dimensions = {h, h * std::tan(tol)};
+    Pose p = T;
+    // A cone's apex is at +z/2 (shape_msgs): flip it so the apex sits on the frame's origin.
+    p.linear() = T.linear() * Eigen::Quaterniond::FromTwoVectors(-Vec3::UnitZ(), Vec3::Unit(a)).toRotationMatrix();
+    p.translation() = T.translation() + 0.5 * h * Vec3(T.linear().col(a));
+    std::array<float, 4> c{a == 0 ? 0.9f : 0.2f, a == 1 ? 0.75f : 0.2f, a == 2 ? 0.9f : 0.2f, 0.22f};
+    picture_.list.items.push_back({meshForShape(cone), p, Vec3::Ones(), c, false, 40 + a, 0, false});
+  }
   Shape box;
   box.type = Shape::Type::Box;
   box.dimensions = {std::max(q.position_tolerance.x(), 0.004), std::max(q.position_tolerance.y(), 0.004),
