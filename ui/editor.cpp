@@ -312,7 +312,12 @@ class Editor {
   double fps_ = 0;
   int measure_frames_ = 0, measure_left_ = 0;  // script's measure-fps
   bool measure_orbit_ = false, measure_drag_ = false;
-  std::chrono::steady_clock::time_point sleep_until_;
+  std::chrono::steady_clock::time_point sleep_until_, wait_deadline_;
+ public:
+  // Key presses reported by GLFW since the last frame (with their modifiers), for shortcuts.
+  std::vector<int> key_taps_;
+  bool tap_ctrl_ = false, tap_shift_ = false;
+ private:
   // A script's mouse (click X Y): fed to ImGui after the GLFW backend has read the real one.
   bool inject_ = false, inject_down_ = false;
   double inject_x_ = 0, inject_y_ = 0;
@@ -1692,9 +1697,19 @@ void Editor::viewportInput() {
 
 void Editor::shortcuts() {
   ImGuiIO& io = ImGui::GetIO();
+  // key_taps_ holds this frame's presses (GLFW's callback ran in glfwPollEvents); cleared on return.
+  struct Clear {
+    std::vector<int>& v;
+    ~Clear() { v.clear(); }
+  } clear{key_taps_};
   if (io.WantTextInput) return;
-  const bool ctrl = io.KeyCtrl, shift = io.KeyShift;
-  auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
+  const bool ctrl = io.KeyCtrl || tap_ctrl_, shift = io.KeyShift || tap_shift_;
+  tap_ctrl_ = tap_shift_ = false;
+  // A key counts as pressed when ImGui saw it go down this frame, or when GLFW reported a press
+  // since the last frame (a tap shorter than a frame, which ImGui 1.86 would miss).
+  auto pressed = [&](int key) {
+    return ImGui::IsKeyPressed(key, false) || std::find(key_taps_.begin(), key_taps_.end(), key) != key_taps_.end();
+  };
   if (ctrl && pressed(GLFW_KEY_Z) && doc_) {
     if (shift && doc_->canRedo()) doc_->redo();
     else if (!shift && doc_->canUndo()) doc_->undo();
@@ -1989,6 +2004,22 @@ bool Editor::stepScript() {
         if (have != n) fail("contacts: " + std::to_string(have));
       } else if (cmd == "expect-asking") {  // the unsaved-changes prompt is up (after Ctrl+Q or the close button)
         if (!ask_quit_) fail("no unsaved-changes prompt");
+      } else if (cmd == "wait-asking") {  // wait-asking SECONDS: until that prompt is up; a failure after SECONDS
+        double sec = 10;
+        in >> sec;
+        const auto now = std::chrono::steady_clock::now();
+        if (wait_deadline_ == std::chrono::steady_clock::time_point{})
+          wait_deadline_ = now + std::chrono::milliseconds(static_cast<long>(sec * 1000));
+        if (!ask_quit_ && now < wait_deadline_) {
+          --script_line_;
+          return true;
+        }
+        wait_deadline_ = {};
+        if (!ask_quit_) fail("no unsaved-changes prompt after " + std::to_string(sec) + " s");
+      } else if (cmd == "touch") {  // touch FILE: writes an empty file (a sign for a program driving the window)
+        std::string f;
+        in >> f;
+        std::ofstream(f).flush();
       } else if (cmd == "expect-clean") {
         if (doc_->dirty()) fail("the document has unsaved changes");
       } else if (cmd == "measure-fps" || cmd == "measure-orbit" || cmd == "measure-drag") {
@@ -2055,6 +2086,15 @@ int Editor::run() {
     ImGui::GetIO().IniFilename = nullptr;  // the layout is fixed: no imgui.ini beside the user's files
     ImGui::StyleColorsLight();
     ImGui::GetStyle().WindowRounding = 0;
+    // Our key callback first: ImGui's backend chains to it.
+    glfwSetWindowUserPointer(window_, this);
+    glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int mods) {
+      if (action != GLFW_PRESS) return;
+      auto* self = static_cast<Editor*>(glfwGetWindowUserPointer(w));
+      self->key_taps_.push_back(key);
+      self->tap_ctrl_ = self->tap_ctrl_ || (mods & GLFW_MOD_CONTROL);
+      self->tap_shift_ = self->tap_shift_ || (mods & GLFW_MOD_SHIFT);
+    });
     ImGui_ImplGlfw_InitForOpenGL(window_, true);
     ImGui_ImplOpenGL3_Init("#version 330 core");
     recent_ = loadRecent();

@@ -168,12 +168,18 @@ TEST(EditorWindow, RealKeysAskBeforeQuittingWithUnsavedChanges) {
   if (test::shellRun("command -v xdotool >/dev/null").status != 0) GTEST_SKIP() << "xdotool is not installed";
   const fs::path work = fs::temp_directory_path() / ("mbm_editor_keys_" + std::to_string(::getpid()));
   fs::create_directories(work);
-  std::ofstream(work / "keys.txt") << "wait 3\nmove can 0.05 0 0\nsleep 4\nexpect-asking\nquit\n";
+  // The editor makes a change, then writes `ready`; only then are the keys sent (a loaded
+  // machine may take seconds to open the window), to this editor's window (by its process:
+  // tests running side by side may share an X server), and it waits up to 30 s for the prompt.
+  const fs::path ready = work / "ready";
+  std::ofstream(work / "keys.txt") << "wait 3\nmove can 0.05 0 0\nwait 2\ntouch " << ready.string()
+                                   << "\nwait-asking 30\nquit\n";
   const std::string editor = "'" + test::cliPath().string() + "' editor configs/problems/box_panda.yaml --script " +
                              test::quote(work / "keys.txt") + " --width 1280 --height 720";
   const auto r = test::shellRun("cd '" + test::sourceDir().string() + "' && xvfb-run -a -s '-screen 0 1280x720x24' sh -c \"" +
-                                editor + " & sleep 2; w=\\$(xdotool search --name 'mbm editor' | head -1); " +
-                                "xdotool mousemove --window \\$w 600 400 key --window \\$w ctrl+q; wait \\$!\"");
+                                editor + " & p=\\$!; for i in \\$(seq 300); do [ -f '" + ready.string() +
+                                "' ] && break; sleep 0.1; done; w=\\$(xdotool search --sync --pid \\$p --name 'mbm editor' | head -1); " +
+                                "xdotool mousemove --window \\$w 600 400 key --window \\$w ctrl+q; wait \\$p\"");
   EXPECT_EQ(r.status, 0) << r.err;
   fs::remove_all(work);
 }
