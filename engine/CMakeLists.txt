@@ -38,7 +38,11 @@ target_compile_definitions(mbm_core PRIVATE MBM_SOURCE_DIR="${PROJECT_SOURCE_DIR
 
 mbm_component(model DEPS mbm_core PRIVATE_DEPS urdfdom::urdfdom_model tinyxml2::tinyxml2)
 
-mbm_component(scene DEPS mbm_model)
+# OctoMaps in scenes (world.octomap): liboctomap-dev's imported targets (public: the API takes
+# octomap::OcTree); zlib (zlib1g-dev) compresses the tree's stream in scene YAML as robowflex does.
+find_package(octomap REQUIRED)
+find_package(ZLIB REQUIRED)
+mbm_component(scene DEPS mbm_model octomap PRIVATE_DEPS ZLIB::ZLIB)
 
 mbm_component(fit DEPS mbm_model)
 
@@ -84,6 +88,11 @@ mbm_component(render DEPS mbm_image PRIVATE_DEPS assimp::assimp meshoptimizer::m
 # Pictures of problems (what `mbm render` draws): robots, scenes, start and goal, paths, contact
 # sheets and path frames, on the renderer; collisions from the collision engine.
 mbm_component(pictures DEPS mbm_render mbm_planning)
+
+# Sensed scenes (the original's "Octomap Generator"): depth cameras through engine/render's
+# depth pass, back-projected into a world-frame cloud and an OctoMap (liboctomap-dev, found above
+# for the scene component).
+mbm_component(sensing DEPS mbm_render mbm_generate octomap)
 
 # The editor's document model (no GUI): config, scene, queries, variation, undo, saving changed files.
 mbm_component(editor DEPS mbm_generate mbm_benchmark PRIVATE_DEPS yaml-cpp)

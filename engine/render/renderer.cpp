@@ -162,6 +162,7 @@ struct Renderer::Impl {
   std::map<const RenderMesh*, GpuMesh> meshes;
   Framebuffer msaa, resolve, ids;
   Framebuffer view_msaa, view_single;  // a window's viewport (renderViewport)
+  Framebuffer depth_camera;            // renderDepth: 32-bit float depth
   int max_samples = 1;
   std::size_t triangles_drawn = 0;
   std::map<std::pair<GLuint, std::string>, GLint> uniforms;
@@ -246,7 +247,8 @@ struct Renderer::Impl {
     f = Framebuffer{};
   }
 
-  void ensureFramebuffer(Framebuffer& f, int width, int height, int samples, GLenum colour_format, bool depth) {
+  void ensureFramebuffer(Framebuffer& f, int width, int height, int samples, GLenum colour_format, bool depth,
+                         GLenum depth_format = GL_DEPTH_COMPONENT24) {
     if (f.fbo && f.width == width && f.height == height && f.samples == samples) return;
     destroyFramebuffer(f);
     f.width = width;
@@ -264,7 +266,7 @@ struct Renderer::Impl {
     gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, f.colour);
     if (depth) {
       gl.GenRenderbuffers(1, &f.depth);
-      storage(f.depth, GL_DEPTH_COMPONENT24);
+      storage(f.depth, depth_format);
       gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, f.depth);
     }
     const GLenum status = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
@@ -498,6 +500,7 @@ Renderer::~Renderer() {
   r.destroyFramebuffer(r.ids);
   r.destroyFramebuffer(r.view_msaa);
   r.destroyFramebuffer(r.view_single);
+  r.destroyFramebuffer(r.depth_camera);
   r.gl.DeleteVertexArrays(1, &r.empty_vao);
   r.gl.DeleteProgram(r.mesh_program);
   r.gl.DeleteProgram(r.background_program);
@@ -565,6 +568,66 @@ bool Renderer::presentViewport(unsigned fbo, int x, int y) {
                        y + r.view_single.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   r.gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
   return true;
+}
+
+std::vector<float> Renderer::renderDepth(const DrawList& list, const DepthCamera& camera) {
+  Impl& r = *impl_;
+  r.checkSize(camera.width, camera.height);
+  const int w = camera.width, h = camera.height;
+  const double n = camera.z_near, f = camera.z_far;
+  if (!(n > 0) || !(f > n) || !(camera.fx > 0) || !(camera.fy > 0))
+    throw InputError("depth camera", "", "expected focal lengths > 0 and 0 < z_near < z_far");
+  r.ensureFramebuffer(r.depth_camera, w, h, 1, GL_R8, true, GL_DEPTH_COMPONENT32F);
+  r.gl.BindFramebuffer(GL_FRAMEBUFFER, r.depth_camera.fbo);
+  // The optical frame (x right, y down, z forward) as GL's eye frame (y up, looking down -z),
+  // and a projection from the intrinsics with the principal point at the image centre.
+  Eigen::Matrix4d flip = Eigen::Matrix4d::Identity();
+  flip(1, 1) = -1;
+  flip(2, 2) = -1;
+  const Eigen::Matrix4d view = flip * camera.pose.inverse().matrix();
+  Eigen::Matrix4d proj = Eigen::Matrix4d::Zero();
+  proj(0, 0) = 2 * camera.fx / w;
+  proj(1, 1) = 2 * camera.fy / h;
+  proj(2, 2) = -(f + n) / (f - n);
+  proj(2, 3) = -2 * f * n / (f - n);
+  proj(3, 2) = -1;
+  Impl::Frame frame;
+  frame.view_projection = (proj * view).cast<float>();
+  frame.eye = camera.pose.translation();
+  frame.forward = camera.pose.linear().col(2);
+  frame.right = camera.pose.linear().col(0);
+  frame.up = -camera.pose.linear().col(1);
+  frame.near_m = n;
+  frame.pixels_per_metre = camera.fy;  // the meshes' detail as the camera resolves it
+  r.gl.Viewport(0, 0, w, h);
+  r.gl.Disable(GL_BLEND);
+  r.gl.Disable(GL_CULL_FACE);
+  r.gl.Disable(GL_SCISSOR_TEST);
+  r.gl.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  r.gl.DepthMask(GL_TRUE);
+  r.gl.Enable(GL_DEPTH_TEST);
+  r.gl.DepthFunc(GL_LESS);
+  r.gl.ClearDepth(1.0);
+  r.gl.Clear(GL_DEPTH_BUFFER_BIT);
+  r.useMeshProgram(frame, false);
+  r.triangles_drawn = 0;
+  for (const DrawItem& item : list.items)
+    if (item.mesh && !item.mesh->indices.empty()) r.drawItem(item, frame, false);
+  r.gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  std::vector<float> raw(static_cast<std::size_t>(w) * h);
+  r.gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+  r.gl.ReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, raw.data());
+  r.gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+  // Window depth d in [0, 1] back to the distance along the optical axis; rows top to bottom.
+  std::vector<float> out(raw.size(), 0.0f);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const double d = raw[static_cast<std::size_t>(h - 1 - y) * w + x];
+      if (d >= 1.0) continue;
+      const double zn = 2 * d - 1;
+      out[static_cast<std::size_t>(y) * w + x] = static_cast<float>(2 * f * n / (f + n - zn * (f - n)));
+    }
+  return out;
 }
 
 std::size_t Renderer::trianglesDrawn() const { return impl_->triangles_drawn; }

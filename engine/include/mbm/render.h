@@ -118,6 +118,15 @@ Camera parseCamera(const std::string& spec, const std::string& field = "--camera
 /// aspect width / height, with a small margin.
 Camera frameBox(NamedView view, const Vec3& lo, const Vec3& hi, double aspect, bool orthographic = false);
 
+/// A pinhole depth camera (the original's camera config): its pose is the optical frame in the
+/// world (x right, y down, z forward), the principal point the image centre.
+struct DepthCamera {
+  Pose pose = Pose::Identity();
+  double fx = 550, fy = 550;  // focal lengths (pixels)
+  int width = 640, height = 480;
+  double z_near = 0.01, z_far = 10.0;  // m
+};
+
 /// Picture settings.
 struct RenderSettings {
   int width = 1280;
@@ -169,6 +178,11 @@ class Renderer {
   /// Each pixel's item id (DrawItem::id; 0 where nothing is drawn), no multisampling: which
   /// item covers which pixel, for tests and picking. Translucent items count too.
   std::vector<std::uint32_t> renderIds(const DrawList& list, const Camera& camera, int width, int height);
+
+  /// A depth image from `camera`: per pixel (rows top to bottom) the distance along the optical
+  /// axis to the nearest surface (m), 0 where nothing is within z_far. Every item is opaque
+  /// to it (ghosts and translucency do not apply). 32-bit float depth.
+  std::vector<float> renderDepth(const DrawList& list, const DepthCamera& camera);
 
   /// Triangles drawn by the last render, renderTo or renderIds (each pass counted; coarser
   /// versions of meshes where they were drawn).

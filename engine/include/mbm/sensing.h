@@ -1,0 +1,84 @@
+// Sensed scenes, as the original MotionBenchMaker's "Octomap Generator" makes them: simulated
+// depth cameras look at the scene's objects from the sensors file's camera points; their
+// depth images (engine/render's depth pass) become one world-frame point cloud and an OctoMap.
+//
+//   SensorsConfig sensors = loadSensorsConfig(config.sensors_file, resolver);
+//   SensedScene sensed = senseScene(renderer, sensors, scene);   // scene: world frame, objects
+//   sensed.points, sensed.tree (occupied and free cells), sensed.views
+#pragma once
+
+#include <mbm/math.h>
+#include <mbm/render.h>
+#include <mbm/scene.h>
+
+#include <array>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace octomap {
+class OcTree;
+}
+
+namespace mbm {
+
+class ResourceResolver;
+
+/// The original's camera config (configs/sensors/camera.yaml).
+struct CameraConfig {
+  double focal_length_x = 0, focal_length_y = 0;  // pixels
+  int width = 0, height = 0;                      // pixels
+  double z_near = 0, z_far = 0;                   // m
+};
+
+/// One `look_objects` entry: the cameras look at the object's pose times `position`.
+struct LookObject {
+  std::string name;
+  Vec3 position = Vec3::Zero();  // in the object's frame
+};
+
+/// The original's sensors file (configs/scenes/*/sensors*.yaml).
+struct SensorsConfig {
+  std::filesystem::path file;
+  std::filesystem::path camera_file;
+  CameraConfig camera;
+  std::vector<LookObject> look_objects;
+  std::vector<Vec3> cam_points;  // camera positions in the world
+  double resolution = 0;         // OctoMap cell size (m)
+};
+
+/// Reads a sensors file and the camera config it names. Throws InputError naming the file and
+/// the field (a missing camera field, resolution <= 0, no look objects or cam points).
+SensorsConfig loadSensorsConfig(const std::filesystem::path& file, const ResourceResolver& resolver);
+
+/// The cameras of a sensors config in a scene: for every look object and every cam point
+/// (that order), a camera at the cam point looking at the object's pose times the offset, up
+/// +z (straight up or down: +y). Throws InputError for a look object the scene lacks (naming
+/// the objects it has) or a cam point at its look-at point.
+std::vector<DepthCamera> sensorCameras(const SensorsConfig& sensors, const PlanningScene& scene);
+
+/// A scene's objects to draw for the depth cameras (the robot is never sensed).
+DrawList sensingDrawList(const PlanningScene& scene);
+
+struct SensedScene {
+  std::vector<DepthCamera> views;
+  std::vector<Eigen::Vector3f> points;  // world frame: the first point of each resolution/4 cell, views in order
+  /// Cells along each camera ray up to the surface it meets are free; the cells the surfaces
+  /// fall in are occupied; a cell some view sees occupied stays occupied (as the original).
+  std::shared_ptr<octomap::OcTree> tree;
+  std::size_t occupied = 0, free = 0;  // leaves at the finest resolution
+};
+
+/// The occupied leaves of an OctoMap as boxes of their size, coloured by height (blue low to
+/// red high, over the occupied cells' range), for pictures of sensed scenes.
+void addOctomapItems(DrawList& list, const octomap::OcTree& tree);
+/// A point cloud as small cubes (edge `size`, m) in one colour.
+void addPointItems(DrawList& list, const std::vector<Eigen::Vector3f>& points, double size,
+                   const std::array<float, 4>& colour = {0.15f, 0.35f, 0.85f, 1.0f});
+
+/// Senses a scene (objects in the world frame, e.g. a generated sceneNNNN.yaml with its object
+/// frames resolved). Deterministic: the same scene and sensors give the same points and tree.
+SensedScene senseScene(Renderer& renderer, const SensorsConfig& sensors, const PlanningScene& scene);
+
+}  // namespace mbm

@@ -1,0 +1,229 @@
+// Simulated depth cameras → point cloud → OctoMap (mbm/sensing.h).
+#include <mbm/error.h>
+#include <mbm/paths.h>
+#include <mbm/scene_sampler.h>
+#include <mbm/sensing.h>
+#include <mbm/yaml.h>
+
+#include <octomap/OcTree.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <tuple>
+#include <unordered_set>
+
+namespace mbm {
+
+namespace fs = std::filesystem;
+
+SensorsConfig loadSensorsConfig(const fs::path& file, const ResourceResolver& resolver) {
+  SensorsConfig s;
+  s.file = file;
+  const Yaml doc = Yaml::loadFile(file);
+  doc.warnUnknownKeys({"camera_config", "look_objects", "cam_points", "resolution"});
+  const Yaml cam_uri = doc.required("camera_config", "the camera config file (a path or package:// URI)");
+  s.camera_file = resolver.resolve(cam_uri.asString(), file);
+  const Yaml cam = Yaml::loadFile(s.camera_file);
+  cam.warnUnknownKeys({"focal_length_x", "focal_length_y", "width", "height", "z_near", "z_far"});
+  s.camera.focal_length_x = cam.required("focal_length_x", "a focal length in pixels").asDouble();
+  s.camera.focal_length_y = cam.required("focal_length_y", "a focal length in pixels").asDouble();
+  s.camera.width = cam.required("width", "the image width in pixels").asInt();
+  s.camera.height = cam.required("height", "the image height in pixels").asInt();
+  s.camera.z_near = cam.required("z_near", "the nearest depth (m)").asDouble();
+  s.camera.z_far = cam.required("z_far", "the farthest depth (m)").asDouble();
+  const std::string cf = s.camera_file.string();
+  if (!(s.camera.focal_length_x > 0) || !(s.camera.focal_length_y > 0))
+    throw InputError(cf, "focal_length_x/focal_length_y", "expected focal lengths > 0 (pixels)");
+  if (s.camera.width < 1 || s.camera.height < 1 || s.camera.width > kMaxPictureSide || s.camera.height > kMaxPictureSide)
+    throw InputError(cf, "width/height", "expected 1 to " + std::to_string(kMaxPictureSide) + " pixels");
+  if (!(s.camera.z_near > 0) || !(s.camera.z_far > s.camera.z_near))
+    throw InputError(cf, "z_near/z_far", "expected 0 < z_near < z_far (m)");
+
+  const Yaml looks = doc.required("look_objects", "a list of {name, position}");
+  if (!looks.isSequence() || looks.size() == 0)
+    throw InputError(file.string(), "look_objects", "expected a non-empty list of {name, position}");
+  for (std::size_t i = 0; i < looks.size(); ++i) {
+    LookObject l;
+    l.name = looks[i].required("name", "an object name").asString();
+    const Yaml p = looks[i]["position"];
+    if (p.defined()) {
+      const auto v = p.asDoubles(3);
+      l.position = Vec3(v[0], v[1], v[2]);
+    }
+    s.look_objects.push_back(std::move(l));
+  }
+  const Yaml points = doc.required("cam_points", "a list of [x, y, z] camera positions");
+  if (!points.isSequence() || points.size() == 0)
+    throw InputError(file.string(), "cam_points", "expected a non-empty list of [x, y, z]");
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const auto v = points[i].asDoubles(3);
+    s.cam_points.emplace_back(v[0], v[1], v[2]);
+  }
+  s.resolution = doc.required("resolution", "the OctoMap resolution (m)").asDouble();
+  if (!(s.resolution > 0)) throw InputError(file.string(), "resolution", "expected a resolution > 0 (m)");
+  return s;
+}
+
+std::vector<DepthCamera> sensorCameras(const SensorsConfig& sensors, const PlanningScene& scene) {
+  std::vector<DepthCamera> out;
+  for (const LookObject& look : sensors.look_objects) {
+    const CollisionObject* o = scene.findObject(look.name);
+    if (!o) {
+      std::string known;
+      for (const CollisionObject& k : scene.objects) known += (known.empty() ? "" : ", ") + k.id;
+      throw InputError(sensors.file.string(), "look_objects", "no object '" + look.name + "' in the scene (it has: " + known + ")");
+    }
+    const Vec3 target = objectPose(*o) * look.position;
+    for (const Vec3& eye : sensors.cam_points) {
+      const Vec3 forward = target - eye;
+      if (forward.norm() < 1e-9)
+        throw InputError(sensors.file.string(), "cam_points",
+                         "a camera point is at the point it looks at (" + look.name + ")");
+      const Vec3 z = forward.normalized();
+      Vec3 up = Vec3::UnitZ();
+      if (std::abs(z.dot(up)) > 0.999) up = Vec3::UnitY();
+      const Vec3 x = z.cross(up).normalized();  // image right
+      const Vec3 y = z.cross(x);                // image down
+      DepthCamera c;
+      c.pose.linear().col(0) = x;
+      c.pose.linear().col(1) = y;
+      c.pose.linear().col(2) = z;
+      c.pose.translation() = eye;
+      c.fx = sensors.camera.focal_length_x;
+      c.fy = sensors.camera.focal_length_y;
+      c.width = sensors.camera.width;
+      c.height = sensors.camera.height;
+      c.z_near = sensors.camera.z_near;
+      c.z_far = sensors.camera.z_far;
+      out.push_back(c);
+    }
+  }
+  return out;
+}
+
+DrawList sensingDrawList(const PlanningScene& scene) {
+  DrawList list;
+  list.grid = false;
+  for (const CollisionObject& o : scene.objects)
+    for (std::size_t k = 0; k < o.shapes.size(); ++k) {
+      if (o.shapes[k].type == Shape::Type::Plane) continue;  // an infinite plane sees no camera ray end
+      DrawItem item;
+      item.mesh = meshForShape(o.shapes[k]);
+      item.pose = o.pose * o.shape_poses[k];
+      list.items.push_back(item);
+    }
+  return list;
+}
+
+void addOctomapItems(DrawList& list, const octomap::OcTree& tree) {
+  double lo = 1e9, hi = -1e9;
+  for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it)
+    if (tree.isNodeOccupied(*it)) {
+      lo = std::min(lo, static_cast<double>(it.getZ()));
+      hi = std::max(hi, static_cast<double>(it.getZ()));
+    }
+  Shape cube;
+  cube.type = Shape::Type::Box;
+  cube.dimensions = {1, 1, 1};
+  const RenderMeshPtr mesh = meshForShape(cube);
+  for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it) {
+    if (!tree.isNodeOccupied(*it)) continue;
+    const double t = hi > lo ? (it.getZ() - lo) / (hi - lo) : 0.5;
+    // A blue-cyan-yellow-red ramp.
+    const float r = static_cast<float>(std::clamp(1.5 * t - 0.25, 0.0, 1.0));
+    const float g = static_cast<float>(std::clamp(1.0 - std::abs(2 * t - 1.0) * 0.8, 0.0, 1.0));
+    const float b = static_cast<float>(std::clamp(1.0 - 1.5 * t, 0.0, 1.0));
+    DrawItem item;
+    item.mesh = mesh;
+    item.pose.translation() = Vec3(it.getX(), it.getY(), it.getZ());
+    item.scale = Vec3::Constant(it.getSize() * 0.98);  // a hair apart: the cells read as cells
+    item.colour = {r * 0.85f + 0.1f, g * 0.85f + 0.1f, b * 0.85f + 0.1f, 1.0f};
+    list.items.push_back(item);
+  }
+}
+
+void addPointItems(DrawList& list, const std::vector<Eigen::Vector3f>& points, double size,
+                   const std::array<float, 4>& colour) {
+  Shape cube;
+  cube.type = Shape::Type::Box;
+  cube.dimensions = {size, size, size};
+  const RenderMeshPtr mesh = meshForShape(cube);
+  for (const auto& p : points) {
+    DrawItem item;
+    item.mesh = mesh;
+    item.pose.translation() = p.cast<double>();
+    item.colour = colour;
+    list.items.push_back(item);
+  }
+}
+
+SensedScene senseScene(Renderer& renderer, const SensorsConfig& sensors, const PlanningScene& scene) {
+  SensedScene out;
+  out.views = sensorCameras(sensors, scene);
+  const DrawList list = sensingDrawList(scene);
+  auto tree = std::make_shared<octomap::OcTree>(sensors.resolution);
+  // Every view's rays: the cells they pass are free, the cells they end in occupied; occupied
+  // wins over free whichever view says so (the original's union of views).
+  octomap::KeySet occupied, free;
+  octomap::KeyRay ray;
+  // The cloud is kept at a quarter of the resolution (the first point of each small cell, in
+  // view and pixel order): a 640 x 480 view gives 300,000 points, most of them redundant.
+  const double cell = sensors.resolution / 4;
+  std::unordered_set<std::uint64_t> kept;
+  const auto cellKey = [&](const Vec3& p) {
+    const auto q = [&](double x) { return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(x / cell)) + (1 << 20)) & 0x1FFFFF; };
+    return q(p.x()) | (q(p.y()) << 21) | (q(p.z()) << 42);
+  };
+  for (const DepthCamera& cam : out.views) {
+    const std::vector<float> depth = renderer.renderDepth(list, cam);
+    const octomap::point3d origin(static_cast<float>(cam.pose.translation().x()),
+                                  static_cast<float>(cam.pose.translation().y()),
+                                  static_cast<float>(cam.pose.translation().z()));
+    const double cx = cam.width / 2.0, cy = cam.height / 2.0;
+    // This view's surface cells; rays are cast once per cell, to its centre (as octomap's
+    // discretized insertPointCloud), not once per pixel.
+    octomap::KeySet ends;
+    for (int v = 0; v < cam.height; ++v)
+      for (int u = 0; u < cam.width; ++u) {
+        const float z = depth[static_cast<std::size_t>(v) * cam.width + u];
+        if (!(z > 0)) continue;
+        const Vec3 local((u + 0.5 - cx) * z / cam.fx, (v + 0.5 - cy) * z / cam.fy, z);
+        const Vec3 p = cam.pose * local;
+        if (kept.insert(cellKey(p)).second) out.points.emplace_back(p.cast<float>());
+        octomap::OcTreeKey key;
+        if (tree->coordToKeyChecked(octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                                                     static_cast<float>(p.z())),
+                                    key))
+          ends.insert(key);
+      }
+    std::vector<octomap::OcTreeKey> ordered(ends.begin(), ends.end());
+    std::sort(ordered.begin(), ordered.end(), [](const octomap::OcTreeKey& a, const octomap::OcTreeKey& b) {
+      return std::tie(a[0], a[1], a[2]) < std::tie(b[0], b[1], b[2]);
+    });
+    for (const octomap::OcTreeKey& key : ordered) {
+      occupied.insert(key);
+      if (tree->computeRayKeys(origin, tree->keyToCoord(key), ray))
+        for (const octomap::OcTreeKey& k : ray) free.insert(k);
+    }
+  }
+  // Insert in key order: the tree's bytes then follow from the sets' contents alone.
+  std::vector<octomap::OcTreeKey> occ(occupied.begin(), occupied.end()), fre;
+  for (const auto& k : free)
+    if (!occupied.count(k)) fre.push_back(k);
+  const auto less = [](const octomap::OcTreeKey& a, const octomap::OcTreeKey& b) {
+    return std::tie(a[0], a[1], a[2]) < std::tie(b[0], b[1], b[2]);
+  };
+  std::sort(occ.begin(), occ.end(), less);
+  std::sort(fre.begin(), fre.end(), less);
+  for (const auto& k : fre) tree->updateNode(k, false, true);
+  for (const auto& k : occ) tree->updateNode(k, true, true);
+  tree->updateInnerOccupancy();
+  tree->prune();
+  out.occupied = occ.size();
+  out.free = fre.size();
+  out.tree = std::move(tree);
+  return out;
+}
+
+}  // namespace mbm

@@ -1,0 +1,220 @@
+// Sensed scenes: depth-camera points lie on the true surfaces, the OctoMap covers what the
+// cameras see and nothing far from it, the same inputs give the same tree, bad sensors files
+// are refused with the file and field.
+#include "unit/render/render_fixture.h"
+
+#include <mbm/collision.h>
+#include <mbm/robot_model.h>
+#include <mbm/scene_sampler.h>
+#include <mbm/sensing.h>
+
+#include <octomap/OcTree.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <random>
+#include <set>
+#include <sstream>
+
+namespace mbm {
+namespace {
+
+namespace fs = std::filesystem;
+using test::renderer;
+
+// The built-in box scene in the world frame, and its sensors.
+struct BoxFixture {
+  ResourceResolver resolver = ResourceResolver::fromEnvironment();
+  PlanningScene scene = loadPlanningScene(test::sourceDir() / "assets/scenes/box.yaml", resolver);
+  SensorsConfig sensors = loadSensorsConfig(test::sourceDir() / "configs/scenes/box/sensors.yaml", resolver);
+};
+
+// Distance from p to the nearest surface of the scene's boxes and cylinders (their solids'
+// boundaries), exactly.
+double surfaceDistance(const PlanningScene& scene, const Vec3& p) {
+  double best = 1e9;
+  for (const CollisionObject& o : scene.objects)
+    for (std::size_t k = 0; k < o.shapes.size(); ++k) {
+      const Pose T = o.pose * o.shape_poses[k];
+      const Vec3 q = T.inverse() * p;
+      const Shape& s = o.shapes[k];
+      double d = 1e9;
+      if (s.type == Shape::Type::Box) {
+        const Vec3 h(s.dimensions[0] / 2, s.dimensions[1] / 2, s.dimensions[2] / 2);
+        const Vec3 e = q.cwiseAbs() - h;
+        const double outside = e.cwiseMax(0.0).norm(), inside = std::min(e.maxCoeff(), 0.0);
+        d = std::abs(outside + inside);
+      } else if (s.type == Shape::Type::Cylinder) {
+        const double hh = s.dimensions[0] / 2, r = s.dimensions[1];
+        const Eigen::Vector2d e(std::hypot(q.x(), q.y()) - r, std::abs(q.z()) - hh);
+        const double outside = e.cwiseMax(0.0).norm(), inside = std::min(e.maxCoeff(), 0.0);
+        d = std::abs(outside + inside);
+      }
+      best = std::min(best, d);
+    }
+  return best;
+}
+
+TEST(Sensing, PointsLieOnTheSurfaces) {
+  BoxFixture f;
+  const auto t0 = std::chrono::steady_clock::now();
+  const SensedScene s = senseScene(renderer(), f.sensors, f.scene);
+  std::printf("sensed the box: %zu views, %zu points, %zu occupied and %zu free cells, %.2f s\n", s.views.size(),
+              s.points.size(), s.occupied, s.free,
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  EXPECT_EQ(s.views.size(), f.sensors.look_objects.size() * f.sensors.cam_points.size());
+  ASSERT_GT(s.points.size(), 5000u);
+  double sum = 0, worst = 0;
+  for (const auto& p : s.points) {
+    const double d = surfaceDistance(f.scene, p.cast<double>());
+    sum += d;
+    worst = std::max(worst, d);
+  }
+  EXPECT_LT(worst, 2e-3) << "every point within depth precision of a surface";
+  EXPECT_LT(sum / s.points.size(), f.sensors.resolution / 4);
+}
+
+TEST(Sensing, OctomapCoversWhatTheCamerasSeeAndNothingElse) {
+  BoxFixture f;
+  const SensedScene s = senseScene(renderer(), f.sensors, f.scene);
+  const octomap::OcTree& tree = *s.tree;
+  const double res = f.sensors.resolution;
+  // No occupied leaf farther than one cell diagonal from a surface.
+  std::size_t occupied = 0;
+  for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it) {
+    if (!tree.isNodeOccupied(*it)) continue;
+    ++occupied;
+    const Vec3 c(it.getX(), it.getY(), it.getZ());
+    ASSERT_LT(surfaceDistance(f.scene, c), std::sqrt(3.0) * it.getSize()) << c.transpose();
+  }
+  EXPECT_GT(occupied, 100u);
+  // Surface points the cameras can see (sampled on the objects, visible when the ray from a
+  // camera to them meets that object first) fall in occupied cells.
+  auto model = RobotModel::fromStrings(
+      R"(<robot name="probe"><link name="base"><collision><origin xyz="50 50 50"/><geometry><sphere radius="0.01"/></geometry></collision></link></robot>)",
+      "", f.resolver);
+  PlanningScene objects = f.scene;
+  objects.robot_state = RobotStateMsg{};  // the probe robot has none of the Panda's joints
+  const auto world = CollisionWorld::create(model, objects);
+  KinematicState state(model);
+  forwardKinematics(*model, state);
+  std::mt19937 rng(7);
+  std::size_t visible = 0, covered = 0;
+  for (const CollisionObject& o : f.scene.objects)
+    for (std::size_t k = 0; k < o.shapes.size(); ++k) {
+      const Shape& sh = o.shapes[k];
+      if (sh.type != Shape::Type::Box) continue;
+      const Pose T = o.pose * o.shape_poses[k];
+      const Vec3 h(sh.dimensions[0] / 2, sh.dimensions[1] / 2, sh.dimensions[2] / 2);
+      std::uniform_real_distribution<double> u(-1, 1);
+      for (int n = 0; n < 300; ++n) {
+        Vec3 q(u(rng) * h.x(), u(rng) * h.y(), u(rng) * h.z());
+        const int axis = static_cast<int>(rng() % 3);
+        q[axis] = (rng() % 2 ? 1 : -1) * h[axis];  // on a face
+        const Vec3 p = T * q;
+        bool seen = false;
+        for (const DepthCamera& cam : s.views) {
+          const Vec3 d = p - cam.pose.translation();
+          const Vec3 z = cam.pose.linear().col(2);
+          const double depth = d.dot(z);
+          if (depth <= 0) continue;
+          const Vec3 local = cam.pose.inverse() * p;
+          const double px = local.x() / local.z() * cam.fx + cam.width / 2.0, py = local.y() / local.z() * cam.fy + cam.height / 2.0;
+          if (px < 1 || py < 1 || px > cam.width - 1 || py > cam.height - 1) continue;
+          const auto hit = castRay(*world, state, cam.pose.translation(), d);
+          // Visible: nothing nearer than 1 mm in front of the point, and the face is not seen edge-on.
+          if (hit && hit->distance > d.norm() - 1e-3 && std::abs((T.linear().col(axis)).dot(d.normalized())) > 0.2) {
+            seen = true;
+            break;
+          }
+        }
+        if (!seen) continue;
+        ++visible;
+        const octomap::OcTreeNode* node = tree.search(p.x(), p.y(), p.z());
+        bool in = node && tree.isNodeOccupied(node);
+        if (!in) {  // a point exactly on a cell face belongs to either neighbour
+          for (int a = 0; a < 3 && !in; ++a)
+            for (double sgn : {-1.0, 1.0}) {
+              Vec3 pp = p;
+              pp[a] += sgn * 1e-4;
+              const auto* n2 = tree.search(pp.x(), pp.y(), pp.z());
+              if (n2 && tree.isNodeOccupied(n2)) in = true;
+            }
+        }
+        covered += in ? 1 : 0;
+      }
+    }
+  ASSERT_GT(visible, 300u);
+  EXPECT_GE(static_cast<double>(covered) / visible, 0.99) << covered << " of " << visible << " visible points";
+  (void)res;
+}
+
+// Pictures of the sensed box: the OctoMap's cells coloured by height, and the cloud
+// (build/test-pictures/sensing/); the picture has the cells' colours.
+TEST(Sensing, PicturesOfTheSensedBox) {
+  BoxFixture f;
+  const SensedScene s = senseScene(renderer(), f.sensors, f.scene);
+  DrawList cells;
+  addOctomapItems(cells, *s.tree);
+  DrawList cloud;
+  addPointItems(cloud, s.points, 0.004);
+  Camera cam;
+  cam.eye = Vec3(-0.6, -1.2, 1.3);
+  cam.target = Vec3(0.6, 0.0, 0.15);
+  std::filesystem::create_directories(test::picturePath("sensing"));
+  const Image a = renderer().render(cells, cam, {960, 540, 4});
+  const Image b = renderer().render(cloud, cam, {960, 540, 4});
+  test::keepPicture(a, "sensing/box_octomap.png");
+  test::keepPicture(b, "sensing/box_cloud.png");
+  std::set<std::uint32_t> colours;
+  for (std::size_t i = 0; i < a.pixels.size(); i += 4)
+    colours.insert(a.pixels[i] | (a.pixels[i + 1] << 8) | (a.pixels[i + 2] << 16));
+  EXPECT_GT(colours.size(), 200u);
+  EXPECT_GT(cells.items.size(), 100u);
+}
+
+TEST(Sensing, SameSceneSameTree) {
+  BoxFixture f;
+  const SensedScene a = senseScene(renderer(), f.sensors, f.scene);
+  const SensedScene b = senseScene(renderer(), f.sensors, f.scene);
+  std::ostringstream sa, sb;
+  a.tree->writeBinaryConst(sa);
+  b.tree->writeBinaryConst(sb);
+  EXPECT_EQ(sa.str(), sb.str());
+  EXPECT_EQ(a.points.size(), b.points.size());
+}
+
+TEST(Sensing, BadSensorsFilesNameTheFileAndField) {
+  BoxFixture f;
+  const fs::path dir = fs::temp_directory_path() / ("mbm_sensing_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir / name) << text;
+    return dir / name;
+  };
+  const std::string camera = (test::sourceDir() / "configs/sensors/camera.yaml").string();
+  EXPECT_INPUT_ERROR(loadSensorsConfig(write("r.yaml", "camera_config: " + camera +
+                                                           "\nlook_objects: [{name: can}]\ncam_points: [[0, 0, 1]]\nresolution: 0\n"),
+                                       f.resolver),
+                     "r.yaml", "resolution", "> 0");
+  write("cam.yaml", "focal_length_x: 500\nwidth: 64\nheight: 48\nz_near: 0.01\nz_far: 5\n");
+  EXPECT_INPUT_ERROR(loadSensorsConfig(write("c.yaml", "camera_config: cam.yaml\nlook_objects: [{name: can}]\n"
+                                                       "cam_points: [[0, 0, 1]]\nresolution: 0.02\n"),
+                                       f.resolver),
+                     "cam.yaml", "focal_length_y");
+  const SensorsConfig unknown = loadSensorsConfig(
+      write("u.yaml", "camera_config: " + camera + "\nlook_objects: [{name: teapot}]\ncam_points: [[0, 0, 1]]\nresolution: 0.02\n"),
+      f.resolver);
+  EXPECT_INPUT_ERROR(sensorCameras(unknown, f.scene), "u.yaml", "look_objects", "teapot", "can");
+  const Vec3 can = objectPose(*f.scene.findObject("can")).translation();
+  std::ostringstream at;
+  at << "camera_config: " << camera << "\nlook_objects: [{name: can}]\ncam_points: [[" << can.x() << ", " << can.y() << ", "
+     << can.z() << "]]\nresolution: 0.02\n";
+  EXPECT_INPUT_ERROR(sensorCameras(loadSensorsConfig(write("a.yaml", at.str()), f.resolver), f.scene), "a.yaml",
+                     "cam_points");
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace mbm
