@@ -29,6 +29,13 @@ CommandRun addSuiteCommand(CLI::App& app, const GlobalOptions& global);
 CommandRun addDemoCommand(CLI::App& app, const GlobalOptions& global);
 CommandRun addRenderCommand(CLI::App& app, const GlobalOptions& global);
 CommandRun addEditorCommand(CLI::App& app, const GlobalOptions& global);
+CommandRun addSenseCommand(CLI::App& app, const GlobalOptions& global);
+
+/// Writes scene_sensedNNNN.yaml (and .pcd / .bt) beside every problem of a dataset folder that
+/// lacks one (`all`: every problem), with the sensors file given (empty: the manifest's).
+/// Returns the number written.
+int senseDatasetFolder(const std::string& dir, const std::string& sensors, bool pointcloud, bool octree, bool all,
+                       const ResourceResolver& resolver);
 
 /// Writes sceneNNNN.png beside every problem of a dataset folder that lacks one (generate and
 /// suite generate --render). Returns the number written.

@@ -31,6 +31,7 @@ struct GenerateCli {
   CLI::Option* ik_approximate_option = nullptr;
   bool json = false;
   bool render = false;
+  bool sensed = false, pointcloud = false;
 };
 
 std::string failuresText(const std::map<std::string, std::size_t>& m) {
@@ -71,6 +72,9 @@ CommandRun addGenerateCommand(CLI::App& app, const GlobalOptions& global) {
                       "when none meets them all; 0: exact only (default: the config's ik_approximate, else 0.05)");
   cmd->add_flag("--json", o->json, "Print the per-stage counts as JSON on stdout");
   cmd->add_flag("--render", o->render, "Write sceneNNNN.png (start and goal) beside each problem");
+  cmd->add_flag("--sensed", o->sensed,
+                "Also write scene_sensedNNNN.yaml (an OctoMap from the config's sensors file) beside each problem");
+  cmd->add_flag("--pointcloud", o->pointcloud, "With --sensed: also scene_pcdNNNN.pcd, the depth cameras' cloud");
   return [o, &global]() {
     const ResourceResolver resolver = makeResolver(global);
     const ProblemConfig config = loadProblemConfig(o->config, resolver, o->robot);
@@ -147,6 +151,10 @@ CommandRun addGenerateCommand(CLI::App& app, const GlobalOptions& global) {
     if (s.interrupted) {
       std::fprintf(stderr, "mbm: interrupted; run the same command again to continue\n");
       return 130;
+    }
+    if (o->sensed) {
+      const int n = senseDatasetFolder(o->out, config.sensors_file.string(), o->pointcloud, false, false, resolver);
+      if (!o->json) std::printf("  sensed scenes: %d written (scene_sensedNNNN.yaml%s)\n", n, o->pointcloud ? ", scene_pcdNNNN.pcd" : "");
     }
     if (o->render) {
       const int n = renderDatasetFolder(o->out, opts.robot, resolver);

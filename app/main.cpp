@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   add(mbm::app::addDemoCommand);
   add(mbm::app::addRenderCommand);
   add(mbm::app::addEditorCommand);
+  add(mbm::app::addSenseCommand);
 
   try {
     app.parse(argc, argv);

@@ -12,6 +12,7 @@
 
 #include <array>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,9 @@ std::string readFrameId(const Yaml& parent);
 void readShapes(const Yaml& node, const ReadContext& ctx, bool planes, std::vector<Shape>& shapes,
                 std::vector<Pose>& poses);
 CollisionObject readCollisionObject(const Yaml& node, const ReadContext& ctx);
+/// world.octomap (octomap_msgs/OctomapWithPose); nullopt when it holds no map (no data, or an
+/// empty tree: what a message dump of a scene without one has). Only OcTree maps are read.
+std::optional<OctomapWithPose> readOctomapWithPose(const Yaml& node);
 /// An undefined node gives an empty state.
 RobotStateMsg readRobotState(const Yaml& node, const ReadContext& ctx);
 
@@ -76,6 +80,9 @@ void emitShapes(YAML::Emitter& out, const std::vector<Shape>& shapes,
                 const std::vector<Pose>& poses);
 void emitCollisionObject(YAML::Emitter& out, const CollisionObject& object);
 void emitRobotState(YAML::Emitter& out, const RobotStateMsg& state);
+/// {header, origin, octomap: {header, binary, id, resolution, data}} in robowflex's key order;
+/// data as encodeOctomapData writes it. `map.tree` must be set.
+void emitOctomapWithPose(YAML::Emitter& out, const OctomapWithPose& map);
 
 /// The emitter's text with a final newline; asserts the emitter is in a good state.
 std::string finish(const YAML::Emitter& out);

@@ -7,6 +7,8 @@
 #include <mbm/paths.h>
 #include <mbm/scene.h>
 
+#include <octomap/OcTree.h>
+
 #include <algorithm>
 #include <set>
 
@@ -150,9 +152,10 @@ PlanningScene parsePlanningScene(const std::string& text, const std::string& nam
   }
 
   if (const Yaml world = root["world"]; world.defined()) {
-    if (!world.isMap()) world.failExpected("a map with collision_objects");
+    if (!world.isMap()) world.failExpected("a map with collision_objects and octomap");
     world.warnUnknownKeys({"collision_objects", "octomap"});
-    if (world["octomap"].defined()) warnIgnored(world["octomap"], "octomaps are not supported yet, ignored");
+    if (const Yaml octomap = world["octomap"]; octomap.defined())
+      scene.octomap = msg::readOctomapWithPose(octomap);
     const Yaml objects = world["collision_objects"];
     std::set<std::string> ids;
     for (std::size_t i = 0; i < objects.size(); ++i) {
@@ -214,11 +217,20 @@ std::string planningSceneToYaml(const PlanningScene& scene) {
   }
   out << YAML::EndMap;
 
-  if (!scene.objects.empty()) {
+  // As robowflex: collision_objects and octomap each only when there is something in it.
+  const bool octomap = scene.octomap && scene.octomap->tree && scene.octomap->tree->size() > 0;
+  if (!scene.objects.empty() || octomap) {
     out << YAML::Key << "world" << YAML::Value << YAML::BeginMap;
-    out << YAML::Key << "collision_objects" << YAML::Value << YAML::BeginSeq;
-    for (const auto& o : scene.objects) msg::emitCollisionObject(out, o);
-    out << YAML::EndSeq << YAML::EndMap;
+    if (!scene.objects.empty()) {
+      out << YAML::Key << "collision_objects" << YAML::Value << YAML::BeginSeq;
+      for (const auto& o : scene.objects) msg::emitCollisionObject(out, o);
+      out << YAML::EndSeq;
+    }
+    if (octomap) {
+      out << YAML::Key << "octomap" << YAML::Value;
+      msg::emitOctomapWithPose(out, *scene.octomap);
+    }
+    out << YAML::EndMap;
   }
   if (!scene.object_colors.empty()) {
     out << YAML::Key << "object_colors" << YAML::Value << YAML::BeginSeq;

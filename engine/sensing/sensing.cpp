@@ -1,5 +1,6 @@
 // Simulated depth cameras → point cloud → OctoMap (mbm/sensing.h).
 #include <mbm/error.h>
+#include <mbm/octomap_msg.h>
 #include <mbm/paths.h>
 #include <mbm/scene_sampler.h>
 #include <mbm/sensing.h>
@@ -10,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <tuple>
 #include <unordered_set>
 
@@ -224,6 +226,57 @@ SensedScene senseScene(Renderer& renderer, const SensorsConfig& sensors, const P
   out.free = fre.size();
   out.tree = std::move(tree);
   return out;
+}
+
+PlanningScene sensedPlanningScene(const PlanningScene& geometric, const SensedScene& sensed) {
+  PlanningScene out = geometric;
+  out.objects.clear();
+  out.object_colors.clear();
+  OctomapWithPose map;
+  map.tree = sensed.tree;
+  map.resolution = sensed.tree ? sensed.tree->getResolution() : 0;
+  out.octomap = map;
+  return out;
+}
+
+namespace {
+
+std::string numbered(const std::string& prefix, int index, const std::string& extension) {
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "%04d", index);
+  return prefix + buf + extension;
+}
+
+}  // namespace
+
+int senseDataset(Renderer& renderer, const fs::path& dir, const SensorsConfig& sensors, const ResourceResolver& resolver,
+                 const SenseDatasetOptions& options) {
+  std::vector<int> indices;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string n = e.path().filename().string();
+    if (n.size() == 14 && n.rfind("scene", 0) == 0 && e.path().extension() == ".yaml" &&
+        std::all_of(n.begin() + 5, n.begin() + 9, [](char c) { return c >= '0' && c <= '9'; }) &&
+        fs::exists(dir / ("request" + n.substr(5))))
+      indices.push_back(std::stoi(n.substr(5, 4)));
+  }
+  if (ec) throw InputError(dir.string(), "", "cannot read the folder: " + ec.message());
+  if (indices.empty()) throw InputError(dir.string(), "", "holds no problems (sceneNNNN.yaml with requestNNNN.yaml)");
+  std::sort(indices.begin(), indices.end());
+  int done = 0;
+  for (int i : indices) {
+    const fs::path out = dir / numbered("scene_sensed", i, ".yaml");
+    if (!options.all && fs::exists(out)) continue;
+    const PlanningScene scene = loadPlanningScene(dir / numbered("scene", i, ".yaml"), resolver);
+    const SensedScene sensed = senseScene(renderer, sensors, scene);
+    // The cloud and the tree first, the YAML last: a sensed scene that exists is complete.
+    if (options.pointcloud) writePcd(sensed.points, dir / numbered("scene_pcd", i, ".pcd"));
+    if (options.octree) writeOctomapBt(*sensed.tree, dir / numbered("scene_sensed", i, ".bt"));
+    savePlanningScene(sensedPlanningScene(scene, sensed), out);
+    ++done;
+    if (options.on_problem) options.on_problem(i, sensed);
+  }
+  return done;
 }
 
 }  // namespace mbm

@@ -1,11 +1,12 @@
 // The planning scene as MoveIt's PlanningScene message describes it (and the original
 // MotionBenchMaker writes it as YAML): world collision objects, the robot state, objects
-// attached to robot links, the allowed collision matrix and fixed frame transforms.
-// Plain data: built by the loader, then shared read-only.
+// attached to robot links, the allowed collision matrix, fixed frame transforms and an
+// OctoMap. Plain data: built by the loader, then shared read-only.
 #pragma once
 
 #include <mbm/geometry.h>
 #include <mbm/math.h>
+#include <mbm/octomap_msg.h>
 
 #include <array>
 #include <cstdint>
@@ -89,6 +90,8 @@ struct PlanningScene {
   std::vector<FixedFrameTransform> fixed_frame_transforms;
   AllowedCollisionMatrix acm;
   std::vector<CollisionObject> objects;
+  /// world.octomap: a sensed occupancy map, if any (a map with an empty tree is written as none).
+  std::optional<OctomapWithPose> octomap;
   std::vector<ObjectColor> object_colors;  // written back only when there are some
   bool is_diff = false;
 
@@ -108,7 +111,8 @@ PlanningScene loadPlanningScene(const std::filesystem::path& file,
 PlanningScene parsePlanningScene(const std::string& text, const std::string& name,
                                  const ResourceResolver& resolver);
 /// YAML text of a scene, in the layout the original writes (numbers in their shortest exact
-/// form; mesh resources as resource + dimensions (the scale), other meshes inline).
+/// form; mesh resources as resource + dimensions (the scale), other meshes inline; an octomap
+/// as robowflex writes it, its data the hex of the zlib-compressed tree stream).
 std::string planningSceneToYaml(const PlanningScene& scene);
 /// Writes atomically (temporary file, then rename).
 void savePlanningScene(const PlanningScene& scene, const std::filesystem::path& file);

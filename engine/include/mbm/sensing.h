@@ -13,6 +13,7 @@
 
 #include <array>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -80,5 +81,23 @@ void addPointItems(DrawList& list, const std::vector<Eigen::Vector3f>& points, d
 /// Senses a scene (objects in the world frame, e.g. a generated sceneNNNN.yaml with its object
 /// frames resolved). Deterministic: the same scene and sensors give the same points and tree.
 SensedScene senseScene(Renderer& renderer, const SensorsConfig& sensors, const PlanningScene& scene);
+
+/// The sensed version of a problem's scene, as the original's scene_sensedNNNN.yaml: the robot
+/// state, frames and allowed collisions of `geometric`, no collision objects, the OctoMap in
+/// the world frame (its entry name in the matrix stays MoveIt's `<octomap>`).
+PlanningScene sensedPlanningScene(const PlanningScene& geometric, const SensedScene& sensed);
+
+struct SenseDatasetOptions {
+  bool pointcloud = false;  // scene_pcdNNNN.pcd beside each sensed scene (the world cloud)
+  bool octree = false;      // scene_sensedNNNN.bt (octomap's own file, for octovis)
+  bool all = false;         // sense problems that already have a sensed scene again
+  std::function<void(int index, const SensedScene&)> on_problem;  // after each problem written
+};
+
+/// Writes scene_sensedNNNN.yaml beside each problem NNNN of a dataset folder (sceneNNNN.yaml +
+/// requestNNNN.yaml) that lacks one, each file atomically, so an interrupted run continues
+/// where it stopped. Returns the number of problems sensed.
+int senseDataset(Renderer& renderer, const std::filesystem::path& dir, const SensorsConfig& sensors,
+                 const ResourceResolver& resolver, const SenseDatasetOptions& options = {});
 
 }  // namespace mbm

@@ -388,7 +388,9 @@ flavour: vanilla
   ASSERT_EQ(scene.objects.size(), 1u);
 }
 
-TEST(SceneYaml, OctomapWarnsAndIsIgnored) {
+// OctoMaps are read (tests/unit/scene/octomap_msg_test.cpp); data that is not a compressed
+// tree is an error naming the field.
+TEST(SceneYaml, OctomapWithBadDataIsAnError) {
   const mbm::ResourceResolver resolver;
   const std::string text = R"(
 world:
@@ -396,11 +398,9 @@ world:
     header: {frame_id: world}
     octomap: {binary: true, id: OcTree, resolution: 0.05, data: "00"}
 )";
-  ::testing::internal::CaptureStderr();
-  const auto scene = mbm::parsePlanningScene(text, "octo.yaml", resolver);
-  const std::string err = ::testing::internal::GetCapturedStderr();
-  EXPECT_THAT(err, ::testing::HasSubstr("octo.yaml: world.octomap: octomaps are not supported"));
-  EXPECT_TRUE(scene.objects.empty());
+  EXPECT_INPUT_ERROR(mbm::parsePlanningScene(text, "octo.yaml", resolver),
+                     "octo.yaml: world.octomap.octomap.data: expected the hex of a zlib",
+                     "no zlib header");
 }
 
 TEST(AllowedCollisionMatrix, DefaultsAndPairs) {
