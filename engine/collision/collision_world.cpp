@@ -94,6 +94,9 @@ std::shared_ptr<const CollisionWorld> CollisionWorld::create(RobotModelPtr model
                                                              const PlanningScene& scene,
                                                              const CollisionOptions& options) {
   MBM_ASSERT(model != nullptr);
+  if (scene.octomap && scene.octomap->tree)
+    warnOnce("collision:octomap", "the scene's octomap (world.octomap) is not yet part of collision checks: only "
+                                  "its collision objects are checked");
   std::shared_ptr<CollisionWorld> world(new CollisionWorld());
   world->impl_ = std::make_unique<CollisionWorldImpl>();
   CollisionWorldImpl& w = *world->impl_;
