@@ -70,35 +70,6 @@ void orderedChoices(const std::vector<ObjectQuery>& all, std::size_t k, Query& p
   }
 }
 
-// As generator.cpp's stateMessage(): every variable, the virtual joint at identity.
-RobotStateMsg stateMessage(const RobotModel& model, const VecX& positions) {
-  RobotStateMsg m;
-  for (int v = 0; v < model.variableCount(); ++v) {
-    m.joint_names.push_back(model.variableName(v));
-    m.joint_positions.push_back(positions[v]);
-  }
-  if (model.virtualJoint().type != "fixed" && !model.virtualJoint().child_link.empty()) {
-    m.multi_dof_names.push_back(model.virtualJoint().name);
-    m.multi_dof_transforms.push_back(Pose::Identity());
-  }
-  return m;
-}
-
-// As generator.cpp's srdfMatrix(): the SRDF's disabled pairs over the links with geometry,
-// which ProblemGenerator writes into every scene in place of the scene file's matrix.
-AllowedCollisionMatrix srdfMatrix(const RobotModel& model) {
-  std::vector<std::pair<std::string, int>> links;
-  for (std::size_t i = 0; i < model.links().size(); ++i)
-    if (!model.links()[i].collision.empty()) links.emplace_back(model.links()[i].name, static_cast<int>(i));
-  std::sort(links.begin(), links.end());
-  AllowedCollisionMatrix acm;
-  for (const auto& l : links) acm.names.push_back(l.first);
-  acm.entries.assign(links.size(), std::vector<bool>(links.size(), false));
-  for (std::size_t i = 0; i < links.size(); ++i)
-    for (std::size_t j = 0; j < links.size(); ++j)
-      if (i != j) acm.entries[i][j] = model.collisionDisabled(links[i].second, links[j].second);
-  return acm;
-}
 
 // What the worker threads keep between requests: loading a robot or a URDF scene and building
 // a collision world are the slow parts of a probe, and a drag changes neither.

@@ -72,6 +72,15 @@ std::vector<Query> makeQueries(const std::vector<ObjectQuery>& object_queries, s
   return out;
 }
 
+
+std::string numbered(const char* stem, int index, const char* ext) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%s%04d%s", stem, index, ext);
+  return buf;
+}
+
+}  // namespace
+
 RobotStateMsg stateMessage(const RobotModel& model, const VecX& positions) {
   RobotStateMsg m;
   for (int v = 0; v < model.variableCount(); ++v) {
@@ -100,14 +109,6 @@ AllowedCollisionMatrix srdfMatrix(const RobotModel& model) {
       if (i != j) acm.entries[i][j] = model.collisionDisabled(links[i].second, links[j].second);
   return acm;
 }
-
-std::string numbered(const char* stem, int index, const char* ext) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%s%04d%s", stem, index, ext);
-  return buf;
-}
-
-}  // namespace
 
 std::shared_ptr<const ProblemGenerator> ProblemGenerator::create(const ProblemConfig& config,
                                                                  const ResourceResolver& resolver,

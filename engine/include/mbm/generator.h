@@ -178,6 +178,13 @@ struct GenerationSummary {
 GenerationSummary generateDataset(const ProblemGenerator& generator, const GenerateOptions& options,
                                   const ResourceResolver& resolver);
 
+/// A robot state message of every model variable at `positions` (model order), the virtual
+/// joint at identity: how generated problems write their states.
+RobotStateMsg stateMessage(const RobotModel& model, const VecX& positions);
+/// The SRDF's disabled pairs as an allowed collision matrix over the links with geometry (what
+/// MoveIt writes into a scene, and ProblemGenerator into every scene it makes).
+AllowedCollisionMatrix srdfMatrix(const RobotModel& model);
+
 /// Writes one problem's files (scene, path, then request) into `dir`, numbered `index`.
 void saveGeneratedProblem(const GeneratedProblem& problem, const ProblemGenerator& generator,
                           const std::filesystem::path& dir);
