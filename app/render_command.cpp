@@ -45,6 +45,7 @@ struct RenderOptions {
   std::string problems;
   int columns = 4;
   int frames = 0;
+  bool sensed = false;
   bool timing = false;
 };
 
@@ -164,8 +165,8 @@ int runSuiteSheet(const RenderOptions& o, const ResourceResolver& resolver, Pict
       model = loadRobot(manifest->robot, resolver, /*visual_meshes=*/false);
       look = RobotLook::create(*model);
     }
-    problems.push_back(loadDatasetProblem(dir, o.problem, resolver, model, look));
-    labels.push_back(dir.filename().string());
+    problems.push_back(loadDatasetProblem(dir, o.problem, resolver, model, look, o.sensed));
+    labels.push_back(dir.filename().string() + (o.sensed ? ", sensed" : ""));
   }
   auto context = OffscreenContext::create();
   Renderer renderer(context->procLoader());
@@ -188,6 +189,9 @@ int run(const RenderOptions& o, const ResourceResolver& resolver) {
   if (!loose && (!o.scene.empty() || !o.request.empty() || !o.path.empty()))
     throw InputError("mbm render", "", "--scene, --request and --path are for loose files, not with a DATASET");
   if (o.sheet && loose) throw InputError("--sheet", "", "a contact sheet needs a DATASET folder");
+  if (o.sensed && loose)
+    throw InputError("--sensed", "", "draws a DATASET's sensed scenes (scene_sensedNNNN.yaml); for loose files give --scene "
+                                     "scene_sensedNNNN.yaml");
   if (!loose && !fs::is_directory(o.dataset))
     throw InputError(o.dataset, "", "not a folder (expected a dataset folder with sceneNNNN.yaml files)");
   if (o.sheet && !holdsProblems(o.dataset)) return runSuiteSheet(o, resolver, popts);
@@ -204,8 +208,8 @@ int run(const RenderOptions& o, const ResourceResolver& resolver) {
     std::vector<ProblemData> problems;
     std::vector<std::string> labels;
     for (int n : numbers) {
-      problems.push_back(loadDatasetProblem(o.dataset, n, resolver, model, look));
-      labels.push_back(std::to_string(n));
+      problems.push_back(loadDatasetProblem(o.dataset, n, resolver, model, look, o.sensed));
+      labels.push_back(std::to_string(n) + (o.sensed ? " sensed" : ""));
     }
     const Image sheet = saveSheet(renderer, problems, labels, popts, o);
     std::printf("%s: %zu problems, %d x %d\n", o.out.c_str(), problems.size(), sheet.width, sheet.height);
@@ -218,9 +222,10 @@ int run(const RenderOptions& o, const ResourceResolver& resolver) {
       if (!o.request.empty()) p.request = loadMotionPlanRequest(o.request, resolver);
       if (!o.path.empty()) std::tie(p.path_joints, p.path) = loadTrajectory(o.path);
       p.label = fs::path(o.scene).stem().string();
+      if (p.scene.octomap) p.sensed = makeSensedLook(model, p.scene);  // a sensed scene given as a file
       if (!o.path.empty() && o.state == "both" && o.frames == 0) popts.state = PictureState::Path;
     } else {
-      p = loadDatasetProblem(o.dataset, o.problem, resolver, model, look);
+      p = loadDatasetProblem(o.dataset, o.problem, resolver, model, look, o.sensed);
     }
     if (o.frames > 0) {
       const fs::path dir = o.out;
@@ -248,6 +253,7 @@ int run(const RenderOptions& o, const ResourceResolver& resolver) {
       };
       if (!picture.start_collisions.empty()) std::printf("; start in collision: %s", names(picture.start_collisions).c_str());
       if (!picture.goal_collisions.empty()) std::printf("; goal in collision: %s", names(picture.goal_collisions).c_str());
+      if (p.sensed) std::printf("; sensed scene: %zu cells, %zu points", p.sensed->cell_count, p.sensed->point_count);
       std::printf("\n");
     }
   }
@@ -285,6 +291,9 @@ CommandRun addRenderCommand(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("--problems", o->problems, "Problems of the sheet, e.g. 1-16 or 1,3,5-8 (default: the first 16)");
   cmd->add_option("--columns", o->columns, "Tiles per row of the sheet")->capture_default_str();
   cmd->add_option("--frames", o->frames, "K frames along the stored path into the --out folder, with a filmstrip and a GIF");
+  cmd->add_flag("--sensed", o->sensed,
+                "Draw the sensed scene (scene_sensedNNNN.yaml, from `mbm sense`): the OctoMap's cells coloured by height, "
+                "and the cloud of scene_pcdNNNN.pcd as points when there is one; also with --sheet and --frames");
   cmd->add_flag("--timing", o->timing, "Print the time taken on stderr");
   return [o, &global]() { return run(*o, makeResolver(global)); };
 }

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <numbers>
 
@@ -25,9 +26,12 @@ constexpr Rgba kCollisionRed{0.90f, 0.12f, 0.10f, 1.0f};
 // The goal ghost's teal stands apart from the built-in robots' own colours (white, grey, blue,
 // orange) and from the collisions' red.
 constexpr Rgba kGoalGhost{0.05f, 0.74f, 0.62f, 0.42f};
+constexpr int kGoalGhostGroup = 1;  // DrawItem::ghost of the goal (and of see-through OctoMap cells)
 constexpr Rgba kPathGhost{0.42f, 0.50f, 0.66f, 0.20f};
 constexpr Rgba kRegionYellow{0.92f, 0.86f, 0.18f, 0.30f};
 constexpr Rgba kTraceOrange{0.98f, 0.50f, 0.08f, 1.0f};
+constexpr Rgba kPointDark{0.10f, 0.11f, 0.14f, 1.0f};
+constexpr Rgba kPointLight{0.93f, 0.94f, 0.97f, 1.0f};
 // Large objects (shelves, tables, walls, kitchen units) in wood tones close to each other, so
 // that neighbouring parts stay apart without the scene turning into a patchwork.
 constexpr Rgba kStructures[] = {{0.80f, 0.68f, 0.52f, 1.0f}, {0.74f, 0.63f, 0.50f, 1.0f},
@@ -37,6 +41,8 @@ constexpr Rgba kStructures[] = {{0.80f, 0.68f, 0.52f, 1.0f}, {0.74f, 0.63f, 0.50
 constexpr Rgba kItemColours[] = {{0.96f, 0.62f, 0.16f, 1.0f}, {0.18f, 0.64f, 0.58f, 1.0f},
                                  {0.60f, 0.44f, 0.80f, 1.0f}, {0.50f, 0.72f, 0.26f, 1.0f},
                                  {0.94f, 0.80f, 0.22f, 1.0f}};
+
+std::string grouped(std::size_t n);
 
 Rgba withAlpha(Rgba c, float a) {
   c[3] = a;
@@ -260,6 +266,38 @@ class Composer {
     }
   }
 
+  // A sensed scene: the OctoMap's cells (see-through over a cloud) and the cloud's points, with
+  // their legend. See-through cells share the goal ghost's group: of the two, only the surface
+  // nearest the eye shows (a goal behind a wall is hidden by it, as by a solid wall; one in
+  // front of the cells is not tinted by them), and the points and the start show through.
+  void addSensed(const SensedLook& s) {
+    if (s.cells) {
+      DrawItem item;
+      item.mesh = s.cells;
+      item.mesh_colours = true;
+      item.colour = {1.0f, 1.0f, 1.0f, s.translucent ? 0.72f : 1.0f};
+      if (s.translucent) item.ghost = kGoalGhostGroup;
+      add(std::move(item), "octomap");
+      char cm[32], lo[32], hi[32];
+      std::snprintf(cm, sizeof cm, "%.3g cm", s.resolution * 100);
+      std::snprintf(lo, sizeof lo, "%.2f", s.z_low);
+      std::snprintf(hi, sizeof hi, "%.2f", s.z_high);
+      out_.legend.push_back({heightColour(0), "OctoMap, " + grouped(s.cell_count) + " cells of " + cm + ": low z " + lo + " m"});
+      out_.legend.push_back({heightColour(1), std::string("... coloured by height: high z ") + hi + " m"});
+    } else {
+      out_.legend.push_back({heightColour(0.5), "OctoMap: no occupied cell"});
+    }
+    if (s.points) {
+      DrawItem item;
+      item.mesh = s.points;
+      item.mesh_colours = true;
+      // Dark points on the light background, light ones on the dark.
+      item.colour = o_.background == DrawList::Background::Dark ? kPointLight : kPointDark;
+      out_.legend.push_back({item.colour, "point cloud: " + grouped(s.point_count) + " points"});
+      add(std::move(item), "cloud");
+    }
+  }
+
   void addRegions(const MotionPlanRequest& request, const KinematicState& scene_state, const PlanningScene& scene) {
     if (request.goal_constraints.empty()) return;
     const Constraints& goal = request.goal_constraints.front();
@@ -289,6 +327,16 @@ class Composer {
   const RobotModel& model_;
   Picture out_;
 };
+
+// 39012 -> "39,012".
+std::string grouped(std::size_t n) {
+  std::string digits = std::to_string(n), out;
+  for (std::size_t i = 0; i < digits.size(); ++i) {
+    if (i > 0 && (digits.size() - i) % 3 == 0) out += ',';
+    out += digits[i];
+  }
+  return out;
+}
 
 std::string joinNames(const std::set<std::string>& names, std::size_t most) {
   std::string s;
@@ -419,6 +467,7 @@ Picture composeProblem(const ProblemData& p, const PictureOptions& o) {
   if (show_start) noteObjects(out.start_collisions);
   if (show_goal) noteObjects(out.goal_collisions);
   c.addObjects(scene, scene_state, object_hits);
+  if (p.sensed) c.addSensed(*p.sensed);
 
   const GroupModel* group = p.request ? model.findGroup(p.request->group_name) : nullptr;
   std::vector<int> tips = group ? group->tips : std::vector<int>{};
@@ -450,7 +499,7 @@ Picture composeProblem(const ProblemData& p, const PictureOptions& o) {
       }
     }
     if (show_goal && o.state != PictureState::Goal)
-      c.addRobot(goal, "goal", kGoalGhost, 1, out.goal_collisions, scene, scene_state,
+      c.addRobot(goal, "goal", kGoalGhost, kGoalGhostGroup, out.goal_collisions, scene, scene_state,
                  o.state == PictureState::Start ? nullptr : &start);
     if (o.frames) {
       c.addAxes(Pose::Identity(), 0.2, 0.005);  // kept only when near the rest (below)
@@ -667,20 +716,31 @@ std::vector<int> datasetProblemNumbers(const fs::path& dir) {
 }
 
 ProblemData loadDatasetProblem(const fs::path& dir, int index, const ResourceResolver& resolver,
-                               const RobotModelPtr& model, const std::shared_ptr<const RobotLook>& look) {
+                               const RobotModelPtr& model, const std::shared_ptr<const RobotLook>& look, bool sensed) {
   const std::vector<ProblemFiles> files = listProblems(dir);
   for (const ProblemFiles& f : files) {
     if (std::stoi(f.name) != index) continue;
     ProblemData p;
     p.model = model;
     p.look = look;
-    p.scene = loadPlanningScene(f.scene, resolver);
+    if (sensed) {
+      const fs::path scene = dir / ("scene_sensed" + f.name + ".yaml");
+      if (!fs::exists(scene))
+        throw InputError(scene.string(), "--sensed",
+                         "no sensed scene for problem " + std::to_string(index) + ": make it with `mbm sense " +
+                             dir.string() + "`");
+      p.scene = loadPlanningScene(scene, resolver);
+      const fs::path pcd = dir / ("scene_pcd" + f.name + ".pcd");
+      p.sensed = makeSensedLook(model, p.scene, fs::exists(pcd) ? readPcd(pcd) : std::vector<Eigen::Vector3f>{});
+    } else {
+      p.scene = loadPlanningScene(f.scene, resolver);
+    }
     p.request = loadMotionPlanRequest(f.request, resolver);
     const fs::path path_file = dir / ("path" + f.name + ".yaml");
     if (fs::exists(path_file)) std::tie(p.path_joints, p.path) = loadTrajectory(path_file);
     std::string name = fs::absolute(dir).lexically_normal().filename().string();
     if (name.empty()) name = fs::absolute(dir).lexically_normal().parent_path().filename().string();
-    p.label = name + ", problem " + std::to_string(index);
+    p.label = name + ", problem " + std::to_string(index) + (sensed ? ", sensed scene" : "");
     return p;
   }
   const std::string have = files.empty() ? "none"

@@ -128,6 +128,63 @@ TEST_F(CliRender, BadInputIsOneLineAndStatusTwo) {
                  {"cannot draw", "OSMesa", "libosmesa6"});
 }
 
+// Pixels in the violet-to-magenta part of the OctoMap's height colours (red and blue both well
+// above green): none of the geometric picture's colours (the robot's greys, wood, the goal's
+// teal, the collisions' red, the frames' blue) are there.
+std::size_t heightColouredPixels(const Image& img) {
+  std::size_t n = 0;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      const std::uint8_t* p = img.at(x, y);
+      n += p[0] >= p[1] + 40 && p[2] >= p[1] + 40 ? 1 : 0;
+    }
+  return n;
+}
+
+TEST_F(CliRender, SensedSceneIsVoxelsByHeightAndPoints) {
+  const fs::path ds = dir_ / "box_panda";
+  fs::copy(dataset("box_panda"), ds, fs::copy_options::recursive);
+  // Not sensed yet: one line naming the missing file and how to make it.
+  expectCliError(mbmRun("render " + quote(ds) + " --problem 2 --sensed --out " + quote(dir_ / "x.png")),
+                 {"scene_sensed0002.yaml", "--sensed", "mbm sense"});
+  EXPECT_FALSE(fs::exists(dir_ / "x.png"));
+  auto r = mbmRun("sense " + quote(ds) + " --pointcloud");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string size = " --width 640 --height 360 --no-legend --out ";
+  const fs::path geometric = dir_ / "geometric.png", sensed = dir_ / "sensed.png", cells = dir_ / "cells.png";
+  r = mbmRun("render " + quote(ds) + " --problem 1" + size + quote(geometric));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_THAT(r.out, ::testing::Not(::testing::HasSubstr("sensed")));
+  r = mbmRun("render " + quote(ds) + " --problem 1 --sensed" + size + quote(sensed));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_THAT(r.out, ::testing::ContainsRegex("sensed scene: [0-9]{3,} cells, [0-9]{4,} points"));
+  const Image g = loadPng(geometric), s = loadPng(sensed);
+  ASSERT_EQ(s.width, 640);
+  ASSERT_EQ(s.height, 360);
+  EXPECT_TRUE(readBytes(geometric) != readBytes(sensed)) << "the sensed picture is another picture";
+  const std::size_t pixels = static_cast<std::size_t>(s.width) * s.height;
+  EXPECT_LT(heightColouredPixels(g), pixels / 1000) << "the geometric box has no height colours";
+  EXPECT_GT(heightColouredPixels(s), pixels / 50) << "the sensed box is drawn as voxels coloured by height";
+  // Without the cloud: opaque cells, no points, another picture.
+  fs::remove(ds / "scene_pcd0001.pcd");
+  r = mbmRun("render " + quote(ds) + " --problem 1 --sensed" + size + quote(cells));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_THAT(r.out, ::testing::HasSubstr("cells, 0 points"));
+  EXPECT_TRUE(readBytes(cells) != readBytes(sensed)) << "the points are drawn";
+  EXPECT_GT(heightColouredPixels(loadPng(cells)), pixels / 50);
+  // The same bytes twice; a sheet of sensed problems; --sensed is for datasets.
+  r = mbmRun("render " + quote(ds) + " --problem 1 --sensed" + size + quote(dir_ / "again.png"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(readBytes(cells) == readBytes(dir_ / "again.png")) << "the same bytes twice";
+  r = mbmRun("render " + quote(ds) + " --sheet --sensed --width 640 --height 360 --out " + quote(dir_ / "sheet.png"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_THAT(r.out, ::testing::HasSubstr("2 problems"));
+  EXPECT_GT(heightColouredPixels(loadPng(dir_ / "sheet.png")), pixels / 200);
+  expectCliError(mbmRun("render --robot panda --scene " + quote(ds / "scene_sensed0001.yaml") + " --sensed --out " +
+                        quote(dir_ / "x.png")),
+                 {"--sensed", "DATASET"});
+}
+
 TEST_F(CliRender, GenerateWritesAPictureBesideEachProblem) {
   const fs::path out = dir_ / "g";
   const auto r = mbmRun("generate " + quote(test::sourceDir() / "configs/problems/box_panda.yaml") + " --out " + quote(out) +

@@ -2,10 +2,13 @@
 // state (a translucent ghost of another colour), the scene's objects, links in collision in
 // red (from the collision engine's contacts), goal regions, tip frames, a stored path as
 // ghosts along it with the tips' trace, a legend; contact sheets and frames along a path.
+// Sensed scenes (scene_sensedNNNN.yaml): the OctoMap's occupied cells as voxels coloured by
+// height and the point cloud (scene_pcdNNNN.pcd) as points, in place of the objects.
 //
 //   auto look = RobotLook::create(*model);                 // meshes read once, shared
 //   ProblemData p = loadDatasetProblem("datasets/box_panda", 1, resolver, model, look);
 //   Image picture = renderProblem(renderer, p, {});        // 1280 x 720, start and goal
+//   ProblemData s = loadDatasetProblem("d", 1, resolver, model, look, /*sensed=*/true);
 #pragma once
 
 #include <mbm/image.h>
@@ -14,6 +17,7 @@
 #include <mbm/request.h>
 #include <mbm/scene.h>
 
+#include <array>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -48,6 +52,30 @@ class RobotLook {
   std::vector<std::vector<LinkPiece>> visual_, collision_;
 };
 
+/// How a sensed scene is drawn: the OctoMap's occupied cells as cubes a little smaller than
+/// their cells, coloured by height, and the point cloud as small beads (dark on the light
+/// background, light on the dark), each one mesh in the world frame, built once per problem
+/// (a renderer keeps every mesh it has drawn).
+struct SensedLook {
+  RenderMeshPtr cells;   // null: no occupied cell
+  RenderMeshPtr points;  // null: no cloud
+  std::size_t cell_count = 0, point_count = 0;
+  double resolution = 0;         // the map's finest cell size (m)
+  double z_low = 0, z_high = 0;  // world height of the lowest and the highest occupied cell centre
+  bool translucent = false;      // cells drawn see-through so that the points inside them show
+};
+
+/// The colour of an occupied cell at fraction `t` of the cells' height range (0 lowest, 1
+/// highest): deep blue, violet, magenta, orange, yellow (apart from the goal's teal and the
+/// collisions' red).
+std::array<float, 4> heightColour(double t);
+
+/// The look of `scene`'s OctoMap (world.octomap at its frame and origin; link frames at the
+/// scene's robot state) and of `cloud` (world frame, e.g. readPcd of scene_pcdNNNN.pcd). With a
+/// cloud, the cells are see-through.
+std::shared_ptr<const SensedLook> makeSensedLook(const RobotModelPtr& model, const PlanningScene& scene,
+                                                 const std::vector<Eigen::Vector3f>& cloud = {});
+
 /// A problem to draw: a robot, a scene, and optionally a request and a stored path.
 struct ProblemData {
   RobotModelPtr model;
@@ -57,6 +85,9 @@ struct ProblemData {
   std::vector<std::string> path_joints;      // a stored path (pathNNNN.yaml), if any
   std::vector<VecX> path;
   std::string label;  // e.g. "box_panda 0001", the picture's title
+  /// A sensed scene's voxels and points, drawn with the scene (loadDatasetProblem with
+  /// `sensed`, or makeSensedLook); null: none drawn, even when the scene holds an OctoMap.
+  std::shared_ptr<const SensedLook> sensed;
 };
 
 enum class PictureState { Start, Goal, Both, Path };
@@ -91,7 +122,7 @@ struct Picture {
   std::set<std::string> start_collisions;  // bodies (links, objects) in collision at the start
   std::set<std::string> goal_collisions;   // ... at the goal (empty for a pose goal)
   /// DrawItem::id -> what it is: "start:LINK", "goal:LINK", "path:K:LINK", "object:ID",
-  /// "attached:ID", "region", "frame", "trace".
+  /// "attached:ID", "region", "frame", "trace", "octomap", "cloud".
   std::vector<std::string> id_names;
   Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();  // bounds of what is drawn (the floor aside)
 };
@@ -120,8 +151,12 @@ Image contactSheet(Renderer& renderer, const std::vector<ProblemData>& problems,
 
 /// Problem `index` (1-based, the NNNN of sceneNNNN.yaml) of a dataset folder, with its path when
 /// pathNNNN.yaml is there. Throws InputError naming the folder when it lacks that problem.
+/// `sensed`: the scene is scene_sensedNNNN.yaml instead (its OctoMap, with the cloud of
+/// scene_pcdNNNN.pcd when there is one, in `sensed`; the label says "sensed scene"); throws
+/// InputError naming the file, and `mbm sense`, when the problem has none.
 ProblemData loadDatasetProblem(const std::filesystem::path& dir, int index, const ResourceResolver& resolver,
-                               const RobotModelPtr& model, const std::shared_ptr<const RobotLook>& look);
+                               const RobotModelPtr& model, const std::shared_ptr<const RobotLook>& look,
+                               bool sensed = false);
 /// The problem numbers of a dataset folder, in order.
 std::vector<int> datasetProblemNumbers(const std::filesystem::path& dir);
 
