@@ -94,9 +94,6 @@ std::shared_ptr<const CollisionWorld> CollisionWorld::create(RobotModelPtr model
                                                              const PlanningScene& scene,
                                                              const CollisionOptions& options) {
   MBM_ASSERT(model != nullptr);
-  if (scene.octomap && scene.octomap->tree)
-    warnOnce("collision:octomap", "the scene's octomap (world.octomap) is not yet part of collision checks: only "
-                                  "its collision objects are checked");
   std::shared_ptr<CollisionWorld> world(new CollisionWorld());
   world->impl_ = std::make_unique<CollisionWorldImpl>();
   CollisionWorldImpl& w = *world->impl_;
@@ -228,6 +225,31 @@ std::shared_ptr<const CollisionWorld> CollisionWorld::create(RobotModelPtr model
     }
   }
   w.world_pairs_begin.push_back(static_cast<int>(w.world_pairs.size()));
+
+  // The octomap: one more world body, "<octomap>" as MoveIt names it (and its ACM entries).
+  if (scene.octomap && scene.octomap->tree) {
+    double margin = 0.0;
+    for (const RobotBody& rb : w.robot_bodies) margin = std::max(margin, rb.sphere_radius);
+    const Pose world_from_map = sceneFramePose(scene.octomap->frame_id, m, state, scene) * scene.octomap->origin;
+    auto voxels = detail::VoxelMap::build(*scene.octomap->tree, world_from_map, margin + options.padding + 1e-3);
+    if (!voxels->empty()) {
+      w.octomap = std::move(voxels);
+      w.bodies.push_back({std::string(kOctomapBody), -1, false, {}});
+      w.octomap_body = static_cast<int>(w.bodies.size()) - 1;
+      const Body& ob = w.bodies.back();
+      for (const RobotBody& rb : w.robot_bodies) {
+        const Body& b = w.bodies[static_cast<std::size_t>(rb.body)];
+        const auto v = scene.acm.allowed(b.name, ob.name);
+        const bool checked = !(v && *v);
+        w.octomap_checked.push_back(checked ? 1 : 0);
+      }
+      Shape box;
+      box.type = Shape::Type::Box;
+      const double r = w.octomap->resolution();
+      box.dimensions = {r, r, r};
+      w.voxel_geom = detail::makeGeom(box, Pose::Identity());
+    }
+  }
   w.primitive_path = detail::PrimitivePath::build(w);
   return world;
 }
@@ -239,6 +261,7 @@ const CollisionOptions& CollisionWorld::options() const { return impl_->options;
 std::size_t CollisionWorld::selfPairCount() const { return impl_->self_geom_pairs; }
 std::size_t CollisionWorld::worldPairCount() const { return impl_->world_geom_pairs; }
 bool CollisionWorld::usesPrimitivePath() const { return impl_->primitive_path != nullptr; }
+std::size_t CollisionWorld::octomapVoxels() const { return impl_->octomap ? impl_->octomap->occupiedCells() : 0; }
 
 std::vector<std::string> CollisionWorld::describeShapes() const {
   std::vector<std::string> out;
@@ -324,6 +347,7 @@ class PairWalker {
         }
         }
       }
+    if (w_.options.check_world && w_.octomap && walkOctomap(visit)) return true;
     if (w_.options.check_self)
       for (const BodyPair& p : w_.self_pairs) {
         const RobotBody& ra = w_.robot_bodies[static_cast<std::size_t>(p.a)];
@@ -350,6 +374,37 @@ class PairWalker {
   }
 
  private:
+  // The robot against the octomap's voxels: bodies and geometries culled by the map's
+  // distance field, then each voxel that the geometry's padded box meets.
+  template <class Visit>
+  bool walkOctomap(Visit& visit) {
+    const detail::VoxelMap& vm = *w_.octomap;
+    const Vec3 half = Vec3::Constant(vm.half());
+    for (std::size_t body = 0; body < w_.robot_bodies.size(); ++body) {
+      if (!w_.octomap_checked[body]) continue;
+      const RobotBody& rb = w_.robot_bodies[body];
+      if (!vm.reaches(vm.toMap(s_.sphere[body]), rb.sphere_radius + pad_)) continue;
+      for (int ga = rb.first; ga < rb.last; ++ga) {
+        const auto a = static_cast<std::size_t>(ga);
+        update(a, rb.link);
+        const Obb& obb = s_.obb[a];  // padded
+        const Vec3 c = vm.toMap(obb.center);
+        if (!vm.reaches(c, obb.half.norm())) continue;
+        const Mat3 R = vm.toMap(obb.axes);
+        const Vec3 h = R.cwiseAbs() * obb.half;
+        const Geom& geom_a = *w_.robot_geoms[a].geom;
+        const bool stop = vm.forEachIn(c - h, c + h, [&](const Vec3& v) {
+          if (!detail::boxesOverlap(c, R, obb.half, v, Mat3::Identity(), half)) return false;
+          Pose p = vm.worldFromMap();
+          p.translation() = vm.worldFromMap() * v;
+          return visit(geom_a, s_.transforms[a], *w_.voxel_geom, detail::toBt(p), rb.body, w_.octomap_body);
+        });
+        if (stop) return true;
+      }
+    }
+    return false;
+  }
+
   // World pose and bounds of robot geometry i, computed once per check.
   void update(std::size_t i, int link) {
     if (s_.stamp[i] == s_.now) return;
@@ -425,6 +480,44 @@ double CollisionContext::worldDistance(const KinematicState& state) {
         const double limit = std::isfinite(best) ? best : 1e3;
         best = std::min(best, detail::pairDistance(g, ta, *w.world_geoms[static_cast<std::size_t>(gb)].geom,
                                                    w.world_transforms[static_cast<std::size_t>(gb)], limit));
+      }
+    }
+  }
+  if (w.octomap) {
+    // Voxels near each geometry, searched in growing boxes until one is found or the box
+    // holds the whole map; within it, exact distances where a voxel may beat the best so far.
+    const detail::VoxelMap& vm = *w.octomap;
+    const double half_diag = std::sqrt(3.0) * vm.half();
+    const double span = (vm.hi() - vm.lo()).norm();
+    for (std::size_t body = 0; body < w.robot_bodies.size(); ++body) {
+      if (!w.octomap_checked[body]) continue;
+      const RobotBody& rb = w.robot_bodies[body];
+      for (int ga = rb.first; ga < rb.last; ++ga) {
+        const Geom& g = *w.robot_geoms[static_cast<std::size_t>(ga)].geom;
+        const Pose pose = st.linkPose(rb.link) * g.local;
+        const btTransform ta = detail::toBt(pose);
+        const Vec3 c = vm.toMap(pose * g.aabb_center);
+        const double gr = g.aabb_half.norm();
+        const Vec3 out = (vm.lo() - c).cwiseMax(c - vm.hi()).cwiseMax(0.0);
+        const double far = out.norm() + span + gr;  // a box this wide holds every voxel
+        // Every voxel nearer than `best` has its box within best + gr of c (0 + gr when
+        // penetrating: a deeper voxel overlaps the geometry).
+        auto reach = [&] { return std::max(best, 0.0) + gr; };
+        for (double search = std::isfinite(best) ? reach() : std::max(4 * vm.resolution(), out.norm() + gr);;
+             search = std::min(2 * search, far)) {
+          const double limit = std::isfinite(best) ? std::min(search, reach()) : search;
+          const Vec3 h = Vec3::Constant(limit + vm.half());
+          vm.forEachIn(c - h, c + h, [&](const Vec3& v) {
+            if ((v - c).norm() - gr - half_diag >= best) return false;
+            Pose pv = vm.worldFromMap();
+            pv.translation() = vm.worldFromMap() * v;
+            const double cap = std::isfinite(best) ? best : 1e3;
+            best = std::min(best, detail::pairDistance(g, ta, *w.voxel_geom, detail::toBt(pv), cap));
+            return false;
+          });
+          // Done once the box held every voxel nearer than the best (or the whole map).
+          if ((std::isfinite(best) && reach() <= limit) || search >= far) break;
+        }
       }
     }
   }

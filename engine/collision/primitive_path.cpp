@@ -294,6 +294,7 @@ std::unique_ptr<const PrimitivePath> PrimitivePath::build(const CollisionWorldIm
     p.body_link_.push_back(rb.link);
   }
   for (const auto& g : w.world_geoms) p.world_.push_back(describe(*g.geom));
+  if (w.voxel_geom) p.voxel_ = describe(*w.voxel_geom);
   // Self pairs nearest in the kinematic tree first: they collide most often, and a colliding
   // state's check ends at its first hit (the order changes no answer).
   const RobotModel& model = *w.model;
@@ -609,6 +610,31 @@ bool PrimitivePath::inCollision(const KinematicState& state, PrimitiveScratch& s
             }
           }
         }
+      }
+    }
+  }
+  if (w.options.check_world && w.octomap) {
+    // The octomap's voxels: body spheres, then geometry spheres through the map's distance
+    // field, then each voxel the geometry's padded box meets (in the map's frame).
+    const VoxelMap& vm = *w.octomap;
+    const Vec3 half = Vec3::Constant(vm.half());
+    for (std::size_t body = 0; body < bodies; ++body) {
+      if (!w.octomap_checked[body]) continue;
+      if (!vm.reaches(vm.toMap(Vec3(bx[body], by[body], bz[body])), body_reach_[body])) continue;
+      centres(body);
+      const RobotBody& rb = w.robot_bodies[body];
+      for (int g = rb.first; g < rb.last; ++g) {
+        const PrimGeom& pg = robot_[static_cast<std::size_t>(g)];
+        const Vec3 c = vm.toMap(s.centre[static_cast<std::size_t>(g)]);
+        const double reach = pg.bound + pad;
+        if (!vm.reaches(c, reach)) continue;
+        const Mat3 R = vm.toMap(rotation(g));
+        const Vec3 h = R.cwiseAbs() * pg.half + Vec3::Constant(pad);
+        if (vm.forEachIn(c - h, c + h, [&](const Vec3& v) {
+              if (pointBoxDistanceSquared(c - v, half) > reach * reach) return false;
+              return pairHit(pg, c, R, voxel_, v, Mat3::Identity(), pad, s.fallbacks);
+            }))
+          return true;
       }
     }
   }

@@ -12,7 +12,8 @@
 // and geometry bounding spheres, the first culling tests run branch-free into bit masks, and
 // self pairs through configuration-space tables of the joints between them (self_table.h). The
 // answers are the general path's (exact up to rounding); contacts() and worldDistance() keep
-// using the general path.
+// using the general path. A scene's octomap is checked last: its voxels are boxes, reached
+// through the map's distance field and bitmap (voxel_map.h).
 #pragma once
 
 #include <mbm/math.h>
@@ -94,6 +95,7 @@ class PrimitivePath {
   double pad_ = 0.0;
   std::vector<PrimGeom> robot_;
   std::vector<PrimGeom> world_;
+  PrimGeom voxel_;  // a voxel of the scene's octomap (a box at the origin), when it has one
   std::vector<RobotBodyBound> body_bound_;
   std::vector<int> body_link_;  // per robot body: its link
   std::vector<double> body_reach_;  // per robot body: its sphere's radius plus the padding

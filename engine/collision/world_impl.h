@@ -4,6 +4,7 @@
 
 #include "primitive_path.h"
 #include "shapes.h"
+#include "voxel_map.h"
 
 #include <mbm/collision.h>
 
@@ -65,6 +66,13 @@ class CollisionWorldImpl {
   std::vector<int> world_pairs_begin;            // per robot body: its first world pair
   Vec3 world_lo_all = Vec3::Zero(), world_hi_all = Vec3::Zero();  // bounds of every world object
   std::size_t self_geom_pairs = 0, world_geom_pairs = 0;
+  /// The scene's octomap as MoveIt's world object "<octomap>" (null without one, or when it
+  /// has no occupied cell); its body in `bodies`; per robot body whether the pair is tested
+  /// (the scene's ACM may allow it); a box of the voxels' size (general path's pair tests).
+  std::shared_ptr<const detail::VoxelMap> octomap;
+  int octomap_body = -1;
+  std::vector<char> octomap_checked;
+  std::shared_ptr<const detail::Geom> voxel_geom;
   /// The primitive fast path of yes/no checks; null when some geometry is not a sphere,
   /// capsule, box or cylinder (or the options turn it off).
   std::unique_ptr<const detail::PrimitivePath> primitive_path;

@@ -13,6 +13,9 @@
 // allowed collision matrix are never tested. When every robot and world geometry is a sphere,
 // capsule, box or cylinder, yes/no checks skip Bullet: exact segment and box tests, bounds for
 // cylinders with GJK between them, a grid of distance bounds around the world (same answers).
+// A scene's octomap (world.octomap) is a world body named "<octomap>": its occupied leaves are
+// boxes of their size, found through a bitmap of the occupied cells under a distance field
+// (voxel_map.h), on both paths; only voxels that a geometry's bounds meet are ever tested.
 #pragma once
 
 #include <mbm/kinematics.h>
@@ -25,6 +28,10 @@
 #include <vector>
 
 namespace mbm {
+
+/// The name of a scene's octomap (world.octomap) as a collision body: in contacts and in the
+/// scene's allowed collision matrix, as MoveIt names it.
+inline constexpr const char* kOctomapBody = "<octomap>";
 
 struct CollisionOptions {
   /// Extra clearance (m): two bodies closer than this count as colliding. 0 = touching.
@@ -95,6 +102,8 @@ class CollisionWorld {
   /// Whether yes/no checks take the primitive fast path (CollisionOptions::primitive_fast_path
   /// on and every geometry a sphere, capsule, box or cylinder).
   bool usesPrimitivePath() const;
+  /// Occupied voxels (cells of the octomap's resolution) of the scene's octomap; 0 without one.
+  std::size_t octomapVoxels() const;
 
   const CollisionWorldImpl& impl() const { return *impl_; }
 
