@@ -29,6 +29,7 @@ struct BenchmarkCli {
   double segment_fraction = 0.005;
   bool resume = false;
   bool no_simplify = false;
+  bool sensed = false;
 };
 
 std::vector<std::string> splitPlanners(const std::string& s) {
@@ -60,6 +61,7 @@ CommandRun addBenchmarkCommand(CLI::App& app, const GlobalOptions& global) {
       "benchmark",
       "Benchmark planners on every problem of a dataset folder (sceneNNNN.yaml + requestNNNN.yaml).\n"
       "  mbm benchmark DATASET --robot R --planners RRTConnect,BiEST:range=0.5 --runs N --timeout T --out DIR\n"
+      "  mbm benchmark DATASET --sensed ...   (the sensed scenes, scene_sensedNNNN.yaml)\n"
       "Writes DIR/results.db (PlannerArena), DIR/logs/*.log (OMPL benchmark logs) and DIR/summary.csv.\n"
       "An interrupted benchmark continues with --resume (finished runs are kept and skipped).");
   cmd->add_option("dataset", o->dataset, "Dataset folder")->required();
@@ -76,6 +78,9 @@ CommandRun addBenchmarkCommand(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("--seed", o->seed, "Seed; each run's seed derives from it and the run's index")->capture_default_str();
   cmd->add_option("--segment-fraction", o->segment_fraction, "Motion checking resolution")->capture_default_str();
   cmd->add_flag("--no-simplify", o->no_simplify, "Skip path simplification");
+  cmd->add_flag("--sensed", o->sensed,
+                "Plan in the problems' sensed scenes (scene_sensedNNNN.yaml: OctoMaps, from mbm sense or "
+                "mbm generate --sensed) instead of sceneNNNN.yaml; experiments are named DATASET/NNNN sensed");
   cmd->add_flag("--resume", o->resume, "Continue the benchmark in --out, skipping finished runs");
   cmd->add_option("--out", o->out, "Output folder (default: DATASET/benchmark-N, the first N not taken)");
   return [o, &global]() {
@@ -113,7 +118,7 @@ CommandRun addBenchmarkCommand(CLI::App& app, const GlobalOptions& global) {
     opts.out_dir = out;
     opts.resume = o->resume;
     opts.robot_name = model->name();
-    const auto problems = loadBenchmarkProblems(model, o->dataset, resolver);
+    const auto problems = loadBenchmarkProblems(model, o->dataset, resolver, {}, o->sensed);
     ProgressLine line("runs");
     opts.on_progress = [&](const BenchmarkProgress& p) {
       line.update(p.done, p.total, p.elapsed, std::to_string(p.solved) + " solved");
@@ -123,8 +128,8 @@ CommandRun addBenchmarkCommand(CLI::App& app, const GlobalOptions& global) {
     opts.stop = guard->flag();
     const BenchmarkSummary s = runBenchmark(problems, opts);
     guard.reset();
-    std::printf("%zu problems x %zu planners x %d runs: %zu runs done (%zu solved), %zu already recorded\n",
-                problems.size(), opts.planners.size(), opts.runs, s.progress.done, s.progress.solved,
+    std::printf("%zu %s problems x %zu planners x %d runs: %zu runs done (%zu solved), %zu already recorded\n",
+                problems.size(), o->sensed ? "sensed" : "geometric", opts.planners.size(), opts.runs, s.progress.done, s.progress.solved,
                 s.progress.skipped);
     std::printf("  database: %s\n  logs:     %s\n  csv:      %s\n", s.database.c_str(), s.logs_dir.c_str(),
                 s.csv.c_str());

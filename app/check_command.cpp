@@ -29,6 +29,7 @@ struct CheckOptions {
   std::uint64_t seed = 1;
   double padding = 0.0;
   bool json = false;
+  bool sensed = false;
 };
 
 nlohmann::json contactsJson(const std::vector<Contact>& contacts) {
@@ -52,7 +53,7 @@ int runProblems(const CheckOptions& o, const ResourceResolver& resolver) {
   const RobotModelPtr model = loadRobot(o.robot, resolver, /*visual_meshes=*/false);
   std::vector<ProblemFiles> files;
   if (!o.dataset.empty()) {
-    files = listProblems(o.dataset);
+    files = listProblems(o.dataset, o.sensed);
   } else {
     files.push_back({"", o.scene, o.request});
   }
@@ -93,6 +94,7 @@ int runProblems(const CheckOptions& o, const ResourceResolver& resolver) {
   const bool all_valid = start_valid == files.size() && goal_valid == goal_checked;
   if (o.json) {
     nlohmann::json out = {{"robot", model->name()},
+                          {"representation", o.sensed ? "sensed" : "geometric"},
                           {"problems", files.size()},
                           {"start_valid", start_valid},
                           {"goal_valid", goal_valid},
@@ -101,8 +103,8 @@ int runProblems(const CheckOptions& o, const ResourceResolver& resolver) {
                           {"per_problem", problems}};
     std::cout << out.dump(2) << std::endl;
   } else if (files.size() > 1) {
-    std::printf("%zu problems: %zu of %zu start states valid, %zu of %zu goal states valid\n",
-                files.size(), start_valid, files.size(), goal_valid, goal_checked);
+    std::printf("%zu %sproblems: %zu of %zu start states valid, %zu of %zu goal states valid\n",
+                files.size(), o.sensed ? "sensed " : "", start_valid, files.size(), goal_valid, goal_checked);
   }
   return all_valid ? 0 : 1;
 }
@@ -146,7 +148,7 @@ CommandRun addCheckCommand(CLI::App& app, const GlobalOptions& global) {
       "Check start and goal states of problems for collisions, or time collision checks at "
       "random states.\n"
       "  mbm check --robot R --scene S.yaml --request Q.yaml\n"
-      "  mbm check --robot R --dataset DIR --json\n"
+      "  mbm check --robot R --dataset DIR [--sensed] --json\n"
       "  mbm check --robot R --scene S.yaml --random N [--group G] [--seed K] --json\n"
       "Exit status: 0 all checked states valid, 1 some in collision, 2 bad input.");
   cmd->add_option("--robot", o->robot,
@@ -162,6 +164,10 @@ CommandRun addCheckCommand(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("--seed", o->seed, "Seed for --random")->capture_default_str();
   cmd->add_option("--padding", o->padding, "Collision padding in metres")->capture_default_str();
   cmd->add_flag("--json", o->json, "Print one JSON object");
+  auto* sensed = cmd->add_flag("--sensed", o->sensed,
+                               "With --dataset: the problems' sensed scenes (scene_sensedNNNN.yaml, OctoMaps) instead of "
+                               "sceneNNNN.yaml");
+  sensed->needs(dataset);
   dataset->excludes(scene)->excludes(request)->excludes(random);
   request->excludes(random);
   return [o, &global, scene, request, dataset, random]() {

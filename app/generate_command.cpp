@@ -6,6 +6,7 @@
 #include <mbm/error.h>
 #include <mbm/generator.h>
 #include <mbm/log.h>
+#include <mbm/sensing.h>
 
 #include <nlohmann/json.hpp>
 
@@ -73,7 +74,8 @@ CommandRun addGenerateCommand(CLI::App& app, const GlobalOptions& global) {
   cmd->add_flag("--json", o->json, "Print the per-stage counts as JSON on stdout");
   cmd->add_flag("--render", o->render, "Write sceneNNNN.png (start and goal) beside each problem");
   cmd->add_flag("--sensed", o->sensed,
-                "Also write scene_sensedNNNN.yaml (an OctoMap from the config's sensors file) beside each problem");
+                "Sensed problems too: each sampled scene is sensed (the config's sensors file) and the queries and "
+                "verification avoid its objects and its OctoMap; scene_sensedNNNN.yaml beside each problem");
   cmd->add_flag("--pointcloud", o->pointcloud, "With --sensed: also scene_pcdNNNN.pcd, the depth cameras' cloud");
   return [o, &global]() {
     const ResourceResolver resolver = makeResolver(global);
@@ -98,6 +100,13 @@ CommandRun addGenerateCommand(CLI::App& app, const GlobalOptions& global) {
     opts.seed = o->seed;
     opts.threads = o->jobs;
     opts.out_dir = o->out;
+    if (o->sensed) {
+      // The original's generate with `sensed`: every sampled scene is sensed first, and IK and
+      // verification see its objects and its OctoMap, so both versions are valid problems.
+      if (config.sensors_file.empty())
+        throw InputError(config.file.string(), "sensors", "--sensed needs the config's sensors file");
+      opts.sensor = makeSceneSensor(loadSensorsConfig(config.sensors_file, resolver), o->pointcloud);
+    }
     opts.robot = config.robot_file.empty() ? config.robot_description : config.robot_file.string();
     opts.version = versionString();
     ProgressLine line("problems");
@@ -127,6 +136,7 @@ CommandRun addGenerateCommand(CLI::App& app, const GlobalOptions& global) {
       j["ik_seconds"] = st.ik_seconds;
       j["sample_seconds"] = st.sample_seconds;
       j["plan_seconds"] = st.plan_seconds;
+      j["sense_seconds"] = st.sense_seconds;
       j["seconds"] = s.seconds;
       j["out"] = o->out;
       std::printf("%s\n", j.dump(2).c_str());
@@ -144,18 +154,19 @@ CommandRun addGenerateCommand(CLI::App& app, const GlobalOptions& global) {
                   "colliding solutions\n",
                   st.ik_solves, rate, st.ik_approximate,
                   st.ik_solves ? 1000.0 * st.ik_seconds / static_cast<double>(st.ik_solves) : 0.0, st.ik_only_colliding);
-      std::printf("  time (all workers): scenes %.1fs, IK %.1fs, verification %.1fs\n", st.sample_seconds, st.ik_seconds,
+      std::printf("  time (all workers): scenes %.1fs, IK %.1fs, verification %.1fs", st.sample_seconds, st.ik_seconds,
                   st.plan_seconds);
+      if (o->sensed) std::printf(", sensing %.1fs", st.sense_seconds);
+      std::printf("\n");
       std::printf("  dataset: %s\n", o->out.c_str());
     }
     if (s.interrupted) {
       std::fprintf(stderr, "mbm: interrupted; run the same command again to continue\n");
       return 130;
     }
-    if (o->sensed) {
-      const int n = senseDatasetFolder(o->out, config.sensors_file.string(), o->pointcloud, false, false, resolver);
-      if (!o->json) std::printf("  sensed scenes: %d written (scene_sensedNNNN.yaml%s)\n", n, o->pointcloud ? ", scene_pcdNNNN.pcd" : "");
-    }
+    if (o->sensed && !o->json)
+      std::printf("  sensed scenes: scene_sensedNNNN.yaml%s beside each problem (valid in both versions)\n",
+                  o->pointcloud ? " and scene_pcdNNNN.pcd" : "");
     if (o->render) {
       const int n = renderDatasetFolder(o->out, opts.robot, resolver);
       if (!o->json) std::printf("  pictures: %d written (sceneNNNN.png)\n", n);

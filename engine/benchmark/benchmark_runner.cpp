@@ -44,17 +44,18 @@ std::string versionString() {
 
 std::vector<BenchmarkProblem> loadBenchmarkProblems(const RobotModelPtr& model, const fs::path& dir,
                                                     const ResourceResolver& resolver,
-                                                    const CollisionOptions& collision) {
+                                                    const CollisionOptions& collision, bool sensed) {
   std::vector<BenchmarkProblem> out;
   const std::string dataset = dir.filename().empty() ? dir.parent_path().filename().string() : dir.filename().string();
-  for (const ProblemFiles& f : listProblems(dir)) {
+  for (const ProblemFiles& f : listProblems(dir, sensed)) {
     const PlanningScene scene = loadPlanningScene(f.scene, resolver);
     const MotionPlanRequest request = loadMotionPlanRequest(f.request, resolver);
     BenchmarkProblem p;
-    p.name = dataset + "/" + f.name;
+    p.name = dataset + "/" + f.name + (sensed ? " sensed" : "");
     p.problem = PlanningProblem::create(model, scene, request, collision, f.request.string());
     p.parameters.push_back({"problem index", "INTEGER", std::to_string(std::stoull(f.name))});
     p.parameters.push_back({"dataset", "TEXT", dataset});
+    p.parameters.push_back({"representation", "TEXT", sensed ? "sensed" : "geometric"});
     out.push_back(std::move(p));
   }
   return out;

@@ -54,7 +54,7 @@ ProblemCheck checkProblem(const RobotModelPtr& model, const PlanningScene& scene
   return out;
 }
 
-std::vector<ProblemFiles> listProblems(const fs::path& dir) {
+std::vector<ProblemFiles> listProblems(const fs::path& dir, bool sensed) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec))
     throw InputError(dir.string(), "", "not a folder (expected a dataset folder with sceneNNNN.yaml files)");
@@ -67,6 +67,13 @@ std::vector<ProblemFiles> listProblems(const fs::path& dir) {
     ProblemFiles p{m[1].str(), e.path(), dir / ("request" + m[1].str() + ".yaml")};
     if (!fs::exists(p.request))
       throw InputError(p.scene.string(), "", "has no matching " + p.request.filename().string());
+    if (sensed) {
+      p.scene = dir / ("scene_sensed" + m[1].str() + ".yaml");
+      if (!fs::exists(p.scene))
+        throw InputError(p.scene.string(), "", "missing: problem " + m[1].str() +
+                                                   " has no sensed scene; make the dataset's sensed scenes with `mbm sense " +
+                                                   dir.string() + "`");
+    }
     out.push_back(std::move(p));
   }
   if (out.empty()) throw InputError(dir.string(), "", "no sceneNNNN.yaml files in the folder");

@@ -29,6 +29,7 @@ void GenerationStats::add(const GenerationStats& o) {
   ik_seconds += o.ik_seconds;
   sample_seconds += o.sample_seconds;
   plan_seconds += o.plan_seconds;
+  sense_seconds += o.sense_seconds;
 }
 
 namespace {
@@ -235,7 +236,8 @@ std::vector<IkTarget> ProblemGenerator::targets(const Query& query, const Planni
   return out;
 }
 
-GeneratedProblem ProblemGenerator::generate(int index, std::uint64_t seed, const std::atomic<bool>* stop) const {
+GeneratedProblem ProblemGenerator::generate(int index, std::uint64_t seed, const std::atomic<bool>* stop,
+                                            const SceneSensor* sensor) const {
   GeneratedProblem out;
   out.index = index;
   GenerationStats& st = out.stats;
@@ -263,7 +265,6 @@ GeneratedProblem ProblemGenerator::generate(int index, std::uint64_t seed, const
     scene.robot_model_name = model.name();
     scene.robot_state = stateMessage(model, default_state_);
     scene.acm = acm_;
-    CollisionWorldPtr world = CollisionWorld::create(model_, scene);
     st.sample_seconds += since(t0);
 
     const Query* start_query = nullptr;
@@ -276,86 +277,110 @@ GeneratedProblem ProblemGenerator::generate(int index, std::uint64_t seed, const
       goal_query = &goal_queries_[static_cast<std::size_t>(rng.below(goal_queries_.size()))];
     }
 
-    KinematicState state(model_);
-    state.setPositions(default_state_);
-    CollisionContext ctx(world);
-    auto solve = [&](const Query& q, CollisionContext& c, std::map<std::string, std::size_t>& failures) {
-      const IkResult r = solveIk(model, *group_, state, targets(q, scene), &c, rng, ik);
-      ++st.ik_solves;
-      st.ik_seconds += r.seconds;
-      if (r.usable()) {
-        ++st.ik_successes;
-        if (r.status == IkStatus::Approximate) ++st.ik_approximate;
-        return true;
+    MotionPlanRequest request;
+    std::vector<VecX> path;
+    // The queries (and the verification) in one scene; false when IK or the planner fails.
+    auto solveIn = [&](const PlanningScene& check_scene, bool verify) -> bool {
+      CollisionWorldPtr world = CollisionWorld::create(model_, check_scene);
+      KinematicState state(model_);
+      state.setPositions(default_state_);
+      CollisionContext ctx(world);
+      auto solve = [&](const Query& q, CollisionContext& c, std::map<std::string, std::size_t>& failures) {
+        const IkResult r = solveIk(model, *group_, state, targets(q, scene), &c, rng, ik);
+        ++st.ik_solves;
+        st.ik_seconds += r.seconds;
+        if (r.usable()) {
+          ++st.ik_successes;
+          if (r.status == IkStatus::Approximate) ++st.ik_approximate;
+          return true;
+        }
+        if (r.status == IkStatus::OnlyColliding) ++st.ik_only_colliding;
+        ++failures[queryName(q)];
+        return false;
+      };
+      if (start_query) {
+        if (!solve(*start_query, ctx, st.start_ik_failures)) return false;
+      } else if (!ctx.isValid(state)) {
+        ++st.start_collisions;
+        return false;
       }
-      if (r.status == IkStatus::OnlyColliding) ++st.ik_only_colliding;
-      ++failures[queryName(q)];
-      return false;
+      request = MotionPlanRequest();
+      request.group_name = group_->name;
+      request.planner_id = planner_.name;
+      request.allowed_planning_time = 60;
+      request.num_planning_attempts = 2;
+      request.start_state = stateMessage(model, state.positions());
+
+      // Objects grasped at the start ride on their end-effector from there on.
+      CollisionWorldPtr goal_world = world;
+      if (start_query) {
+        forwardKinematics(model, state);
+        for (std::size_t i = 0; i < start_query->size(); ++i) {
+          const ObjectQuery& q = (*start_query)[i];
+          if (!q.attached) continue;
+          const CollisionObject* o = scene.findObject(q.object);
+          MBM_ASSERT(o != nullptr);
+          AttachedObject a;
+          a.link_name = model.link(tips_[i]).name;
+          a.touch_links = {touch_links_[i]};
+          a.object.id = o->id;
+          a.object.frame_id = a.link_name;
+          a.object.shapes = o->shapes;
+          const Pose to_link = state.linkPose(tips_[i]).inverse() * o->pose;
+          for (const Pose& p : o->shape_poses) a.object.shape_poses.push_back(to_link * p);
+          request.start_state.attached.push_back(std::move(a));
+        }
+        if (!request.start_state.attached.empty())
+          goal_world = CollisionWorld::create(model_, withStartAttachments(check_scene, request));
+      }
+      CollisionContext goal_ctx(goal_world);
+      if (!solve(*goal_query, goal_ctx, st.goal_ik_failures)) return false;
+      Constraints goal;
+      const VecX q_goal = state.groupPositions(*group_);
+      const auto names = groupJointNames(model, *group_);
+      for (std::size_t j = 0; j < names.size(); ++j) {
+        JointConstraint c;
+        c.joint_name = names[j];
+        c.position = q_goal[static_cast<Eigen::Index>(j)];
+        goal.joint_constraints.push_back(c);
+      }
+      request.goal_constraints.push_back(goal);
+
+      if (verify) {
+        t0 = Clock::now();
+        const PlanningProblemPtr problem = PlanningProblem::create(model_, check_scene, request);
+        PlanningOptions po;
+        po.timeout = options_.planner_timeout;
+        po.seed = rng.next();
+        po.seeded_simplify = true;
+        const PlanResult r = plan(*problem, planner_, po);
+        st.plan_seconds += since(t0);
+        if (!r.solved()) {
+          ++st.planner_failures;
+          return false;
+        }
+        path = r.path;
+      }
+      return true;
     };
-    if (start_query) {
-      if (!solve(*start_query, ctx, st.start_ik_failures)) continue;
-    } else if (!ctx.isValid(state)) {
-      ++st.start_collisions;
+    // Sensed (the original's generate with `sensed`): the queries and the verification in the
+    // scene with its OctoMap, objects and map together, so that both versions are valid. The
+    // geometric scene first: only scenes whose queries have solutions there are sensed.
+    std::optional<SensedVersion> sensed;
+    if (sensor) {
+      if (!solveIn(scene, false)) continue;
+      t0 = Clock::now();
+      sensed = (*sensor)(scene);
+      PlanningScene both = scene;
+      both.octomap = sensed->scene.octomap;
+      st.sense_seconds += since(t0);
+      if (!solveIn(both, options_.verify)) continue;
+    } else if (!solveIn(scene, options_.verify)) {
       continue;
     }
-    MotionPlanRequest request;
-    request.group_name = group_->name;
-    request.planner_id = planner_.name;
-    request.allowed_planning_time = 60;
-    request.num_planning_attempts = 2;
-    request.start_state = stateMessage(model, state.positions());
-
-    // Objects grasped at the start ride on their end-effector from there on.
-    CollisionWorldPtr goal_world = world;
-    if (start_query) {
-      forwardKinematics(model, state);
-      for (std::size_t i = 0; i < start_query->size(); ++i) {
-        const ObjectQuery& q = (*start_query)[i];
-        if (!q.attached) continue;
-        const CollisionObject* o = scene.findObject(q.object);
-        MBM_ASSERT(o != nullptr);
-        AttachedObject a;
-        a.link_name = model.link(tips_[i]).name;
-        a.touch_links = {touch_links_[i]};
-        a.object.id = o->id;
-        a.object.frame_id = a.link_name;
-        a.object.shapes = o->shapes;
-        const Pose to_link = state.linkPose(tips_[i]).inverse() * o->pose;
-        for (const Pose& p : o->shape_poses) a.object.shape_poses.push_back(to_link * p);
-        request.start_state.attached.push_back(std::move(a));
-      }
-      if (!request.start_state.attached.empty())
-        goal_world = CollisionWorld::create(model_, withStartAttachments(scene, request));
-    }
-    CollisionContext goal_ctx(goal_world);
-    if (!solve(*goal_query, goal_ctx, st.goal_ik_failures)) continue;
-    Constraints goal;
-    const VecX q_goal = state.groupPositions(*group_);
-    const auto names = groupJointNames(model, *group_);
-    for (std::size_t j = 0; j < names.size(); ++j) {
-      JointConstraint c;
-      c.joint_name = names[j];
-      c.position = q_goal[static_cast<Eigen::Index>(j)];
-      goal.joint_constraints.push_back(c);
-    }
-    request.goal_constraints.push_back(goal);
-
-    if (options_.verify) {
-      t0 = Clock::now();
-      const PlanningProblemPtr problem = PlanningProblem::create(model_, scene, request);
-      PlanningOptions po;
-      po.timeout = options_.planner_timeout;
-      po.seed = rng.next();
-      po.seeded_simplify = true;
-      const PlanResult r = plan(*problem, planner_, po);
-      st.plan_seconds += since(t0);
-      if (!r.solved()) {
-        ++st.planner_failures;
-        continue;
-      }
-      out.path = r.path;
-    }
+    out.path = std::move(path);
     out.ok = true;
+    out.sensed = std::move(sensed);
     out.scene = std::move(scene);
     out.request = std::move(request);
     st.problems = 1;
@@ -367,6 +392,10 @@ GeneratedProblem ProblemGenerator::generate(int index, std::uint64_t seed, const
 void saveGeneratedProblem(const GeneratedProblem& p, const ProblemGenerator& generator, const std::filesystem::path& dir) {
   MBM_ASSERT(p.ok);
   savePlanningScene(p.scene, dir / numbered("scene", p.index, ".yaml"));
+  if (p.sensed) {
+    savePlanningScene(p.sensed->scene, dir / numbered("scene_sensed", p.index, ".yaml"));
+    if (p.sensed->write_extra) p.sensed->write_extra(dir, p.index);
+  }
   if (!p.path.empty())
     saveTrajectory(groupJointNames(*generator.model(), generator.group()), p.path, dir / numbered("path", p.index, ".yaml"));
   saveMotionPlanRequest(p.request, dir / numbered("request", p.index, ".yaml"));  // last: marks it done
@@ -387,6 +416,7 @@ GenerationRecord makeRecord(const ProblemGenerator& g, const GenerateOptions& o,
   r.planner = g.options().verify ? g.options().planner : "";
   r.planner_timeout = g.options().verify ? g.options().planner_timeout : 0.0;
   r.max_tries = g.options().max_tries;
+  r.sensed = static_cast<bool>(o.sensor);
   return r;
 }
 
@@ -430,7 +460,8 @@ GenerationSummary generateDataset(const ProblemGenerator& generator, const Gener
   for (int i = 1; i <= samples; ++i) {
     const bool done = std::filesystem::exists(dir / numbered("request", i, ".yaml")) &&
                       std::filesystem::exists(dir / numbered("scene", i, ".yaml")) &&
-                      (!generator.options().verify || std::filesystem::exists(dir / numbered("path", i, ".yaml")));
+                      (!generator.options().verify || std::filesystem::exists(dir / numbered("path", i, ".yaml"))) &&
+                      (!options.sensor || std::filesystem::exists(dir / numbered("scene_sensed", i, ".yaml")));
     if (done) ++summary.progress.skipped;
     else todo.push_back(i);
   }
@@ -454,7 +485,8 @@ GenerationSummary generateDataset(const ProblemGenerator& generator, const Gener
         index = todo[next++];
       }
       try {
-        GeneratedProblem p = generator.generate(index, options.seed, options.stop);
+        GeneratedProblem p =
+            generator.generate(index, options.seed, options.stop, options.sensor ? &options.sensor : nullptr);
         if (p.interrupted) return;  // neither made nor failed: the next run makes it
         if (p.ok) saveGeneratedProblem(p, generator, dir);
         std::lock_guard<std::mutex> lock(mutex);

@@ -141,7 +141,7 @@ ProblemConfig loadProblemConfig(const std::filesystem::path& file, const Resourc
   const Yaml m = doc["mbm"];
   if (m.defined()) {
     m.warnUnknownKeys({"version", "source_config", "robot", "robot_name", "seed", "samples", "verify", "planner",
-                       "planner_timeout", "max_tries"});
+                       "planner_timeout", "max_tries", "sensed"});
     GenerationRecord& r = c.generation;
     r.present = true;
     r.version = m["version"].asString("");
@@ -154,6 +154,7 @@ ProblemConfig loadProblemConfig(const std::filesystem::path& file, const Resourc
     r.planner = m["planner"].asString("");
     r.planner_timeout = m["planner_timeout"].asDouble(0.0);
     r.max_tries = m["max_tries"].asInt(0);
+    r.sensed = m["sensed"].asBool(false);
   }
   return c;
 }
@@ -213,6 +214,7 @@ std::string problemConfigToYaml(const ProblemConfig& c, const GenerationRecord& 
   out << YAML::Key << "planner_timeout" << YAML::Value;
   msg::emitDouble(out, r.planner_timeout);
   out << YAML::Key << "max_tries" << YAML::Value << r.max_tries;
+  if (r.sensed) out << YAML::Key << "sensed" << YAML::Value << true;
   out << YAML::EndMap;
   out << YAML::EndMap;
   return msg::finish(out);

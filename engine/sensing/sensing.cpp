@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <mutex>
 #include <tuple>
 #include <unordered_set>
 
@@ -277,6 +278,36 @@ int senseDataset(Renderer& renderer, const fs::path& dir, const SensorsConfig& s
     if (options.on_problem) options.on_problem(i, sensed);
   }
   return done;
+}
+
+SceneSensor makeSceneSensor(const SensorsConfig& sensors, bool pointcloud) {
+  struct Shared {
+    std::mutex mutex;
+    std::unique_ptr<OffscreenContext> context;
+    std::unique_ptr<Renderer> renderer;
+  };
+  auto shared = std::make_shared<Shared>();
+  return [shared, sensors, pointcloud](const PlanningScene& geometric) {
+    SensedScene sensed;
+    {
+      std::lock_guard<std::mutex> lock(shared->mutex);
+      if (!shared->context) {
+        shared->context = OffscreenContext::create();
+        shared->renderer = std::make_unique<Renderer>(shared->context->procLoader());
+      }
+      shared->context->makeCurrent();  // this thread's turn
+      sensed = senseScene(*shared->renderer, sensors, geometric);
+    }
+    SensedVersion out;
+    out.scene = sensedPlanningScene(geometric, sensed);
+    if (pointcloud) {
+      auto points = std::make_shared<const std::vector<Eigen::Vector3f>>(std::move(sensed.points));
+      out.write_extra = [points](const fs::path& dir, int index) {
+        writePcd(*points, dir / numbered("scene_pcd", index, ".pcd"));
+      };
+    }
+    return out;
+  };
 }
 
 }  // namespace mbm

@@ -65,15 +65,68 @@ TEST(CliSense, BadInputIsOneLine) {
   fs::remove_all(dir);
 }
 
-TEST(CliSense, GenerateSensedWritesBothVersions) {
-  const fs::path out = fs::temp_directory_path() / ("mbm_gen_sensed_" + std::to_string(::getpid()));
-  fs::remove_all(out);
-  const auto r = test::mbmRun("generate " + test::quote(test::sourceDir() / "configs/problems/box_panda.yaml") +
-                              " --samples 2 --seed 3 --sensed --pointcloud --out " + test::quote(out));
+TEST(CliSense, GenerateSensedMakesProblemsValidInBothVersions) {
+  // As the original's generate with `sensed`: the queries and the verification see the
+  // scene's objects and its OctoMap, so the sensed problems start and end in free space and
+  // are solvable; the same bytes at any -j; benchmarks record the representation.
+  const fs::path base = fs::temp_directory_path() / ("mbm_gen_sensed_" + std::to_string(::getpid()));
+  fs::remove_all(base);
+  const std::string config = test::quote(test::sourceDir() / "configs/problems/box_panda.yaml");
+  const fs::path out = base / "j2", one = base / "j1";
+  auto r = test::mbmRun("generate " + config + " --samples 3 --seed 3 -j 2 --sensed --pointcloud --out " + test::quote(out));
   ASSERT_EQ(r.status, 0) << r.err;
-  for (const char* f : {"scene0002.yaml", "scene_sensed0001.yaml", "scene_sensed0002.yaml", "scene_pcd0002.pcd"})
+  for (const char* f : {"scene0003.yaml", "scene_sensed0001.yaml", "scene_sensed0003.yaml", "scene_pcd0003.pcd"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
-  fs::remove_all(out);
+  EXPECT_THAT(slurp(out / "config.yaml"), ::testing::HasSubstr("sensed: true"));
+  r = test::mbmRun("generate " + config + " --samples 3 --seed 3 -j 1 --sensed --out " + test::quote(one));
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* f : {"scene_sensed0001.yaml", "scene_sensed0002.yaml", "scene_sensed0003.yaml", "request0003.yaml",
+                        "scene0002.yaml"})
+    EXPECT_EQ(slurp(out / f), slurp(one / f)) << f << " differs between -j 1 and -j 2";
+
+  r = test::mbmRun("check --robot panda --dataset " + test::quote(out) + " --sensed");
+  EXPECT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_THAT(r.out, ::testing::HasSubstr("3 of 3 goal states valid"));
+
+  r = test::mbmRun("benchmark " + test::quote(out) + " --sensed --planners RRTConnect,BiEST --runs 2 --timeout 5 --out " +
+                   test::quote(out / "bench"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_THAT(r.out, ::testing::HasSubstr("3 sensed problems"));
+  const std::string csv = slurp(out / "bench/summary.csv");
+  EXPECT_THAT(csv, ::testing::HasSubstr("/0001 sensed,"));
+  // Solved runs: the CSV's "solved" column.
+  std::istringstream lines(csv);
+  std::string header, line;
+  std::getline(lines, header);
+  std::size_t column = 0, runs = 0, solved = 0;
+  {
+    std::istringstream h(header);
+    std::string name;
+    for (std::size_t k = 0; std::getline(h, name, ','); ++k)
+      if (name == "solved" || name == "solved\r") column = k;
+  }
+  ASSERT_GT(column, 0u) << header;
+  while (std::getline(lines, line)) {
+    std::istringstream l(line);
+    std::string v;
+    for (std::size_t k = 0; k <= column && std::getline(l, v, ','); ++k) {
+    }
+    ++runs;
+    solved += (v == "1" || v == "true") ? 1 : 0;
+  }
+  EXPECT_EQ(runs, 12u);
+  EXPECT_GE(solved * 10, runs * 9) << "sensed problems solvable in at least 90% of runs";
+  if (std::system("command -v sqlite3 >/dev/null 2>&1") == 0) {
+    const auto q = test::shellRun("sqlite3 -batch -noheader " + test::quote(out / "bench/results.db") +
+                                  " \"SELECT DISTINCT representation FROM experiments\"");
+    EXPECT_EQ(q.out, "sensed\n") << q.err;
+  }
+
+  // A dataset without sensed scenes: one line naming the file and saying how to make it.
+  fs::remove(one / "scene_sensed0002.yaml");
+  test::expectCliError(test::mbmRun("benchmark " + test::quote(one) + " --sensed --runs 1"),
+                       {"scene_sensed0002.yaml", "mbm sense"});
+  fs::remove_all(base);
 }
 
 }  // namespace

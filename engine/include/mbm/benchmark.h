@@ -25,10 +25,13 @@ struct BenchmarkProblem {
   std::vector<Property> parameters;  // experiment parameters, e.g. {"problem index", "INTEGER", "3"}
 };
 
-/// The problems of a dataset folder (sceneNNNN.yaml + requestNNNN.yaml). Throws InputError.
+/// The problems of a dataset folder (sceneNNNN.yaml + requestNNNN.yaml). With `sensed`, the
+/// scenes are the problems' scene_sensedNNNN.yaml (OctoMaps): experiments are named
+/// "DATASET/NNNN sensed", and every experiment records its "representation" (geometric or
+/// sensed) as a parameter. Throws InputError.
 std::vector<BenchmarkProblem> loadBenchmarkProblems(const RobotModelPtr& model, const std::filesystem::path& dir,
                                                     const ResourceResolver& resolver,
-                                                    const CollisionOptions& collision = {});
+                                                    const CollisionOptions& collision = {}, bool sensed = false);
 
 /// Progress of a running benchmark, for a progress bar.
 struct BenchmarkProgress {

@@ -67,6 +67,7 @@ struct GenerationStats {
   double ik_seconds = 0.0;      // time in IK
   double sample_seconds = 0.0;  // sampling scenes and building collision worlds
   double plan_seconds = 0.0;    // verification
+  double sense_seconds = 0.0;   // sensing scenes (generation with a SceneSensor)
   void add(const GenerationStats& o);
 };
 
@@ -85,6 +86,16 @@ struct GeneratorOptions {
   std::optional<double> multi_tip_approximate;
 };
 
+/// The sensed version of a sampled scene (mbm generate --sensed): the OctoMap-only scene the
+/// problem's scene_sensedNNNN.yaml holds, and what else to write beside it (the cloud).
+struct SensedVersion {
+  PlanningScene scene;
+  std::function<void(const std::filesystem::path& dir, int index)> write_extra;  // may be empty
+};
+/// Senses a geometric scene. Called from generation's worker threads: must be thread-safe,
+/// and a function of the scene alone (same scene, same result) for determinism.
+using SceneSensor = std::function<SensedVersion(const PlanningScene& geometric)>;
+
 struct GeneratedProblem {
   bool ok = false;
   bool interrupted = false;  // stopped before it was made or given up (not a failure)
@@ -92,6 +103,7 @@ struct GeneratedProblem {
   PlanningScene scene;
   MotionPlanRequest request;
   std::vector<VecX> path;  // verified path, group values (empty without verification)
+  std::optional<SensedVersion> sensed;  // with a SceneSensor
   GenerationStats stats;
 };
 
@@ -108,7 +120,11 @@ class ProblemGenerator {
   /// index, t). The same (seed, index) gives the same problem whatever else runs (as long as
   /// verification finishes within its timeout). `stop`, when set, ends the attempts early
   /// (Ctrl-C): the problem is then not ok and `interrupted`.
-  GeneratedProblem generate(int index, std::uint64_t seed, const std::atomic<bool>* stop = nullptr) const;
+  /// With `sensor`, every sampled scene is sensed first and the queries' IK and the
+  /// verification run in the scene and its OctoMap together (as the original's generate
+  /// does): the problem is valid in the geometric and in the sensed scene.
+  GeneratedProblem generate(int index, std::uint64_t seed, const std::atomic<bool>* stop = nullptr,
+                            const SceneSensor* sensor = nullptr) const;
 
   const ProblemConfig& config() const { return config_; }
   const GeneratorOptions& options() const { return options_; }
@@ -158,6 +174,9 @@ struct GenerateOptions {
   std::string version;  // mbm's version, for the manifest
   std::function<void(const GenerateProgress&)> on_progress;
   const std::atomic<bool>* stop = nullptr;  // stop early (Ctrl-C): finished problems are kept
+  /// When set: sensed problems (see ProblemGenerator::generate), scene_sensedNNNN.yaml
+  /// written beside each problem's scene, and the manifest records `sensed: true`.
+  SceneSensor sensor;
 };
 
 struct GenerationSummary {
@@ -185,7 +204,8 @@ RobotStateMsg stateMessage(const RobotModel& model, const VecX& positions);
 /// MoveIt writes into a scene, and ProblemGenerator into every scene it makes).
 AllowedCollisionMatrix srdfMatrix(const RobotModel& model);
 
-/// Writes one problem's files (scene, path, then request) into `dir`, numbered `index`.
+/// Writes one problem's files (scene, its sensed scene and extras, path, then request) into
+/// `dir`, numbered `index`.
 void saveGeneratedProblem(const GeneratedProblem& problem, const ProblemGenerator& generator,
                           const std::filesystem::path& dir);
 

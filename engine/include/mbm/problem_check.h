@@ -44,14 +44,15 @@ ProblemCheck checkProblem(const RobotModelPtr& model, const PlanningScene& scene
                           const MotionPlanRequest& request, const CollisionOptions& options = {});
 
 /// A dataset folder's problems: sceneNNNN.yaml files with their requestNNNN.yaml, in
-/// number order. Throws InputError when the folder is missing, holds no scene, or a scene
-/// lacks its request.
+/// number order. With `sensed`, each problem's scene is its scene_sensedNNNN.yaml (the
+/// OctoMap of `mbm sense`) instead. Throws InputError when the folder is missing, holds no
+/// scene, or a scene lacks its request (or, sensed, its sensed scene).
 struct ProblemFiles {
   std::string name;
   std::filesystem::path scene;
   std::filesystem::path request;
 };
-std::vector<ProblemFiles> listProblems(const std::filesystem::path& dir);
+std::vector<ProblemFiles> listProblems(const std::filesystem::path& dir, bool sensed = false);
 
 /// Timing of full collision checks (forward kinematics included) at random states.
 struct RandomCheckStats {

@@ -36,6 +36,9 @@ struct GenerationRecord {
   std::string planner;
   double planner_timeout = 0.0;
   int max_tries = 0;
+  /// Generated with sensing (mbm generate --sensed): queries and verification in the scene
+  /// and its OctoMap together, so the sensed problems are valid too. Written when true.
+  bool sensed = false;
 };
 
 struct ProblemConfig {

@@ -7,6 +7,7 @@
 //   sensed.points, sensed.tree (occupied and free cells), sensed.views
 #pragma once
 
+#include <mbm/generator.h>
 #include <mbm/math.h>
 #include <mbm/render.h>
 #include <mbm/scene.h>
@@ -99,5 +100,11 @@ struct SenseDatasetOptions {
 /// where it stopped. Returns the number of problems sensed.
 int senseDataset(Renderer& renderer, const std::filesystem::path& dir, const SensorsConfig& sensors,
                  const ResourceResolver& resolver, const SenseDatasetOptions& options = {});
+
+/// A SceneSensor for generation (mbm generate --sensed): senses each scene with `sensors`
+/// through one offscreen renderer (made on first use) that the calling threads share one at a
+/// time; the sensed scene as sensedPlanningScene makes it; with `pointcloud`, the cloud is
+/// written beside it as scene_pcdNNNN.pcd. Throws RenderError on first use without OSMesa.
+SceneSensor makeSceneSensor(const SensorsConfig& sensors, bool pointcloud);
 
 }  // namespace mbm

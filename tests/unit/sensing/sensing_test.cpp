@@ -174,6 +174,63 @@ TEST(Sensing, PicturesOfTheSensedBox) {
   EXPECT_GT(cells.items.size(), 100u);
 }
 
+// Arm states of the built-in Panda (world checks only) that the geometric box scene and the
+// sensed one are asked about.
+struct SensedBoxChecks {
+  SensedBoxChecks() {
+    const SensedScene sensed = senseScene(renderer(), f.sensors, f.scene);
+    resolution = sensed.tree->getResolution();
+    CollisionOptions world_only;
+    world_only.check_self = false;
+    geometric = std::make_unique<CollisionContext>(CollisionWorld::create(model, f.scene, world_only));
+    sensed_ctx = std::make_unique<CollisionContext>(
+        CollisionWorld::create(model, sensedPlanningScene(f.scene, sensed), world_only));
+  }
+  BoxFixture f;
+  RobotModelPtr model = loadRobot("panda", f.resolver);
+  double resolution = 0;
+  std::unique_ptr<CollisionContext> geometric, sensed_ctx;
+};
+
+TEST(Sensing, DeepPenetrationsOfTheBoxCollideWithTheSensedBox) {
+  // A state that goes into a geometric object by more than a voxel crosses its surface where
+  // the cameras saw it: the sensed scene must say it collides.
+  SensedBoxChecks c;
+  const GroupModel& arm = c.model->group("panda_arm");
+  KinematicState s(c.model);
+  std::mt19937_64 rng(11);
+  std::size_t deep = 0, missed = 0, geometric_free = 0, sensed_only = 0;
+  std::vector<double> q(arm.active_joints.size());
+  for (int i = 0; i < 4000; ++i) {
+    for (std::size_t d = 0; d < q.size(); ++d) {
+      const JointModel& j = c.model->joint(arm.active_joints[d]);
+      q[d] = std::uniform_real_distribution<double>(j.lower, j.upper)(rng);
+    }
+    s.setGroupPositions(arm, q.data());
+    forwardKinematics(*c.model, s);
+    std::vector<Contact> contacts;
+    c.geometric->contacts(s, contacts);
+    double depth = 0;
+    for (const Contact& ct : contacts) depth = std::max(depth, ct.depth);
+    const bool sensed_hit = c.sensed_ctx->inCollision(s);
+    if (contacts.empty()) {
+      ++geometric_free;
+      sensed_only += sensed_hit ? 1 : 0;
+    }
+    if (depth > c.resolution) {
+      ++deep;
+      missed += sensed_hit ? 0 : 1;
+    }
+  }
+  std::printf("%zu states deeper than a voxel (%zu not seen by the sensed scene); %zu geometric-free states, "
+              "%zu of them touching the sensed scene\n",
+              deep, missed, geometric_free, sensed_only);
+  EXPECT_GT(deep, 200u);
+  EXPECT_EQ(missed, 0u);
+  // The sensed scene over-approximates by at most about a voxel: most free states stay free.
+  EXPECT_LT(sensed_only, geometric_free / 4);
+}
+
 TEST(Sensing, SameSceneSameTree) {
   BoxFixture f;
   const SensedScene a = senseScene(renderer(), f.sensors, f.scene);
