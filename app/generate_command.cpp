@@ -66,7 +66,9 @@ CommandRun addGenerateCommand(CLI::App& app, const GlobalOptions& global) {
                   "Verification planner: an OMPL type or a config of the ompl_config (default: its "
                   "RRTConnectkConfigDefault if there is one, else RRTConnect)");
   cmd->add_option("--timeout", o->timeout, "Seconds per verification")->capture_default_str();
-  cmd->add_option("--max-tries", o->max_tries, "Attempts per problem before giving up on it")->capture_default_str();
+  CLI::Option* max_tries = cmd->add_option("--max-tries", o->max_tries,
+                                           "Attempts per problem before giving up on it (default 500; 2000 with --sensed, "
+                                           "whose OctoMaps reject more scenes)");
   o->ik_approximate_option =
       cmd->add_option("--ik-approximate", o->ik_approximate,
                       "Several end-effectors: accept IK states this close to the query tolerances (m + rad per tip) "
@@ -77,13 +79,14 @@ CommandRun addGenerateCommand(CLI::App& app, const GlobalOptions& global) {
                 "Sensed problems too: each sampled scene is sensed (the config's sensors file) and the queries and "
                 "verification avoid its objects and its OctoMap; scene_sensedNNNN.yaml beside each problem");
   cmd->add_flag("--pointcloud", o->pointcloud, "With --sensed: also scene_pcdNNNN.pcd, the depth cameras' cloud");
-  return [o, &global]() {
+  return [o, &global, max_tries]() {
     const ResourceResolver resolver = makeResolver(global);
     const ProblemConfig config = loadProblemConfig(o->config, resolver, o->robot);
     GeneratorOptions gopts;
     gopts.verify = !o->no_verify;
     gopts.planner = o->planner;
     gopts.planner_timeout = o->timeout;
+    if (o->sensed && max_tries->count() == 0) o->max_tries = 2000;
     gopts.max_tries = o->max_tries;
     if (o->ik_approximate_option->count() > 0) gopts.multi_tip_approximate = o->ik_approximate;
     std::shared_ptr<const ProblemGenerator> generator;
