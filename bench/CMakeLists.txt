@@ -37,6 +37,9 @@ endfunction()
 
 mbm_bench(collision_bench SOURCES collision_bench.cpp LIBS mbm_fcl_baseline mbm_collision)
 
+# The built-in box against its sensed OctoMap, mbm and FCL's OcTree (issue 14).
+mbm_bench(sensed_collision_bench SOURCES sensed_collision_bench.cpp LIBS mbm_fcl_baseline mbm_sensing mbm_collision octomap)
+
 # tests/ is processed before bench/: give the integration tests the baseline.
 if(TARGET test_integration)
   target_link_libraries(test_integration PRIVATE mbm_fcl_baseline)

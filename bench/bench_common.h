@@ -45,4 +45,13 @@ inline void addCommonContext() {
   benchmark::AddCustomContext("cpu_model", cpuModel());
 }
 
+/// Google Benchmark's start-up and the common context lines; false (exit with status 1) when
+/// the command line holds arguments it does not know.
+inline bool start(int* argc, char** argv) {
+  benchmark::Initialize(argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(*argc, argv)) return false;
+  addCommonContext();
+  return true;
+}
+
 }  // namespace mbm::bench

@@ -16,7 +16,9 @@
 // (with repetitions, each case's best). Needs
 // ../shared (or $MBM_SHARED); the cases skip with a message without it.
 #include "bench_common.h"
+#include "check_timing.h"
 #include "fcl_checker.h"
+#include "random_states.h"
 
 #include <benchmark/benchmark.h>
 
@@ -85,21 +87,11 @@ RobotCase loadCase(const std::string& robot, const char* scene, const char* grou
     c.scene = loadPlanningScene(shared / scene, resolver);
     const bool builtin = robot.find('/') == std::string::npos;
     c.model = loadRobot(builtin ? robot : (shared / robot).string(), resolver);
-    const GroupModel& g = c.model->group(group);
     KinematicState state(c.model);
     state.setToDefault();
     if (!c.scene.robot_state.empty()) state.apply(c.scene.robot_state, "scene robot_state");
     Rng rng(kSeed);
-    std::vector<double> values(g.active_joints.size());
-    c.states.reserve(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      for (std::size_t d = 0; d < values.size(); ++d) {
-        const JointModel& j = c.model->joint(g.active_joints[d]);
-        values[d] = rng.uniform(j.lower, j.upper);
-      }
-      state.setGroupPositions(g, values.data());
-      c.states.push_back(state.positions());
-    }
+    c.states = bench::randomGroupStates(state, c.model->group(group), rng, n);
     c.world = CollisionWorld::create(c.model, c.scene);
   } catch (const std::exception& e) {
     c.error = e.what();
@@ -126,59 +118,13 @@ const RobotCase& ur5() {
   return c;
 }
 
-struct Figures {
-  double mean_ns = 0.0;
-  double median_ns = 0.0;
-  double free_mean_ns = 0.0;  // over the checks that found the state valid (no early exit)
-};
-std::map<std::string, Figures>& figures() {
-  static std::map<std::string, Figures> f;
-  return f;
-}
+using bench::Figures;
+using bench::figures;
 
 /// Times `check` (FK + collision check of a state; true when valid) at every pre-drawn state.
 void timeChecks(benchmark::State& st, const std::string& name, const RobotCase& robot,
                 const std::function<bool(KinematicState&)>& check) {
-  KinematicState state(robot.model);
-  std::vector<double> ns;
-  ns.reserve(static_cast<std::size_t>(st.max_iterations));
-  std::size_t i = 0, valid = 0;
-  double valid_sum = 0.0;
-  using clock = std::chrono::steady_clock;
-  for (auto _ : st) {
-    state.setPositions(robot.states[i]);
-    const auto t0 = clock::now();
-    const bool ok = check(state);
-    const auto t1 = clock::now();
-    benchmark::DoNotOptimize(ok);
-    ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count());
-    if (ok) {
-      ++valid;
-      valid_sum += ns.back();
-    }
-    if (++i == robot.states.size()) i = 0;
-  }
-  if (ns.empty()) return;
-  double sum = 0.0;
-  for (double x : ns) sum += x;
-  Figures f;
-  f.mean_ns = sum / static_cast<double>(ns.size());
-  auto mid = ns.begin() + static_cast<std::ptrdiff_t>(ns.size() / 2);
-  std::nth_element(ns.begin(), mid, ns.end());
-  f.median_ns = *mid;
-  f.free_mean_ns = valid > 0 ? valid_sum / static_cast<double>(valid) : 0.0;
-  auto p90 = ns.begin() + static_cast<std::ptrdiff_t>(ns.size() * 9 / 10);
-  std::nth_element(ns.begin(), p90, ns.end());
-  // With repetitions, the ratios take each case's best (lowest mean) repetition: on this
-  // shared machine the others carry the load of whatever else ran.
-  auto it = figures().find(name);
-  if (it == figures().end() || f.mean_ns < it->second.mean_ns) figures()[name] = f;
-  st.counters["mean_ns"] = f.mean_ns;
-  st.counters["median_ns"] = f.median_ns;
-  st.counters["p90_ns"] = *p90;
-  st.counters["max_ns"] = *std::max_element(p90, ns.end());
-  st.counters["free_mean_ns"] = f.free_mean_ns;
-  st.counters["valid_frac"] = static_cast<double>(valid) / static_cast<double>(ns.size());
+  bench::timeChecks(st, name, robot.model, robot.states, check);
 }
 
 bool unavailable(benchmark::State& st, const RobotCase& robot) {
@@ -289,9 +235,7 @@ void registerAll() {
 }  // namespace mbm
 
 int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  mbm::bench::addCommonContext();
+  if (!mbm::bench::start(&argc, argv)) return 1;
   benchmark::AddCustomContext("scene", mbm::kScene);
   benchmark::AddCustomContext("group", mbm::kGroup);
   benchmark::AddCustomContext("seed", std::to_string(mbm::kSeed));

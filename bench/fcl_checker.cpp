@@ -1,8 +1,11 @@
 #include "fcl_checker.h"
 
+#include <mbm/collision.h>
 #include <mbm/error.h>
+#include <mbm/octomap_msg.h>
 
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
+#include <fcl/config.h>
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/cone.h>
@@ -12,6 +15,10 @@
 #include <fcl/math/bv/OBBRSS.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
+#if FCL_HAVE_OCTOMAP
+#include <fcl/geometry/octree/octree.h>
+#include <octomap/OcTree.h>
+#endif
 
 #include <algorithm>
 #include <cmath>
@@ -46,6 +53,8 @@ int bodyOf(const fcl::CollisionObjectd* o) {
 
 struct FclChecker::Impl {
   RobotModelPtr model;
+  FclOptions options;
+  bool octomap = false;  // the last world object is the scene's octomap
   std::vector<Body> bodies;
   std::vector<Object> robot;
   std::vector<Object> world;
@@ -160,19 +169,21 @@ bool collideCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void*
   return false;
 }
 
-double objectDistance(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b) {
+double objectDistance(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b, bool indep) {
   fcl::DistanceRequestd request;
+  if (indep) request.gjk_solver_type = fcl::GST_INDEP;
   fcl::DistanceResultd result;
   return fcl::distance(&a, &b, request, result);
 }
 
 }  // namespace
 
-FclChecker::FclChecker(RobotModelPtr model, const PlanningScene& scene)
+FclChecker::FclChecker(RobotModelPtr model, const PlanningScene& scene, const FclOptions& options)
     : impl_(std::make_unique<Impl>()) {
   MBM_ASSERT(model != nullptr);
   Impl& w = *impl_;
   w.model = model;
+  w.options = options;
   const RobotModel& m = *model;
 
   KinematicState state(model);
@@ -210,6 +221,24 @@ FclChecker::FclChecker(RobotModelPtr model, const PlanningScene& scene)
       const Pose p = frame * o.pose * (k < o.shape_poses.size() ? o.shape_poses[k] : Pose::Identity());
       w.add(w.world, static_cast<int>(w.bodies.size()) - 1, o.shapes[k], p, nullptr);
     }
+  }
+  // The octomap, as MoveIt's collision_detection_fcl adds it (an OcTree shape becomes an
+  // fcl::OcTree over the same octomap::OcTree): one world object at the frame's pose times the
+  // map's origin. FCL descends the tree per robot object, testing occupied leaves as boxes.
+  if (scene.octomap && scene.octomap->tree && scene.octomap->tree->size() > 0) {
+#if FCL_HAVE_OCTOMAP
+    w.bodies.push_back({std::string(kOctomapBody), -1, false, {}});
+    Object o;
+    o.body = static_cast<int>(w.bodies.size()) - 1;
+    o.local = framePose(scene.octomap->frame_id, m, state, scene) * scene.octomap->origin;
+    o.object = std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::OcTreed>(scene.octomap->tree), o.local);
+    o.object->setUserData(reinterpret_cast<void*>(static_cast<std::intptr_t>(o.body)));
+    o.object->computeAABB();
+    w.world.push_back(std::move(o));
+    w.octomap = true;
+#else
+    throw InputError("scene", "world.octomap", "this FCL is built without octomap (FCL_HAVE_OCTOMAP is 0)");
+#endif
   }
 
   // The same pair filter as mbm's CollisionWorld::create.
@@ -268,8 +297,8 @@ bool FclChecker::inCollision(const KinematicState& state) {
   w.place(state, true);
   CollideData data;
   data.impl = &w;
-  w.robot_manager->collide(w.world_manager.get(), &data, collideCallback);
-  if (!data.collision) w.robot_manager->collide(&data, collideCallback);
+  if (w.options.check_world) w.robot_manager->collide(w.world_manager.get(), &data, collideCallback);
+  if (!data.collision && w.options.check_self) w.robot_manager->collide(&data, collideCallback);
   return data.collision;
 }
 
@@ -282,8 +311,8 @@ std::vector<FclContact> FclChecker::contacts(const KinematicState& state) {
   data.all = true;
   data.deepest = &deepest;
   data.request = fcl::CollisionRequestd(100, true);
-  w.robot_manager->collide(w.world_manager.get(), &data, collideCallback);
-  w.robot_manager->collide(&data, collideCallback);
+  if (w.options.check_world) w.robot_manager->collide(w.world_manager.get(), &data, collideCallback);
+  if (w.options.check_self) w.robot_manager->collide(&data, collideCallback);
   std::vector<FclContact> out;
   for (const auto& [pair, depth] : deepest)
     out.push_back({w.bodies[static_cast<std::size_t>(pair.first)].name,
@@ -306,7 +335,7 @@ double FclChecker::pairDistance(const KinematicState& state, const std::string& 
       if (named(o, body_b)) bs.push_back(&o);
     }
   for (const Object* a : as)
-    for (const Object* b : bs) best = std::min(best, objectDistance(*a->object, *b->object));
+    for (const Object* b : bs) best = std::min(best, objectDistance(*a->object, *b->object, w.options.indep_distance));
   return best;
 }
 
@@ -316,12 +345,14 @@ double FclChecker::worldDistance(const KinematicState& state) {
   double best = std::numeric_limits<double>::infinity();
   for (const Object& a : w.robot)
     for (const Object& b : w.world)
-      if (!w.skipped(a.body, b.body)) best = std::min(best, objectDistance(*a.object, *b.object));
+      if (!w.skipped(a.body, b.body))
+        best = std::min(best, objectDistance(*a.object, *b.object, w.options.indep_distance));
   return best;
 }
 
 std::size_t FclChecker::robotObjectCount() const { return impl_->robot.size(); }
 std::size_t FclChecker::worldObjectCount() const { return impl_->world.size(); }
 std::size_t FclChecker::robotTriangleCount() const { return impl_->robot_triangles; }
+bool FclChecker::hasOctomap() const { return impl_->octomap; }
 
 }  // namespace mbm

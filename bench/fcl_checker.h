@@ -1,6 +1,7 @@
 // A collision checker built the way MoveIt's FCL plugin (collision_detection_fcl) builds one,
-// as an independent baseline for mbm's Bullet checker: for benchmarks (bench/collision_bench)
-// and for cross-checking results (tests/integration/bullet_vs_fcl_test).
+// as an independent baseline for mbm's Bullet checker: for benchmarks (bench/collision_bench,
+// bench/sensed_collision_bench) and for cross-checking results (tests/integration/
+// bullet_vs_fcl_test, octomap_vs_fcl_test).
 //
 //   FclChecker fcl(model, scene);          // once per scene
 //   KinematicState state(model);
@@ -13,6 +14,11 @@
 // itself. Pairs are filtered exactly as mbm filters them (see collision.h): robot-robot pairs
 // by the scene's ACM where it names both, else by the SRDF; robot-world pairs only by the ACM;
 // attached objects never against their own link or their touch links.
+//
+// A scene's octomap (world.octomap) is one more world object, as MoveIt's FCL plugin adds it:
+// an fcl::OcTreed over the same octomap::OcTree (FCL descends the tree itself and tests each
+// occupied leaf as a box of its size), placed at the frame's pose times the map's origin,
+// body name "<octomap>" (kOctomapBody), filtered by the scene's ACM like any world object.
 //
 // Not thread-safe: it holds the robot's collision objects. Make one per thread.
 #pragma once
@@ -37,11 +43,22 @@ struct FclContact {
   double depth = 0.0;
 };
 
+/// What a check tests (as CollisionOptions::check_self / check_world).
+struct FclOptions {
+  bool check_self = true;   // robot vs robot (and attached objects)
+  bool check_world = true;  // robot vs world objects (and the octomap)
+  /// Distances (pairDistance, worldDistance) with FCL's own GJK (GST_INDEP) instead of
+  /// libccd, MoveIt's default. FCL 0.7's libccd distances between primitives (a voxel box and
+  /// a cylinder, say) were off by up to 0.4 mm at 0.2 m in tests/integration/octomap_vs_fcl_test;
+  /// GST_INDEP's were within a few micrometres of mbm's exact segment-box tests.
+  bool indep_distance = false;
+};
+
 class FclChecker {
  public:
   /// Builds the robot's and the scene's FCL objects. The scene's robot_state places attached
   /// objects given in another frame. Throws InputError for attached objects on unknown links.
-  FclChecker(RobotModelPtr model, const PlanningScene& scene);
+  FclChecker(RobotModelPtr model, const PlanningScene& scene, const FclOptions& options = {});
   ~FclChecker();
   FclChecker(const FclChecker&) = delete;
   FclChecker& operator=(const FclChecker&) = delete;
@@ -63,11 +80,13 @@ class FclChecker {
   /// ACM allows are left out); +infinity when there are none.
   double worldDistance(const KinematicState& state);
 
-  /// Number of robot and world FCL collision objects (one per geometry).
+  /// Number of robot and world FCL collision objects (one per geometry; the octomap is one).
   std::size_t robotObjectCount() const;
   std::size_t worldObjectCount() const;
   /// Total triangles of the robot's meshes (BVH models).
   std::size_t robotTriangleCount() const;
+  /// Whether the scene's octomap is one of the world objects (a scene with a non-empty one).
+  bool hasOctomap() const;
 
   struct Impl;
 
