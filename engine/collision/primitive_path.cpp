@@ -628,6 +628,8 @@ bool PrimitivePath::inCollision(const KinematicState& state, PrimitiveScratch& s
         const Vec3 c = vm.toMap(s.centre[static_cast<std::size_t>(g)]);
         const double reach = pg.bound + pad;
         if (!vm.reaches(c, reach)) continue;
+        // A primitive's centre is inside it: in an occupied cell, it collides.
+        if (vm.occupiedAt(c)) return true;
         const Mat3 R = vm.toMap(rotation(g));
         const Vec3 h = R.cwiseAbs() * pg.half + Vec3::Constant(pad);
         if (vm.forEachIn(c - h, c + h, [&](const Vec3& v) {

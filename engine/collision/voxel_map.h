@@ -14,6 +14,7 @@
 
 #include <mbm/math.h>
 
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <unordered_map>
@@ -57,6 +58,18 @@ class VoxelMap {
   /// Returns whether some call returned true.
   template <class F>
   bool forEachIn(const Vec3& lo, const Vec3& hi, F&& f) const;
+
+  /// Whether the point `p` (map frame) lies in an occupied cell.
+  bool occupiedAt(const Vec3& p) const {
+    if (occupied_ == 0) return false;
+    long c[3];
+    for (int k = 0; k < 3; ++k) {
+      const double f = std::floor(p[k] * inv_res_);
+      if (!(f >= static_cast<double>(first_[k]) && f < static_cast<double>(first_[k] + n_[k]))) return false;
+      c[k] = static_cast<long>(f) - first_[k];
+    }
+    return (word(c[0] >> 2, c[1] >> 2, c[2] >> 2) >> ((c[0] & 3) + 4 * (c[1] & 3) + 16 * (c[2] & 3))) & 1;
+  }
 
   /// Half the side of a voxel.
   double half() const { return 0.5 * res_; }
