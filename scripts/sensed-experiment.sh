@@ -4,7 +4,7 @@
 # the same problems, for box, bookshelf_small, cage and table_pick with three built-in robots.
 # Per dataset: `mbm generate --sensed` (problems valid in both versions, as the original
 # makes them), `mbm benchmark` twice (sceneNNNN.yaml, then --sensed), and the cost of one
-# collision check in problem 1's scene, geometric and sensed (`mbm check --random`). Writes
+# collision check in the first problem's scene, geometric and sensed (`mbm check --random`). Writes
 # OUT/table.md (success rate and median time side by side, check costs) and prints it.
 # Everything is resumable: run the same command again after an interruption.
 #
@@ -66,7 +66,7 @@ stats() {
   local rate times
   rate=$(sqlite3 -batch -noheader "$db" "SELECT printf('%.0f', 100.0 * AVG(r.solved)) FROM runs r JOIN plannerConfigs p ON r.plannerid = p.id WHERE p.name LIKE '%$planner%'")
   times=$(sqlite3 -batch -noheader "$db" "SELECT r.time FROM runs r JOIN plannerConfigs p ON r.plannerid = p.id WHERE p.name LIKE '%$planner%'" | median)
-  printf '%s%% | %.3f' "$rate" "$times"
+  printf '%s%% | %.1f' "$rate" "$(awk -v t="$times" 'BEGIN {print 1000 * t}')"
 }
 
 check_ns() {  # mean ns of one full check at random states in a scene
@@ -83,9 +83,13 @@ for scene in "${scene_list[@]}"; do
     config=$here/configs/problems/$name.yaml
     [ -f "$config" ] || { echo "sensed-experiment: no built-in config $config" >&2; exit 2; }
     dir=$out/$name
-    echo "== $name: generating $samples sensed problems" >&2
-    "$mbm" generate "$config" --sensed --samples "$samples" --seed 1 -j "$jobs" --max-tries "$max_tries" \
-      --out "$dir" >/dev/null || echo "   (some problems could not be made: see $dir)" >&2
+    # Generation once (problems given up on would be given up on again: same seeds).
+    if [ ! -f "$dir/.generated-$samples" ]; then
+      echo "== $name: generating $samples sensed problems" >&2
+      "$mbm" generate "$config" --sensed --samples "$samples" --seed 1 -j "$jobs" --max-tries "$max_tries" \
+        --out "$dir" >/dev/null || echo "   (some problems could not be made in $max_tries attempts each)" >&2
+      touch "$dir/.generated-$samples"
+    fi
     made=$(ls "$dir" | grep -c '^scene_sensed[0-9]*\.yaml$' || true)
     [ "$made" -gt 0 ] || { echo "   no problems; skipped" >&2; continue; }
     echo "   $made problems; benchmarking geometric and sensed" >&2
@@ -94,8 +98,9 @@ for scene in "${scene_list[@]}"; do
     for p in RRTConnect BiEST BKPIECE; do
       rows+="| $name | $made | $p | $(stats "$dir/geometric/results.db" "$p") | $(stats "$dir/sensed/results.db" "$p") |"$'\n'
     done
-    g=$(check_ns "$robot" "$dir/scene0001.yaml")
-    s=$(check_ns "$robot" "$dir/scene_sensed0001.yaml")
+    first=$(ls "$dir" | grep '^scene_sensed[0-9]*\.yaml$' | sort | head -1 | sed 's/scene_sensed\([0-9]*\)\.yaml/\1/')
+    g=$(check_ns "$robot" "$dir/scene$first.yaml")
+    s=$(check_ns "$robot" "$dir/scene_sensed$first.yaml")
     checks+=$(awk -v n="$name" -v g="$g" -v s="$s" 'BEGIN {printf "| %s | %.1f | %.1f | %.2f× |", n, g / 1000, s / 1000, s / g}')$'\n'
   done
 done
@@ -105,13 +110,13 @@ table=$out/table.md
   echo "# Geometric vs sensed: $planners, $runs runs of ${timeout} s per problem and planner"
   echo
   echo "Made by \`scripts/sensed-experiment.sh --samples $samples --runs $runs --timeout $timeout\` on $(hostname), $(date -u +%Y-%m-%d), $(nproc) cores."
-  echo "Success: runs that found a valid path; median time over all runs (timeouts count at the limit), seconds."
+  echo "Success: runs that found a valid path; median time over all runs (timeouts count at the limit), milliseconds."
   echo
-  echo "| dataset | problems | planner | geometric success | geometric median (s) | sensed success | sensed median (s) |"
+  echo "| dataset | problems | planner | geometric success | geometric median (ms) | sensed success | sensed median (ms) |"
   echo "|---|---|---|---|---|---|---|"
   printf '%s' "$rows"
   echo
-  echo "One collision check (forward kinematics and the full check, mean over 2000 random states) in problem 1's scene:"
+  echo "One collision check (forward kinematics and the full check, mean over 2000 random states) in the first problem's scene:"
   echo
   echo "| dataset | geometric (µs) | sensed (µs) | sensed / geometric |"
   echo "|---|---|---|---|"
