@@ -44,7 +44,9 @@ find_package(octomap REQUIRED)
 find_package(ZLIB REQUIRED)
 mbm_component(scene DEPS mbm_model octomap PRIVATE_DEPS ZLIB::ZLIB)
 
-mbm_component(fit DEPS mbm_model)
+# Convex hulls through qhull (libqhull-dev: the standard, double precision, reentrant libqhull_r).
+find_package(Qhull REQUIRED)
+mbm_component(fit DEPS mbm_model PRIVATE_DEPS Qhull::qhull_r)
 
 # Bullet in double precision (Debian ships float and float64 builds side by side).
 mbm_component(collision DEPS mbm_scene PRIVATE_DEPS PkgConfig::BULLET)

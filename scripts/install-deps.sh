@@ -11,7 +11,7 @@ packages=(
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   nlohmann-json3-dev sqlite3 ompl-demos
   libosmesa6-dev libgl-dev libpng-dev libgif-dev libstb-dev fonts-dejavu-core
-  libmeshoptimizer-dev zlib1g-dev
+  libmeshoptimizer-dev zlib1g-dev libqhull-dev
   libimgui-dev libglfw3-dev libgl1-mesa-dri xvfb xauth xdotool
 )
 

@@ -1,4 +1,4 @@
-// Convex hull (incremental) and the smallest enclosing sphere (Welzl).
+// Convex hull (qhull) and the smallest enclosing sphere (Welzl).
 #include "fit_detail.h"
 
 #include <mbm/error.h>
@@ -7,160 +7,65 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <memory>
 #include <unordered_map>
+
+extern "C" {
+#include <libqhull_r/qhull_ra.h>
+}
 
 namespace mbm {
 
 using namespace fit_detail;
 
-namespace {
-
-struct Face {
-  std::array<int, 3> v;
-  Vec3 normal;  // unit, outward
-  double offset;  // normal . x = offset on the face's plane
-  bool alive = true;
-};
-
-std::uint64_t edgeKey(int a, int b) {
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
-         static_cast<std::uint32_t>(b);
-}
-
-}  // namespace
-
 ConvexHull convexHull(const std::vector<Vec3>& points) {
+  // qhull (libqhull_r, reentrant: one qhT per call), triangulated output ("Qt"): each
+  // facet a triangle of input points. Flat, collinear and tiny sets have no volume: qhull
+  // refuses them, and they are returned as all their points without triangles.
   ConvexHull hull;
   if (points.empty()) return hull;
-  const double eps = 1e-10 * pointSetScale(points);
-  const int n = static_cast<int>(points.size());
-
-  // Initial tetrahedron from extreme points; a degenerate set has no volume.
-  int i0 = 0;
-  for (int i = 1; i < n; ++i)
-    if (points[i].x() < points[i0].x()) i0 = i;
-  int i1 = i0;
-  double best = 0.0;
-  for (int i = 0; i < n; ++i)
-    if (double d = (points[i] - points[i0]).norm(); d > best) best = d, i1 = i;
-  int i2 = i0;
-  best = 0.0;
-  const Vec3 dir01 = (points[i1] - points[i0]).normalized();
-  for (int i = 0; i < n; ++i) {
-    const Vec3 w = points[i] - points[i0];
-    if (double d = (w - w.dot(dir01) * dir01).norm(); d > best) best = d, i2 = i;
-  }
-  if (best <= eps || (points[i1] - points[i0]).norm() <= eps) {
+  if (points.size() < 4) {
     hull.vertices = points;
     return hull;
   }
-  const Vec3 n012 = (points[i1] - points[i0]).cross(points[i2] - points[i0]).normalized();
-  int i3 = i0;
-  best = 0.0;
-  for (int i = 0; i < n; ++i)
-    if (double d = std::abs((points[i] - points[i0]).dot(n012)); d > best) best = d, i3 = i;
-  if (best <= eps) {
+  std::vector<coordT> coords(3 * points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+    for (int k = 0; k < 3; ++k) coords[3 * i + static_cast<std::size_t>(k)] = points[i][k];
+  auto qh = std::make_unique<qhT>();
+  std::FILE* devnull = std::fopen("/dev/null", "w");  // qhull's messages: the error code is enough
+  qh_zero(qh.get(), devnull);
+  char flags[] = "qhull Qt";
+  const int status = qh_new_qhull(qh.get(), 3, static_cast<int>(points.size()), coords.data(), False, flags, nullptr,
+                                  devnull);
+  if (status == 0) {
+    std::unordered_map<int, int> index;  // input point -> hull vertex
+    auto vertexOf = [&](const vertexT* v) {
+      const int id = qh_pointid(qh.get(), v->point);
+      auto [it, added] = index.emplace(id, static_cast<int>(hull.vertices.size()));
+      if (added) hull.vertices.push_back(points[static_cast<std::size_t>(id)]);
+      return it->second;
+    };
+    for (facetT* facet = qh->facet_list; facet && facet->next; facet = facet->next) {
+      std::array<int, 3> t{};
+      int k = 0;
+      void** vp = facet->vertices ? &facet->vertices->e[0].p : nullptr;
+      for (; vp && *vp && k < 3; ++vp) t[static_cast<std::size_t>(k++)] = vertexOf(static_cast<const vertexT*>(*vp));
+      if (k != 3) continue;
+      // Counter-clockwise seen from outside: along the facet's outward normal.
+      const Vec3& p0 = hull.vertices[static_cast<std::size_t>(t[0])];
+      const Vec3 n = (hull.vertices[static_cast<std::size_t>(t[1])] - p0).cross(hull.vertices[static_cast<std::size_t>(t[2])] - p0);
+      if (n.dot(Vec3(facet->normal[0], facet->normal[1], facet->normal[2])) < 0) std::swap(t[1], t[2]);
+      hull.triangles.push_back(t);
+    }
+  }
+  qh_freeqhull(qh.get(), !qh_ALL);
+  int curlong = 0, totlong = 0;
+  qh_memfreeshort(qh.get(), &curlong, &totlong);
+  if (devnull) std::fclose(devnull);
+  if (status != 0 || hull.triangles.size() < 4) {
     hull.vertices = points;
-    return hull;
-  }
-
-  std::vector<Face> faces;
-  std::vector<int> alive;  // ids of the faces alive, ascending (dead ones dropped as met)
-  std::unordered_map<std::uint64_t, int> edge_face;  // directed edge -> face holding it
-  const Vec3 interior = 0.25 * (points[i0] + points[i1] + points[i2] + points[i3]);
-  const auto addFace = [&](int a, int b, int c) {
-    Face f;
-    f.v = {a, b, c};
-    f.normal = (points[b] - points[a]).cross(points[c] - points[a]);
-    const double len = f.normal.norm();
-    f.normal = len > 0 ? Vec3(f.normal / len) : Vec3::Zero();
-    f.offset = f.normal.dot(points[a]);
-    const int id = static_cast<int>(faces.size());
-    faces.push_back(f);
-    alive.push_back(id);
-    edge_face[edgeKey(a, b)] = id;
-    edge_face[edgeKey(b, c)] = id;
-    edge_face[edgeKey(c, a)] = id;
-  };
-  const auto addOriented = [&](int a, int b, int c) {
-    const Vec3 nrm = (points[b] - points[a]).cross(points[c] - points[a]);
-    if (nrm.dot(interior - points[a]) > 0) std::swap(b, c);
-    addFace(a, b, c);
-  };
-  addOriented(i0, i1, i2);
-  addOriented(i0, i1, i3);
-  addOriented(i0, i2, i3);
-  addOriented(i1, i2, i3);
-
-  std::vector<int> visible, stack;
-  std::vector<char> seen;
-  for (int p = 0; p < n; ++p) {
-    if (p == i0 || p == i1 || p == i2 || p == i3) continue;
-    const Vec3& x = points[p];
-    // The face seeing x most; none above eps means x is inside (or on) the hull.
-    // Faces in ascending id order, as a scan of all faces would meet them (same ties).
-    int start = -1;
-    double top = eps;
-    std::size_t kept = 0;
-    for (const int f : alive) {
-      if (!faces[f].alive) continue;
-      alive[kept++] = f;
-      if (double d = faces[f].normal.dot(x) - faces[f].offset; d > top) top = d, start = f;
-    }
-    alive.resize(kept);
-    if (start < 0) continue;
-    // Flood the visible region from there, so it stays connected whatever the round-off.
-    seen.assign(faces.size(), 0);
-    visible.clear();
-    stack.assign(1, start);
-    seen[start] = 1;
-    while (!stack.empty()) {
-      const int f = stack.back();
-      stack.pop_back();
-      visible.push_back(f);
-      for (int e = 0; e < 3; ++e) {
-        const int a = faces[f].v[e], b = faces[f].v[(e + 1) % 3];
-        const auto it = edge_face.find(edgeKey(b, a));
-        if (it == edge_face.end()) continue;
-        const int g = it->second;
-        if (seen[g] || !faces[g].alive) continue;
-        if (faces[g].normal.dot(x) - faces[g].offset > eps) {
-          seen[g] = 1;
-          stack.push_back(g);
-        }
-      }
-    }
-    // Horizon: edges of visible faces whose neighbour is not visible.
-    std::vector<std::pair<int, int>> horizon;
-    for (int f : visible)
-      for (int e = 0; e < 3; ++e) {
-        const int a = faces[f].v[e], b = faces[f].v[(e + 1) % 3];
-        const auto it = edge_face.find(edgeKey(b, a));
-        if (it == edge_face.end() || !seen[it->second]) horizon.emplace_back(a, b);
-      }
-    for (int f : visible) {
-      faces[f].alive = false;
-      for (int e = 0; e < 3; ++e) {
-        const auto it = edge_face.find(edgeKey(faces[f].v[e], faces[f].v[(e + 1) % 3]));
-        if (it != edge_face.end() && it->second == f) edge_face.erase(it);
-      }
-    }
-    for (const auto& [a, b] : horizon) addFace(a, b, p);
-  }
-
-  std::vector<int> remap(points.size(), -1);
-  for (const Face& f : faces) {
-    if (!f.alive) continue;
-    std::array<int, 3> t{};
-    for (int e = 0; e < 3; ++e) {
-      int& r = remap[static_cast<std::size_t>(f.v[e])];
-      if (r < 0) {
-        r = static_cast<int>(hull.vertices.size());
-        hull.vertices.push_back(points[static_cast<std::size_t>(f.v[e])]);
-      }
-      t[e] = r;
-    }
-    hull.triangles.push_back(t);
+    hull.triangles.clear();
   }
   return hull;
 }

@@ -203,8 +203,8 @@ struct ConvexHull {
   std::vector<std::array<int, 3>> triangles;
 };
 
-/// The convex hull (incremental algorithm; points within ~1e-10 of the set's size of a
-/// face count as on it).
+/// The convex hull, through qhull (triangulated output; qhull merges facets within its
+/// precision, so near-coplanar points may be left off as on a face).
 ConvexHull convexHull(const std::vector<Vec3>& points);
 /// Volume enclosed by a closed, consistently oriented hull (0 for a degenerate one).
 double volume(const ConvexHull& hull);
