@@ -119,48 +119,6 @@ DrawList sensingDrawList(const PlanningScene& scene) {
   return list;
 }
 
-void addOctomapItems(DrawList& list, const octomap::OcTree& tree) {
-  double lo = 1e9, hi = -1e9;
-  for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it)
-    if (tree.isNodeOccupied(*it)) {
-      lo = std::min(lo, static_cast<double>(it.getZ()));
-      hi = std::max(hi, static_cast<double>(it.getZ()));
-    }
-  Shape cube;
-  cube.type = Shape::Type::Box;
-  cube.dimensions = {1, 1, 1};
-  const RenderMeshPtr mesh = meshForShape(cube);
-  for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it) {
-    if (!tree.isNodeOccupied(*it)) continue;
-    const double t = hi > lo ? (it.getZ() - lo) / (hi - lo) : 0.5;
-    // A blue-cyan-yellow-red ramp.
-    const float r = static_cast<float>(std::clamp(1.5 * t - 0.25, 0.0, 1.0));
-    const float g = static_cast<float>(std::clamp(1.0 - std::abs(2 * t - 1.0) * 0.8, 0.0, 1.0));
-    const float b = static_cast<float>(std::clamp(1.0 - 1.5 * t, 0.0, 1.0));
-    DrawItem item;
-    item.mesh = mesh;
-    item.pose.translation() = Vec3(it.getX(), it.getY(), it.getZ());
-    item.scale = Vec3::Constant(it.getSize() * 0.98);  // a hair apart: the cells read as cells
-    item.colour = {r * 0.85f + 0.1f, g * 0.85f + 0.1f, b * 0.85f + 0.1f, 1.0f};
-    list.items.push_back(item);
-  }
-}
-
-void addPointItems(DrawList& list, const std::vector<Eigen::Vector3f>& points, double size,
-                   const std::array<float, 4>& colour) {
-  Shape cube;
-  cube.type = Shape::Type::Box;
-  cube.dimensions = {size, size, size};
-  const RenderMeshPtr mesh = meshForShape(cube);
-  for (const auto& p : points) {
-    DrawItem item;
-    item.mesh = mesh;
-    item.pose.translation() = p.cast<double>();
-    item.colour = colour;
-    list.items.push_back(item);
-  }
-}
-
 SensedScene senseScene(Renderer& renderer, const SensorsConfig& sensors, const PlanningScene& scene) {
   SensedScene out;
   out.views = sensorCameras(sensors, scene);

@@ -72,13 +72,6 @@ struct SensedScene {
   std::size_t occupied = 0, free = 0;  // leaves at the finest resolution
 };
 
-/// The occupied leaves of an OctoMap as boxes of their size, coloured by height (blue low to
-/// red high, over the occupied cells' range), for pictures of sensed scenes.
-void addOctomapItems(DrawList& list, const octomap::OcTree& tree);
-/// A point cloud as small cubes (edge `size`, m) in one colour.
-void addPointItems(DrawList& list, const std::vector<Eigen::Vector3f>& points, double size,
-                   const std::array<float, 4>& colour = {0.15f, 0.35f, 0.85f, 1.0f});
-
 /// Senses a scene (objects in the world frame, e.g. a generated sceneNNNN.yaml with its object
 /// frames resolved). Deterministic: the same scene and sensors give the same points and tree.
 SensedScene senseScene(Renderer& renderer, const SensorsConfig& sensors, const PlanningScene& scene);

@@ -4,6 +4,7 @@
 #include "unit/render/render_fixture.h"
 
 #include <mbm/collision.h>
+#include <mbm/pictures.h>
 #include <mbm/robot_model.h>
 #include <mbm/scene_sampler.h>
 #include <mbm/sensing.h>
@@ -155,10 +156,21 @@ TEST(Sensing, OctomapCoversWhatTheCamerasSeeAndNothingElse) {
 TEST(Sensing, PicturesOfTheSensedBox) {
   BoxFixture f;
   const SensedScene s = senseScene(renderer(), f.sensors, f.scene);
-  DrawList cells;
-  addOctomapItems(cells, *s.tree);
-  DrawList cloud;
-  addPointItems(cloud, s.points, 0.004);
+  // As mbm render --sensed draws them (engine/pictures).
+  const auto model = loadRobot("panda", f.resolver);
+  const auto look = makeSensedLook(model, sensedPlanningScene(f.scene, s));
+  const auto cloud_look = makeSensedLook(model, PlanningScene{}, s.points);
+  ASSERT_TRUE(look->cells && cloud_look->points);
+  auto listOf = [](const RenderMeshPtr& mesh) {
+    DrawList list;
+    DrawItem item;
+    item.mesh = mesh;
+    item.mesh_colours = true;
+    list.items.push_back(item);
+    return list;
+  };
+  const DrawList cells = listOf(look->cells);
+  const DrawList cloud = listOf(cloud_look->points);
   Camera cam;
   cam.eye = Vec3(-0.6, -1.2, 1.3);
   cam.target = Vec3(0.6, 0.0, 0.15);
@@ -171,7 +183,8 @@ TEST(Sensing, PicturesOfTheSensedBox) {
   for (std::size_t i = 0; i < a.pixels.size(); i += 4)
     colours.insert(a.pixels[i] | (a.pixels[i + 1] << 8) | (a.pixels[i + 2] << 16));
   EXPECT_GT(colours.size(), 200u);
-  EXPECT_GT(cells.items.size(), 100u);
+  EXPECT_GT(look->cell_count, 100u);
+  EXPECT_LE(look->cell_count, s.occupied);  // pruned leaves drawn as one cell
 }
 
 // Arm states of the built-in Panda (world checks only) that the geometric box scene and the
