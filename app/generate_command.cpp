@@ -172,7 +172,7 @@ CommandRun addGenerateCommand(CLI::App& app, const GlobalOptions& global) {
                   o->pointcloud ? " and scene_pcdNNNN.pcd" : "");
     if (o->render) {
       const int n = renderDatasetFolder(o->out, opts.robot, resolver);
-      if (!o->json) std::printf("  pictures: %d written (sceneNNNN.png)\n", n);
+      if (!o->json) std::printf("  pictures: %d written (sceneNNNN.png%s)\n", n, o->sensed ? ", scene_sensedNNNN.png" : "");
     }
     if (!s.failed.empty()) {
       std::string list;

@@ -755,10 +755,18 @@ int renderDatasetPictures(Renderer& renderer, const fs::path& dir, const Resourc
   int written = 0;
   for (const ProblemFiles& f : listProblems(dir)) {
     const fs::path png = dir / ("scene" + f.name + ".png");
-    if (!all && fs::exists(png)) continue;
-    const ProblemData p = loadDatasetProblem(dir, std::stoi(f.name), resolver, model, look);
-    savePng(renderProblem(renderer, p, options), png);
-    ++written;
+    if (all || !fs::exists(png)) {
+      const ProblemData p = loadDatasetProblem(dir, std::stoi(f.name), resolver, model, look);
+      savePng(renderProblem(renderer, p, options), png);
+      ++written;
+    }
+    // A sensed problem: its sensed scene's picture too.
+    const fs::path sensed_png = dir / ("scene_sensed" + f.name + ".png");
+    if (fs::exists(dir / ("scene_sensed" + f.name + ".yaml")) && (all || !fs::exists(sensed_png))) {
+      const ProblemData p = loadDatasetProblem(dir, std::stoi(f.name), resolver, model, look, /*sensed=*/true);
+      savePng(renderProblem(renderer, p, options), sensed_png);
+      ++written;
+    }
   }
   return written;
 }

@@ -73,10 +73,13 @@ TEST(CliSense, GenerateSensedMakesProblemsValidInBothVersions) {
   fs::remove_all(base);
   const std::string config = test::quote(test::sourceDir() / "configs/problems/box_panda.yaml");
   const fs::path out = base / "j2", one = base / "j1";
-  auto r = test::mbmRun("generate " + config + " --samples 3 --seed 3 -j 2 --sensed --pointcloud --out " + test::quote(out));
+  auto r = test::mbmRun("generate " + config + " --samples 3 --seed 3 -j 2 --sensed --pointcloud --render --out " +
+                        test::quote(out));
   ASSERT_EQ(r.status, 0) << r.err;
-  for (const char* f : {"scene0003.yaml", "scene_sensed0001.yaml", "scene_sensed0003.yaml", "scene_pcd0003.pcd"})
+  for (const char* f : {"scene0003.yaml", "scene_sensed0001.yaml", "scene_sensed0003.yaml", "scene_pcd0003.pcd",
+                        "scene0001.png", "scene_sensed0001.png"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
+  EXPECT_NE(slurp(out / "scene0001.png"), slurp(out / "scene_sensed0001.png")) << "the sensed picture shows the OctoMap";
   EXPECT_THAT(slurp(out / "config.yaml"), ::testing::HasSubstr("sensed: true"));
   r = test::mbmRun("generate " + config + " --samples 3 --seed 3 -j 1 --sensed --out " + test::quote(one));
   ASSERT_EQ(r.status, 0) << r.err;

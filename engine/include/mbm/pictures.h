@@ -161,7 +161,8 @@ ProblemData loadDatasetProblem(const std::filesystem::path& dir, int index, cons
 std::vector<int> datasetProblemNumbers(const std::filesystem::path& dir);
 
 /// Writes sceneNNNN.png beside every problem of a dataset folder that lacks one (`all`: every
-/// problem), 1280 x 720 unless `options` say otherwise. Returns the number written.
+/// problem), and scene_sensedNNNN.png beside every sensed scene (scene_sensedNNNN.yaml), 1280 x
+/// 720 unless `options` say otherwise. Returns the number written.
 int renderDatasetPictures(Renderer& renderer, const std::filesystem::path& dir, const ResourceResolver& resolver,
                           const RobotModelPtr& model, const PictureOptions& options, bool all = false);
 
