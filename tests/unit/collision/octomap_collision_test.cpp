@@ -22,7 +22,7 @@ namespace {
 
 // A map of 5 cm voxels around the Panda: a slab (pruned into larger leaves), a post, and a
 // scatter of single cells.
-std::shared_ptr<octomap::OcTree> makeTree(std::uint64_t seed) {
+std::shared_ptr<octomap::OcTree> makeTree(std::uint64_t seed, bool far_cell = false) {
   auto tree = std::make_shared<octomap::OcTree>(0.05);
   auto occupy = [&](double x, double y, double z) { tree->updateNode(octomap::point3d(x, y, z), true); };
   for (double x = 0.3; x < 0.7; x += 0.05)
@@ -41,6 +41,8 @@ std::shared_ptr<octomap::OcTree> makeTree(std::uint64_t seed) {
     tree->updateNode(p, true);
     for (int k = 0; k < 5; ++k) tree->updateNode(p, false);
   }
+  // A cell 2.6 km away: the map's bounds hold ~10^11 blocks, kept sparse (only non-empty ones).
+  if (far_cell) occupy(1500.0, -1500.0, 1500.0);
   tree->updateInnerOccupancy();
   tree->prune();
   return tree;
@@ -53,9 +55,9 @@ struct MapCase {
   std::size_t leaves = 0, pruned = 0;
 };
 
-MapCase makeCase(const Pose& origin, std::uint64_t seed) {
+MapCase makeCase(const Pose& origin, std::uint64_t seed, bool far_cell = false) {
   MapCase c;
-  auto tree = makeTree(seed);
+  auto tree = makeTree(seed, far_cell);
   OctomapWithPose map;
   map.origin = origin;
   map.tree = tree;
@@ -100,11 +102,11 @@ void randomArm(const RobotModel& model, const GroupModel& arm, Rng& rng, Kinemat
   s.setGroupPositions(arm, q.data());
 }
 
-void expectBoxesAgree(const Pose& origin, std::uint64_t seed) {
+void expectBoxesAgree(const Pose& origin, std::uint64_t seed, bool far_cell = false) {
   ResourceResolver resolver;
   auto model = loadRobot("panda", resolver);
   const GroupModel& arm = model->group("panda_arm");
-  const MapCase c = makeCase(origin, seed);
+  const MapCase c = makeCase(origin, seed, far_cell);
   ASSERT_GT(c.pruned, 0u) << "the slab should be pruned into larger leaves";
   for (double pad : {0.0, 0.01}) {
     Checkers k = makeCheckers(model, c, pad);
@@ -156,6 +158,8 @@ struct PandaAtMap {
   KinematicState s;
   Rng rng;
 };
+
+TEST(OctomapCollision, AVeryLargeMapIsKeptSparse) { expectBoxesAgree(Pose::Identity(), 12, true); }
 
 TEST(OctomapCollision, ContactsNameTheOctomap) {
   PandaAtMap p(5);
