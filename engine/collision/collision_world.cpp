@@ -395,9 +395,8 @@ class PairWalker {
         const Geom& geom_a = *w_.robot_geoms[a].geom;
         const bool stop = vm.forEachIn(c - h, c + h, [&](const Vec3& v) {
           if (!detail::boxesOverlap(c, R, obb.half, v, Mat3::Identity(), half)) return false;
-          Pose p = vm.worldFromMap();
-          p.translation() = vm.worldFromMap() * v;
-          return visit(geom_a, s_.transforms[a], *w_.voxel_geom, detail::toBt(p), rb.body, w_.octomap_body);
+          return visit(geom_a, s_.transforms[a], *w_.voxel_geom, detail::toBt(vm.voxelPose(v)), rb.body,
+                       w_.octomap_body);
         });
         if (stop) return true;
       }
@@ -509,10 +508,8 @@ double CollisionContext::worldDistance(const KinematicState& state) {
           const Vec3 h = Vec3::Constant(limit + vm.half());
           vm.forEachIn(c - h, c + h, [&](const Vec3& v) {
             if ((v - c).norm() - gr - half_diag >= best) return false;
-            Pose pv = vm.worldFromMap();
-            pv.translation() = vm.worldFromMap() * v;
             const double cap = std::isfinite(best) ? best : 1e3;
-            best = std::min(best, detail::pairDistance(g, ta, *w.voxel_geom, detail::toBt(pv), cap));
+            best = std::min(best, detail::pairDistance(g, ta, *w.voxel_geom, detail::toBt(vm.voxelPose(v)), cap));
             return false;
           });
           // Done once the box held every voxel nearer than the best (or the whole map).

@@ -106,19 +106,6 @@ std::shared_ptr<const VoxelMap> VoxelMap::build(const octomap::OcTree& tree, con
     M.n_[k] = mx[k] - mn[k] + 1;
     M.nb_[k] = (M.n_[k] + 3) / 4;
     blocks *= static_cast<std::size_t>(M.nb_[k]);
-  }
-  if (blocks <= kMaxDenseBlocks) M.dense_.assign(blocks, 0);
-  for (const Leaf& l : leaves)
-    for (long x = l.lo[0] - M.first_[0]; x < l.lo[0] - M.first_[0] + l.count; ++x)
-      for (long y = l.lo[1] - M.first_[1]; y < l.lo[1] - M.first_[1] + l.count; ++y)
-        for (long z = l.lo[2] - M.first_[2]; z < l.lo[2] - M.first_[2] + l.count; ++z) {
-          const std::uint64_t bit = std::uint64_t{1} << ((x & 3) + 4 * (y & 3) + 16 * (z & 3));
-          std::uint64_t& w = M.dense_.empty() ? M.sparse_[M.blockKey(x >> 2, y >> 2, z >> 2)]
-                                              : M.dense_[static_cast<std::size_t>(((x >> 2) * M.nb_[1] + (y >> 2)) * M.nb_[2] + (z >> 2))];
-          if (!(w & bit)) ++M.occupied_;
-          w |= bit;
-        }
-  for (int k = 0; k < 3; ++k) {
     M.lo_[k] = static_cast<double>(mn[k]) * M.res_;
     M.hi_[k] = static_cast<double>(mx[k] + 1) * M.res_;
   }
@@ -143,12 +130,19 @@ std::shared_ptr<const VoxelMap> VoxelMap::build(const octomap::OcTree& tree, con
   auto dindex = [&](long i, long j, long k) {
     return static_cast<std::size_t>((i * M.dn_[1] + j) * M.dn_[2] + k);
   };
+  // Every occupied cell: its bit, and a zero in the distance field's cell that holds it.
+  if (blocks <= kMaxDenseBlocks) M.dense_.assign(blocks, 0);
   for (const Leaf& l : leaves)
-    for (long x = l.lo[0]; x < l.lo[0] + l.count; ++x)
-      for (long y = l.lo[1]; y < l.lo[1] + l.count; ++y)
-        for (long z = l.lo[2]; z < l.lo[2] + l.count; ++z)
-          f[dindex((x - M.first_[0] + pad_cells) / factor, (y - M.first_[1] + pad_cells) / factor,
-                   (z - M.first_[2] + pad_cells) / factor)] = 0.0f;
+    for (long x = l.lo[0] - M.first_[0]; x < l.lo[0] - M.first_[0] + l.count; ++x)
+      for (long y = l.lo[1] - M.first_[1]; y < l.lo[1] - M.first_[1] + l.count; ++y)
+        for (long z = l.lo[2] - M.first_[2]; z < l.lo[2] - M.first_[2] + l.count; ++z) {
+          const std::uint64_t bit = std::uint64_t{1} << ((x & 3) + 4 * (y & 3) + 16 * (z & 3));
+          std::uint64_t& w = M.dense_.empty() ? M.sparse_[M.blockKey(x >> 2, y >> 2, z >> 2)]
+                                              : M.dense_[static_cast<std::size_t>(((x >> 2) * M.nb_[1] + (y >> 2)) * M.nb_[2] + (z >> 2))];
+          if (!(w & bit)) ++M.occupied_;
+          w |= bit;
+          f[dindex((x + pad_cells) / factor, (y + pad_cells) / factor, (z + pad_cells) / factor)] = 0.0f;
+        }
   std::vector<float> d;
   std::vector<int> v;
   std::vector<float> z;

@@ -71,6 +71,13 @@ class VoxelMap {
     return (word(c[0] >> 2, c[1] >> 2, c[2] >> 2) >> ((c[0] & 3) + 4 * (c[1] & 3) + 16 * (c[2] & 3))) & 1;
   }
 
+  /// The world pose of the voxel centred at `centre` (map frame): the map's turn, there.
+  Pose voxelPose(const Vec3& centre) const {
+    Pose p = world_from_map_;
+    p.translation() = world_from_map_ * centre;
+    return p;
+  }
+
   /// Half the side of a voxel.
   double half() const { return 0.5 * res_; }
 
