@@ -2,6 +2,7 @@
 // exit codes: 0 success, 1 a check found problems (where documented), 2 bad input.
 #include "commands.h"
 
+#include <mbm/collision.h>
 #include <mbm/error.h>
 #include <mbm/render.h>
 
@@ -16,6 +17,11 @@ int main(int argc, char** argv) {
                  "Folder holding package folders, for package://NAME/... (repeatable; searched "
                  "before $MBM_PACKAGE_PATH)")
       ->type_name("DIR");
+  bool no_spheres = false;
+  app.add_flag("--no-spheres", no_spheres,
+               "Check every state exactly, without the enclosing-sphere layer that certifies free "
+               "states first (the same answers, slower; for comparison)");
+  app.fallthrough();  // global options may follow the command too
   std::vector<std::pair<CLI::App*, mbm::app::CommandRun>> commands;
   auto add = [&](auto adder) {
     const std::size_t before = app.get_subcommands({}).size();
@@ -39,6 +45,7 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }
+  if (no_spheres) mbm::setSphereLayerDefault(false);
   try {
     for (auto& [sub, run] : commands)
       if (sub->parsed()) return run();

@@ -1,4 +1,5 @@
 // mbm robot fit-primitives: a mesh robot as a robot of primitive collision shapes.
+// mbm robot fit-spheres: the spheres enclosing each link (the collision checker's first test).
 #include "commands.h"
 
 #include <mbm/collision.h>
@@ -7,9 +8,11 @@
 #include <mbm/kinematics.h>
 #include <mbm/paths.h>
 #include <mbm/robot_fit.h>
+#include <mbm/sphere_model.h>
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -31,6 +34,46 @@ struct FitCli {
   bool no_visuals = false;
   bool json = false;
 };
+
+struct SpheresCli {
+  std::string robot, srdf, out;
+  int max_spheres = SphereFitOptions{}.max_spheres;
+};
+
+// A robot named on the command line: a built-in name, a description YAML, or a URDF (with
+// --srdf, or an SRDF of the same name beside it).
+RobotModelPtr loadCliRobot(const std::string& robot, const std::string& srdf, const ResourceResolver& resolver,
+                           bool visual_meshes) {
+  if (srdf.empty()) return loadRobot(robot, resolver, visual_meshes);
+  RobotDescription d;
+  d.urdf = resolver.resolve(robot);
+  d.srdf = resolver.resolve(srdf);
+  return RobotModel::load(d, resolver, visual_meshes);
+}
+
+// Prints the per-link table of a sphere model and its totals.
+void printSphereTable(const SphereModel& spheres) {
+  int w = 9;  // "all links"
+  for (const std::string& n : spheres.link_names) w = std::max(w, static_cast<int>(n.size()));
+  std::printf("%-*s %7s %14s %14s %7s\n", w, "link", "spheres", "geometry cm^3", "spheres cm^3", "ratio");
+  double geometry = 0, volume = 0, ratios = 0;
+  int fitted = 0;
+  for (std::size_t i = 0; i < spheres.links.size(); ++i) {
+    const LinkSpheres& l = spheres.links[i];
+    if (l.spheres.empty()) continue;
+    std::printf("%-*s %7zu %14.1f %14.1f %7.2f\n", w, spheres.link_names[i].c_str(), l.spheres.size(),
+                1e6 * l.geometry_volume, 1e6 * l.sphere_volume, l.volumeRatio());
+    geometry += l.geometry_volume;
+    volume += l.sphere_volume;
+    if (l.geometry_volume > 0) {
+      ratios += l.volumeRatio();
+      ++fitted;
+    }
+  }
+  std::printf("%-*s %7zu %14.1f %14.1f %7.2f\n", w, "all links", spheres.sphereCount(), 1e6 * geometry, 1e6 * volume,
+              geometry > 0 ? volume / geometry : 0.0);
+  if (fitted > 0) std::printf("mean volume ratio over %d links: %.2f\n", fitted, ratios / fitted);
+}
 
 std::string shapesOf(const LinkFit& l) {
   if (l.kept) return "kept (primitives)";
@@ -76,18 +119,42 @@ CommandRun addRobotCommand(CLI::App& app, const GlobalOptions& global) {
   fit->add_option("--max-pieces", o->max_pieces, "Primitives per link at most (cut where that is clearly smaller)")
       ->capture_default_str();
   fit->add_flag("--json", o->json, "Print the per-link report as JSON");
-  return [o, &global]() {
+
+  auto so = std::make_shared<SpheresCli>();
+  CLI::App* spheres = robot->add_subcommand(
+      "fit-spheres",
+      "Fit the spheres that enclose each link's collision geometry.\n"
+      "  mbm robot fit-spheres ROBOT.yaml|ROBOT.urdf [--srdf ROBOT.srdf] [--out FILE] [--max-spheres N]\n"
+      "The collision checker tests them first: a state where no sphere touches anything is free without\n"
+      "the exact test. Every point of each link's collision geometry (primitives, meshes' convex hulls) lies\n"
+      "in one of its spheres. Writes NAME.spheres.yaml beside the robot description (--out: elsewhere), which\n"
+      "mbm reads while it matches the robot's geometry (else it fits and caches its own), and prints per link\n"
+      "the spheres, the geometry's and the spheres' volumes and their ratio.");
+  spheres->add_option("robot", so->robot, "Robot description YAML, URDF, or built-in robot name")->required();
+  spheres->add_option("--srdf", so->srdf, "SRDF for a URDF (default: one of the same name beside it, if any)");
+  spheres->add_option("--out", so->out, "Output file (default: NAME.spheres.yaml beside the description)");
+  spheres->add_option("--max-spheres", so->max_spheres, "Spheres per link at most")->capture_default_str();
+
+  return [o, so, spheres, &global]() {
+    if (spheres->parsed()) {
+      if (so->max_spheres < 1) throw InputError("--max-spheres", "", "expected at least 1, got " + std::to_string(so->max_spheres));
+      const ResourceResolver resolver = makeResolver(global);
+      const RobotModelPtr model = loadCliRobot(so->robot, so->srdf, resolver, false);
+      const std::filesystem::path out = so->out.empty() ? sphereModelPathBeside(*model) : std::filesystem::path(so->out);
+      if (out.empty()) throw InputError("--out", "", "expected an output file (the robot has no description file to write beside)");
+      SphereFitOptions options;
+      options.max_spheres = so->max_spheres;
+      const auto start = std::chrono::steady_clock::now();
+      const SphereModel fitted = fitSphereModel(*model, options);
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      writeSphereModel(fitted, out);
+      printSphereTable(fitted);
+      std::printf("fitted in %.2f s; sphere model: %s\n", seconds, out.c_str());
+      return 0;
+    }
     if (o->grow < 0) throw InputError("--grow", "", "expected a distance >= 0");
     const ResourceResolver resolver = makeResolver(global);
-    RobotModelPtr model;
-    if (!o->srdf.empty()) {
-      RobotDescription d;
-      d.urdf = resolver.resolve(o->robot);
-      d.srdf = resolver.resolve(o->srdf);
-      model = RobotModel::load(d, resolver, true);
-    } else {
-      model = loadRobot(o->robot, resolver, true);
-    }
+    const RobotModelPtr model = loadCliRobot(o->robot, o->srdf, resolver, true);
     RobotFitOptions options;
     options.grow = o->grow;
     options.primitive_visuals = !o->no_visuals;

@@ -80,6 +80,7 @@ struct Problem {
   std::string name;  // e.g. "box_panda/0001"
   PlanningScene scene;
   PlanningProblemPtr problem;
+  PlanningProblemPtr exact;  // the same problem checked without the sphere layer
   std::unique_ptr<FclChecker> fcl;  // built on first use
 };
 
@@ -108,6 +109,9 @@ Suite loadSuite() {
         p.scene = loadPlanningScene(f.scene, resolver);
         const MotionPlanRequest request = loadMotionPlanRequest(f.request, resolver);
         p.problem = PlanningProblem::create(s.model, p.scene, request, {}, p.name);
+        CollisionOptions exact;
+        exact.sphere_layer = false;
+        p.exact = PlanningProblem::create(s.model, p.scene, request, exact, p.name);
         if (!p.problem->hasGoalState()) throw InputError(f.request.string(), "", "a pose goal: needs IK");
         s.problems.push_back(std::move(p));
       }
@@ -265,6 +269,36 @@ void plainCase(benchmark::State& st, const std::string& name, const std::string&
   runs.report(st, name);
 }
 
+/// mbm's own PlanningContext (its validity checker and its motion validator, which checks the
+/// states of a motion several at a time), with or without the sphere layer: only the solve is
+/// timed, as in plainCase.
+void contextCase(benchmark::State& st, const std::string& name, const std::string& planner, bool spheres) {
+  if (unavailable(st)) return;
+  Suite& s = suite();
+  const PlannerConfig config = PlannerRegistry().resolve(planner);
+  initOmpl(kSeed);
+  Runs runs;
+  std::size_t it = 0;
+  for (auto _ : st) {
+    const std::size_t total = s.problems.size() * static_cast<std::size_t>(kRuns);
+    const std::size_t i = (it % total) / static_cast<std::size_t>(kRuns);
+    const int k = static_cast<int>(it % static_cast<std::size_t>(kRuns));
+    ++it;
+    const PlanningProblem& problem = spheres ? *s.problems[i].problem : *s.problems[i].exact;
+    PlanningContext ctx(problem, config, kFraction, deriveSeed(runSeed(i, k), 0));
+    const std::size_t checks0 = ctx.collisionChecks();
+    const auto t0 = std::chrono::steady_clock::now();
+    const ob::PlannerStatus status = ctx.simpleSetup().solve(ob::timedPlannerTerminationCondition(kTimeout));
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    st.SetIterationTime(seconds);
+    const bool exact = status == ob::PlannerStatus::EXACT_SOLUTION;
+    bool valid = false;
+    if (exact) valid = pathValid(problem, ctx.states(ctx.simpleSetup().getSolutionPath()), kValidationFraction);
+    runs.add(seconds, exact, valid, ctx.collisionChecks() - checks0, seconds);
+  }
+  runs.report(st, name);
+}
+
 /// mbm's plan() with its default options (simplification, re-validation, up to 4 attempts).
 void planCase(benchmark::State& st, const std::string& name) {
   if (unavailable(st)) return;
@@ -391,6 +425,17 @@ void registerAll() {
   benchmark::RegisterBenchmark("Planning/RRTConnect/MbmPlan", [](benchmark::State& st) {
     planCase(st, "Planning/RRTConnect/MbmPlan");
   })->Iterations(n)->UseManualTime()->Unit(benchmark::kMillisecond);
+  auto context = [n](const std::string& name, const std::string& planner, bool spheres) {
+    benchmark::RegisterBenchmark(name.c_str(),
+                                 [=](benchmark::State& st) { contextCase(st, name, planner, spheres); })
+        ->Iterations(n)
+        ->UseManualTime()
+        ->Unit(benchmark::kMillisecond);
+  };
+  context("Planning/RRTConnect/MbmContextExact", "RRTConnect", false);
+  context("Planning/RRTConnect/MbmContext", "RRTConnect", true);
+  context("Planning/RRTConnect:range=1/MbmContextExact", "RRTConnect:range=1.0", false);
+  context("Planning/RRTConnect:range=1/MbmContext", "RRTConnect:range=1.0", true);
   plain("Planning/Mbm/RRTConnect:range=0.5", "RRTConnect:range=0.5", Checker::Mbm);
   plain("Planning/Mbm/BiEST", "BiEST", Checker::Mbm);
   plain("Planning/Mbm/BKPIECE1", "BKPIECE1", Checker::Mbm);

@@ -7,6 +7,7 @@
 #include "world_impl.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -78,6 +79,13 @@ void addObjectGeoms(std::vector<GeomRef>& out, int body, const CollisionObject& 
 }
 
 }  // namespace
+
+namespace {
+std::atomic<bool> g_sphere_layer{true};
+}  // namespace
+
+void setSphereLayerDefault(bool on) { g_sphere_layer = on; }
+bool sphereLayerDefault() { return g_sphere_layer; }
 
 Pose sceneFramePose(const std::string& frame, const RobotModel& model, const KinematicState& state,
                     const PlanningScene& scene) {
@@ -251,6 +259,16 @@ std::shared_ptr<const CollisionWorld> CollisionWorld::create(RobotModelPtr model
     }
   }
   w.primitive_path = detail::PrimitivePath::build(w);
+  // Not in front of the primitive fast path unless asked: that path is cheaper than the
+  // spheres today (docs/PERFORMANCE.md, "The sphere layer").
+  if (options.sphere_layer && !w.robot_bodies.empty() && (!w.primitive_path || options.sphere_layer_on_fast_path)) {
+#ifdef MBM_DEV_BOUNDING_SPHERES
+    w.spheres = options.spheres ? options.spheres : std::make_shared<const SphereModel>(boundingSphereModel(m));
+#else
+    w.spheres = options.spheres ? options.spheres : sphereModelFor(model);
+#endif
+    if (w.spheres) w.sphere_layer = detail::SphereLayer::build(w, *w.spheres, detail::bestSphereKernel());
+  }
   return world;
 }
 
@@ -262,6 +280,12 @@ std::size_t CollisionWorld::selfPairCount() const { return impl_->self_geom_pair
 std::size_t CollisionWorld::worldPairCount() const { return impl_->world_geom_pairs; }
 bool CollisionWorld::usesPrimitivePath() const { return impl_->primitive_path != nullptr; }
 std::size_t CollisionWorld::octomapVoxels() const { return impl_->octomap ? impl_->octomap->occupiedCells() : 0; }
+bool CollisionWorld::usesSphereLayer() const { return impl_->sphere_layer != nullptr; }
+std::size_t CollisionWorld::sphereCount() const { return impl_->sphere_layer ? impl_->sphere_layer->sphereCount() : 0; }
+std::string CollisionWorld::sphereKernel() const {
+  return impl_->sphere_layer ? impl_->sphere_layer->kernelName() : "";
+}
+int CollisionWorld::batchLanes() const { return impl_->sphere_layer ? impl_->sphere_layer->lanes() : 1; }
 
 std::vector<std::string> CollisionWorld::describeShapes() const {
   std::vector<std::string> out;
@@ -285,6 +309,10 @@ struct CollisionContext::Scratch {
   std::vector<Vec3> sphere;  // per robot body: bounding sphere centre in the world
   std::uint64_t now = 0;
   detail::PrimitiveScratch primitive;  // the primitive fast path's, when the world has one
+  std::vector<double> spheres;         // the sphere layer's batch kernel
+  std::vector<double> spheres_single;  // its scalar kernel (one state)
+  detail::SphereReference reference;   // a state found free: its settled bodies skip tests
+  detail::SphereHits hits;             // which pairs the spheres reach, per lane
 };
 
 CollisionContext::CollisionContext(CollisionWorldPtr world)
@@ -297,6 +325,11 @@ CollisionContext::CollisionContext(CollisionWorldPtr world)
   scratch_->obb.resize(n);
   scratch_->sphere.resize(world_->impl().robot_bodies.size());
   if (const auto* path = world_->impl().primitive_path.get()) path->initScratch(scratch_->primitive);
+  if (const auto* layer = world_->impl().sphere_layer.get()) {
+    scratch_->spheres.assign(layer->scratchDoubles(), 0.0);
+    scratch_->spheres_single.assign(layer->program().scratchDoubles(1), 0.0);
+    layer->initHits(scratch_->hits);
+  }
 }
 
 CollisionContext::~CollisionContext() = default;
@@ -313,8 +346,9 @@ inline bool overlap(const Vec3& alo, const Vec3& ahi, const Vec3& blo, const Vec
 // geom b, transform b, body a, body b)` returns true to stop.
 class PairWalker {
  public:
-  PairWalker(const CollisionWorldImpl& w, const KinematicState& state, CollisionContext::Scratch& s)
-      : w_(w), state_(state), s_(s), pad_(w.options.padding) {
+  PairWalker(const CollisionWorldImpl& w, const KinematicState& state, CollisionContext::Scratch& s,
+             const detail::PairFilter* filter = nullptr)
+      : w_(w), state_(state), s_(s), pad_(w.options.padding), filter_(filter) {
     ++s_.now;
     for (std::size_t i = 0; i < w_.robot_bodies.size(); ++i)
       s_.sphere[i] = state_.linkPose(w_.robot_bodies[i].link) * w_.robot_bodies[i].sphere_center;
@@ -325,6 +359,7 @@ class PairWalker {
     if (w_.options.check_world)
       for (std::size_t body = 0; body < w_.robot_bodies.size(); ++body) {
         // One test against the bounds of the whole world first: most links are far from it.
+        if (filter_ && !filter_->world(body)) continue;  // no sphere of it reaches the world
         const RobotBody& rb = w_.robot_bodies[body];
         const Vec3& centre = s_.sphere[body];
         const double r = rb.sphere_radius + pad_;
@@ -349,7 +384,9 @@ class PairWalker {
       }
     if (w_.options.check_world && w_.octomap && walkOctomap(visit)) return true;
     if (w_.options.check_self)
-      for (const BodyPair& p : w_.self_pairs) {
+      for (std::size_t pi = 0; pi < w_.self_pairs.size(); ++pi) {
+        if (filter_ && !filter_->self(pi)) continue;  // the pair's spheres are apart
+        const BodyPair& p = w_.self_pairs[pi];
         const RobotBody& ra = w_.robot_bodies[static_cast<std::size_t>(p.a)];
         const RobotBody& rb = w_.robot_bodies[static_cast<std::size_t>(p.b)];
         const double reach = ra.sphere_radius + rb.sphere_radius + pad_;
@@ -382,6 +419,7 @@ class PairWalker {
     const Vec3 half = Vec3::Constant(vm.half());
     for (std::size_t body = 0; body < w_.robot_bodies.size(); ++body) {
       if (!w_.octomap_checked[body]) continue;
+      if (filter_ && !filter_->octomapPair(body)) continue;
       const RobotBody& rb = w_.robot_bodies[body];
       if (!vm.reaches(vm.toMap(s_.sphere[body]), rb.sphere_radius + pad_)) continue;
       for (int ga = rb.first; ga < rb.last; ++ga) {
@@ -424,13 +462,69 @@ class PairWalker {
   const KinematicState& state_;
   CollisionContext::Scratch& s_;
   double pad_;
+  const detail::PairFilter* filter_;
 };
 
 }  // namespace
 
 bool CollisionContext::isValid(KinematicState& state) {
+  // One state at a time the sphere layer does not pay yet (docs/PERFORMANCE.md, "The sphere
+  // layer"): its forward kinematics cost what the exact check's do, and a state it cannot
+  // clear pays both. It serves rows of states (firstCollision), four at a time.
   forwardKinematics(state.model(), state);
   return !inCollision(state);
+}
+
+std::size_t CollisionContext::firstCollision(KinematicState& state, const double* rows, std::size_t count,
+                                             std::size_t stride) {
+  const auto* layer = world_->impl().sphere_layer.get();
+  const RobotModel& model = state.model();
+  const Eigen::Index n = static_cast<Eigen::Index>(model.variableCount());
+  auto exact = [&](std::size_t i) {
+    state.positions() = Eigen::Map<const VecX>(rows + i * stride, n);
+    forwardKinematics(model, state);
+    if (inCollision(state)) return true;
+    if (layer) layer->remember(scratch_->reference, state.positions().data(), state.rootPose());
+    return false;
+  };
+  if (!layer || &model != world_->impl().model.get()) {
+    for (std::size_t i = 0; i < count; ++i)
+      if (exact(i)) return i;
+    return count;
+  }
+  const int lanes = layer->lanes();
+  double* scratch = scratch_->spheres.data();
+  const double* q[detail::kMaxSphereLanes];
+  for (std::size_t first = 0; first < count; first += static_cast<std::size_t>(lanes)) {
+    const int m = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(lanes), count - first));
+    for (int j = 0; j < m; ++j) q[j] = rows + (first + static_cast<std::size_t>(j)) * stride;
+    const std::uint32_t free = layer->certify(q, m, state.rootPose(), scratch, &scratch_->reference, &scratch_->hits);
+    for (int j = 0; j < m; ++j) {
+      if (free >> j & 1u) {
+        ++checks_;
+        ++certified_;
+        continue;
+      }
+      // The exact check of the pairs the spheres reach; the batch's poses are forwardKinematics'.
+      const std::size_t i = first + static_cast<std::size_t>(j);
+      state.positions() = Eigen::Map<const VecX>(rows + i * stride, n);
+      layer->writePoses(scratch, lanes, j, state);
+      const detail::PairFilter filter = layer->filter(scratch_->hits, j);
+      if (exactCheck(state, &filter)) return i;
+      layer->remember(scratch_->reference, state.positions().data(), state.rootPose());
+    }
+  }
+  return count;
+}
+
+bool CollisionContext::exactCheck(const KinematicState& state, const detail::PairFilter* filter) {
+  ++checks_;
+  if (const auto* path = world_->impl().primitive_path.get()) return path->inCollision(state, scratch_->primitive);
+  const double pad = world_->impl().options.padding;
+  PairWalker walker(world_->impl(), state, *scratch_, filter);
+  return walker.walk([pad](const Geom& a, const btTransform& ta, const Geom& b, const btTransform& tb, int, int) {
+    return detail::testPair(a, ta, b, tb, pad, false).hit;
+  });
 }
 
 bool CollisionContext::inCollision(const KinematicState& state) {

@@ -341,6 +341,7 @@ std::shared_ptr<const SelfTable> build(const CollisionWorldImpl& w, int la, int 
 struct TableKey {
   double pad = 0.0;
   int link_a = -1, link_b = -1;
+  std::uint64_t geometry = 0;
   bool operator==(const TableKey&) const = default;
 };
 
@@ -348,9 +349,11 @@ struct TableKey {
 
 std::shared_ptr<const SelfTable> selfTable(const CollisionWorldImpl& w, int link_a, int link_b,
                                            const std::vector<const PrimGeom*>& ga,
-                                           const std::vector<const PrimGeom*>& gb, double pad) {
+                                           const std::vector<const PrimGeom*>& gb, double pad,
+                                           std::uint64_t geometry) {
   static ModelCache<TableKey, SelfTable> cache;
-  return cache.get(w.model, TableKey{pad, link_a, link_b}, [&] { return build(w, link_a, link_b, ga, gb, pad); });
+  return cache.get(w.model, TableKey{pad, link_a, link_b, geometry},
+                   [&] { return build(w, link_a, link_b, ga, gb, pad); });
 }
 
 }  // namespace mbm::detail

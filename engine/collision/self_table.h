@@ -73,8 +73,11 @@ struct SelfTable {
 /// their link's frame) are `ga` and `gb`; null when a table would clear too few states to pay
 /// (more than three variables on the path, or few safe cells). Cached per model, padding and
 /// link pair (the geometries must be the links' own, not attached objects); thread-safe.
+/// `geometry`: 0 for the links' own geometry; else a key of the geometries given instead (the
+/// sphere layer's spheres: a hash of them), so that tables of different geometry never mix.
 std::shared_ptr<const SelfTable> selfTable(const CollisionWorldImpl& w, int link_a, int link_b,
                                            const std::vector<const PrimGeom*>& ga,
-                                           const std::vector<const PrimGeom*>& gb, double pad);
+                                           const std::vector<const PrimGeom*>& gb, double pad,
+                                           std::uint64_t geometry = 0);
 
 }  // namespace mbm::detail

@@ -4,6 +4,7 @@
 
 #include "primitive_path.h"
 #include "shapes.h"
+#include "sphere_layer.h"
 #include "voxel_map.h"
 
 #include <mbm/collision.h>
@@ -76,6 +77,10 @@ class CollisionWorldImpl {
   /// The primitive fast path of yes/no checks; null when some geometry is not a sphere,
   /// capsule, box or cylinder (or the options turn it off).
   std::unique_ptr<const detail::PrimitivePath> primitive_path;
+  /// The sphere layer of yes/no checks (sphere_layer.h); null when off or when some robot body
+  /// has no spheres.
+  SphereModelPtr spheres;
+  std::unique_ptr<const detail::SphereLayer> sphere_layer;
 };
 
 }  // namespace mbm

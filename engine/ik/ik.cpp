@@ -129,7 +129,7 @@ IkResult solveIk(const RobotModel& model, const GroupModel& group, KinematicStat
       }
       if (worst_p == 0.0 && worst_r == 0.0) {
         const bool check = options.check_collisions && collision;
-        if (!check || !collision->inCollision(state)) {
+        if (!check || collision->isValid(state)) {  // isValid: through the sphere layer
           result.status = IkStatus::Solved;
           result.q = q;
           result.position_error = result.orientation_error = 0.0;
@@ -179,7 +179,7 @@ IkResult solveIk(const RobotModel& model, const GroupModel& group, KinematicStat
       }
       const bool check = options.check_collisions && collision;
       if (worst <= options.approximate_distance && worst < best_approx_error) {
-        if (!check || !collision->inCollision(state)) {
+        if (!check || collision->isValid(state)) {  // isValid: through the sphere layer
           best_approx = attempt_best_q;
           best_approx_error = worst;
           best_approx_p = wp;

@@ -11,6 +11,7 @@
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/goals/GoalStates.h>
 #include <ompl/base/samplers/UniformValidStateSampler.h>
+#include <ompl/base/MotionValidator.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/util/Console.h>
@@ -274,16 +275,87 @@ class GroupValidityChecker : public ob::StateValidityChecker {
     return n;
   }
 
+  /// Whether the motion from s1 to s2 is valid: s2 and the interpolated states at j / nd,
+  /// j = 1 .. nd - 1 (nd = the space's valid segment count), as OMPL's
+  /// DiscreteMotionValidator checks them, in the same bisection order, checked several at a
+  /// time (CollisionContext::firstCollision). With `last_valid`, the states are checked from s1
+  /// on, s2 last, and it receives the last valid state and its fraction, as OMPL's.
+  bool motionValid(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>* last_valid) const {
+    Context& c = context();
+    const ob::StateSpace& space = *si_->getStateSpace();
+    const int nd = static_cast<int>(space.validSegmentCount(s1, s2));
+    c.order.clear();
+    if (last_valid) {
+      for (int j = 1; j < nd; ++j) c.order.push_back(j);
+      c.order.push_back(nd);
+    } else {
+      c.order.push_back(nd);  // s2 first
+      if (nd >= 2) {
+        // OMPL's queue of intervals: the middle of each, then its two halves.
+        std::size_t head = c.intervals.size();
+        c.intervals.emplace_back(1, nd - 1);
+        while (head < c.intervals.size()) {
+          const auto [a, b] = c.intervals[head++];
+          const int mid = (a + b) / 2;
+          c.order.push_back(mid);
+          if (a < mid) c.intervals.emplace_back(a, mid - 1);
+          if (b > mid) c.intervals.emplace_back(mid + 1, b);
+        }
+        c.intervals.clear();
+      }
+    }
+    const std::size_t n = static_cast<std::size_t>(problem_.model()->variableCount());
+    const std::size_t count = c.order.size();
+    c.rows.resize(count * n);
+    std::size_t limit = count;  // the first state outside the bounds
+    const GroupModel& group = problem_.group();
+    const double* base = c.state.positions().data();
+    for (std::size_t k = 0; k < count; ++k) {
+      const int j = c.order[k];
+      const ob::State* x = s2;
+      if (j < nd) {
+        space.interpolate(s1, s2, static_cast<double>(j) / static_cast<double>(nd), c.scratch);
+        x = c.scratch;
+      }
+      if (!si_->satisfiesBounds(x)) {
+        limit = k;
+        break;
+      }
+      double* row = c.rows.data() + k * n;
+      std::copy(base, base + n, row);
+      const double* v = x->as<ob::RealVectorStateSpace::StateType>()->values;
+      for (std::size_t i = 0; i < group.variables.size(); ++i) row[group.variables[i]] = v[i];
+    }
+    const std::size_t first = std::min(limit, c.collision.firstCollision(c.state, c.rows.data(), limit, n));
+    if (first == count) return true;
+    if (last_valid) {
+      const int j = c.order[first];  // the first invalid state: j / nd
+      last_valid->second = static_cast<double>(j - 1) / static_cast<double>(nd);
+      if (last_valid->first) space.interpolate(s1, s2, last_valid->second, last_valid->first);
+    }
+    return false;
+  }
+
  private:
   struct Context {
     KinematicState state;
     CollisionContext collision;
+    ob::State* scratch = nullptr;  // an interpolated state
+    const ob::SpaceInformation* si = nullptr;
+    std::vector<int> order;
+    std::vector<std::pair<int, int>> intervals;
+    std::vector<double> rows;
+    Context(KinematicState s, CollisionContext c, const ob::SpaceInformation* info)
+        : state(std::move(s)), collision(std::move(c)), scratch(info->allocState()), si(info) {}
+    ~Context() { si->freeState(scratch); }
+    Context(const Context&) = delete;
+    Context& operator=(const Context&) = delete;
   };
 
   std::unique_ptr<Context> makeContext() const {
     KinematicState st(problem_.model());
     st.setPositions(problem_.startState());
-    return std::make_unique<Context>(Context{std::move(st), CollisionContext(problem_.world())});
+    return std::make_unique<Context>(std::move(st), CollisionContext(problem_.world()), si_);
   }
 
   Context& context() const {
@@ -299,6 +371,27 @@ class GroupValidityChecker : public ob::StateValidityChecker {
   std::unique_ptr<Context> own_;
   mutable std::mutex mutex_;
   mutable std::unordered_map<std::thread::id, std::unique_ptr<Context>> others_;
+};
+
+// OMPL's discrete motion checking with the same states and verdicts, several states checked at
+// a time through the sphere layer.
+class GroupMotionValidator : public ob::MotionValidator {
+ public:
+  GroupMotionValidator(const ob::SpaceInformationPtr& si, std::shared_ptr<const GroupValidityChecker> checker)
+      : ob::MotionValidator(si), checker_(std::move(checker)) {}
+  bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
+    const bool ok = checker_->motionValid(s1, s2, nullptr);
+    ok ? ++valid_ : ++invalid_;
+    return ok;
+  }
+  bool checkMotion(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& last_valid) const override {
+    const bool ok = checker_->motionValid(s1, s2, &last_valid);
+    ok ? ++valid_ : ++invalid_;
+    return ok;
+  }
+
+ private:
+  std::shared_ptr<const GroupValidityChecker> checker_;
 };
 
 namespace {
@@ -335,6 +428,7 @@ PlanningContext::PlanningContext(const PlanningProblem& problem, const PlannerCo
   const ob::SpaceInformationPtr si = ss_->getSpaceInformation();
   checker_ = std::make_shared<GroupValidityChecker>(si, problem);
   ss_->setStateValidityChecker(checker_);
+  si->setMotionValidator(std::make_shared<GroupMotionValidator>(si, checker_));
   space->setLongestValidSegmentFraction(segment_fraction);
   auto counter = std::make_shared<std::atomic<std::uint64_t>>(0);
   space->setStateSamplerAllocator([counter, seed](const ob::StateSpace* s) -> ob::StateSamplerPtr {
@@ -525,13 +619,18 @@ class PathChecker {
     toState(b, sb_);
     const int n = static_cast<int>(std::ceil(space_.distance(sa_, sb_) / step_));
     if (n == 0) return valid(b);
+    // Every state, then the collision checks several at a time (CollisionContext::firstCollision).
+    const GroupModel& group = problem_.group();
+    const std::size_t nv = static_cast<std::size_t>(problem_.model()->variableCount());
+    rows_.resize(static_cast<std::size_t>(n) * nv);
     for (int i = 1; i <= n; ++i) {
       space_.interpolate(sa_, sb_, static_cast<double>(i) / n, sm_);
-      const double* x = sm_->as<ob::RealVectorStateSpace::StateType>()->values;
-      for (Eigen::Index k = 0; k < q_.size(); ++k) q_[k] = x[k];
-      if (!valid(q_)) return false;
+      state_.setGroupPositions(group, sm_->as<ob::RealVectorStateSpace::StateType>()->values);
+      if (!withinBounds(*problem_.model(), group, state_.positions(), 1e-6)) return false;
+      std::copy(state_.positions().data(), state_.positions().data() + nv, rows_.data() + static_cast<std::size_t>(i - 1) * nv);
     }
-    return true;
+    const auto count = static_cast<std::size_t>(n);
+    return ctx_.firstCollision(state_, rows_.data(), count, nv) == count;
   }
 
  private:
@@ -542,6 +641,7 @@ class PathChecker {
   double step_;
   ob::State *sa_, *sb_, *sm_;
   VecX q_;
+  std::vector<double> rows_;
 };
 
 double pathLength(PathChecker& checker, const std::vector<VecX>& path) {

@@ -21,6 +21,7 @@
 #include <mbm/kinematics.h>
 #include <mbm/robot_model.h>
 #include <mbm/scene.h>
+#include <mbm/sphere_model.h>
 
 #include <memory>
 #include <optional>
@@ -33,6 +34,11 @@ namespace mbm {
 /// scene's allowed collision matrix, as MoveIt names it.
 inline constexpr const char* kOctomapBody = "<octomap>";
 
+/// The default of CollisionOptions::sphere_layer in options made after the call: on, unless the
+/// command line said `--no-spheres` (the answers are the same; only the time differs).
+void setSphereLayerDefault(bool on);
+bool sphereLayerDefault();
+
 struct CollisionOptions {
   /// Extra clearance (m): two bodies closer than this count as colliding. 0 = touching.
   double padding = 0.0;
@@ -42,6 +48,18 @@ struct CollisionOptions {
   /// boxes and cylinders take a fast path of analytic tests with the same answers (up to
   /// rounding). Off: always the general Bullet path (for cross-checks and timing).
   bool primitive_fast_path = true;
+  /// Rows of states (firstCollision: the states of a motion) first test spheres that enclose the robot's links
+  /// (sphere_model.h) against the world's obstacles (each seen through a sphere, capsule, box,
+  /// cylinder or half-space that holds it; the octomap through its distance field) and against
+  /// each other for the checked pairs, several states at once with SIMD. Only states they do
+  /// not certify free take the exact check, so the answers are the exact checker's. Off: the
+  /// exact check for every state (`--no-spheres`).
+  bool sphere_layer = sphereLayerDefault();
+  /// The sphere layer also where every geometry takes the primitive fast path (off: that path
+  /// alone is faster today).
+  bool sphere_layer_on_fast_path = false;
+  /// The links' spheres; null: sphereModelFor(model) (beside the robot, cached, or fitted).
+  SphereModelPtr spheres;
 };
 
 /// A colliding pair: bodies are link names or object ids. depth is minus the signed distance
@@ -80,6 +98,9 @@ std::optional<RayHit> castRay(const CollisionWorld& world, const KinematicState&
                               const Vec3& direction, double max_distance = 1e3);
 
 class CollisionWorldImpl;
+namespace detail {
+struct PairFilter;
+}
 
 /// The robot's and the scene's collision shapes and the pairs to test. Immutable once
 /// created; share it between threads, each with its own CollisionContext.
@@ -104,6 +125,13 @@ class CollisionWorld {
   bool usesPrimitivePath() const;
   /// Occupied voxels (cells of the octomap's resolution) of the scene's octomap; 0 without one.
   std::size_t octomapVoxels() const;
+  /// Whether yes/no checks go through the sphere layer (CollisionOptions::sphere_layer), with
+  /// how many spheres, and its SIMD kernel ("avx2", "sse2" or "scalar"; $MBM_SIMD forces one).
+  bool usesSphereLayer() const;
+  std::size_t sphereCount() const;
+  std::string sphereKernel() const;
+  /// States firstCollision() takes per SIMD batch (1 without the sphere layer).
+  int batchLanes() const;
 
   const CollisionWorldImpl& impl() const { return *impl_; }
 
@@ -126,6 +154,12 @@ class CollisionContext {
   bool isValid(KinematicState& state);
   /// True when the robot at `state` (forward kinematics already done) collides.
   bool inCollision(const KinematicState& state);
+  /// Checks `count` states in the order given, each a row of the model's positions (`stride`
+  /// doubles apart) at `state`'s root pose, and returns the index of the first that collides,
+  /// or `count` when none does: the verdicts of isValid() one state at a time, computed with the
+  /// sphere layer several states at a time. `state` is scratch (left at an unspecified state of
+  /// the rows, forward kinematics done). Counts a check per state decided.
+  std::size_t firstCollision(KinematicState& state, const double* rows, std::size_t count, std::size_t stride);
   /// Every colliding pair at `state` (forward kinematics already done), deepest contact per
   /// pair of bodies. Returns the number of pairs found.
   std::size_t contacts(const KinematicState& state, std::vector<Contact>& out);
@@ -135,14 +169,20 @@ class CollisionContext {
 
   /// Number of checks (inCollision/isValid/contacts calls) made with this context.
   std::size_t checkCount() const { return checks_; }
+  /// Of those, the ones the sphere layer certified free without the exact check.
+  std::size_t certifiedCount() const { return certified_; }
   const CollisionWorld& world() const { return *world_; }
 
   struct Scratch;  // opaque per-context buffers
 
  private:
+  /// The exact check, of the pairs `filter` names only (null: all); the primitive fast path
+  /// takes them all.
+  bool exactCheck(const KinematicState& state, const detail::PairFilter* filter);
   CollisionWorldPtr world_;
   std::unique_ptr<Scratch> scratch_;
   std::size_t checks_ = 0;
+  std::size_t certified_ = 0;
 };
 
 }  // namespace mbm

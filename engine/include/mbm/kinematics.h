@@ -16,6 +16,7 @@ namespace mbm {
 struct RobotStateMsg;
 namespace detail {
 struct FkProgram;  // forward kinematics steps precomputed from the model (kinematics.cpp)
+class SphereLayer;  // writes the poses its batched forward kinematics computed (the same bits)
 }
 
 /// Mutable per-thread data: variable values, the root (virtual joint) pose and the world
@@ -61,6 +62,7 @@ class KinematicState {
 
  private:
   friend void forwardKinematics(const RobotModel&, KinematicState&);
+  friend class detail::SphereLayer;
   RobotModelPtr model_;
   VecX positions_;
   Pose root_pose_ = Pose::Identity();

@@ -228,3 +228,54 @@ TEST(OctomapCollision, AnEmptyMapIsNoBody) {
 
 }  // namespace
 }  // namespace mbm
+
+namespace mbm {
+namespace {
+
+// The sphere layer against the octomap (through its distance field) changes no verdict.
+void expectSphereLayerAgrees(const RobotModelPtr& model) {
+  Pose origin = Pose::Identity();
+  origin.translate(Vec3(0.02, -0.03, 0.01));
+  origin.rotate(Eigen::AngleAxisd(0.3, Vec3::UnitZ()));
+  const MapCase c = makeCase(origin, 5);
+  CollisionOptions without;
+  without.sphere_layer = false;
+  CollisionOptions with;
+  with.sphere_layer_on_fast_path = true;
+  const auto w_with = CollisionWorld::create(model, c.sensed, with);
+  const auto w_without = CollisionWorld::create(model, c.sensed, without);
+  ASSERT_TRUE(w_with->usesSphereLayer());
+  CollisionContext a(w_with), b(w_without);
+  KinematicState s(model), t(model);
+  const GroupModel& arm = model->group("panda_arm");
+  Rng rng(9);
+  std::size_t valid = 0, disagreements = 0;
+  std::vector<double> q(arm.variables.size());
+  for (int i = 0; i < 5000; ++i) {
+    for (std::size_t d = 0; d < q.size(); ++d) {
+      const JointModel& j = model->joint(arm.active_joints[d]);
+      q[d] = rng.uniform(j.lower, j.upper);
+    }
+    s.setGroupPositions(arm, q.data());
+    t.setGroupPositions(arm, q.data());
+    const bool vb = b.isValid(t);
+    disagreements += (a.firstCollision(s, t.positions().data(), 1, t.positions().size()) == 1) != vb;
+    valid += vb;
+  }
+  EXPECT_EQ(disagreements, 0u);
+  EXPECT_GT(valid, 500u);
+  EXPECT_LT(valid, 4500u);
+}
+
+TEST(OctomapCollision, TheSphereLayerAnswersAsTheExactCheck) {
+  expectSphereLayerAgrees(loadRobot("panda", ResourceResolver(), false));
+}
+
+TEST(OctomapCollision, TheSphereLayerAnswersAsTheExactCheckWithRealMeshes) {
+  MBM_REQUIRE_SHARED();
+  expectSphereLayerAgrees(loadRobot(
+      (test::sharedDir() / "packages/motion_bench_maker/configs/robots/panda.yaml").string(), test::sharedResolver(), false));
+}
+
+}  // namespace
+}  // namespace mbm

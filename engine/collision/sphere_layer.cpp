@@ -1,0 +1,478 @@
+#include "sphere_layer.h"
+
+#include "primitive_path.h"
+#include "self_table.h"
+#include "world_impl.h"
+
+#include <mbm/kinematics.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+namespace mbm {
+
+SphereModel boundingSphereModel(const RobotModel& model) {
+  SphereModel out;
+  out.robot = model.name();
+  for (const LinkModel& link : model.links()) {
+    out.link_names.push_back(link.name);
+    LinkSpheres ls;
+    for (const LinkGeometry& g : link.collision) {
+      const Shape& s = g.shape;
+      Vec3 centre = Vec3::Zero();
+      double r = 0.0, volume = 0.0;
+      switch (s.type) {
+        case Shape::Type::Box:
+          r = 0.5 * Vec3(s.dimensions[0], s.dimensions[1], s.dimensions[2]).norm();
+          volume = s.dimensions[0] * s.dimensions[1] * s.dimensions[2];
+          break;
+        case Shape::Type::Sphere:
+          r = s.dimensions[0];
+          volume = 4.0 / 3.0 * M_PI * r * r * r;
+          break;
+        case Shape::Type::Cylinder:
+        case Shape::Type::Cone:  // dimensions: length, radius (as the URDF's cylinder)
+          r = std::hypot(0.5 * s.dimensions[0], s.dimensions[1]);
+          volume = M_PI * s.dimensions[1] * s.dimensions[1] * s.dimensions[0] *
+                   (s.type == Shape::Type::Cone ? 1.0 / 3.0 : 1.0);
+          break;
+        case Shape::Type::Mesh: {
+          if (!s.mesh || s.mesh->vertices.empty()) continue;
+          const auto [lo, hi] = meshBounds(*s.mesh);
+          centre = 0.5 * (lo + hi);
+          for (const auto& v : s.mesh->vertices) r = std::max(r, (v - centre).norm());
+          volume = (hi - lo).prod();  // a bound: the hull's volume is the fitter's business
+          break;
+        }
+        case Shape::Type::Plane:
+          continue;
+      }
+      ls.spheres.push_back({g.origin * centre, r * (1 + 1e-12) + 1e-9});
+      ls.geometry_volume += volume;
+      ls.sphere_volume += 4.0 / 3.0 * M_PI * r * r * r;
+    }
+    out.links.push_back(std::move(ls));
+  }
+  return out;
+}
+
+}  // namespace mbm
+
+namespace mbm::detail {
+
+namespace {
+
+// The child rotation of a joint about an axis off the frame axes, as forwardKinematics computes it.
+void offAxisRotation(const void* model, int joint, const double* parent, double q, double* out) {
+  const RobotModel& m = *static_cast<const RobotModel*>(model);
+  const JointModel& j = m.joint(joint);
+  Pose P = Pose::Identity();
+  for (int k = 0; k < 3; ++k)
+    for (int r = 0; r < 3; ++r) P.matrix()(r, k) = parent[3 * k + r];
+  Pose C = Pose::Identity();
+  C.linear().noalias() = P.linear() * (j.origin.linear() * Eigen::AngleAxisd(q, j.axis).toRotationMatrix());
+  for (int k = 0; k < 3; ++k)
+    for (int r = 0; r < 3; ++r) out[3 * k + r] = C.matrix()(r, k);
+}
+
+void setRows(SphereObstacle& o, const Mat3& R) {
+  for (int k = 0; k < 3; ++k)
+    for (int c = 0; c < 3; ++c) o.rows[3 * k + c] = R(c, k);  // row k of R^T: column k of R
+}
+
+SphereObstacle obstacleOf(const Geom& g) {
+  SphereObstacle o;
+  const Vec3 bc = g.local * g.aabb_center;
+  for (int k = 0; k < 3; ++k) o.bound_c[k] = bc[k];
+  o.bound_r = g.aabb_half.norm();
+  const Vec3 t = g.local.translation();
+  auto setCentre = [&](const Vec3& c) {
+    for (int k = 0; k < 3; ++k) o.c[k] = c[k];
+  };
+  if (g.kind == Geom::Kind::Plane) {
+    o.kind = SphereObstacle::kHalfSpace;
+    o.bounded = false;
+    const Vec3 n = g.local.linear() * g.plane_normal;
+    setCentre(g.local * Vec3(-g.plane_d * g.plane_normal));
+    for (int k = 0; k < 3; ++k) o.rows[k] = n[k];
+    return o;
+  }
+  switch (g.primitive) {
+    case Geom::Primitive::Sphere:
+      o.kind = SphereObstacle::kSphere;
+      setCentre(t);
+      o.radius = g.radius;
+      break;
+    case Geom::Primitive::Capsule: {
+      o.kind = SphereObstacle::kCapsule;
+      setCentre(t);
+      const Vec3 axis = g.local.linear().col(2);
+      for (int k = 0; k < 3; ++k) o.rows[k] = axis[k];
+      o.radius = g.radius;
+      o.half_length = g.half_length;
+      break;
+    }
+    case Geom::Primitive::Box:
+      o.kind = SphereObstacle::kBox;
+      setCentre(t);
+      setRows(o, g.local.linear());
+      for (int k = 0; k < 3; ++k) o.half[k] = g.half[k];
+      break;
+    case Geom::Primitive::Cylinder:
+      o.kind = SphereObstacle::kCylinder;
+      setCentre(t);
+      setRows(o, g.local.linear());
+      o.radius = g.radius;
+      o.half_length = g.half_length;
+      break;
+    case Geom::Primitive::None:  // hulls, meshes, cones: their oriented bounding box
+      o.kind = SphereObstacle::kBox;
+      setCentre(bc);
+      setRows(o, g.local.linear());
+      for (int k = 0; k < 3; ++k) o.half[k] = g.aabb_half[k];
+      break;
+  }
+  return o;
+}
+
+// Rounding in the kernel's products and sums is far below this (m).
+constexpr double kRoundingSlack = 1e-9;
+
+}  // namespace
+
+std::unique_ptr<const SphereLayer> SphereLayer::build(const CollisionWorldImpl& w, const SphereModel& spheres,
+                                                      SphereKernelInfo kernel) {
+  const RobotModel& m = *w.model;
+  if (spheres.links.size() != m.links().size()) return nullptr;
+  std::unique_ptr<SphereLayer> layer(new SphereLayer());
+  SphereLayer& s = *layer;
+  s.w_ = &w;
+  s.kernel_ = kernel;
+  s.fk_ = std::make_shared<const FkProgram>(m);
+  for (const RobotBody& rb : w.robot_bodies) {
+    const Body& body = w.bodies[static_cast<std::size_t>(rb.body)];
+    std::vector<CollisionSphere> own;
+    if (!body.attached) {
+      own = spheres.links[static_cast<std::size_t>(rb.link)].spheres;
+    } else {
+      for (int g = rb.first; g < rb.last; ++g) {
+        const Geom& geom = *w.robot_geoms[static_cast<std::size_t>(g)].geom;
+        if (geom.kind == Geom::Kind::Plane) return nullptr;
+        own.push_back({geom.local * geom.aabb_center, geom.aabb_half.norm()});
+      }
+    }
+    if (own.empty()) return nullptr;  // geometry without spheres: nothing to certify with
+    s.body_link_.push_back(rb.link);
+    s.body_first_.push_back(static_cast<int>(s.sphere_.size() / 4));
+    s.body_count_.push_back(static_cast<int>(own.size()));
+    Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    for (const CollisionSphere& sp : own) {
+      const double r = sp.radius + kRoundingSlack;
+      s.sphere_.insert(s.sphere_.end(), {sp.centre.x(), sp.centre.y(), sp.centre.z(), r});
+      lo = lo.cwiseMin(sp.centre - Vec3::Constant(r));
+      hi = hi.cwiseMax(sp.centre + Vec3::Constant(r));
+    }
+    const Vec3 c = 0.5 * (lo + hi);
+    double R = 0.0;
+    for (const CollisionSphere& sp : own) R = std::max(R, (sp.centre - c).norm() + sp.radius + kRoundingSlack);
+    s.body_sphere_.insert(s.body_sphere_.end(), {c.x(), c.y(), c.z(), R + kRoundingSlack});
+  }
+  // World obstacles per robot body, from its world pairs (the ACM already applied).
+  for (const GeomRef& g : w.world_geoms) s.obstacles_.push_back(obstacleOf(*g.geom));
+  for (std::size_t b = 0; b < w.robot_bodies.size(); ++b) {
+    s.obs_begin_.push_back(static_cast<int>(s.obs_index_.size()));
+    if (!w.options.check_world) continue;
+    for (int k = w.world_pairs_begin[b]; k < w.world_pairs_begin[b + 1]; ++k) {
+      const WorldBody& wb = w.world_bodies[static_cast<std::size_t>(w.world_pairs[static_cast<std::size_t>(k)].b)];
+      for (int g = wb.first; g < wb.last; ++g) s.obs_index_.push_back(g);
+    }
+    s.octomap_body_.push_back(w.octomap && w.octomap_checked[b] ? 1 : 0);
+  }
+  s.obs_begin_.push_back(static_cast<int>(s.obs_index_.size()));
+  if (!w.options.check_world) s.octomap_body_.assign(w.robot_bodies.size(), 0);
+  if (w.options.check_self) {
+    // Pairs across few joints first (they touch most often: a check stops at its first hit);
+    // each link pair with a configuration-space table of its spheres (self_table.h).
+    std::uint64_t key = 1469598103934665603ull;  // FNV-1a of the spheres
+    for (double x : s.sphere_) {
+      std::uint64_t bits;
+      std::memcpy(&bits, &x, sizeof bits);
+      for (int k = 0; k < 8; ++k) key = (key ^ ((bits >> (8 * k)) & 0xff)) * 1099511628211ull;
+    }
+    key |= 1;  // never the links' own geometry's key (0)
+    auto joints_between = [&](int la, int lb) {
+      return linkDepth(m, la) + linkDepth(m, lb) - 2 * linkDepth(m, commonAncestor(m, la, lb));
+    };
+    std::vector<BodyPair> pairs = w.self_pairs;
+    std::stable_sort(pairs.begin(), pairs.end(), [&](const BodyPair& x, const BodyPair& y) {
+      auto link = [&](int body) { return w.robot_bodies[static_cast<std::size_t>(body)].link; };
+      return joints_between(link(x.a), link(x.b)) < joints_between(link(y.a), link(y.b));
+    });
+    s.self_slot_.assign(w.self_pairs.size(), 0);
+    for (const BodyPair& bp : pairs) {
+      for (std::size_t i = 0; i < w.self_pairs.size(); ++i)
+        if (w.self_pairs[i].a == bp.a && w.self_pairs[i].b == bp.b) s.self_slot_[i] = static_cast<int>(s.pair_a_.size());
+      s.pair_a_.push_back(bp.a);
+      s.pair_b_.push_back(bp.b);
+      const RobotBody& ra = w.robot_bodies[static_cast<std::size_t>(bp.a)];
+      const RobotBody& rb = w.robot_bodies[static_cast<std::size_t>(bp.b)];
+      std::shared_ptr<const SelfTable> table;
+      if (!w.bodies[static_cast<std::size_t>(ra.body)].attached && !w.bodies[static_cast<std::size_t>(rb.body)].attached) {
+        auto geoms = [&](int body, std::vector<PrimGeom>& store) {
+          for (int i = s.body_first_[static_cast<std::size_t>(body)], e = i + s.body_count_[static_cast<std::size_t>(body)];
+               i < e; ++i) {
+            PrimGeom g;
+            g.kind = 0;
+            g.pos = Vec3(s.sphere_[4 * i], s.sphere_[4 * i + 1], s.sphere_[4 * i + 2]);
+            g.radius = g.bound = s.sphere_[4 * i + 3];
+            g.link = s.body_link_[static_cast<std::size_t>(body)];
+            store.push_back(g);
+          }
+          std::vector<const PrimGeom*> out;
+          for (const PrimGeom& g : store) out.push_back(&g);
+          return out;
+        };
+        std::vector<PrimGeom> sa, sb;
+        const auto ga = geoms(bp.a, sa);
+        const auto gb = geoms(bp.b, sb);
+        table = selfTable(w, ra.link, rb.link, ga, gb, w.options.padding, key);
+      }
+      s.tables_.push_back(table);
+      SphereTable t;
+      if (table) {
+        t.naxes = static_cast<int>(table->axes.size());
+        for (int i = 0; i < t.naxes; ++i) {
+          const SelfTable::Axis& a = table->axes[static_cast<std::size_t>(i)];
+          t.variable[i] = a.variable;
+          t.lo[i] = a.lo;
+          t.inv_width[i] = a.inv_width;
+          t.cells[i] = a.cells;
+          t.stride[i] = a.stride;
+          t.wraps[i] = a.wraps;
+        }
+        t.wrap = &SelfTable::wrapAngle;
+        t.safe = table->safe.data() + static_cast<std::size_t>(table->geom_pairs * table->words);
+      }
+      s.table_data_.push_back(t);
+    }
+    for (std::size_t k = 0; k < s.tables_.size(); ++k)
+      s.table_ptr_.push_back(s.tables_[k] ? &s.table_data_[k] : nullptr);
+  }
+  for (int link : s.body_link_) {
+    std::vector<int> vars;
+    for (int l = link; l > 0; l = m.link(l).parent_link) {
+      const JointModel& j = m.joint(m.link(l).parent_joint);
+      if (j.variable < 0) continue;
+      vars.push_back(j.mimic_source >= 0 ? m.joint(j.mimic_source).variable : j.variable);
+    }
+    std::reverse(vars.begin(), vars.end());  // from the root: the first to differ is found first
+    s.path_vars_.push_back(std::move(vars));
+  }
+  for (const JointModel& j : m.joints())
+    if (j.variable >= 0 && j.mimic_source >= 0) {
+      s.mimic_var_.push_back(j.variable);
+      s.mimic_src_.push_back(m.joint(j.mimic_source).variable);
+      s.mimic_mul_.push_back(j.mimic_multiplier);
+      s.mimic_off_.push_back(j.mimic_offset);
+    }
+
+  SphereProgram& p = s.program_;
+  const FkProgram& fk = *s.fk_;
+  p.steps = fk.steps.data();
+  p.values = fk.values.data();
+  p.revolute = fk.revolute.data();
+  p.sign = fk.sign.data();
+  p.nsteps = static_cast<int>(fk.steps.size());
+  p.turning = static_cast<int>(fk.revolute.size());
+  p.nlinks = static_cast<int>(m.links().size());
+  p.off_axis = &offAxisRotation;
+  p.model = &m;
+  p.nbodies = static_cast<int>(s.body_link_.size());
+  p.body_link = s.body_link_.data();
+  p.body_first = s.body_first_.data();
+  p.body_count = s.body_count_.data();
+  p.body_sphere = s.body_sphere_.data();
+  p.sphere = s.sphere_.data();
+  p.nspheres = static_cast<int>(s.sphere_.size() / 4);
+  p.pad = w.options.padding;
+  p.obstacles = s.obstacles_.data();
+  p.obs_begin = s.obs_begin_.data();
+  p.obs_index = s.obs_index_.data();
+  p.npairs = static_cast<int>(s.pair_a_.size());
+  p.pair_a = s.pair_a_.data();
+  p.pair_b = s.pair_b_.data();
+  p.pair_table = s.table_ptr_.data();
+  return layer;
+}
+
+namespace {
+bool sameBits(const Pose& a, const Pose& b) { return std::memcmp(a.data(), b.data(), sizeof(double) * 16) == 0; }
+bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+}  // namespace
+
+void SphereLayer::remember(SphereReference& ref, const double* q, const Pose& root) const {
+  if (ref.set && sameBits(ref.root, root)) return;
+  ref.set = true;
+  ref.root = root;
+  ref.q.assign(q, q + w_->model->variableCount());
+  ref.settled.assign(static_cast<std::size_t>(program_.nbodies), 0);
+}
+
+void SphereLayer::initHits(SphereHits& hits) const {
+  hits.kernel.assign(static_cast<std::size_t>(program_.npairs + program_.nbodies), 0);
+  hits.octomap.assign(static_cast<std::size_t>(program_.nbodies), 0);
+}
+
+PairFilter SphereLayer::filter(const SphereHits& hits, int j) const {
+  PairFilter f;
+  f.kernel = hits.kernel.data();
+  f.octomap = hits.octomap.data();
+  f.self_slot = self_slot_.data();
+  f.npairs = program_.npairs;
+  f.bit = 1u << j;
+  return f;
+}
+
+std::uint32_t SphereLayer::certifyWith(SphereKernelInfo kernel, const double* const* q, int count, const Pose& root,
+                                       double* scratch, bool stop_early, SphereReference* ref,
+                                       SphereHits* hits) const {
+  double r[12];
+  for (int k = 0; k < 3; ++k)
+    for (int i = 0; i < 3; ++i) r[3 * k + i] = root.matrix()(i, k);
+  for (int i = 0; i < 3; ++i) r[9 + i] = root.translation()[i];
+  const std::uint32_t* settled = nullptr;
+  if (ref && ref->set && sameBits(ref->root, root)) {
+    for (std::size_t b = 0; b < path_vars_.size(); ++b) {
+      std::uint32_t bits = 0;
+      for (int j = 0; j < count; ++j) {
+        bool same = true;
+        for (int v : path_vars_[b]) same = same && sameBits(q[j][v], ref->q[static_cast<std::size_t>(v)]);
+        bits |= same ? 1u << j : 0u;
+      }
+      ref->settled[b] = bits;
+    }
+    settled = ref->settled.data();
+  }
+  std::uint32_t mask = kernel.run(program_, q, count, r, scratch, stop_early, settled, hits ? hits->kernel.data() : nullptr);
+  if (hits) std::fill(hits->octomap.begin(), hits->octomap.end(), 0u);
+  if (w_->octomap && (mask || hits))
+    for (int j = 0; j < count; ++j)
+      if (((mask >> j & 1u) || hits) && !octomapFree(scratch, kernel.lanes, j, hits)) mask &= ~(1u << j);
+  return mask;
+}
+
+std::uint32_t SphereLayer::certify(const double* const* q, int count, const Pose& root, double* scratch,
+                                   SphereReference* ref, SphereHits* hits) const {
+  return certifyWith(kernel_, q, count, root, scratch, true, ref, hits);
+}
+
+bool SphereLayer::octomapFree(const double* scratch, int lanes, int j, SphereHits* hits) const {
+  const VoxelMap& map = *w_->octomap;
+  const double* centres = scratch + program_.centresOffset() * static_cast<std::size_t>(lanes);
+  bool free = true;
+  for (int b = 0; b < program_.nbodies; ++b) {
+    if (!octomap_body_[static_cast<std::size_t>(b)]) continue;
+    for (int i = body_first_[static_cast<std::size_t>(b)], e = i + body_count_[static_cast<std::size_t>(b)]; i < e;
+         ++i) {
+      const Vec3 c(centres[(3 * i) * lanes + j], centres[(3 * i + 1) * lanes + j], centres[(3 * i + 2) * lanes + j]);
+      if (map.reaches(map.toMap(c), sphere_[static_cast<std::size_t>(4 * i + 3)] + program_.pad)) {
+        if (!hits) return false;
+        hits->octomap[static_cast<std::size_t>(b)] |= 1u << j;
+        free = false;
+        break;
+      }
+    }
+  }
+  return free;
+}
+
+std::vector<std::string> SphereLayer::blockers(const KinematicState& state, const SphereReference* ref) const {
+  std::vector<std::string> out;
+  const double* q = state.positions().data();
+  double scratch_root[12];
+  (void)scratch_root;
+  std::vector<double> scratch(program_.scratchDoubles(1));
+  SphereReference copy;
+  if (ref) copy = *ref;
+  certifyWith(sphereKernelScalar(), &q, 1, state.rootPose(), scratch.data(), false, ref ? &copy : nullptr);
+  const double* centres = scratch.data() + program_.centresOffset();
+  auto centre = [&](int i) { return Vec3(centres[3 * i], centres[3 * i + 1], centres[3 * i + 2]); };
+  auto settled = [&](int b) { return ref && copy.set && !copy.settled.empty() && (copy.settled[b] & 1u); };
+  const RobotModel& m = *w_->model;
+  auto name = [&](int b) { return w_->bodies[static_cast<std::size_t>(w_->robot_bodies[static_cast<std::size_t>(b)].body)].name; };
+  (void)m;
+  for (int k = 0; k < program_.npairs; ++k) {
+    const int a = pair_a_[static_cast<std::size_t>(k)], b = pair_b_[static_cast<std::size_t>(k)];
+    if (settled(a) && settled(b)) continue;
+    if (table_ptr_[static_cast<std::size_t>(k)]) {
+      const SphereTable& t = *table_ptr_[static_cast<std::size_t>(k)];
+      int c = 0;
+      bool inside = true;
+      for (int i = 0; i < t.naxes && inside; ++i) {
+        double v = q[t.variable[i]];
+        if (t.wraps[i]) v = t.wrap(v);
+        const double x = (v - t.lo[i]) * t.inv_width[i];
+        if (!(x >= 0.0) || x >= t.cells[i]) inside = false;
+        else c += static_cast<int>(x) * t.stride[i];
+      }
+      if (inside && ((t.safe[c >> 6] >> (c & 63)) & 1u)) continue;
+    }
+    bool hit = false;
+    for (int i = body_first_[a]; i < body_first_[a] + body_count_[a] && !hit; ++i)
+      for (int j = body_first_[b]; j < body_first_[b] + body_count_[b] && !hit; ++j)
+        hit = (centre(i) - centre(j)).norm() <= sphere_[4 * i + 3] + sphere_[4 * j + 3] + program_.pad;
+    if (hit) out.push_back(name(a) + " - " + name(b));
+  }
+  for (int b = 0; b < program_.nbodies; ++b) {
+    if (settled(b)) continue;
+    for (int n = obs_begin_[b]; n < obs_begin_[b + 1]; ++n) {
+      const int o = obs_index_[static_cast<std::size_t>(n)];
+      const std::string& obj = w_->bodies[static_cast<std::size_t>(w_->world_geoms[static_cast<std::size_t>(o)].body)].name;
+      bool hit = false;
+      for (int i = body_first_[b]; i < body_first_[b] + body_count_[b] && !hit; ++i) {
+        // The exact distance from the sphere's centre to the obstacle's shape, in plain code.
+        const SphereObstacle& ob = obstacles_[static_cast<std::size_t>(o)];
+        const Vec3 d = centre(i) - Vec3(ob.c[0], ob.c[1], ob.c[2]);
+        const double reach = sphere_[4 * i + 3] + program_.pad;
+        Vec3 l;
+        for (int k = 0; k < 3; ++k) l[k] = d.x() * ob.rows[3 * k] + d.y() * ob.rows[3 * k + 1] + d.z() * ob.rows[3 * k + 2];
+        double dist = 0.0;
+        switch (ob.kind) {
+          case SphereObstacle::kSphere: dist = d.norm() - ob.radius; break;
+          case SphereObstacle::kHalfSpace: dist = l[0]; break;
+          case SphereObstacle::kCapsule: {
+            const double t = std::clamp(l[0], -ob.half_length, ob.half_length);
+            dist = (d - t * Vec3(ob.rows[0], ob.rows[1], ob.rows[2])).norm() - ob.radius;
+            break;
+          }
+          case SphereObstacle::kBox: dist = (l.cwiseAbs() - Vec3(ob.half[0], ob.half[1], ob.half[2])).cwiseMax(0.0).norm(); break;
+          case SphereObstacle::kCylinder:
+            dist = std::hypot(std::max(std::hypot(l[0], l[1]) - ob.radius, 0.0), std::max(std::abs(l[2]) - ob.half_length, 0.0));
+            break;
+        }
+        hit = dist <= reach;
+      }
+      if (hit) out.push_back(name(b) + " - " + obj);
+    }
+  }
+  return out;
+}
+
+Pose SphereLayer::pose(const double* scratch, int lanes, int j, int link) const {
+  const double* P = scratch + (program_.posesOffset() + 12 * static_cast<std::size_t>(link)) * lanes;
+  Pose out = Pose::Identity();
+  for (int k = 0; k < 3; ++k)
+    for (int r = 0; r < 3; ++r) out.matrix()(r, k) = P[(3 * k + r) * lanes + j];
+  for (int r = 0; r < 3; ++r) out.matrix()(r, 3) = P[(9 + r) * lanes + j];
+  return out;
+}
+
+void SphereLayer::writePoses(const double* scratch, int lanes, int j, KinematicState& state) const {
+  for (std::size_t k = 0; k < mimic_var_.size(); ++k)
+    state.positions_[mimic_var_[k]] = mimic_mul_[k] * state.positions_[mimic_src_[k]] + mimic_off_[k];
+  for (int l = 0; l < program_.nlinks; ++l) state.link_poses_[static_cast<std::size_t>(l)] = pose(scratch, lanes, j, l);
+}
+
+}  // namespace mbm::detail

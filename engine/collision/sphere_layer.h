@@ -1,0 +1,128 @@
+// Internal: the sphere layer of yes/no collision checks.
+//
+// Every robot body (link or attached object) is held by a few spheres (a SphereModel for the
+// links, a sphere per geometry for attached objects); every world geometry is seen as a
+// sphere, capsule, box, cylinder or half-space that holds it (meshes and cones: their
+// oriented bounding box), the octomap through its distance field. When no sphere reaches an
+// obstacle, nor a sphere of a body it is checked against, within the padding, the state is
+// certainly free. Otherwise the exact check (primitive fast path or general path) decides, so
+// every verdict is the exact checker's. States are taken B at a time (sphere_kernel.h).
+#pragma once
+
+#include "sphere_kernel.h"
+
+#include <mbm/sphere_model.h>
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace mbm {
+class CollisionWorldImpl;
+class KinematicState;
+}  // namespace mbm
+
+namespace mbm::detail {
+
+struct SelfTable;
+
+/// A state the exact check found free, per checking context: bodies that stand where they stood
+/// then (the same root pose and the same values of every variable between them and the root)
+/// need no sphere test against the world, nor against each other. The robot's base standing
+/// on a table, its spheres touching the table top, would otherwise keep every state from being
+/// certified.
+struct SphereReference {
+  bool set = false;
+  Pose root = Pose::Identity();
+  std::vector<double> q;
+  std::vector<std::uint32_t> settled;  // per robot body: scratch of certify()
+};
+
+/// Which pairs the spheres reach, per lane (certify's output): the exact check then tests only
+/// those (a pair no sphere reaches is free).
+struct SphereHits {
+  std::vector<std::uint32_t> kernel;   // per self pair of the layer, then per robot body (world)
+  std::vector<std::uint32_t> octomap;  // per robot body
+};
+
+/// What the exact check of lane `bit` tests (PairWalker): the pairs some sphere reached.
+struct PairFilter {
+  const std::uint32_t* kernel = nullptr;
+  const std::uint32_t* octomap = nullptr;
+  const int* self_slot = nullptr;  // per self pair of the world: its index in the layer's order
+  int npairs = 0;
+  std::uint32_t bit = 1;
+  bool self(std::size_t i) const { return kernel[self_slot[i]] & bit; }
+  bool world(std::size_t body) const { return kernel[static_cast<std::size_t>(npairs) + body] & bit; }
+  bool octomapPair(std::size_t body) const { return octomap[body] & bit; }
+};
+
+class SphereLayer {
+ public:
+  /// The layer of world `w` with the links' spheres of `spheres` (made for w's model). Null when
+  /// some robot body with geometry has no sphere.
+  static std::unique_ptr<const SphereLayer> build(const CollisionWorldImpl& w, const SphereModel& spheres,
+                                                  SphereKernelInfo kernel);
+
+  /// Lanes of the kernel in use.
+  int lanes() const { return kernel_.lanes; }
+  SphereKernelInfo kernel() const { return kernel_; }
+  const char* kernelName() const { return kernel_.name; }
+  std::size_t scratchDoubles() const { return program_.scratchDoubles(kernel_.lanes); }
+  std::size_t sphereCount() const { return static_cast<std::size_t>(program_.nspheres); }
+
+  /// Bit j set when state j of `count` (<= lanes(); positions rows q[j], root pose `root`) is
+  /// certainly collision-free. `scratch`: scratchDoubles(), holds the link poses afterwards.
+  /// `ref` (may be null) lets settled bodies skip their tests.
+  std::uint32_t certify(const double* const* q, int count, const Pose& root, double* scratch,
+                        SphereReference* ref, SphereHits* hits = nullptr) const;
+  /// The same with a kernel of `kernel` (tests compare the kernels; lanes <= kMaxSphereLanes
+  /// and scratch for that kernel's lanes).
+  std::uint32_t certifyWith(SphereKernelInfo kernel, const double* const* q, int count, const Pose& root,
+                            double* scratch, bool stop_early, SphereReference* ref = nullptr,
+                            SphereHits* hits = nullptr) const;
+  /// Sizes `hits` for this layer.
+  void initHits(SphereHits& hits) const;
+  /// The exact check's filter for lane j of the last certify() with `hits`.
+  PairFilter filter(const SphereHits& hits, int j) const;
+  /// Records `q` at `root` as free (the exact check said so) unless `ref` holds a state at that
+  /// root already.
+  void remember(SphereReference& ref, const double* q, const Pose& root) const;
+
+  /// Copies lane j's link poses (after certify) into `state` as forwardKinematics would set them
+  /// (and its mimic joints' positions).
+  void writePoses(const double* scratch, int lanes, int j, KinematicState& state) const;
+  /// Link l's pose in lane j of a kernel of `lanes` lanes.
+  Pose pose(const double* scratch, int lanes, int j, int link) const;
+
+  const SphereProgram& program() const { return program_; }
+
+  /// What keeps a state (forward kinematics done) from being certified: each self pair and
+  /// world geometry that some sphere reaches, e.g. "panda_link5 - panda_hand", "panda_hand -
+  /// world geometry 3". For profiling and tests; slow.
+  std::vector<std::string> blockers(const KinematicState& state, const SphereReference* ref = nullptr) const;
+
+ private:
+  SphereLayer() = default;
+  /// Sets bit j of hits->octomap[b] for each body b whose spheres reach the octomap in lane j
+  /// (all of them with hits; else stops at the first). True when none does.
+  bool octomapFree(const double* scratch, int lanes, int j, SphereHits* hits) const;
+
+  const CollisionWorldImpl* w_ = nullptr;
+  SphereKernelInfo kernel_;
+  SphereProgram program_;
+  std::shared_ptr<const FkProgram> fk_;
+  std::vector<int> body_link_, body_first_, body_count_, obs_begin_, obs_index_, pair_a_, pair_b_;
+  std::vector<double> body_sphere_, sphere_;
+  std::vector<SphereObstacle> obstacles_;
+  std::vector<std::shared_ptr<const SelfTable>> tables_;  // per self pair, may be null
+  std::vector<SphereTable> table_data_;
+  std::vector<const SphereTable*> table_ptr_;
+  std::vector<char> octomap_body_;  // per robot body: tested against the octomap
+  std::vector<int> self_slot_;  // per self pair of the world: its index in the layer's order
+  std::vector<std::vector<int>> path_vars_;  // per robot body: the variables its pose depends on
+  std::vector<int> mimic_var_, mimic_src_;  // mimic joints: variable and source variable
+  std::vector<double> mimic_mul_, mimic_off_;
+};
+
+}  // namespace mbm::detail

@@ -1,0 +1,242 @@
+// The sphere layer (engine/collision/sphere_layer.h): its batched forward kinematics give
+// forwardKinematics' bits in every kernel (scalar, SSE2, AVX2), the kernels certify the same
+// states, and checks with the layer answer exactly as without it, for single states and for
+// rows of states (firstCollision), with and without padding.
+#include "fixture.h"
+
+#include "sphere_layer.h"
+#include "world_impl.h"
+
+#include <mbm/collision.h>
+#include <mbm/kinematics.h>
+#include <mbm/rng.h>
+#include <mbm/robot_model.h>
+#include <mbm/scene.h>
+
+#include <cstring>
+#include <string>
+#include <vector>
+
+namespace mbm {
+namespace {
+
+// Random positions within every variable's limits; now and then an angle far outside them
+// (forward kinematics reduces angles below 1e5 rad itself and leaves larger ones to libm).
+std::vector<double> randomPositions(const RobotModel& m, Rng& rng, bool wild) {
+  std::vector<double> q(static_cast<std::size_t>(m.variableCount()));
+  for (int v = 0; v < m.variableCount(); ++v) {
+    const JointModel& j = m.joint(m.variableJoint(v));
+    q[static_cast<std::size_t>(v)] = rng.uniform(j.lower, j.upper);
+    if (wild && rng.uniform01() < 0.1) q[static_cast<std::size_t>(v)] = rng.uniform(-3e5, 3e5);
+  }
+  return q;
+}
+
+bool sameBits(const Pose& a, const Pose& b) { return std::memcmp(a.data(), b.data(), sizeof(double) * 16) == 0; }
+
+std::vector<detail::SphereKernelInfo> kernels() {
+  return {detail::sphereKernelScalar(), detail::sphereKernelSse2(), detail::sphereKernelAvx2()};
+}
+
+TEST(SphereLayer, BatchedForwardKinematicsHasTheScalarBitsOnEveryBuiltinRobot) {
+  ResourceResolver resolver;
+  for (const std::string& name : builtinRobots()) {
+    SCOPED_TRACE(name);
+    const RobotModelPtr model = loadRobot(name, resolver, false);
+    CollisionOptions options;
+    options.spheres = std::make_shared<const SphereModel>(boundingSphereModel(*model));
+    options.sphere_layer_on_fast_path = true;
+    const auto world = CollisionWorld::create(model, PlanningScene{}, options);
+    const auto* layer = world->impl().sphere_layer.get();
+    ASSERT_NE(layer, nullptr);
+    KinematicState ref(model);
+    Pose root = Pose::Identity();
+    root.translate(Vec3(0.3, -0.2, 0.1));
+    root.rotate(Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()));
+    ref.setRootPose(root);
+    Rng rng(7);
+    std::size_t compared = 0;
+    for (const auto& k : kernels()) {
+      std::vector<double> scratch(layer->program().scratchDoubles(k.lanes));
+      for (int trial = 0; trial < 300; ++trial) {
+        std::vector<std::vector<double>> rows;
+        const double* q[detail::kMaxSphereLanes];
+        for (int j = 0; j < k.lanes; ++j) rows.push_back(randomPositions(*model, rng, trial % 3 == 0));
+        for (int j = 0; j < k.lanes; ++j) q[j] = rows[static_cast<std::size_t>(j)].data();
+        layer->certifyWith(k, q, k.lanes, root, scratch.data(), false);
+        for (int j = 0; j < k.lanes; ++j) {
+          ref.setPositions(Eigen::Map<const VecX>(q[j], model->variableCount()));
+          forwardKinematics(*model, ref);
+          for (std::size_t l = 0; l < model->links().size(); ++l) {
+            ASSERT_TRUE(sameBits(layer->pose(scratch.data(), k.lanes, j, static_cast<int>(l)), ref.linkPose(static_cast<int>(l))))
+                << k.name << " lane " << j << " link " << model->link(static_cast<int>(l)).name;
+            ++compared;
+          }
+        }
+      }
+    }
+    EXPECT_GT(compared, 0u);
+  }
+}
+
+TEST(SphereLayer, ForwardKinematicsOfATurnedAxisAndAMimicJoint) {
+  // An axis off the frame axes (computed outside the kernel) and a mimic joint.
+  const std::string urdf = R"(<robot name="odd">
+    <link name="base"/><link name="a"><collision><geometry><box size="0.1 0.2 0.3"/></geometry></collision></link>
+    <link name="b"><collision><geometry><sphere radius="0.05"/></geometry></collision></link>
+    <link name="c"><collision><geometry><cylinder length="0.2" radius="0.03"/></geometry></collision></link>
+    <joint name="j1" type="revolute"><parent link="base"/><child link="a"/><origin xyz="0.1 0 0.2" rpy="0.3 0.1 0"/>
+      <axis xyz="0.3 0.4 0.866"/><limit lower="-3" upper="3" effort="1" velocity="1"/></joint>
+    <joint name="j2" type="prismatic"><parent link="a"/><child link="b"/><origin xyz="0 0.2 0" rpy="0 0.5 0"/>
+      <axis xyz="1 0 0"/><limit lower="-0.2" upper="0.2" effort="1" velocity="1"/></joint>
+    <joint name="j3" type="revolute"><parent link="b"/><child link="c"/><origin xyz="0 0 0.1"/>
+      <axis xyz="0 -1 0"/><limit lower="-3" upper="3" effort="1" velocity="1"/><mimic joint="j1" multiplier="-0.5" offset="0.2"/></joint>
+  </robot>)";
+  ResourceResolver resolver;
+  const RobotModelPtr model = RobotModel::fromStrings(urdf, "", resolver);
+  CollisionOptions options;
+  options.spheres = std::make_shared<const SphereModel>(boundingSphereModel(*model));
+    options.sphere_layer_on_fast_path = true;
+  const auto world = CollisionWorld::create(model, PlanningScene{}, options);
+  const auto* layer = world->impl().sphere_layer.get();
+  ASSERT_NE(layer, nullptr);
+  KinematicState ref(model);
+  Rng rng(3);
+  for (const auto& k : kernels()) {
+    std::vector<double> scratch(layer->program().scratchDoubles(k.lanes));
+    for (int trial = 0; trial < 200; ++trial) {
+      std::vector<std::vector<double>> rows;
+      const double* q[detail::kMaxSphereLanes];
+      for (int j = 0; j < k.lanes; ++j) rows.push_back(randomPositions(*model, rng, false));
+      for (int j = 0; j < k.lanes; ++j) q[j] = rows[static_cast<std::size_t>(j)].data();
+      layer->certifyWith(k, q, k.lanes, Pose::Identity(), scratch.data(), false);
+      for (int j = 0; j < k.lanes; ++j) {
+        ref.setPositions(Eigen::Map<const VecX>(q[j], model->variableCount()));
+        forwardKinematics(*model, ref);
+        for (int l = 0; l < static_cast<int>(model->links().size()); ++l)
+          ASSERT_TRUE(sameBits(layer->pose(scratch.data(), k.lanes, j, l), ref.linkPose(l))) << k.name << " link " << l;
+      }
+    }
+  }
+}
+
+// The layer's verdicts against the exact checker's, one state at a time and in rows; every
+// kernel certifies the same states.
+struct Agreement {
+  std::size_t states = 0, valid = 0, certified = 0, disagreements = 0, kernel_differences = 0;
+};
+
+// Random states of `group`'s variables (the others at the scene's state).
+Agreement compare(const RobotModelPtr& model, const PlanningScene& scene, const std::string& group, double pad,
+                  std::size_t states, std::uint64_t seed, SphereModelPtr spheres) {
+  CollisionOptions with, without;
+  with.padding = without.padding = pad;
+  with.spheres = std::move(spheres);
+  with.sphere_layer_on_fast_path = true;
+  without.sphere_layer = false;
+  const auto w_with = CollisionWorld::create(model, scene, with);
+  const auto w_without = CollisionWorld::create(model, scene, without);
+  EXPECT_TRUE(w_with->usesSphereLayer());
+  EXPECT_FALSE(w_without->usesSphereLayer());
+  CollisionContext a(w_with), b(w_without);
+  KinematicState s(model), t(model);
+  if (!scene.robot_state.empty()) {
+    s.apply(scene.robot_state);
+    t.apply(scene.robot_state);
+  }
+  const auto* layer = w_with->impl().sphere_layer.get();
+  Rng rng(seed);
+  Agreement out;
+  std::vector<double> rows;
+  std::vector<char> exact;
+  const std::size_t n = static_cast<std::size_t>(model->variableCount());
+  const GroupModel& g = model->group(group);
+  std::vector<double> gq(g.variables.size());
+  for (std::size_t i = 0; i < states; ++i) {
+    for (std::size_t d = 0; d < gq.size(); ++d) {
+      const JointModel& j = model->joint(g.active_joints[d]);
+      gq[d] = rng.uniform(j.lower, j.upper);
+    }
+    s.setGroupPositions(g, gq.data());
+    t.setPositions(s.positions());
+    rows.insert(rows.end(), s.positions().data(), s.positions().data() + n);
+    const bool va = a.isValid(s), vb = b.isValid(t);
+    exact.push_back(vb ? 1 : 0);
+    out.valid += vb;
+    out.disagreements += va != vb;
+    ++out.states;
+  }
+  out.certified = a.certifiedCount();
+  // Rows: the first collision of every window of 11 states, from each start.
+  for (std::size_t first = 0; first + 11 <= states; first += 11) {
+    std::size_t expected = 11;
+    for (std::size_t k = 0; k < 11 && expected == 11; ++k)
+      if (!exact[first + k]) expected = k;
+    EXPECT_EQ(a.firstCollision(s, rows.data() + first * n, 11, n), expected) << "rows from " << first;
+  }
+  // Every kernel certifies the same states.
+  std::vector<std::vector<std::uint32_t>> masks;
+  for (const auto& k : kernels()) {
+    std::vector<double> scratch(layer->program().scratchDoubles(k.lanes));
+    std::vector<std::uint32_t> m;
+    for (std::size_t first = 0; first + 4 <= std::min<std::size_t>(states, 2000); first += 4) {
+      std::uint32_t bits = 0;
+      for (int j = 0; j < 4; j += k.lanes) {
+        const double* q[detail::kMaxSphereLanes];
+        for (int l = 0; l < k.lanes; ++l) q[l] = rows.data() + (first + static_cast<std::size_t>(j + l)) * n;
+        bits |= layer->certifyWith(k, q, k.lanes, s.rootPose(), scratch.data(), false) << j;
+      }
+      m.push_back(bits);
+    }
+    masks.push_back(std::move(m));
+  }
+  for (std::size_t k = 1; k < masks.size(); ++k) out.kernel_differences += masks[k] != masks[0];
+  return out;
+}
+
+TEST(SphereLayer, BuiltinPandaInTheBuiltinBoxAnswersAsTheExactCheck) {
+  ResourceResolver resolver;
+  const RobotModelPtr model = loadRobot("panda", resolver, false);
+  const PlanningScene scene = loadPlanningScene(test::sourceDir() / "assets/scenes/box.yaml", resolver);
+  for (double pad : {0.0, 0.002}) {
+    const Agreement r = compare(model, scene, "panda_arm", pad, 6000, 11, nullptr);
+    EXPECT_EQ(r.disagreements, 0u) << "padding " << pad;
+    EXPECT_EQ(r.kernel_differences, 0u);
+    EXPECT_GT(r.valid, r.states / 10);
+    EXPECT_LT(r.valid, r.states * 9 / 10);
+    EXPECT_LE(r.certified, r.valid);  // the built-in Panda's link5 and link7 spheres always touch
+  }
+}
+
+TEST(SphereLayer, BoundingSpheresEncloseEveryVertexAndPrimitive) {
+  // boundingSphereModel: the baseline model's spheres hold each geometry (points sampled on
+  // boxes' corners and cylinders' rims; mesh vertices).
+  ResourceResolver resolver;
+  for (const std::string& name : builtinRobots()) {
+    const RobotModelPtr model = loadRobot(name, resolver, false);
+    const SphereModel sm = boundingSphereModel(*model);
+    ASSERT_EQ(sm.links.size(), model->links().size());
+    for (std::size_t l = 0; l < model->links().size(); ++l) {
+      const auto& geoms = model->links()[l].collision;
+      std::size_t k = 0;
+      for (const LinkGeometry& g : geoms) {
+        if (g.shape.type == Shape::Type::Plane) continue;
+        const CollisionSphere& s = sm.links[l].spheres[k++];
+        std::vector<Vec3> pts;
+        const auto& d = g.shape.dimensions;
+        if (g.shape.type == Shape::Type::Box)
+          for (int c = 0; c < 8; ++c)
+            pts.push_back(0.5 * Vec3(c & 1 ? d[0] : -d[0], c & 2 ? d[1] : -d[1], c & 4 ? d[2] : -d[2]));
+        if (g.shape.type == Shape::Type::Cylinder)
+          for (int c = 0; c < 16; ++c)
+            pts.push_back(Vec3(d[1] * std::cos(c * 0.4), d[1] * std::sin(c * 0.4), c % 2 ? d[0] / 2 : -d[0] / 2));
+        if (g.shape.type == Shape::Type::Sphere) pts.push_back(Vec3(d[0], 0, 0));
+        if (g.shape.type == Shape::Type::Mesh) pts = g.shape.mesh->vertices;
+        for (const Vec3& p : pts) EXPECT_LE((g.origin * p - s.centre).norm(), s.radius) << name << " link " << l;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace mbm
