@@ -144,7 +144,9 @@ TEST_P(SphereIdentity, VerdictsAreTheExactChecksOnOneHundredThousandStates) {
               c.label, states, valid, rows_valid, certified);
   EXPECT_GT(valid, states / 20);
   // certified counts the rows (and the windows' rows) the spheres cleared whole.
-  if (c.certifies) EXPECT_GT(certified, rows_valid / 10) << "the spheres certify too few free states to pay";
+  if (c.certifies) {
+    EXPECT_GT(certified, rows_valid / 10) << "the spheres certify too few free states to pay";
+  }
   EXPECT_LE(certified, valid);
 }
 
