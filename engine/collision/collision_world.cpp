@@ -310,7 +310,6 @@ struct CollisionContext::Scratch {
   std::uint64_t now = 0;
   detail::PrimitiveScratch primitive;  // the primitive fast path's, when the world has one
   std::vector<double> spheres;         // the sphere layer's batch kernel
-  std::vector<double> spheres_single;  // its scalar kernel (one state)
   detail::SphereReference reference;   // a state found free: its settled bodies skip tests
   detail::SphereHits hits;             // which pairs the spheres reach, per lane
 };
@@ -327,7 +326,6 @@ CollisionContext::CollisionContext(CollisionWorldPtr world)
   if (const auto* path = world_->impl().primitive_path.get()) path->initScratch(scratch_->primitive);
   if (const auto* layer = world_->impl().sphere_layer.get()) {
     scratch_->spheres.assign(layer->scratchDoubles(), 0.0);
-    scratch_->spheres_single.assign(layer->program().scratchDoubles(1), 0.0);
     layer->initHits(scratch_->hits);
   }
 }

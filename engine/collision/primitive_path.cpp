@@ -295,18 +295,9 @@ std::unique_ptr<const PrimitivePath> PrimitivePath::build(const CollisionWorldIm
   }
   for (const auto& g : w.world_geoms) p.world_.push_back(describe(*g.geom));
   if (w.voxel_geom) p.voxel_ = describe(*w.voxel_geom);
-  // Self pairs nearest in the kinematic tree first: they collide most often, and a colliding
-  // state's check ends at its first hit (the order changes no answer).
-  const RobotModel& model = *w.model;
-  auto joints_between = [&](int la, int lb) {
-    return linkDepth(model, la) + linkDepth(model, lb) - 2 * linkDepth(model, commonAncestor(model, la, lb));
-  };
-  std::vector<BodyPair> self_pairs = w.self_pairs;
-  std::stable_sort(self_pairs.begin(), self_pairs.end(), [&](const BodyPair& x, const BodyPair& y) {
-    auto link = [&](int body) { return w.robot_bodies[static_cast<std::size_t>(body)].link; };
-    return joints_between(link(x.a), link(x.b)) < joints_between(link(y.a), link(y.b));
-  });
-  for (const BodyPair& bp : self_pairs) {
+  // Self pairs nearest in the kinematic tree first.
+  for (const int pi : selfPairsNearestFirst(w)) {
+    const BodyPair& bp = w.self_pairs[static_cast<std::size_t>(pi)];
     const double reach = p.body_bound_[static_cast<std::size_t>(bp.a)].radius +
                          p.body_bound_[static_cast<std::size_t>(bp.b)].radius + p.pad_;
     p.self_reach2_.push_back(reach * reach);

@@ -18,6 +18,21 @@ double SelfTable::wrapAngle(double v) {
   return v - kTwoPi * std::floor((v + std::numbers::pi) / kTwoPi);
 }
 
+std::vector<int> selfPairsNearestFirst(const CollisionWorldImpl& w) {
+  const RobotModel& m = *w.model;
+  auto joints = [&](const BodyPair& p) {
+    const int la = w.robot_bodies[static_cast<std::size_t>(p.a)].link;
+    const int lb = w.robot_bodies[static_cast<std::size_t>(p.b)].link;
+    return linkDepth(m, la) + linkDepth(m, lb) - 2 * linkDepth(m, commonAncestor(m, la, lb));
+  };
+  std::vector<int> order(w.self_pairs.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  std::stable_sort(order.begin(), order.end(), [&](int x, int y) {
+    return joints(w.self_pairs[static_cast<std::size_t>(x)]) < joints(w.self_pairs[static_cast<std::size_t>(y)]);
+  });
+  return order;
+}
+
 int linkDepth(const RobotModel& m, int link) {
   int d = 0;
   for (; link > 0; link = m.link(link).parent_link) ++d;

@@ -33,6 +33,9 @@ struct PrimGeom;
 int linkDepth(const RobotModel& m, int link);
 /// The deepest link that is an ancestor of (or is) both a and b.
 int commonAncestor(const RobotModel& m, int a, int b);
+/// Indices into w.self_pairs, pairs across fewest joints first (stable): they collide most
+/// often, and a colliding state's check ends at its first hit (the order changes no answer).
+std::vector<int> selfPairsNearestFirst(const CollisionWorldImpl& w);
 
 struct SelfTable {
   struct Axis {

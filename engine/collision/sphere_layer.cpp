@@ -202,18 +202,10 @@ std::unique_ptr<const SphereLayer> SphereLayer::build(const CollisionWorldImpl& 
       for (int k = 0; k < 8; ++k) key = (key ^ ((bits >> (8 * k)) & 0xff)) * 1099511628211ull;
     }
     key |= 1;  // never the links' own geometry's key (0)
-    auto joints_between = [&](int la, int lb) {
-      return linkDepth(m, la) + linkDepth(m, lb) - 2 * linkDepth(m, commonAncestor(m, la, lb));
-    };
-    std::vector<BodyPair> pairs = w.self_pairs;
-    std::stable_sort(pairs.begin(), pairs.end(), [&](const BodyPair& x, const BodyPair& y) {
-      auto link = [&](int body) { return w.robot_bodies[static_cast<std::size_t>(body)].link; };
-      return joints_between(link(x.a), link(x.b)) < joints_between(link(y.a), link(y.b));
-    });
     s.self_slot_.assign(w.self_pairs.size(), 0);
-    for (const BodyPair& bp : pairs) {
-      for (std::size_t i = 0; i < w.self_pairs.size(); ++i)
-        if (w.self_pairs[i].a == bp.a && w.self_pairs[i].b == bp.b) s.self_slot_[i] = static_cast<int>(s.pair_a_.size());
+    for (const int pi : selfPairsNearestFirst(w)) {
+      const BodyPair& bp = w.self_pairs[static_cast<std::size_t>(pi)];
+      s.self_slot_[static_cast<std::size_t>(pi)] = static_cast<int>(s.pair_a_.size());
       s.pair_a_.push_back(bp.a);
       s.pair_b_.push_back(bp.b);
       const RobotBody& ra = w.robot_bodies[static_cast<std::size_t>(bp.a)];
@@ -391,8 +383,6 @@ bool SphereLayer::octomapFree(const double* scratch, int lanes, int j, SphereHit
 std::vector<std::string> SphereLayer::blockers(const KinematicState& state, const SphereReference* ref) const {
   std::vector<std::string> out;
   const double* q = state.positions().data();
-  double scratch_root[12];
-  (void)scratch_root;
   std::vector<double> scratch(program_.scratchDoubles(1));
   SphereReference copy;
   if (ref) copy = *ref;
@@ -400,9 +390,7 @@ std::vector<std::string> SphereLayer::blockers(const KinematicState& state, cons
   const double* centres = scratch.data() + program_.centresOffset();
   auto centre = [&](int i) { return Vec3(centres[3 * i], centres[3 * i + 1], centres[3 * i + 2]); };
   auto settled = [&](int b) { return ref && copy.set && !copy.settled.empty() && (copy.settled[b] & 1u); };
-  const RobotModel& m = *w_->model;
   auto name = [&](int b) { return w_->bodies[static_cast<std::size_t>(w_->robot_bodies[static_cast<std::size_t>(b)].body)].name; };
-  (void)m;
   for (int k = 0; k < program_.npairs; ++k) {
     const int a = pair_a_[static_cast<std::size_t>(k)], b = pair_b_[static_cast<std::size_t>(k)];
     if (settled(a) && settled(b)) continue;
