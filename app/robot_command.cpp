@@ -38,6 +38,7 @@ struct FitCli {
 struct SpheresCli {
   std::string robot, srdf, out;
   int max_spheres = SphereFitOptions{}.max_spheres;
+  double min_gain = SphereFitOptions{}.min_gain;
 };
 
 // A robot named on the command line: a built-in name, a description YAML, or a URDF (with
@@ -124,7 +125,7 @@ CommandRun addRobotCommand(CLI::App& app, const GlobalOptions& global) {
   CLI::App* spheres = robot->add_subcommand(
       "fit-spheres",
       "Fit the spheres that enclose each link's collision geometry.\n"
-      "  mbm robot fit-spheres ROBOT.yaml|ROBOT.urdf [--srdf ROBOT.srdf] [--out FILE] [--max-spheres N]\n"
+      "  mbm robot fit-spheres ROBOT.yaml|ROBOT.urdf [--srdf ROBOT.srdf] [--out FILE] [--max-spheres N] [--min-gain G]\n"
       "The collision checker tests them first: a state where no sphere touches anything is free without\n"
       "the exact test. Every point of each link's collision geometry (primitives, meshes' convex hulls) lies\n"
       "in one of its spheres. Writes NAME.spheres.yaml beside the robot description (--out: elsewhere), which\n"
@@ -134,16 +135,22 @@ CommandRun addRobotCommand(CLI::App& app, const GlobalOptions& global) {
   spheres->add_option("--srdf", so->srdf, "SRDF for a URDF (default: one of the same name beside it, if any)");
   spheres->add_option("--out", so->out, "Output file (default: NAME.spheres.yaml beside the description)");
   spheres->add_option("--max-spheres", so->max_spheres, "Spheres per link at most")->capture_default_str();
+  spheres->add_option("--min-gain", so->min_gain,
+                      "Add a sphere only while each one added saves this share of the spheres' volume")
+      ->capture_default_str();
 
   return [o, so, spheres, &global]() {
     if (spheres->parsed()) {
       if (so->max_spheres < 1) throw InputError("--max-spheres", "", "expected at least 1, got " + std::to_string(so->max_spheres));
+      if (!(so->min_gain >= 0.0 && so->min_gain < 1.0))
+        throw InputError("--min-gain", "", "expected a share in [0, 1), got " + std::to_string(so->min_gain));
       const ResourceResolver resolver = makeResolver(global);
       const RobotModelPtr model = loadCliRobot(so->robot, so->srdf, resolver, false);
       const std::filesystem::path out = so->out.empty() ? sphereModelPathBeside(*model) : std::filesystem::path(so->out);
       if (out.empty()) throw InputError("--out", "", "expected an output file (the robot has no description file to write beside)");
       SphereFitOptions options;
       options.max_spheres = so->max_spheres;
+      options.min_gain = so->min_gain;
       const auto start = std::chrono::steady_clock::now();
       const SphereModel fitted = fitSphereModel(*model, options);
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

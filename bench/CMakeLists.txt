@@ -36,6 +36,9 @@ function(mbm_bench name)
 endfunction()
 
 mbm_bench(collision_bench SOURCES collision_bench.cpp LIBS mbm_fcl_baseline mbm_collision)
+# The sphere kernel case times the layer alone (an internal header).
+target_include_directories(collision_bench PRIVATE ${PROJECT_SOURCE_DIR}/engine/collision)
+target_link_libraries(collision_bench PRIVATE PkgConfig::BULLET)
 
 # The built-in box against its sensed OctoMap, mbm and FCL's OcTree (issue 14).
 mbm_bench(sensed_collision_bench SOURCES sensed_collision_bench.cpp LIBS mbm_fcl_baseline mbm_sensing mbm_collision octomap)

@@ -19,6 +19,8 @@
 #include "check_timing.h"
 #include "fcl_checker.h"
 #include "random_states.h"
+#include "sphere_layer.h"
+#include "world_impl.h"
 
 #include <benchmark/benchmark.h>
 
@@ -31,6 +33,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
@@ -165,6 +168,118 @@ void kinematicsCase(benchmark::State& st, const std::string& name, const RobotCa
   });
 }
 
+// The sphere layer with the exact check behind it, states taken in batches (validStates): per
+// state over all states, and over the free ones alone (checked as a batch of their own).
+void sphereBatchCase(benchmark::State& st, const std::string& name, const RobotCase& robot) {
+  if (unavailable(st, robot)) return;
+  CollisionContext ctx(robot.world);
+  if (!robot.world->usesSphereLayer()) {
+    st.SkipWithError("this world has no sphere layer");
+    return;
+  }
+  const std::size_t n = robot.model->variableCount();
+  std::vector<double> all, free;
+  KinematicState state(robot.model);
+  for (const VecX& q : robot.states) {
+    all.insert(all.end(), q.data(), q.data() + n);
+    state.setPositions(q);
+    if (ctx.isValid(state)) free.insert(free.end(), q.data(), q.data() + n);
+  }
+  const std::size_t nall = robot.states.size(), nfree = free.size() / n;
+  std::vector<std::uint8_t> valid(nall);
+  using clock = std::chrono::steady_clock;
+  double all_ns = 0.0, free_ns = 0.0;
+  std::size_t nvalid = 0, passes = 0;
+  const std::size_t certified0 = ctx.certifiedCount(), checks0 = ctx.checkCount();
+  for (auto _ : st) {
+    const auto t0 = clock::now();
+    nvalid += ctx.validStates(state, all.data(), nall, n, valid.data());
+    const auto t1 = clock::now();
+    benchmark::DoNotOptimize(ctx.validStates(state, free.data(), nfree, n, valid.data()));
+    const auto t2 = clock::now();
+    all_ns += std::chrono::duration<double, std::nano>(t1 - t0).count();
+    free_ns += std::chrono::duration<double, std::nano>(t2 - t1).count();
+    ++passes;
+  }
+  Figures f;
+  f.mean_ns = all_ns / static_cast<double>(passes * nall);
+  f.free_mean_ns = nfree ? free_ns / static_cast<double>(passes * nfree) : 0.0;
+  f.valid_frac = static_cast<double>(nvalid) / static_cast<double>(passes * nall);
+  auto it = figures().find(name);
+  if (it == figures().end() || f.mean_ns < it->second.mean_ns) figures()[name] = f;
+  st.counters["mean_ns"] = f.mean_ns;
+  st.counters["free_mean_ns"] = f.free_mean_ns;
+  st.counters["valid_frac"] = f.valid_frac;
+  st.counters["certified_frac"] = static_cast<double>(ctx.certifiedCount() - certified0) /
+                                  static_cast<double>(ctx.checkCount() - checks0);
+  st.counters["lanes"] = robot.world->batchLanes();
+}
+
+// The sphere layer's kernel alone (no exact check behind it) on the free states, a batch of its
+// lanes at a time: what a state costs when the spheres clear it, and how many they clear.
+void sphereKernelCase(benchmark::State& st, const RobotCase& robot) {
+  if (unavailable(st, robot)) return;
+  const detail::SphereLayer* layer = robot.world->impl().sphere_layer.get();
+  if (!layer) {
+    st.SkipWithError("this world has no sphere layer");
+    return;
+  }
+  CollisionContext ctx(robot.world);
+  KinematicState state(robot.model);
+  std::vector<VecX> free;
+  for (const VecX& q : robot.states) {
+    state.setPositions(q);
+    if (ctx.isValid(state)) free.push_back(q);
+  }
+  detail::SphereReference ref;
+  layer->remember(ref, free.front().data(), state.rootPose());
+  std::vector<double> scratch(layer->scratchDoubles());
+  const int lanes = layer->lanes();
+  const double* q[detail::kMaxSphereLanes];
+  std::size_t certified = 0, states = 0;
+  double ns = 0.0;
+  for (auto _ : st) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (std::size_t i = 0; i < free.size(); i += static_cast<std::size_t>(lanes)) {
+      const int m = static_cast<int>(std::min(free.size() - i, static_cast<std::size_t>(lanes)));
+      for (int j = 0; j < m; ++j) q[j] = free[i + static_cast<std::size_t>(j)].data();
+      const std::uint32_t bits = layer->certify(q, m, state.rootPose(), scratch.data(), &ref);
+      certified += static_cast<std::size_t>(__builtin_popcount(bits));
+    }
+    ns += std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count();
+    states += free.size();
+  }
+  // Where a state's time goes: the same kernel without the self pairs, then without the world
+  // too (forward kinematics and the bodies' bounding spheres are left).
+  const detail::SphereProgram& full = layer->program();
+  auto partTime = [&](const detail::SphereProgram& prog) {
+    std::vector<double> root(12, 0.0);
+    root[0] = root[4] = root[8] = 1.0;
+    const auto t0 = std::chrono::steady_clock::now();
+    std::uint32_t sink = 0;
+    for (int rep = 0; rep < 20; ++rep)
+      for (std::size_t i = 0; i + static_cast<std::size_t>(lanes) <= free.size(); i += static_cast<std::size_t>(lanes)) {
+        for (int j = 0; j < lanes; ++j) q[j] = free[i + static_cast<std::size_t>(j)].data();
+        sink ^= layer->kernel().run(prog, q, lanes, root.data(), scratch.data(), true, nullptr, nullptr);
+      }
+    benchmark::DoNotOptimize(sink);
+    const double n = 20.0 * static_cast<double>(free.size() / static_cast<std::size_t>(lanes) * static_cast<std::size_t>(lanes));
+    return std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / n;
+  };
+  detail::SphereProgram no_self = full;
+  no_self.npairs = 0;
+  const std::vector<int> no_obstacles(static_cast<std::size_t>(full.nbodies) + 1, 0);
+  detail::SphereProgram fk_only = no_self;
+  fk_only.obs_begin = no_obstacles.data();
+  st.counters["ns_kernel_alone"] = partTime(full);
+  st.counters["ns_without_self"] = partTime(no_self);
+  st.counters["ns_fk_and_bounds"] = partTime(fk_only);
+  st.counters["ns_per_state"] = ns / static_cast<double>(states);
+  st.counters["certified_frac"] = static_cast<double>(certified) / static_cast<double>(states);
+  st.counters["spheres"] = static_cast<double>(layer->sphereCount());
+  st.counters["self_pairs"] = layer->program().npairs;
+}
+
 void ratios(benchmark::State& st) {
   const auto& f = figures();
   const char* needed[] = {"BulletMesh", "BulletPrimitive", "FclMesh"};
@@ -188,6 +303,13 @@ void ratios(benchmark::State& st) {
   st.counters["mesh_over_primitive_free_mean"] = bm.free_mean_ns / bp.free_mean_ns;
   if (f.count("FclPrimitive"))
     st.counters["fcl_prim_over_bullet_prim_mean"] = f.at("FclPrimitive").mean_ns / bp.mean_ns;
+  if (f.count("SpheresMesh")) {
+    const Figures& sm = f.at("SpheresMesh");
+    st.counters["mesh_free_over_spheres_mesh_free"] = bm.free_mean_ns / sm.free_mean_ns;
+    st.counters["mesh_over_spheres_mesh_mean"] = bm.mean_ns / sm.mean_ns;
+    if (f.count("SpheresPrimitive"))
+      st.counters["spheres_mesh_over_spheres_primitive_free"] = sm.free_mean_ns / f.at("SpheresPrimitive").free_mean_ns;
+  }
   for (const char* robot : {"Fetch", "Ur5"}) {
     const std::string b = std::string(robot) + "/BulletMesh", c = std::string(robot) + "/FclMesh";
     if (f.count(b) && f.count(c))
@@ -210,6 +332,15 @@ void registerAll() {
   benchmark::RegisterBenchmark("Collision/Kinematics", [](benchmark::State& st) {
     kinematicsCase(st, "Kinematics", builtinPanda());
   })->Iterations(panda);
+  benchmark::RegisterBenchmark("Collision/SpheresMesh", [](benchmark::State& st) {
+    sphereBatchCase(st, "SpheresMesh", realPanda());
+  })->Iterations(kPasses);
+  benchmark::RegisterBenchmark("Collision/SpheresPrimitive", [](benchmark::State& st) {
+    sphereBatchCase(st, "SpheresPrimitive", builtinPanda());
+  })->Iterations(kPasses);
+  benchmark::RegisterBenchmark("Collision/SphereKernel", [](benchmark::State& st) {
+    sphereKernelCase(st, realPanda());
+  })->Iterations(100);
   benchmark::RegisterBenchmark("Collision/FclMesh", [](benchmark::State& st) {
     fclCase(st, "FclMesh", realPanda());
   })->Iterations(panda);

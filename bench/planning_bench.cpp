@@ -72,7 +72,24 @@ constexpr double kTimeout = 10.0;  // seconds per run
 constexpr double kFraction = 0.005;           // longest valid segment fraction (MoveIt's default)
 constexpr double kValidationFraction = 0.0005;  // PlanningOptions' default
 const char* const kRobot = "packages/motion_bench_maker/configs/robots/panda.yaml";
-const char* const kDatasets[] = {"box_panda", "bookshelf_small_panda", "table_pick_panda"};
+
+/// The robots of the Planning cases: the real Panda (most cases), the real UR5 and Fetch (the
+/// tables of "Planning, UR5 and Fetch"), each with its problems of ../shared/problems.
+struct RobotSet {
+  const char* key;    // "panda", "ur5", "fetch"
+  const char* robot;  // under ../shared
+  std::vector<const char*> datasets;
+};
+const RobotSet& robotSet(const std::string& key) {
+  static const RobotSet sets[] = {
+      {"panda", kRobot, {"box_panda", "bookshelf_small_panda", "table_pick_panda"}},
+      {"ur5", "robots/ur5.yaml", {"box_ur5"}},
+      {"fetch", "packages/motion_bench_maker/configs/robots/fetch.yaml", {"box_fetch"}},
+  };
+  for (const RobotSet& r : sets)
+    if (key == r.key) return r;
+  return sets[0];
+}
 
 using bench::sharedDir;
 
@@ -91,7 +108,7 @@ struct Suite {
   std::vector<Problem> problems;
 };
 
-Suite loadSuite() {
+Suite loadSuite(const RobotSet& set) {
   Suite s;
   const fs::path shared = sharedDir();
   if (!fs::exists(shared / "packages")) {
@@ -101,8 +118,8 @@ Suite loadSuite() {
   try {
     ResourceResolver resolver;
     resolver.addSearchPath(shared / "packages");
-    s.model = loadRobot((shared / kRobot).string(), resolver, false);
-    for (const char* dataset : kDatasets)
+    s.model = loadRobot((shared / set.robot).string(), resolver, false);
+    for (const char* dataset : set.datasets)
       for (const ProblemFiles& f : listProblems(shared / "problems" / dataset)) {
         Problem p;
         p.name = std::string(dataset) + "/" + f.name;
@@ -122,9 +139,11 @@ Suite loadSuite() {
   return s;
 }
 
-Suite& suite() {
-  static Suite s = loadSuite();
-  return s;
+Suite& suite(const std::string& robot = "panda") {
+  static std::map<std::string, Suite> suites;
+  auto it = suites.find(robot);
+  if (it == suites.end()) it = suites.emplace(robot, loadSuite(robotSet(robot))).first;
+  return it->second;
 }
 
 /// Seed of run k of problem i: the same in every case.
@@ -197,8 +216,8 @@ struct Runs {
   }
 };
 
-bool unavailable(benchmark::State& st) {
-  const Suite& s = suite();
+bool unavailable(benchmark::State& st, const std::string& robot = "panda") {
+  const Suite& s = suite(robot);
   if (!s.error.empty()) {
     st.SkipWithError(s.error.c_str());
     return true;
@@ -208,10 +227,10 @@ bool unavailable(benchmark::State& st) {
 
 /// Runs per Planning case: problems x kRuns, from the dataset folders' listings (cheap: the
 /// suite itself loads only when a case runs); 1 when they are missing (the case skips).
-benchmark::IterationCount planningIterations() {
+benchmark::IterationCount planningIterations(const std::string& robot = "panda") {
   std::size_t problems = 0;
   try {
-    for (const char* dataset : kDatasets) problems += listProblems(sharedDir() / "problems" / dataset).size();
+    for (const char* dataset : robotSet(robot).datasets) problems += listProblems(sharedDir() / "problems" / dataset).size();
   } catch (const std::exception&) {
     return 1;
   }
@@ -221,9 +240,10 @@ benchmark::IterationCount planningIterations() {
 enum class Checker { Mbm, Fcl };
 
 /// One iteration per (problem, run), in problem order (planningIterations() of them).
-void plainCase(benchmark::State& st, const std::string& name, const std::string& planner, Checker checker) {
-  if (unavailable(st)) return;
-  Suite& s = suite();
+void plainCase(benchmark::State& st, const std::string& name, const std::string& planner, Checker checker,
+               const std::string& robot = "panda") {
+  if (unavailable(st, robot)) return;
+  Suite& s = suite(robot);
   const PlannerConfig config = PlannerRegistry().resolve(planner);
   initOmpl(kSeed);
   Runs runs;
@@ -272,9 +292,10 @@ void plainCase(benchmark::State& st, const std::string& name, const std::string&
 /// mbm's own PlanningContext (its validity checker and its motion validator, which checks the
 /// states of a motion several at a time), with or without the sphere layer: only the solve is
 /// timed, as in plainCase.
-void contextCase(benchmark::State& st, const std::string& name, const std::string& planner, bool spheres) {
-  if (unavailable(st)) return;
-  Suite& s = suite();
+void contextCase(benchmark::State& st, const std::string& name, const std::string& planner, bool spheres,
+                 const std::string& robot = "panda") {
+  if (unavailable(st, robot)) return;
+  Suite& s = suite(robot);
   const PlannerConfig config = PlannerRegistry().resolve(planner);
   initOmpl(kSeed);
   Runs runs;
@@ -293,7 +314,8 @@ void contextCase(benchmark::State& st, const std::string& name, const std::strin
     st.SetIterationTime(seconds);
     const bool exact = status == ob::PlannerStatus::EXACT_SOLUTION;
     bool valid = false;
-    if (exact) valid = pathValid(problem, ctx.states(ctx.simpleSetup().getSolutionPath()), kValidationFraction);
+    // MBM_BENCH_SKIP_VALIDATION=1: no re-validation after the run (for profiles of the solve).
+    if (exact && !std::getenv("MBM_BENCH_SKIP_VALIDATION")) valid = pathValid(problem, ctx.states(ctx.simpleSetup().getSolutionPath()), kValidationFraction);
     runs.add(seconds, exact, valid, ctx.collisionChecks() - checks0, seconds);
   }
   runs.report(st, name);
@@ -436,6 +458,31 @@ void registerAll() {
   context("Planning/RRTConnect/MbmContext", "RRTConnect", true);
   context("Planning/RRTConnect:range=1/MbmContextExact", "RRTConnect:range=1.0", false);
   context("Planning/RRTConnect:range=1/MbmContext", "RRTConnect:range=1.0", true);
+  context("Planning/mbm::RRTConnect/MbmContext", "mbm::RRTConnect", true);
+  context("Planning/mbm::RRTConnect:range=1/MbmContext", "mbm::RRTConnect:range=1.0", true);
+  // The real UR5 and Fetch (their meshes), the same cases.
+  for (const char* robot : {"ur5", "fetch"}) {
+    const auto m = planningIterations(robot);
+    const std::string r = robot == std::string("ur5") ? "Ur5" : "Fetch";
+    auto add = [&](const std::string& name, const std::string& planner, bool fcl, bool spheres) {
+      const std::string full = "Planning/" + r + "/" + name;
+      const std::string key = robot;
+      benchmark::RegisterBenchmark(full.c_str(),
+                                   [=](benchmark::State& st) {
+                                     if (fcl)
+                                       plainCase(st, full, planner, Checker::Fcl, key);
+                                     else
+                                       contextCase(st, full, planner, spheres, key);
+                                   })
+          ->Iterations(m)
+          ->UseManualTime()
+          ->Unit(benchmark::kMillisecond);
+    };
+    add("RRTConnect/Fcl", "RRTConnect", true, false);
+    add("RRTConnect/MbmContextExact", "RRTConnect", false, false);
+    add("RRTConnect/MbmContext", "RRTConnect", false, true);
+    add("mbm::RRTConnect:range=1/MbmContext", "mbm::RRTConnect:range=1.0", false, true);
+  }
   plain("Planning/Mbm/RRTConnect:range=0.5", "RRTConnect:range=0.5", Checker::Mbm);
   plain("Planning/Mbm/BiEST", "BiEST", Checker::Mbm);
   plain("Planning/Mbm/BKPIECE1", "BKPIECE1", Checker::Mbm);

@@ -473,21 +473,20 @@ bool CollisionContext::isValid(KinematicState& state) {
   return !inCollision(state);
 }
 
-std::size_t CollisionContext::firstCollision(KinematicState& state, const double* rows, std::size_t count,
-                                             std::size_t stride) {
+template <class Verdict>
+std::size_t CollisionContext::checkRows(KinematicState& state, const double* rows, std::size_t count,
+                                        std::size_t stride, Verdict&& verdict) {
   const auto* layer = world_->impl().sphere_layer.get();
   const RobotModel& model = state.model();
   const Eigen::Index n = static_cast<Eigen::Index>(model.variableCount());
-  auto exact = [&](std::size_t i) {
-    state.positions() = Eigen::Map<const VecX>(rows + i * stride, n);
-    forwardKinematics(model, state);
-    if (inCollision(state)) return true;
-    if (layer) layer->remember(scratch_->reference, state.positions().data(), state.rootPose());
-    return false;
-  };
   if (!layer || &model != world_->impl().model.get()) {
-    for (std::size_t i = 0; i < count; ++i)
-      if (exact(i)) return i;
+    for (std::size_t i = 0; i < count; ++i) {
+      state.positions() = Eigen::Map<const VecX>(rows + i * stride, n);
+      forwardKinematics(model, state);
+      const bool hit = inCollision(state);
+      if (!hit && layer) layer->remember(scratch_->reference, state.positions().data(), state.rootPose());
+      if (verdict(i, hit)) return i;
+    }
     return count;
   }
   const int lanes = layer->lanes();
@@ -498,21 +497,39 @@ std::size_t CollisionContext::firstCollision(KinematicState& state, const double
     for (int j = 0; j < m; ++j) q[j] = rows + (first + static_cast<std::size_t>(j)) * stride;
     const std::uint32_t free = layer->certify(q, m, state.rootPose(), scratch, &scratch_->reference, &scratch_->hits);
     for (int j = 0; j < m; ++j) {
+      const std::size_t i = first + static_cast<std::size_t>(j);
+      bool hit = false;
       if (free >> j & 1u) {
         ++checks_;
         ++certified_;
-        continue;
+      } else {
+        // The exact check of the pairs the spheres reach; the batch's poses are forwardKinematics'.
+        state.positions() = Eigen::Map<const VecX>(rows + i * stride, n);
+        layer->writePoses(scratch, lanes, j, state);
+        const detail::PairFilter filter = layer->filter(scratch_->hits, j);
+        hit = exactCheck(state, &filter);
+        if (!hit) layer->remember(scratch_->reference, state.positions().data(), state.rootPose());
       }
-      // The exact check of the pairs the spheres reach; the batch's poses are forwardKinematics'.
-      const std::size_t i = first + static_cast<std::size_t>(j);
-      state.positions() = Eigen::Map<const VecX>(rows + i * stride, n);
-      layer->writePoses(scratch, lanes, j, state);
-      const detail::PairFilter filter = layer->filter(scratch_->hits, j);
-      if (exactCheck(state, &filter)) return i;
-      layer->remember(scratch_->reference, state.positions().data(), state.rootPose());
+      if (verdict(i, hit)) return i;
     }
   }
   return count;
+}
+
+std::size_t CollisionContext::firstCollision(KinematicState& state, const double* rows, std::size_t count,
+                                             std::size_t stride) {
+  return checkRows(state, rows, count, stride, [](std::size_t, bool hit) { return hit; });
+}
+
+std::size_t CollisionContext::validStates(KinematicState& state, const double* rows, std::size_t count,
+                                          std::size_t stride, std::uint8_t* valid) {
+  std::size_t n = 0;
+  checkRows(state, rows, count, stride, [&](std::size_t i, bool hit) {
+    valid[i] = hit ? 0 : 1;
+    n += hit ? 0 : 1;
+    return false;
+  });
+  return n;
 }
 
 bool CollisionContext::exactCheck(const KinematicState& state, const detail::PairFilter* filter) {

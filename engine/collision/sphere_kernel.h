@@ -32,6 +32,8 @@ struct SphereObstacle {
   double half_length = 0.0;    // capsule segment, cylinder
   double bound_c[3] = {0, 0, 0};  // a sphere holding it (culling); half-spaces: none
   double bound_r = 0.0;
+  /// Its axis-aligned bounding box in the world (the first, cheapest test); half-spaces: none.
+  double box_c[3] = {0, 0, 0}, box_half[3] = {0, 0, 0};
   bool bounded = true;
 };
 
@@ -70,6 +72,9 @@ struct SphereProgram {
   const double* sphere = nullptr;       // per sphere: x, y, z, radius
   int nspheres = 0;
   double pad = 0.0;  // the world's padding: closer than this is a collision
+  /// Sphere centres placed only for the bodies a test reaches (else all: the octomap test
+  /// reads them afterwards).
+  bool lazy_centres = true;
 
   // World: per robot body, the obstacles it is tested against, [obs_begin[b], obs_begin[b + 1]).
   const SphereObstacle* obstacles = nullptr;
@@ -85,7 +90,7 @@ struct SphereProgram {
   /// Doubles of scratch a kernel of `lanes` lanes needs.
   std::size_t scratchDoubles(int lanes) const {
     return static_cast<std::size_t>(lanes) *
-           static_cast<std::size_t>(nsteps + 2 * turning + 12 * nlinks + 3 * nspheres + 8);
+           static_cast<std::size_t>(nsteps + 2 * turning + 12 * nlinks + 3 * nspheres + 3 * nbodies + 8);
   }
   /// Offsets (in doubles, times the lanes) of the link poses and the world sphere centres in the
   /// scratch: pose of link l, value k (rotation column-major 0..8, translation 9..11), lane j at
@@ -93,6 +98,8 @@ struct SphereProgram {
   /// scratch[(centresOffset() + 3 i + k) * lanes + j].
   std::size_t posesOffset() const { return static_cast<std::size_t>(nsteps + 2 * turning); }
   std::size_t centresOffset() const { return posesOffset() + static_cast<std::size_t>(12 * nlinks); }
+  /// Then each body's bounding-sphere centre (3 values per body).
+  std::size_t bodyCentresOffset() const { return centresOffset() + static_cast<std::size_t>(3 * nspheres); }
 };
 
 /// Runs a kernel on `count` states (1 <= count <= its lanes): q[j] is lane j's positions (the
@@ -100,7 +107,8 @@ struct SphereProgram {
 /// when the spheres certify state j free of every world obstacle and self pair of the program
 /// (the octomap is the caller's). With `stop_early`, returns 0 as soon as no lane can be
 /// certified (the link poses are complete even then). The scratch (scratchDoubles(lanes))
-/// holds the link poses and sphere centres afterwards. `settled` (may be null): per robot
+/// holds the link poses afterwards, and the sphere centres (all of them unless
+/// p.lazy_centres). `settled` (may be null): per robot
 /// body, bit j set when that body stands in lane j exactly where it stood in a state the exact
 /// check found free: its world pairs, and its self pairs with another such body, are free.
 /// `hits` (may be null; npairs + nbodies words): per self pair, then per body (its world

@@ -18,6 +18,9 @@ namespace mbm::detail::MBM_SPHERE_NS {
 
 namespace stdx = std::experimental;
 
+// Bodies whose sphere centres a kernel places only when a test needs them (more: all at once).
+inline constexpr int kLazyBodies = 128;
+
 template <class V>
 struct Kernel {
   static constexpr int L = static_cast<int>(V::size());
@@ -209,6 +212,17 @@ struct Kernel {
     return M(true);
   }
 
+  // Lanes where a sphere at c of radius `reach` reaches the obstacle's world axis-aligned box
+  // (which holds it): the cheap first test.
+  static M reachesBox(const SphereObstacle& o, const V* c, double reach) {
+    V d2(0.0);
+    for (int k = 0; k < 3; ++k) {
+      const V e = stdx::max(stdx::abs(c[k] - V(o.box_c[k])) - V(o.box_half[k]), V(0.0));
+      d2 = d2 + e * e;
+    }
+    return d2 <= V(reach * reach);
+  }
+
   // Whether the table clears the pair at positions q (SelfTable::cell, then its bit).
   static bool clears(const SphereTable& t, const double* q) {
     int c = 0;
@@ -243,8 +257,16 @@ struct Kernel {
     auto open = [&]() { return hits ? !padding_lanes : !bad; };
     if (hits)
       for (int k = 0; k < p.npairs + p.nbodies; ++k) hits[k] = 0;
-    // Sphere centres in the world, and each body's bounding sphere (kept in registers only).
-    for (int b = 0; b < p.nbodies; ++b) {
+    // Each body's bounding-sphere centre in the world; its spheres' centres when a test needs
+    // them (all of them for callers that read them: lazy_centres off).
+    double* body_centres = scratch + p.bodyCentresOffset() * L;
+    const bool lazy = p.lazy_centres && p.nbodies <= kLazyBodies;
+    bool placed[kLazyBodies];
+    auto placeSpheres = [&](int b) {
+      if (lazy) {
+        if (placed[b]) return;
+        placed[b] = true;
+      }
       const double* P = poses + 12 * p.body_link[b] * L;
       for (int i = p.body_first[b], e = i + p.body_count[b]; i < e; ++i) {
         V c[3];
@@ -252,42 +274,58 @@ struct Kernel {
         place(P, s[0], s[1], s[2], c);
         for (int k = 0; k < 3; ++k) store(centres + (3 * i + k) * L, c[k]);
       }
+    };
+    for (int b = 0; b < p.nbodies; ++b) {
+      const double* P = poses + 12 * p.body_link[b] * L;
+      if (lazy)
+        placed[b] = false;
+      else
+        placeSpheres(b);
+      V c[3];
+      const double* bs = p.body_sphere + 4 * b;
+      place(P, bs[0], bs[1], bs[2], c);
+      for (int k = 0; k < 3; ++k) store(body_centres + (3 * b + k) * L, c[k]);
     }
     auto centre = [&](int i, V* c) {
       for (int k = 0; k < 3; ++k) c[k] = load(centres + (3 * i + k) * L);
+    };
+    auto bodyCentre = [&](int b, V* c) {
+      for (int k = 0; k < 3; ++k) c[k] = load(body_centres + (3 * b + k) * L);
+    };
+    auto within = [](const V* a, const V* b, double R) {
+      const V dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
+      return dx * dx + dy * dy + dz * dz <= V(R * R);
     };
     // Self pairs first: more random states collide with the robot itself than with the world.
     for (int k = 0; k < p.npairs; ++k) {
       const int a = p.pair_a[k], b = p.pair_b[k];
       V ca[3], cb[3];
-      const double* ba = p.body_sphere + 4 * a;
-      const double* bb = p.body_sphere + 4 * b;
-      place(poses + 12 * p.body_link[a] * L, ba[0], ba[1], ba[2], ca);
-      place(poses + 12 * p.body_link[b] * L, bb[0], bb[1], bb[2], cb);
-      M live;  // lanes whose pair is within reach and not cleared by its table
-      M hit(false);
-      {
-        const V dx = ca[0] - cb[0], dy = ca[1] - cb[1], dz = ca[2] - cb[2];
-        const double R = ba[3] + bb[3] + p.pad;
-        live = (dx * dx + dy * dy + dz * dz <= V(R * R)) && open();
-        if (settled && (settled[a] & settled[b])) live = live && !maskOf(settled[a] & settled[b]);
-      }
+      bodyCentre(a, ca);
+      bodyCentre(b, cb);
+      const double ra = p.body_sphere[4 * a + 3], rb = p.body_sphere[4 * b + 3];
+      // Lanes whose pair is within reach and not cleared by its table.
+      M live = within(ca, cb, ra + rb + p.pad) && open();
+      if (settled && (settled[a] & settled[b])) live = live && !maskOf(settled[a] & settled[b]);
       if (stdx::none_of(live)) continue;
       if (const SphereTable* t = p.pair_table[k]) {
         for (int j = 0; j < L; ++j)
           if (live[j] && clears(*t, lanes[j])) live[j] = false;
         if (stdx::none_of(live)) continue;
       }
+      M hit(false);
+      placeSpheres(a);
+      placeSpheres(b);
       for (int i = p.body_first[a], ie = i + p.body_count[a]; i < ie; ++i) {
         V si[3];
         centre(i, si);
         const double ri = p.sphere[4 * i + 3] + p.pad;
+        // Sphere i against b's bounding sphere, then against b's spheres.
+        const M near = within(si, cb, ri + rb) && live;
+        if (stdx::none_of(near)) continue;
         for (int j = p.body_first[b], je = j + p.body_count[b]; j < je; ++j) {
           V sj[3];
           centre(j, sj);
-          const V dx = si[0] - sj[0], dy = si[1] - sj[1], dz = si[2] - sj[2];
-          const double R = ri + p.sphere[4 * j + 3];
-          hit = hit || (dx * dx + dy * dy + dz * dz <= V(R * R) && live);
+          hit = hit || (within(si, sj, ri + p.sphere[4 * j + 3]) && near);
         }
       }
       bad = bad || hit;
@@ -297,17 +335,22 @@ struct Kernel {
     for (int b = 0; b < p.nbodies; ++b) {
       const int ob = p.obs_begin[b], oe = p.obs_begin[b + 1];
       if (ob == oe) continue;
-      V cb[3];
-      const double* bs = p.body_sphere + 4 * b;
-      place(poses + 12 * p.body_link[b] * L, bs[0], bs[1], bs[2], cb);
-      const double breach = bs[3] + p.pad;
-      const M moved = settled ? !maskOf(settled[b]) : M(true);
+      const M moved = (settled ? !maskOf(settled[b]) : M(true)) && open();
       if (stdx::none_of(moved)) continue;
+      V cb[3];
+      bodyCentre(b, cb);
+      const double breach = p.body_sphere[4 * b + 3] + p.pad;
       for (int n = ob; n < oe; ++n) {
         const SphereObstacle& o = p.obstacles[p.obs_index[n]];
-        const M live = reaches(o, cb, breach) && open() && moved;
+        M live = moved && open();
+        if (o.bounded) {
+          live = live && reachesBox(o, cb, breach);
+          if (stdx::none_of(live)) continue;
+        }
+        live = live && reaches(o, cb, breach);
         if (stdx::none_of(live)) continue;
         M hit(false);
+        placeSpheres(b);
         for (int i = p.body_first[b], ie = i + p.body_count[b]; i < ie; ++i) {
           V c[3];
           centre(i, c);

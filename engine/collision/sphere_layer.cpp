@@ -137,6 +137,36 @@ SphereObstacle obstacleOf(const Geom& g) {
   return o;
 }
 
+// The world axis-aligned box around an obstacle (half-spaces have none).
+void setWorldBox(SphereObstacle& o) {
+  if (!o.bounded) return;
+  double h[3] = {0, 0, 0};
+  switch (o.kind) {
+    case SphereObstacle::kSphere:
+      h[0] = h[1] = h[2] = o.radius;
+      break;
+    case SphereObstacle::kCapsule:
+      for (int k = 0; k < 3; ++k) h[k] = std::abs(o.rows[k]) * o.half_length + o.radius;
+      break;
+    case SphereObstacle::kBox:  // local = rows * (p - c): world extent k = sum_j |rows[j][k]| half[j]
+      for (int k = 0; k < 3; ++k)
+        for (int j = 0; j < 3; ++j) h[k] += std::abs(o.rows[3 * j + k]) * o.half[j];
+      break;
+    case SphereObstacle::kCylinder: {
+      const double local[3] = {o.radius, o.radius, o.half_length};
+      for (int k = 0; k < 3; ++k)
+        for (int j = 0; j < 3; ++j) h[k] += std::abs(o.rows[3 * j + k]) * local[j];
+      break;
+    }
+    case SphereObstacle::kHalfSpace:
+      return;
+  }
+  for (int k = 0; k < 3; ++k) {
+    o.box_c[k] = o.c[k];
+    o.box_half[k] = h[k] * (1 + 1e-12) + 1e-9;  // rounding: the box must hold the obstacle
+  }
+}
+
 // Rounding in the kernel's products and sums is far below this (m).
 constexpr double kRoundingSlack = 1e-9;
 
@@ -180,7 +210,10 @@ std::unique_ptr<const SphereLayer> SphereLayer::build(const CollisionWorldImpl& 
     s.body_sphere_.insert(s.body_sphere_.end(), {c.x(), c.y(), c.z(), R + kRoundingSlack});
   }
   // World obstacles per robot body, from its world pairs (the ACM already applied).
-  for (const GeomRef& g : w.world_geoms) s.obstacles_.push_back(obstacleOf(*g.geom));
+  for (const GeomRef& g : w.world_geoms) {
+    s.obstacles_.push_back(obstacleOf(*g.geom));
+    setWorldBox(s.obstacles_.back());
+  }
   for (std::size_t b = 0; b < w.robot_bodies.size(); ++b) {
     s.obs_begin_.push_back(static_cast<int>(s.obs_index_.size()));
     if (!w.options.check_world) continue;
@@ -289,6 +322,7 @@ std::unique_ptr<const SphereLayer> SphereLayer::build(const CollisionWorldImpl& 
   p.sphere = s.sphere_.data();
   p.nspheres = static_cast<int>(s.sphere_.size() / 4);
   p.pad = w.options.padding;
+  p.lazy_centres = !w.octomap;  // octomapFree reads every centre after the kernel
   p.obstacles = s.obstacles_.data();
   p.obs_begin = s.obs_begin_.data();
   p.obs_index = s.obs_index_.data();
@@ -387,8 +421,14 @@ std::vector<std::string> SphereLayer::blockers(const KinematicState& state, cons
   SphereReference copy;
   if (ref) copy = *ref;
   certifyWith(sphereKernelScalar(), &q, 1, state.rootPose(), scratch.data(), false, ref ? &copy : nullptr);
-  const double* centres = scratch.data() + program_.centresOffset();
-  auto centre = [&](int i) { return Vec3(centres[3 * i], centres[3 * i + 1], centres[3 * i + 2]); };
+  // The centres from the link poses (the kernel may have placed only some).
+  std::vector<Vec3> centres(static_cast<std::size_t>(program_.nspheres));
+  for (int b = 0; b < program_.nbodies; ++b) {
+    const Pose P = pose(scratch.data(), 1, 0, body_link_[static_cast<std::size_t>(b)]);
+    for (int i = body_first_[b]; i < body_first_[b] + body_count_[b]; ++i)
+      centres[static_cast<std::size_t>(i)] = P * Vec3(sphere_[4 * i], sphere_[4 * i + 1], sphere_[4 * i + 2]);
+  }
+  auto centre = [&](int i) { return centres[static_cast<std::size_t>(i)]; };
   auto settled = [&](int b) { return ref && copy.set && !copy.settled.empty() && (copy.settled[b] & 1u); };
   auto name = [&](int b) { return w_->bodies[static_cast<std::size_t>(w_->robot_bodies[static_cast<std::size_t>(b)].body)].name; };
   for (int k = 0; k < program_.npairs; ++k) {

@@ -32,6 +32,8 @@
 #include <ompl/geometric/planners/rrt/LazyRRT.h>
 #include <ompl/geometric/planners/rrt/RRT.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
+
+#include "batch_rrt_connect.h"
 #include <ompl/geometric/planners/rrt/RRTXstatic.h>
 #include <ompl/geometric/planners/rrt/RRTsharp.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
@@ -61,7 +63,8 @@ Allocator make() {
   return [](const ob::SpaceInformationPtr& si) { return std::make_shared<P>(si); };
 }
 
-// Every geometric planner of OMPL 1.5 that plans from a start to a goal in one state space.
+// Every geometric planner of OMPL 1.5 that plans from a start to a goal in one state space, and
+// mbm's own.
 // Left out: TSRRT and VFRRT (need a task space or a vector field), XXL (needs a
 // decomposition), QRRT (a hierarchy of spaces), Lightning and Thunder (experience databases).
 const std::map<std::string, Allocator>& allocators() {
@@ -85,6 +88,8 @@ const std::map<std::string, Allocator>& allocators() {
       {"SORRTstar", make<og::SORRTstar>()}, {"SPARS", make<og::SPARS>()},
       {"SPARStwo", make<og::SPARStwo>()},   {"SST", make<og::SST>()},
       {"STRIDE", make<og::STRIDE>()},       {"TRRT", make<og::TRRT>()},
+      // mbm's own (batch_rrt_connect.h): RRTConnect laid out for checking states in batches.
+      {"mbm::RRTConnect", make<BatchRRTConnect>()},
   };
   return table;
 }

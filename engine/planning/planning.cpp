@@ -8,6 +8,8 @@
 #include <mbm/rng.h>
 #include <mbm/yaml.h>
 
+#include "batch_rrt_connect.h"
+
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/goals/GoalStates.h>
 #include <ompl/base/samplers/UniformValidStateSampler.h>
@@ -219,6 +221,8 @@ class GroupStateSpace : public ob::RealVectorStateSpace {
     return true;
   }
 
+  std::vector<char> wraps() const { return {wraps_.begin(), wraps_.end()}; }
+
   static double wrap(double a) {
     a = std::fmod(a + M_PI, 2 * M_PI);
     if (a < 0) a += 2 * M_PI;
@@ -231,6 +235,15 @@ class GroupStateSpace : public ob::RealVectorStateSpace {
 };
 
 // A uniform sampler with its own seed, so that a run's samples depend on its seed only.
+}  // namespace
+
+std::vector<char> wrappingDimensions(const ob::StateSpace& space) {
+  if (const auto* g = dynamic_cast<const GroupStateSpace*>(&space)) return g->wraps();
+  return std::vector<char>(space.getDimension(), 0);
+}
+
+namespace {
+
 class SeededSampler : public ob::RealVectorStateSampler {
  public:
   SeededSampler(const ob::StateSpace* space, std::uint32_t seed) : ob::RealVectorStateSampler(space) {
@@ -310,6 +323,9 @@ class GroupValidityChecker : public ob::StateValidityChecker {
     std::size_t limit = count;  // the first state outside the bounds
     const GroupModel& group = problem_.group();
     const double* base = c.state.positions().data();
+    // Between two states within the bounds every interpolated state is within them (a box;
+    // wrapping joints have none), up to rounding far below the bounds' tolerance.
+    const bool inside = si_->satisfiesBounds(s1) && si_->satisfiesBounds(s2);
     for (std::size_t k = 0; k < count; ++k) {
       const int j = c.order[k];
       const ob::State* x = s2;
@@ -317,7 +333,7 @@ class GroupValidityChecker : public ob::StateValidityChecker {
         space.interpolate(s1, s2, static_cast<double>(j) / static_cast<double>(nd), c.scratch);
         x = c.scratch;
       }
-      if (!si_->satisfiesBounds(x)) {
+      if (!inside && !si_->satisfiesBounds(x)) {
         limit = k;
         break;
       }

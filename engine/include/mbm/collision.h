@@ -23,6 +23,7 @@
 #include <mbm/scene.h>
 #include <mbm/sphere_model.h>
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -160,6 +161,11 @@ class CollisionContext {
   /// sphere layer several states at a time. `state` is scratch (left at an unspecified state of
   /// the rows, forward kinematics done). Counts a check per state decided.
   std::size_t firstCollision(KinematicState& state, const double* rows, std::size_t count, std::size_t stride);
+  /// Checks `count` independent states (rows as for firstCollision) and sets valid[i] to 1 when
+  /// row i is collision-free, else 0: isValid()'s verdicts, the sphere layer taking several
+  /// states at a time. Returns how many are valid. Counts a check per state.
+  std::size_t validStates(KinematicState& state, const double* rows, std::size_t count, std::size_t stride,
+                          std::uint8_t* valid);
   /// Every colliding pair at `state` (forward kinematics already done), deepest contact per
   /// pair of bodies. Returns the number of pairs found.
   std::size_t contacts(const KinematicState& state, std::vector<Contact>& out);
@@ -179,6 +185,11 @@ class CollisionContext {
   /// The exact check, of the pairs `filter` names only (null: all); the primitive fast path
   /// takes them all.
   bool exactCheck(const KinematicState& state, const detail::PairFilter* filter);
+  /// firstCollision and validStates: verdict(i, collides) per row in order, stopping when it
+  /// returns true (then returns i); returns count otherwise.
+  template <class Verdict>
+  std::size_t checkRows(KinematicState& state, const double* rows, std::size_t count, std::size_t stride,
+                        Verdict&& verdict);
   CollisionWorldPtr world_;
   std::unique_ptr<Scratch> scratch_;
   std::size_t checks_ = 0;

@@ -1,7 +1,7 @@
 // The sphere layer (engine/collision/sphere_layer.h): its batched forward kinematics give
 // forwardKinematics' bits in every kernel (scalar, SSE2, AVX2), the kernels certify the same
 // states, and checks with the layer answer exactly as without it, for single states and for
-// rows of states (firstCollision), with and without padding.
+// rows of states (firstCollision, validStates), with and without padding.
 #include "fixture.h"
 
 #include "sphere_layer.h"
@@ -174,6 +174,11 @@ Agreement compare(const RobotModelPtr& model, const PlanningScene& scene, const 
       if (!exact[first + k]) expected = k;
     EXPECT_EQ(a.firstCollision(s, rows.data() + first * n, 11, n), expected) << "rows from " << first;
   }
+  // Independent states in one batch: the same verdicts.
+  std::vector<std::uint8_t> batch(states, 2);
+  std::size_t batch_valid = a.validStates(s, rows.data(), states, n, batch.data());
+  EXPECT_EQ(batch_valid, out.valid);
+  for (std::size_t i = 0; i < states; ++i) EXPECT_EQ(batch[i], exact[i]) << "state " << i;
   // Every kernel certifies the same states.
   std::vector<std::vector<std::uint32_t>> masks;
   for (const auto& k : kernels()) {

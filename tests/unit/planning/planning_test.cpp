@@ -9,6 +9,10 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/Planner.h>
+#include <ompl/base/PlannerData.h>
+#include <ompl/geometric/SimpleSetup.h>
+
+#include <mbm/planning_context.h>
 
 namespace mbm {
 namespace {
@@ -65,6 +69,58 @@ TEST(Planning, RRTConnectSolvesEveryOriginalProblem) {
     }
   }
   EXPECT_GE(problems, 19);
+}
+
+// mbm's own RRTConnect (batch_rrt_connect.h) solves the same problems, with valid paths from
+// the start to the goal, the same path for the same seed, and its trees in the planner data.
+TEST(Planning, MbmRRTConnectSolvesEveryOriginalProblem) {
+  MBM_REQUIRE_SHARED();
+  int problems = 0;
+  for (const auto& e : fs::directory_iterator(test::sharedDir() / "problems")) {
+    const std::string dataset = e.path().filename().string();
+    for (const auto& f : listProblems(e.path())) {
+      auto problem = load(dataset, f.name);
+      // The Baxter's config sets range 0.5 (OMPL's RRTConnect does not solve it in 10 s at its
+      // default range either).
+      const bool baxter = dataset.find("baxter") != std::string::npos;
+      for (const char* spec : {baxter ? "mbm::RRTConnect:range=0.5" : "mbm::RRTConnect", "mbm::RRTConnect:range=1.0"}) {
+        PlanningOptions options;
+        options.timeout = 10.0;
+        options.seed = 7;
+        options.seeded_simplify = true;  // OMPL's simplifier draws from its process-wide seeds
+        const PlannerConfig config = PlannerRegistry().resolve(spec);
+        const PlanResult r = plan(*problem, config, options);
+        ASSERT_TRUE(r.solved()) << problem->name() << " " << spec << ": " << to_string(r.status) << " " << r.message;
+        ++problems;
+        EXPECT_LT((r.path.front() - problem->start()).norm(), 1e-9) << problem->name();
+        EXPECT_LT((r.path.back() - problem->goal()).norm(), 1e-5) << problem->name();
+        EXPECT_TRUE(pathValid(*problem, r.path, 0.0005)) << problem->name();
+        const PlanResult again = plan(*problem, config, options);
+        ASSERT_EQ(again.path.size(), r.path.size()) << problem->name();
+        for (std::size_t i = 0; i < r.path.size(); ++i) EXPECT_EQ(again.path[i], r.path[i]) << problem->name();
+      }
+    }
+  }
+  EXPECT_GE(problems, 38);
+}
+
+TEST(Planning, MbmRRTConnectTreesAreItsPlannerData) {
+  MBM_REQUIRE_SHARED();
+  auto problem = load("box_panda", "0001");
+  PlanningContext ctx(*problem, PlannerRegistry().resolve("mbm::RRTConnect:range=1.0"), 0.005, 3);
+  ASSERT_EQ(ctx.simpleSetup().getPlanner()->getName(), "mbm::RRTConnect");
+  ASSERT_EQ(ctx.simpleSetup().solve(ompl::base::timedPlannerTerminationCondition(10.0)),
+            ompl::base::PlannerStatus::EXACT_SOLUTION);
+  ompl::base::PlannerData data(ctx.simpleSetup().getSpaceInformation());
+  ctx.simpleSetup().getPlanner()->getPlannerData(data);
+  EXPECT_EQ(data.numStartVertices(), 1u);
+  EXPECT_EQ(data.numGoalVertices(), 1u);
+  EXPECT_GE(data.numVertices(), ctx.simpleSetup().getSolutionPath().getStateCount());
+  // Two trees joined by one edge: a tree on V vertices has V - 1 edges.
+  EXPECT_EQ(data.numEdges(), data.numVertices() - 1);
+  // Every vertex is a valid state.
+  for (unsigned i = 0; i < data.numVertices(); ++i)
+    EXPECT_TRUE(ctx.simpleSetup().getSpaceInformation()->isValid(data.getVertex(i).getState()));
 }
 
 TEST(Planning, RevalidationRejectsAPathThroughAnObstacle) {
