@@ -172,8 +172,11 @@ void kinematicsCase(benchmark::State& st, const std::string& name, const RobotCa
 // state over all states, and over the free ones alone (checked as a batch of their own).
 void sphereBatchCase(benchmark::State& st, const std::string& name, const RobotCase& robot) {
   if (unavailable(st, robot)) return;
-  CollisionContext ctx(robot.world);
-  if (!robot.world->usesSphereLayer()) {
+  CollisionOptions options;
+  options.sphere_layer_on_fast_path = true;  // the built-in robot's world takes the layer too
+  const CollisionWorldPtr world = CollisionWorld::create(robot.model, robot.scene, options);
+  CollisionContext ctx(world);
+  if (!world->usesSphereLayer()) {
     st.SkipWithError("this world has no sphere layer");
     return;
   }
@@ -212,7 +215,7 @@ void sphereBatchCase(benchmark::State& st, const std::string& name, const RobotC
   st.counters["valid_frac"] = f.valid_frac;
   st.counters["certified_frac"] = static_cast<double>(ctx.certifiedCount() - certified0) /
                                   static_cast<double>(ctx.checkCount() - checks0);
-  st.counters["lanes"] = robot.world->batchLanes();
+  st.counters["lanes"] = world->batchLanes();
 }
 
 // The sphere layer's kernel alone (no exact check behind it) on the free states, a batch of its

@@ -2,6 +2,7 @@
 
 #include "model_cache.h"
 #include "primitive_path.h"
+#include "shapes.h"
 #include "world_impl.h"
 
 #include <mbm/kinematics.h>
@@ -316,9 +317,12 @@ std::shared_ptr<const SelfTable> build(const CollisionWorldImpl& w, int la, int 
         const Pose& A = state.linkPose(la);
         const Pose& B = state.linkPose(lb);
         const Vec3 ca = A * pa.pos, cb = B * pb.pos;
-        cur[k][static_cast<std::size_t>(cell)] =
-            (ca - cb).norm() > pa.bound + pb.bound + reach[k] ||
-            !PrimitivePath::pairHit(pa, ca, A.linear() * pa.rot, pb, cb, B.linear() * pb.rot, reach[k], fallbacks);
+        bool apart = (ca - cb).norm() > pa.bound + pb.bound + reach[k];
+        if (!apart && pa.kind == kExactGeometry && pb.kind == kExactGeometry)
+          apart = !testPair(*pa.geom, toBt(A * pa.geom->local), *pb.geom, toBt(B * pb.geom->local), reach[k], false).hit;
+        else if (!apart)
+          apart = !PrimitivePath::pairHit(pa, ca, A.linear() * pa.rot, pb, cb, B.linear() * pb.rot, reach[k], fallbacks);
+        cur[k][static_cast<std::size_t>(cell)] = apart;
       }
     }
     prev = std::move(cur);

@@ -72,6 +72,11 @@ struct SelfTable {
   static double wrapAngle(double v);
 };
 
+/// PrimGeom::kind of a geometry a table tests through its `geom` (testPair: meshes' hulls and
+/// any primitive) instead of the fast path's primitive tests; pos and bound: a sphere about its
+/// link-frame centre that holds it.
+inline constexpr int kExactGeometry = 100;
+
 /// The table of the self pair of robot links `link_a` and `link_b` whose geometries (posed in
 /// their link's frame) are `ga` and `gb`; null when a table would clear too few states to pay
 /// (more than three variables on the path, or few safe cells). Cached per model, padding and

@@ -203,6 +203,20 @@ std::unique_ptr<Geom> makeMeshGeom(const Shape& shape, const Pose& local) {
 
 }  // namespace
 
+std::unique_ptr<Geom> makeHullOf(const Geom& concave) {
+  if (concave.kind != Geom::Kind::Concave || concave.vertices.size() < 12) return nullptr;
+  btConvexHullComputer hull;
+  hull.compute(concave.vertices.data(), 3 * sizeof(btScalar), static_cast<int>(concave.vertices.size() / 3), 0, 0);
+  if (hull.vertices.size() < 4) return nullptr;
+  auto g = std::make_unique<Geom>();
+  g->local = concave.local;
+  g->shape = std::make_unique<HullShape>(hull);
+  g->kind = Geom::Kind::Convex;
+  g->description = "hull(" + std::to_string(hull.vertices.size()) + " vertices) of " + concave.description;
+  setBounds(*g);
+  return g;
+}
+
 std::unique_ptr<Geom> makeCapsule(double radius, double length, const Pose& local) {
   auto g = std::make_unique<Geom>();
   g->local = local;

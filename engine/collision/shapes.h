@@ -52,6 +52,9 @@ struct Geom {
 std::unique_ptr<Geom> makeGeom(const Shape& shape, const Pose& local);
 /// A capsule of radius r whose segment of length `length` runs along the local z axis.
 std::unique_ptr<Geom> makeCapsule(double radius, double length, const Pose& local);
+/// The convex hull of a concave mesh geometry (same pose), which holds it: for conservative
+/// tests ("the hulls are apart, so are the meshes"). Null when `concave` is not a mesh.
+std::unique_ptr<Geom> makeHullOf(const Geom& concave);
 
 btTransform toBt(const Pose& p);
 inline btVector3 toBt(const Vec3& v) { return btVector3(v.x(), v.y(), v.z()); }

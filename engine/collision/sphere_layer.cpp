@@ -2,6 +2,7 @@
 
 #include "primitive_path.h"
 #include "self_table.h"
+#include "shapes.h"
 #include "world_impl.h"
 
 #include <mbm/kinematics.h>
@@ -10,6 +11,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <map>
 
 namespace mbm {
 
@@ -227,14 +229,25 @@ std::unique_ptr<const SphereLayer> SphereLayer::build(const CollisionWorldImpl& 
   if (!w.options.check_world) s.octomap_body_.assign(w.robot_bodies.size(), 0);
   if (w.options.check_self) {
     // Pairs across few joints first (they touch most often: a check stops at its first hit);
-    // each link pair with a configuration-space table of its spheres (self_table.h).
-    std::uint64_t key = 1469598103934665603ull;  // FNV-1a of the spheres
+    // each link pair with a configuration-space table of its exact geometry (self_table.h):
+    // where it clears the pair, the spheres need not (a wrist's neighbouring links have
+    // touching spheres almost everywhere, their meshes rarely come close).
+    // Concave meshes (a tree of triangles) cost too much per cell: the table tests their convex
+    // hulls, which hold them (apart hulls, apart meshes).
+    constexpr std::uint64_t kExactKey = 2;  // the links' geometry through testPair (0: the fast path's)
+    std::map<const Geom*, std::unique_ptr<Geom>> hulls;  // of concave meshes, while tables are built
+    auto hullOf = [&](const Geom& g) -> const Geom* {
+      auto it = hulls.find(&g);
+      if (it == hulls.end()) it = hulls.emplace(&g, makeHullOf(g)).first;
+      return it->second.get();
+    };
+    std::uint64_t sphere_key = 1469598103934665603ull;  // FNV-1a of the spheres
     for (double x : s.sphere_) {
       std::uint64_t bits;
       std::memcpy(&bits, &x, sizeof bits);
-      for (int k = 0; k < 8; ++k) key = (key ^ ((bits >> (8 * k)) & 0xff)) * 1099511628211ull;
+      for (int k = 0; k < 8; ++k) sphere_key = (sphere_key ^ ((bits >> (8 * k)) & 0xff)) * 1099511628211ull;
     }
-    key |= 1;  // never the links' own geometry's key (0)
+    sphere_key |= 1;  // never the links' own geometry's key (0) nor the exact one (2)
     s.self_slot_.assign(w.self_pairs.size(), 0);
     for (const int pi : selfPairsNearestFirst(w)) {
       const BodyPair& bp = w.self_pairs[static_cast<std::size_t>(pi)];
@@ -245,7 +258,15 @@ std::unique_ptr<const SphereLayer> SphereLayer::build(const CollisionWorldImpl& 
       const RobotBody& rb = w.robot_bodies[static_cast<std::size_t>(bp.b)];
       std::shared_ptr<const SelfTable> table;
       if (!w.bodies[static_cast<std::size_t>(ra.body)].attached && !w.bodies[static_cast<std::size_t>(rb.body)].attached) {
-        auto geoms = [&](int body, std::vector<PrimGeom>& store) {
+        auto usable = [&](const RobotBody& body) {
+          for (int i = body.first; i < body.last; ++i) {
+            const Geom& g = *w.robot_geoms[static_cast<std::size_t>(i)].geom;
+            if (g.kind == Geom::Kind::Plane) return false;
+            if (g.kind == Geom::Kind::Concave && !hullOf(g)) return false;
+          }
+          return true;
+        };
+        auto spheres = [&](int body, std::vector<PrimGeom>& store) {
           for (int i = s.body_first_[static_cast<std::size_t>(body)], e = i + s.body_count_[static_cast<std::size_t>(body)];
                i < e; ++i) {
             PrimGeom g;
@@ -255,14 +276,34 @@ std::unique_ptr<const SphereLayer> SphereLayer::build(const CollisionWorldImpl& 
             g.link = s.body_link_[static_cast<std::size_t>(body)];
             store.push_back(g);
           }
-          std::vector<const PrimGeom*> out;
-          for (const PrimGeom& g : store) out.push_back(&g);
-          return out;
         };
+        auto geoms = [&](const RobotBody& body, std::vector<PrimGeom>& store) {
+          for (int i = body.first; i < body.last; ++i) {
+            const Geom* original = w.robot_geoms[static_cast<std::size_t>(i)].geom.get();
+            const Geom& geom = original->kind == Geom::Kind::Concave ? *hullOf(*original) : *original;
+            PrimGeom g;
+            g.kind = kExactGeometry;
+            g.geom = &geom;
+            g.rot = geom.local.linear();
+            g.pos = geom.local * geom.aabb_center;
+            g.bound = geom.aabb_half.norm() * (1 + 1e-12) + 1e-9;
+            g.link = body.link;
+            store.push_back(g);
+          }
+        };
+        const bool exact = usable(ra) && usable(rb);
         std::vector<PrimGeom> sa, sb;
-        const auto ga = geoms(bp.a, sa);
-        const auto gb = geoms(bp.b, sb);
-        table = selfTable(w, ra.link, rb.link, ga, gb, w.options.padding, key);
+        if (exact) {
+          geoms(ra, sa);
+          geoms(rb, sb);
+        } else {
+          spheres(bp.a, sa);
+          spheres(bp.b, sb);
+        }
+        std::vector<const PrimGeom*> ga, gb;
+        for (const PrimGeom& g : sa) ga.push_back(&g);
+        for (const PrimGeom& g : sb) gb.push_back(&g);
+        table = selfTable(w, ra.link, rb.link, ga, gb, w.options.padding, exact ? kExactKey : sphere_key);
       }
       s.tables_.push_back(table);
       SphereTable t;

@@ -24,10 +24,10 @@ struct IdentityCase {
   const char* robot;  // a built-in robot, or a description under ../shared
   bool real;
   const char* robot_name;  // the configs' suffix: box_<name>.yaml
-  /// Whether the spheres certify whole states (a tenth of the free ones at least). Where some
-  /// neighbouring links' spheres always touch (the UR5's base and upper arm, the built-in
-  /// Panda's link5 and link7, the real Fetch's torso and shoulder), no state is certified
-  /// whole: the exact check then tests only the pairs whose spheres touch.
+  /// Whether the spheres certify whole states (a tenth of the free ones at least). Neighbouring
+  /// links whose spheres always touch (the UR5's base and upper arm, the Panda's link5 and
+  /// link7, the Fetch's torso and shoulder) are cleared by configuration-space tables of their
+  /// exact geometry; without those no state of these robots was certified whole.
   bool certifies;
 };
 
@@ -152,13 +152,13 @@ TEST_P(SphereIdentity, VerdictsAreTheExactChecksOnOneHundredThousandStates) {
 
 INSTANTIATE_TEST_SUITE_P(
     Robots, SphereIdentity,
-    ::testing::Values(IdentityCase{"builtin_panda", "panda", false, "panda", false},
-                      IdentityCase{"builtin_ur5", "ur5", false, "ur5", false},
+    ::testing::Values(IdentityCase{"builtin_panda", "panda", false, "panda", true},
+                      IdentityCase{"builtin_ur5", "ur5", false, "ur5", true},
                       IdentityCase{"builtin_fetch", "fetch", false, "fetch", true},
                       IdentityCase{"builtin_baxter", "baxter", false, "baxter", true},
                       IdentityCase{"real_panda", "packages/motion_bench_maker/configs/robots/panda.yaml", true, "panda", true},
-                      IdentityCase{"real_ur5", "robots/ur5.yaml", true, "ur5", false},
-                      IdentityCase{"real_fetch", "packages/motion_bench_maker/configs/robots/fetch.yaml", true, "fetch", false},
+                      IdentityCase{"real_ur5", "robots/ur5.yaml", true, "ur5", true},
+                      IdentityCase{"real_fetch", "packages/motion_bench_maker/configs/robots/fetch.yaml", true, "fetch", true},
                       IdentityCase{"real_baxter", "robots/baxter.yaml", true, "baxter", true}),
     [](const ::testing::TestParamInfo<IdentityCase>& info) { return std::string(info.param.label); });
 

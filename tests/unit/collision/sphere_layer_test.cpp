@@ -209,7 +209,8 @@ TEST(SphereLayer, BuiltinPandaInTheBuiltinBoxAnswersAsTheExactCheck) {
     EXPECT_EQ(r.kernel_differences, 0u);
     EXPECT_GT(r.valid, r.states / 10);
     EXPECT_LT(r.valid, r.states * 9 / 10);
-    EXPECT_LE(r.certified, r.valid);  // the built-in Panda's link5 and link7 spheres always touch
+    EXPECT_LE(r.certified, r.valid);
+    EXPECT_GT(r.certified, r.valid / 2);  // link5 and link7 (spheres always touching): their exact table
   }
 }
 
