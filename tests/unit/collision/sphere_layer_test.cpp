@@ -166,7 +166,6 @@ Agreement compare(const RobotModelPtr& model, const PlanningScene& scene, const 
     out.disagreements += va != vb;
     ++out.states;
   }
-  out.certified = a.certifiedCount();
   // Rows: the first collision of every window of 11 states, from each start.
   for (std::size_t first = 0; first + 11 <= states; first += 11) {
     std::size_t expected = 11;
@@ -176,7 +175,9 @@ Agreement compare(const RobotModelPtr& model, const PlanningScene& scene, const 
   }
   // Independent states in one batch: the same verdicts.
   std::vector<std::uint8_t> batch(states, 2);
-  std::size_t batch_valid = a.validStates(s, rows.data(), states, n, batch.data());
+  const std::size_t certified0 = a.certifiedCount();
+  const std::size_t batch_valid = a.validStates(s, rows.data(), states, n, batch.data());
+  out.certified = a.certifiedCount() - certified0;  // of the batch's states
   EXPECT_EQ(batch_valid, out.valid);
   for (std::size_t i = 0; i < states; ++i) EXPECT_EQ(batch[i], exact[i]) << "state " << i;
   // Every kernel certifies the same states.
