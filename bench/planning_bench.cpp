@@ -264,7 +264,13 @@ void plainCase(benchmark::State& st, const std::string& name, const std::string&
       make = [&](const ob::SpaceInformationPtr& si) { return mbmValidityChecker(si, problem); };
     }
     // As plan()'s first attempt seeds its PlanningContext: the same samples.
-    PlainSetup setup = makePlainSetup(problem, config, kFraction, deriveSeed(runSeed(i, k), 0), make);
+    PlainSetup setup;
+    try {
+      setup = makePlainSetup(problem, config, kFraction, deriveSeed(runSeed(i, k), 0), make);
+    } catch (const std::exception& e) {  // e.g. the Fetch's continuous joints
+      st.SkipWithError(e.what());
+      break;
+    }
     const std::size_t checks0 = setup.checker->checks();
     const auto t0 = std::chrono::steady_clock::now();
     // A condition without OMPL's evaluation thread (as MoveIt builds it): solve(double) would

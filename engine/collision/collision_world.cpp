@@ -506,9 +506,16 @@ std::size_t CollisionContext::checkRows(KinematicState& state, const double* row
         // The exact check of the pairs the spheres reach; the batch's poses are forwardKinematics'.
         state.positions() = Eigen::Map<const VecX>(rows + i * stride, n);
         layer->writePoses(scratch, lanes, j, state);
-        const detail::PairFilter filter = layer->filter(scratch_->hits, j);
-        hit = exactCheck(state, &filter);
-        if (!hit) layer->remember(scratch_->reference, state.positions().data(), state.rootPose());
+        if (layer->collides(scratch, lanes, j, scratch_->hits)) {
+          // Spheres inside the geometry meet something: a collision without the exact check.
+          ++checks_;
+          ++proved_;
+          hit = true;
+        } else {
+          const detail::PairFilter filter = layer->filter(scratch_->hits, j);
+          hit = exactCheck(state, &filter);
+          if (!hit) layer->remember(scratch_->reference, state.positions().data(), state.rootPose());
+        }
       }
       if (verdict(i, hit)) return i;
     }

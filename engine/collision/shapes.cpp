@@ -71,6 +71,7 @@ class HullShape : public btConvexInternalAabbCachingShape {
   void calculateLocalInertia(btScalar, btVector3& inertia) const override { inertia.setZero(); }
   const char* getName() const override { return "mbmHull"; }
   std::size_t vertexCount() const { return vertices_.size(); }
+  const btVector3& vertex(std::size_t i) const { return vertices_[i]; }
 
   /// The furthest vertex along dir by scanning them all (for tests and start points).
   int scan(const btVector3& dir) const {
@@ -202,6 +203,13 @@ std::unique_ptr<Geom> makeMeshGeom(const Shape& shape, const Pose& local) {
 }
 
 }  // namespace
+
+std::vector<Vec3> hullVertices(const Geom& g) {
+  std::vector<Vec3> out;
+  if (const auto* h = dynamic_cast<const HullShape*>(g.shape.get()))
+    for (std::size_t i = 0; i < h->vertexCount(); ++i) out.push_back(fromBt(h->vertex(i)));
+  return out;
+}
 
 std::unique_ptr<Geom> makeHullOf(const Geom& concave) {
   if (concave.kind != Geom::Kind::Concave || concave.vertices.size() < 12) return nullptr;

@@ -52,6 +52,10 @@ struct Geom {
 std::unique_ptr<Geom> makeGeom(const Shape& shape, const Pose& local);
 /// A capsule of radius r whose segment of length `length` runs along the local z axis.
 std::unique_ptr<Geom> makeCapsule(double radius, double length, const Pose& local);
+/// The vertices of a convex mesh geometry's hull (in the geometry's frame); empty for other
+/// geometry.
+std::vector<Vec3> hullVertices(const Geom& g);
+
 /// The convex hull of a concave mesh geometry (same pose), which holds it: for conservative
 /// tests ("the hulls are apart, so are the meshes"). Null when `concave` is not a mesh.
 std::unique_ptr<Geom> makeHullOf(const Geom& concave);

@@ -32,6 +32,9 @@ struct SphereObstacle {
   double half_length = 0.0;    // capsule segment, cylinder
   double bound_c[3] = {0, 0, 0};  // a sphere holding it (culling); half-spaces: none
   double bound_r = 0.0;
+  /// The shape is the obstacle's own (a primitive or a plane), not a box around a mesh or cone:
+  /// a core sphere reaching it proves a collision.
+  bool exact = true;
   /// Its axis-aligned bounding box in the world (the first, cheapest test); half-spaces: none.
   double box_c[3] = {0, 0, 0}, box_half[3] = {0, 0, 0};
   bool bounded = true;

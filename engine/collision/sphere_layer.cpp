@@ -2,12 +2,14 @@
 
 #include "primitive_path.h"
 #include "self_table.h"
+#include "core_spheres.h"
 #include "shapes.h"
 #include "world_impl.h"
 
 #include <mbm/kinematics.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -131,6 +133,7 @@ SphereObstacle obstacleOf(const Geom& g) {
       break;
     case Geom::Primitive::None:  // hulls, meshes, cones: their oriented bounding box
       o.kind = SphereObstacle::kBox;
+      o.exact = false;
       setCentre(bc);
       setRows(o, g.local.linear());
       for (int k = 0; k < 3; ++k) o.half[k] = g.aabb_half[k];
@@ -169,6 +172,34 @@ void setWorldBox(SphereObstacle& o) {
   }
 }
 
+// The distance from point p to an obstacle's shape (0 inside; half-spaces: signed), in plain
+// code.
+double obstacleDistance(const SphereObstacle& ob, const Vec3& p) {
+  const Vec3 d = p - Vec3(ob.c[0], ob.c[1], ob.c[2]);
+  Vec3 l;
+  for (int k = 0; k < 3; ++k) l[k] = d.x() * ob.rows[3 * k] + d.y() * ob.rows[3 * k + 1] + d.z() * ob.rows[3 * k + 2];
+  switch (ob.kind) {
+    case SphereObstacle::kSphere:
+      return std::max(d.norm() - ob.radius, 0.0);
+    case SphereObstacle::kHalfSpace:
+      return l[0];
+    case SphereObstacle::kCapsule: {
+      const double t = std::clamp(l[0], -ob.half_length, ob.half_length);
+      return std::max((d - t * Vec3(ob.rows[0], ob.rows[1], ob.rows[2])).norm() - ob.radius, 0.0);
+    }
+    case SphereObstacle::kBox:
+      return (l.cwiseAbs() - Vec3(ob.half[0], ob.half[1], ob.half[2])).cwiseMax(0.0).norm();
+    case SphereObstacle::kCylinder:
+      return std::hypot(std::max(std::hypot(l[0], l[1]) - ob.radius, 0.0), std::max(std::abs(l[2]) - ob.half_length, 0.0));
+  }
+  return 0.0;
+}
+
+// A core sphere proves a collision only this much (m) inside the padding: rounding in its
+// placement and in the distances is far below it.
+constexpr double kProofSlack = 1e-7;
+constexpr std::size_t kMaxCores = 24;  // core spheres per body a proof tests
+
 // Rounding in the kernel's products and sums is far below this (m).
 constexpr double kRoundingSlack = 1e-9;
 
@@ -196,6 +227,14 @@ std::unique_ptr<const SphereLayer> SphereLayer::build(const CollisionWorldImpl& 
       }
     }
     if (own.empty()) return nullptr;  // geometry without spheres: nothing to certify with
+    // Spheres inside the link's own geometry (core_spheres.h); attached objects have none.
+    if (!body.attached) {
+      std::vector<const Geom*> geoms;
+      for (int g = rb.first; g < rb.last; ++g) geoms.push_back(w.robot_geoms[static_cast<std::size_t>(g)].geom.get());
+      s.core_.push_back(linkCoreSpheres(w.model, rb.link, geoms));
+    } else {
+      s.core_.push_back(nullptr);
+    }
     s.body_link_.push_back(rb.link);
     s.body_first_.push_back(static_cast<int>(s.sphere_.size() / 4));
     s.body_count_.push_back(static_cast<int>(own.size()));
@@ -503,30 +542,53 @@ std::vector<std::string> SphereLayer::blockers(const KinematicState& state, cons
       for (int i = body_first_[b]; i < body_first_[b] + body_count_[b] && !hit; ++i) {
         // The exact distance from the sphere's centre to the obstacle's shape, in plain code.
         const SphereObstacle& ob = obstacles_[static_cast<std::size_t>(o)];
-        const Vec3 d = centre(i) - Vec3(ob.c[0], ob.c[1], ob.c[2]);
-        const double reach = sphere_[4 * i + 3] + program_.pad;
-        Vec3 l;
-        for (int k = 0; k < 3; ++k) l[k] = d.x() * ob.rows[3 * k] + d.y() * ob.rows[3 * k + 1] + d.z() * ob.rows[3 * k + 2];
-        double dist = 0.0;
-        switch (ob.kind) {
-          case SphereObstacle::kSphere: dist = d.norm() - ob.radius; break;
-          case SphereObstacle::kHalfSpace: dist = l[0]; break;
-          case SphereObstacle::kCapsule: {
-            const double t = std::clamp(l[0], -ob.half_length, ob.half_length);
-            dist = (d - t * Vec3(ob.rows[0], ob.rows[1], ob.rows[2])).norm() - ob.radius;
-            break;
-          }
-          case SphereObstacle::kBox: dist = (l.cwiseAbs() - Vec3(ob.half[0], ob.half[1], ob.half[2])).cwiseMax(0.0).norm(); break;
-          case SphereObstacle::kCylinder:
-            dist = std::hypot(std::max(std::hypot(l[0], l[1]) - ob.radius, 0.0), std::max(std::abs(l[2]) - ob.half_length, 0.0));
-            break;
-        }
-        hit = dist <= reach;
+        hit = obstacleDistance(ob, centre(i)) <= sphere_[4 * i + 3] + program_.pad;
       }
       if (hit) out.push_back(name(b) + " - " + obj);
     }
   }
   return out;
+}
+
+bool SphereLayer::collides(const double* scratch, int lanes, int j, const SphereHits& hits) const {
+  const std::uint32_t bit = 1u << j;
+  const double pad = program_.pad;
+  // World centres of a body's core spheres (at most kMaxCores: the rest prove nothing).
+  std::array<Vec3, kMaxCores> placed, other;
+  auto cores = [&](int b, std::array<Vec3, kMaxCores>& out) -> std::size_t {
+    const auto& c = core_[static_cast<std::size_t>(b)];
+    if (!c || c->empty()) return 0;
+    const Pose P = pose(scratch, lanes, j, body_link_[static_cast<std::size_t>(b)]);
+    const std::size_t n = std::min(c->size(), kMaxCores);
+    for (std::size_t i = 0; i < n; ++i) out[i] = P * (*c)[i].centre;
+    return n;
+  };
+  for (int k = 0; k < program_.npairs; ++k) {
+    if (!(hits.kernel[static_cast<std::size_t>(k)] & bit)) continue;
+    const int a = pair_a_[static_cast<std::size_t>(k)], b = pair_b_[static_cast<std::size_t>(k)];
+    const std::size_t na = cores(a, placed);
+    if (!na) continue;
+    const std::size_t nb = cores(b, other);
+    const auto& ca = *core_[static_cast<std::size_t>(a)];
+    for (std::size_t l = 0; l < nb; ++l) {
+      const double rb = (*core_[static_cast<std::size_t>(b)])[l].radius;
+      for (std::size_t i = 0; i < na; ++i)
+        if ((placed[i] - other[l]).norm() < ca[i].radius + rb + pad - kProofSlack) return true;
+    }
+  }
+  for (int b = 0; b < program_.nbodies; ++b) {
+    if (!(hits.kernel[static_cast<std::size_t>(program_.npairs + b)] & bit)) continue;
+    const std::size_t nc = cores(b, placed);
+    if (!nc) continue;
+    const auto& cb = *core_[static_cast<std::size_t>(b)];
+    for (int n = obs_begin_[static_cast<std::size_t>(b)]; n < obs_begin_[static_cast<std::size_t>(b) + 1]; ++n) {
+      const SphereObstacle& o = obstacles_[static_cast<std::size_t>(obs_index_[static_cast<std::size_t>(n)])];
+      if (!o.exact) continue;
+      for (std::size_t i = 0; i < nc; ++i)
+        if (obstacleDistance(o, placed[i]) < cb[i].radius + pad - kProofSlack) return true;
+    }
+  }
+  return false;
 }
 
 Pose SphereLayer::pose(const double* scratch, int lanes, int j, int link) const {

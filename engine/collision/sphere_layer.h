@@ -25,6 +25,7 @@ class KinematicState;
 namespace mbm::detail {
 
 struct SelfTable;
+struct CoreSphere;
 
 /// A state the exact check found free, per checking context: bodies that stand where they stood
 /// then (the same root pose and the same values of every variable between them and the root)
@@ -89,6 +90,12 @@ class SphereLayer {
   /// root already.
   void remember(SphereReference& ref, const double* q, const Pose& root) const;
 
+  /// Whether lane j (after certify with `hits`) certainly collides: a sphere inside some link's
+  /// geometry (core_spheres.h) comes within the padding of an obstacle of exact shape, or of a
+  /// core sphere of a link it is checked against, among the pairs the spheres reach. False
+  /// proves nothing.
+  bool collides(const double* scratch, int lanes, int j, const SphereHits& hits) const;
+
   /// Copies lane j's link poses (after certify) into `state` as forwardKinematics would set them
   /// (and its mimic joints' positions).
   void writePoses(const double* scratch, int lanes, int j, KinematicState& state) const;
@@ -122,6 +129,7 @@ class SphereLayer {
   std::vector<int> self_slot_;  // per self pair of the world: its index in the layer's order
   std::vector<std::vector<int>> path_vars_;  // per robot body: the variables its pose depends on
   std::vector<int> mimic_var_, mimic_src_;  // mimic joints: variable and source variable
+  std::vector<std::shared_ptr<const std::vector<CoreSphere>>> core_;  // per robot body, may be null
   std::vector<double> mimic_mul_, mimic_off_;
 };
 

@@ -52,7 +52,7 @@ TEST_P(SphereIdentity, VerdictsAreTheExactChecksOnOneHundredThousandStates) {
   const RobotModelPtr model = loadRobot(robot, resolver, false);
   const std::vector<std::string> scenes = {"box", "bookshelf_small", "table_pick"};
   const std::size_t per_scene = 100000 / scenes.size() + 1;
-  std::size_t states = 0, valid = 0, certified = 0, rows_valid = 0;
+  std::size_t states = 0, valid = 0, certified = 0, rows_valid = 0, proved = 0;
   Rng rng(2024);
   for (const std::string& scene_name : scenes) {
     SCOPED_TRACE(scene_name);
@@ -107,6 +107,7 @@ TEST_P(SphereIdentity, VerdictsAreTheExactChecksOnOneHundredThousandStates) {
       rows_valid += exact[i];
     }
     certified += a.certifiedCount();
+    proved += a.provedCount();
     // Straight motions between random states, 40 steps each: the first colliding step.
     std::vector<double> motion(41 * n);
     for (int m = 0; m < 200; ++m) {
@@ -122,7 +123,9 @@ TEST_P(SphereIdentity, VerdictsAreTheExactChecksOnOneHundredThousandStates) {
       ASSERT_EQ(a.firstCollision(s, motion.data(), 41, n), expected) << "motion " << m;
     }
     // Two threads with their own contexts on the shared world answer as one thread did.
+    // (single states through isValid, batches through the sphere layer).
     std::vector<char> verdicts[2];
+    std::vector<std::uint8_t> batches[2];
     auto work = [&](int k) {
       CollisionContext ctx(w_with);
       KinematicState st(model);
@@ -131,17 +134,27 @@ TEST_P(SphereIdentity, VerdictsAreTheExactChecksOnOneHundredThousandStates) {
         st.positions() = Eigen::Map<const VecX>(rows.data() + i * n, static_cast<Eigen::Index>(n));
         verdicts[k].push_back(ctx.isValid(st));
       }
+      batches[k].resize(exact.size());
+      ctx.validStates(st, rows.data(), exact.size(), n, batches[k].data());
     };
     std::thread t0(work, 0), t1(work, 1);
     t0.join();
     t1.join();
-    EXPECT_EQ(verdicts[0], exact);
-    EXPECT_EQ(verdicts[1], exact);
+    const std::vector<std::uint8_t> expected_batch(exact.begin(), exact.end());
+    for (int k = 0; k < 2; ++k) {
+      EXPECT_EQ(verdicts[k], exact);
+      EXPECT_EQ(batches[k], expected_batch);
+    }
   }
   RecordProperty("valid", static_cast<int>(valid));
   RecordProperty("certified", static_cast<int>(certified));
-  std::printf("%s: %zu states, %zu valid; rows checked one at a time: %zu free, %zu certified (windows included)\n",
-              c.label, states, valid, rows_valid, certified);
+  RecordProperty("proved", static_cast<int>(proved));
+  std::printf("%s: %zu states, %zu valid; rows checked one at a time: %zu free, %zu certified, %zu proved colliding "
+              "by core spheres (windows and motions included)\n",
+              c.label, states, valid, rows_valid, certified, proved);
+  // Spheres inside the links meet the scenes' boxes and each other (the real UR5's concave
+  // meshes have none: its few proofs come from its convex links).
+  EXPECT_GT(proved, 0u);
   EXPECT_GT(valid, states / 20);
   // certified counts the rows (and the windows' rows) the spheres cleared whole.
   if (c.certifies) {

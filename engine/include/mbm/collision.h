@@ -177,6 +177,9 @@ class CollisionContext {
   std::size_t checkCount() const { return checks_; }
   /// Of those, the ones the sphere layer certified free without the exact check.
   std::size_t certifiedCount() const { return certified_; }
+  /// Of those, the ones found colliding by spheres inside the links' geometry, without the exact
+  /// check (never a free state).
+  std::size_t provedCount() const { return proved_; }
   const CollisionWorld& world() const { return *world_; }
 
   struct Scratch;  // opaque per-context buffers
@@ -194,6 +197,7 @@ class CollisionContext {
   std::unique_ptr<Scratch> scratch_;
   std::size_t checks_ = 0;
   std::size_t certified_ = 0;
+  std::size_t proved_ = 0;
 };
 
 }  // namespace mbm
