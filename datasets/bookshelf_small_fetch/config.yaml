@@ -14,7 +14,7 @@ ee_offset:
   orientation: [0, 0, 0, 1]
 ee_dependency: false
 mbm:
-  version: OMPL 1.5.2, mbm 0.1.0 (git c2afe25)
+  version: OMPL 1.5.2, mbm 0.1.0 (git bd91d16)
   source_config: package://mbm/configs/problems/bookshelf_small_fetch.yaml
   robot: package://mbm/assets/robots/fetch/fetch.yaml
   robot_name: fetch

@@ -8,21 +8,21 @@ start_state:
 goal_constraints:
   - joint_constraints:
       - joint_name: torso_lift_joint
-        position: 0.2391156494845879
+        position: 0.37566631621628527
       - joint_name: shoulder_pan_joint
-        position: -0.32978494184513485
+        position: -0.29376116821546594
       - joint_name: shoulder_lift_joint
-        position: 0.3350334827733811
+        position: 0.579569582199902
       - joint_name: upperarm_roll_joint
-        position: -1.5240182093162022
+        position: 1.5665918890513655
       - joint_name: elbow_flex_joint
-        position: -1.480122834829077
+        position: 1.2614731983996357
       - joint_name: forearm_roll_joint
-        position: 2.8179916736428763
+        position: 2.189539913128731
       - joint_name: wrist_flex_joint
-        position: -0.526947557904627
+        position: 0.42983741952855703
       - joint_name: wrist_roll_joint
-        position: -1.5852122424418547
+        position: 2.0048867811668747
 planner_id: RRTConnectkConfigDefault
 group_name: arm_with_torso
 num_planning_attempts: 2

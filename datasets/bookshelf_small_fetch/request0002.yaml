@@ -8,21 +8,21 @@ start_state:
 goal_constraints:
   - joint_constraints:
       - joint_name: torso_lift_joint
-        position: 0.2576568143797452
+        position: 0.023709942260904126
       - joint_name: shoulder_pan_joint
-        position: 0.18587198136273703
+        position: -0.10687706751736845
       - joint_name: shoulder_lift_joint
-        position: -0.9440230304299112
+        position: -0.3029950050679503
       - joint_name: upperarm_roll_joint
-        position: -1.9398206348175313
+        position: -1.7569053041243443
       - joint_name: elbow_flex_joint
-        position: -1.692920633110295
+        position: -1.008413889024005
       - joint_name: forearm_roll_joint
-        position: 0.6456347805081407
+        position: 0.25870467340284314
       - joint_name: wrist_flex_joint
-        position: 0.8247452796218422
+        position: -0.15403102892541523
       - joint_name: wrist_roll_joint
-        position: 2.004425007384399
+        position: 1.6613826519344075
 planner_id: RRTConnectkConfigDefault
 group_name: arm_with_torso
 num_planning_attempts: 2

@@ -23,10 +23,10 @@ allowed_collision_matrix:
     - [true, true, true, false, true, false, false, true, true, false, true, false, true, true, true, true, true, true, true, false, false]
     - [false, false, false, true, true, true, true, false, false, true, true, true, false, false, false, false, false, false, true, true, true]
     - [true, true, true, true, true, false, false, true, true, false, true, true, false, false, true, true, true, true, true, false, true]
-    - [true, true, true, true, true, true, false, true, true, false, true, true, false, true, false, true, true, false, true, true, true]
+    - [true, true, true, true, true, true, false, true, true, false, true, true, false, true, false, true, true, true, true, true, true]
     - [true, true, true, true, true, true, false, true, true, false, true, true, false, true, true, false, true, true, false, true, false]
     - [true, true, true, false, true, false, false, true, true, false, true, true, false, true, true, true, false, true, false, false, false]
-    - [true, true, true, false, true, false, false, true, true, false, true, true, false, true, false, true, true, false, false, false, false]
+    - [true, true, true, false, true, false, false, true, true, false, true, true, false, true, true, true, true, false, false, false, false]
     - [true, true, true, true, true, true, true, false, false, true, true, true, true, true, true, false, false, false, false, true, true]
     - [false, false, false, true, false, true, true, false, false, true, true, false, true, false, true, true, false, false, true, false, true]
     - [false, false, false, true, true, true, true, false, false, true, true, false, true, true, true, false, false, false, true, true, false]
@@ -37,47 +37,47 @@ world:
         - type: cylinder
           dimensions: [0.14, 0.03]
       primitive_poses:
-        - position: [0.6135812149088026, 0.5982144057552052, 1.1829277439290986]
-          orientation: [0, 0, 0.36933955026647713, 0.9292945155379733]
+        - position: [0.8656267029690077, 0.4879337685347409, 0.8697011720306449]
+          orientation: [0, 0, 0.493900469518494, 0.8695184450081614]
     - id: Can2
       primitives:
         - type: cylinder
           dimensions: [0.14, 0.03]
       primitive_poses:
-        - position: [0.24292508986899092, 0.6995071641647888, 1.1829277439290986]
-          orientation: [0, 0, 0.36933955026647713, 0.9292945155379733]
+        - position: [0.11031810337245312, 0.7054325831396624, 0.8697011720306449]
+          orientation: [0, 0, 0.493900469518494, 0.8695184450081614]
     - id: Can3
       primitives:
         - type: cylinder
           dimensions: [0.14, 0.03]
       primitive_poses:
-        - position: [0.03140719764772848, 0.6322202381914221, 1.1829277439290986]
-          orientation: [0, 0, 0.36933955026647713, 0.9292945155379733]
+        - position: [0.2564552973406951, 0.38544551114766507, 0.8697011720306449]
+          orientation: [0, 0, 0.493900469518494, 0.8695184450081614]
     - id: shelf_bottom
       primitives:
         - type: box
           dimensions: [1.2, 1, 0.04]
       primitive_poses:
-        - position: [0.6859200371569081, 0.6672607623960338, 1.1029277439290985]
-          orientation: [0, 0, 0.36933955026647713, 0.9292945155379733]
+        - position: [0.5773347302495297, 0.7762539634927188, 0.7897011720306448]
+          orientation: [0, 0, 0.49390046951849403, 0.8695184450081613]
     - id: side_left
       primitives:
         - type: box
           dimensions: [1.2, 0.04, 0.34]
       primitive_poses:
-        - position: [1.029145255590807, 0.3036724657870774, 1.2529277439290984]
-          orientation: [0, 0, 0.36933955026647713, 0.9292945155379733]
+        - position: [1.0067902984940515, 0.5201916372833078, 0.9397011720306447]
+          orientation: [0, 0, 0.49390046951849403, 0.8695184450081613]
     - id: side_right
       primitives:
         - type: box
           dimensions: [1.2, 0.04, 0.34]
       primitive_poses:
-        - position: [0.3426948187230092, 1.0308490590049901, 1.2529277439290984]
-          orientation: [0, 0, 0.36933955026647713, 0.9292945155379733]
+        - position: [0.14787916200500792, 1.0323162897021299, 0.9397011720306447]
+          orientation: [0, 0, 0.49390046951849403, 0.8695184450081613]
     - id: shelf_top
       primitives:
         - type: box
           dimensions: [1.2, 1, 0.04]
       primitive_poses:
-        - position: [0.6859200371569081, 0.6672607623960338, 1.4029277439290988]
-          orientation: [0, 0, 0.36933955026647713, 0.9292945155379733]
+        - position: [0.5773347302495297, 0.7762539634927188, 1.0897011720306449]
+          orientation: [0, 0, 0.49390046951849403, 0.8695184450081613]

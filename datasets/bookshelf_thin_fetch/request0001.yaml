@@ -8,21 +8,21 @@ start_state:
 goal_constraints:
   - joint_constraints:
       - joint_name: torso_lift_joint
-        position: 0.12866511861174101
+        position: 0.04003315252668261
       - joint_name: shoulder_pan_joint
-        position: 0.8163082484041744
+        position: 0.8384741026792412
       - joint_name: shoulder_lift_joint
-        position: 0.5683348156039936
+        position: 0.5103892257586409
       - joint_name: upperarm_roll_joint
-        position: -0.6902708764793849
+        position: -0.5170856121152058
       - joint_name: elbow_flex_joint
-        position: -0.7546905012549555
+        position: -0.8841045344702873
       - joint_name: forearm_roll_joint
-        position: 2.7935082638699744
+        position: -2.81856170877641
       - joint_name: wrist_flex_joint
-        position: -0.07768927609751973
+        position: -0.28760587755511746
       - joint_name: wrist_roll_joint
-        position: -2.2230568970576376
+        position: -3.0099146885114543
 planner_id: RRTConnectkConfigDefault
 group_name: arm_with_torso
 num_planning_attempts: 2

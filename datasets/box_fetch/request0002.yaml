@@ -8,21 +8,21 @@ start_state:
 goal_constraints:
   - joint_constraints:
       - joint_name: torso_lift_joint
-        position: 0.16783631130926613
+        position: 0.355275943729857
       - joint_name: shoulder_pan_joint
-        position: -0.5083643968294225
+        position: 1.5715919363845818
       - joint_name: shoulder_lift_joint
-        position: -0.24324037768665582
+        position: 0.011255100048781427
       - joint_name: upperarm_roll_joint
-        position: 0.0062803205391532314
+        position: -2.733557979589088
       - joint_name: elbow_flex_joint
-        position: 0.8618983806638012
+        position: -0.44532025764495026
       - joint_name: forearm_roll_joint
-        position: -0.011556665036751596
+        position: 2.697956759284243
       - joint_name: wrist_flex_joint
-        position: 0.9459060994787388
+        position: 1.1483225785868765
       - joint_name: wrist_roll_joint
-        position: -0.2898110810993444
+        position: 0.22865085624451487
 planner_id: RRTConnectkConfigDefault
 group_name: arm_with_torso
 num_planning_attempts: 2

@@ -23,10 +23,10 @@ allowed_collision_matrix:
     - [true, true, true, false, true, false, false, true, true, false, true, false, true, true, true, true, true, true, true, false, false]
     - [false, false, false, true, true, true, true, false, false, true, true, true, false, false, false, false, false, false, true, true, true]
     - [true, true, true, true, true, false, false, true, true, false, true, true, false, false, true, true, true, true, true, false, true]
-    - [true, true, true, true, true, true, false, true, true, false, true, true, false, true, false, true, true, false, true, true, true]
+    - [true, true, true, true, true, true, false, true, true, false, true, true, false, true, false, true, true, true, true, true, true]
     - [true, true, true, true, true, true, false, true, true, false, true, true, false, true, true, false, true, true, false, true, false]
     - [true, true, true, false, true, false, false, true, true, false, true, true, false, true, true, true, false, true, false, false, false]
-    - [true, true, true, false, true, false, false, true, true, false, true, true, false, true, false, true, true, false, false, false, false]
+    - [true, true, true, false, true, false, false, true, true, false, true, true, false, true, true, true, true, false, false, false, false]
     - [true, true, true, true, true, true, true, false, false, true, true, true, true, true, true, false, false, false, false, true, true]
     - [false, false, false, true, false, true, true, false, false, true, true, false, true, false, true, true, false, false, true, false, true]
     - [false, false, false, true, true, true, true, false, false, true, true, false, true, true, true, false, false, false, true, true, false]
@@ -37,47 +37,47 @@ world:
         - type: cylinder
           dimensions: [0.14, 0.03]
       primitive_poses:
-        - position: [0.6645316254745292, -0.3527108703783939, 0.4611729589120528]
-          orientation: [0, 0, -0.10248206081426577, 0.9947348527176783]
+        - position: [-0.025687378030134336, 0.7616384498089521, 0.6174718855765271]
+          orientation: [0, 0, 0.6922385152936561, 0.7216687868711207]
     - id: base
       primitives:
         - type: box
           dimensions: [0.7, 0.7, 0.04]
       primitive_poses:
-        - position: [0.6921752514709033, -0.2199744084711115, 0.3511729589120527]
-          orientation: [0, 0, -0.10248206081426574, 0.9947348527176779]
+        - position: [0.12345710500150427, 0.7554269178587645, 0.5074718855765271]
+          orientation: [0, 0, 0.6922385152936559, 0.7216687868711207]
     - id: side_left
       primitives:
         - type: box
           dimensions: [0.7, 0.04, 0.7]
       primitive_poses:
-        - position: [0.6208155171017053, -0.5626226075189943, 0.7111729589120528]
-          orientation: [0, 0, -0.10248206081426574, 0.9947348527176779]
+        - position: [0.4731539556917111, 0.7408628312979401, 0.8674718855765271]
+          orientation: [0, 0, 0.6922385152936559, 0.7216687868711207]
     - id: side_right
       primitives:
         - type: box
           dimensions: [0.7, 0.04, 0.7]
       primitive_poses:
-        - position: [0.7635349858401013, 0.12267379057677123, 0.7111729589120528]
-          orientation: [0, 0, -0.10248206081426574, 0.9947348527176779]
+        - position: [-0.2262397456887026, 0.7699910044195889, 0.8674718855765271]
+          orientation: [0, 0, 0.6922385152936559, 0.7216687868711207]
     - id: side_front
       primitives:
         - type: box
           dimensions: [0.04, 0.7, 0.6]
       primitive_poses:
-        - position: [0.34952705242302046, -0.14861467410191354, 0.6111729589120527]
-          orientation: [0, 0, -0.10248206081426574, 0.9947348527176779]
+        - position: [0.10889301844067979, 0.40573006716855753, 0.767471885576527]
+          orientation: [0, 0, 0.6922385152936559, 0.7216687868711207]
     - id: side_cap
       primitives:
         - type: box
           dimensions: [0.7, 0.7, 0.04]
       primitive_poses:
-        - position: [0.7900747369131554, -0.24036290400516808, 1.2611729589120528]
-          orientation: [0.03924150670193341, 0.3808949008189125, -0.09467141564643987, 0.9189213795213451]
+        - position: [0.12761827259031125, 0.855340303770252, 1.4174718855765271]
+          orientation: [-0.2650657307376382, 0.27633490497331126, 0.6394797263748765, 0.6666669770113306]
     - id: side_back
       primitives:
         - type: box
           dimensions: [0.04, 0.7, 0.7]
       primitive_poses:
-        - position: [1.0348234505187859, -0.29133414284030945, 0.7111729589120528]
-          orientation: [0, 0, -0.10248206081426574, 0.9947348527176779]
+        - position: [0.13802119156232873, 1.1051237685489712, 0.8674718855765271]
+          orientation: [0, 0, 0.6922385152936559, 0.7216687868711207]

@@ -8,21 +8,21 @@ start_state:
 goal_constraints:
   - joint_constraints:
       - joint_name: torso_lift_joint
-        position: 0.04718083915159736
+        position: 0
       - joint_name: shoulder_pan_joint
-        position: 0.24816717600331506
+        position: 0.24848779796035483
       - joint_name: shoulder_lift_joint
-        position: 0.3812181709008504
+        position: -0.2926485307649401
       - joint_name: upperarm_roll_joint
-        position: 3.0755978726304147
+        position: 1.5189814667137944
       - joint_name: elbow_flex_joint
-        position: 0.7465059167188217
+        position: -1.0075564815742046
       - joint_name: forearm_roll_joint
-        position: 0.07135431478037894
+        position: -1.7934341441831423
       - joint_name: wrist_flex_joint
-        position: -1.938987083953713
+        position: 1.7750390605923585
       - joint_name: wrist_roll_joint
-        position: -3.045390263755496
+        position: -0.6476485213657934
 planner_id: RRTConnectkConfigDefault
 group_name: arm_with_torso
 num_planning_attempts: 2

@@ -23,10 +23,10 @@ allowed_collision_matrix:
     - [true, true, true, false, true, false, false, true, true, false, true, false, true, true, true, true, true, true, true, false, false]
     - [false, false, false, true, true, true, true, false, false, true, true, true, false, false, false, false, false, false, true, true, true]
     - [true, true, true, true, true, false, false, true, true, false, true, true, false, false, true, true, true, true, true, false, true]
-    - [true, true, true, true, true, true, false, true, true, false, true, true, false, true, false, true, true, false, true, true, true]
+    - [true, true, true, true, true, true, false, true, true, false, true, true, false, true, false, true, true, true, true, true, true]
     - [true, true, true, true, true, true, false, true, true, false, true, true, false, true, true, false, true, true, false, true, false]
     - [true, true, true, false, true, false, false, true, true, false, true, true, false, true, true, true, false, true, false, false, false]
-    - [true, true, true, false, true, false, false, true, true, false, true, true, false, true, false, true, true, false, false, false, false]
+    - [true, true, true, false, true, false, false, true, true, false, true, true, false, true, true, true, true, false, false, false, false]
     - [true, true, true, true, true, true, true, false, false, true, true, true, true, true, true, false, false, false, false, true, true]
     - [false, false, false, true, false, true, true, false, false, true, true, false, true, false, true, true, false, false, true, false, true]
     - [false, false, false, true, true, true, true, false, false, true, true, false, true, true, true, false, false, false, true, true, false]
@@ -37,54 +37,54 @@ world:
         - type: box
           dimensions: [0.07, 0.07, 0.07]
       primitive_poses:
-        - position: [0.762127587030051, 0.2043874330679347, 0.46552775999904594]
-          orientation: [0, 0, 0.09828238508942644, 0.995158566652136]
+        - position: [0.7067863195937503, -0.12376494576109827, 0.597287207288409]
+          orientation: [0, 0, -0.06799708823507015, 0.9976855195859826]
     - id: base
       primitives:
         - type: box
           dimensions: [0.7, 0.7, 0.04]
       primitive_poses:
-        - position: [0.762127587030051, 0.2043874330679347, 0.3855277599990459]
-          orientation: [0, 0, 0.09828238508942644, 0.995158566652136]
+        - position: [0.7067863195937503, -0.12376494576109827, 0.5172872072884089]
+          orientation: [0, 0, -0.06799708823507015, 0.9976855195859826]
     - id: side_left
       primitives:
         - type: box
           dimensions: [0.7, 0.04, 0.7]
       primitive_poses:
-        - position: [0.8305921772609738, -0.1388509678788589, 0.745527759999046]
-          orientation: [0, 0, 0.09828238508942644, 0.995158566652136]
+        - position: [0.6592985223794523, -0.4705284229551847, 0.877287207288409]
+          orientation: [0, 0, -0.06799708823507015, 0.9976855195859826]
     - id: side_right
       primitives:
         - type: box
           dimensions: [0.7, 0.04, 0.7]
       primitive_poses:
-        - position: [0.6936629967991282, 0.5476258340147282, 0.745527759999046]
-          orientation: [0, 0, 0.09828238508942644, 0.995158566652136]
+        - position: [0.754274116808048, 0.2229985314329882, 0.877287207288409]
+          orientation: [0, 0, -0.06799708823507015, 0.9976855195859826]
     - id: side_frontB
       primitives:
         - type: box
           dimensions: [0.04, 0.7, 0.04]
       primitive_poses:
-        - position: [0.4188891860832574, 0.1359228428370119, 0.845527759999046]
-          orientation: [0, 0, 0.09828238508942644, 0.995158566652136]
+        - position: [0.3600228423996637, -0.07627714854680036, 0.977287207288409]
+          orientation: [0, 0, -0.06799708823507015, 0.9976855195859826]
     - id: side_frontA
       primitives:
         - type: box
           dimensions: [0.04, 0.7, 0.04]
       primitive_poses:
-        - position: [0.4188891860832574, 0.1359228428370119, 0.5455277599990459]
-          orientation: [0, 0, 0.09828238508942644, 0.995158566652136]
+        - position: [0.3600228423996637, -0.07627714854680036, 0.677287207288409]
+          orientation: [0, 0, -0.06799708823507015, 0.9976855195859826]
     - id: side_cap
       primitives:
         - type: box
           dimensions: [0.65, 0.65, 0.04]
       primitive_poses:
-        - position: [0.8111616443081643, 0.21416808881520938, 1.0955277599990458]
-          orientation: [0, 0, 0.09828238508942644, 0.995158566652136]
+        - position: [0.7563239591929054, -0.13054891679171227, 1.227287207288409]
+          orientation: [0, 0, -0.06799708823507015, 0.9976855195859826]
     - id: side_back
       primitives:
         - type: box
           dimensions: [0.04, 0.7, 0.7]
       primitive_poses:
-        - position: [1.1053659879768445, 0.2728520232988575, 0.745527759999046]
-          orientation: [0, 0, 0.09828238508942644, 0.995158566652136]
+        - position: [1.0535497967878364, -0.17125274297539617, 0.877287207288409]
+          orientation: [0, 0, -0.06799708823507015, 0.9976855195859826]

@@ -5,13 +5,40 @@
   </link>
   <link name="torso">
     <visual>
-      <origin xyz="-0.062123 0.000162 0.253084" rpy="-1e-06 -0.086618 0"/>
-      <geometry><cylinder length="0.670603" radius="0.215305"/></geometry>
+      <origin xyz="-0.0017 0.000286 -0.037363" rpy="0 0 0"/>
+      <geometry><cylinder length="0.050892" radius="0.182904"/></geometry>
+      <material name="torso_colour"><color rgba="0.7 0.7 0.7 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="-0.054786 -9.8e-05 0.125609" rpy="0 0 0"/>
+      <geometry><cylinder length="0.279053" radius="0.209788"/></geometry>
+      <material name="torso_colour"><color rgba="0.7 0.7 0.7 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="-0.115644 2.8e-05 0.38529" rpy="0 1.570796 0"/>
+      <geometry><cylinder length="0.206267" radius="0.209665"/></geometry>
+      <material name="torso_colour"><color rgba="0.7 0.7 0.7 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="0.054578 0 0.424085" rpy="0 0 0"/>
+      <geometry><box size="0.138178 0.139628 0.321901"/></geometry>
       <material name="torso_colour"><color rgba="0.7 0.7 0.7 1"/></material>
     </visual>
     <collision>
-      <origin xyz="-0.062123 0.000162 0.253084" rpy="-1e-06 -0.086618 0"/>
-      <geometry><cylinder length="0.670603" radius="0.215305"/></geometry>
+      <origin xyz="-0.0017 0.000286 -0.037363" rpy="0 0 0"/>
+      <geometry><cylinder length="0.050892" radius="0.182904"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.054786 -9.8e-05 0.125609" rpy="0 0 0"/>
+      <geometry><cylinder length="0.279053" radius="0.209788"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.115644 2.8e-05 0.38529" rpy="0 1.570796 0"/>
+      <geometry><cylinder length="0.206267" radius="0.209665"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.054578 0 0.424085" rpy="0 0 0"/>
+      <geometry><box size="0.138178 0.139628 0.321901"/></geometry>
     </collision>
   </link>
   <link name="head">
@@ -435,73 +462,136 @@
   </link>
   <link name="torso_collision_2">
     <visual>
-      <origin xyz="0.058948 -0.238182 0.123475" rpy="0 0 0.245303"/>
-      <geometry><box size="0.155565 0.198758 0.142001"/></geometry>
+      <origin xyz="0.064027 -0.259027 0.123475" rpy="0 0 0"/>
+      <geometry><cylinder length="0.142001" radius="0.078002"/></geometry>
+      <material name="torso_collision_2_colour"><color rgba="0.7 0.7 0.7 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="-0.006982 -0.22067 0.123475" rpy="0 0 -0.495273"/>
+      <geometry><box size="0.023287 0.065883 0.142001"/></geometry>
+      <material name="torso_collision_2_colour"><color rgba="0.7 0.7 0.7 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="0.104209 -0.187065 0.123475" rpy="0 0 -0.50924"/>
+      <geometry><box size="0.070772 0.029049 0.142001"/></geometry>
+      <material name="torso_collision_2_colour"><color rgba="0.7 0.7 0.7 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="0.038505 -0.165056 0.123475" rpy="0 0 0.300724"/>
+      <geometry><box size="0.122156 0.051809 0.142001"/></geometry>
       <material name="torso_collision_2_colour"><color rgba="0.7 0.7 0.7 1"/></material>
     </visual>
     <collision>
-      <origin xyz="0.058948 -0.238182 0.123475" rpy="0 0 0.245303"/>
-      <geometry><box size="0.155565 0.198758 0.142001"/></geometry>
+      <origin xyz="0.064027 -0.259027 0.123475" rpy="0 0 0"/>
+      <geometry><cylinder length="0.142001" radius="0.078002"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.006982 -0.22067 0.123475" rpy="0 0 -0.495273"/>
+      <geometry><box size="0.023287 0.065883 0.142001"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.104209 -0.187065 0.123475" rpy="0 0 -0.50924"/>
+      <geometry><box size="0.070772 0.029049 0.142001"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.038505 -0.165056 0.123475" rpy="0 0 0.300724"/>
+      <geometry><box size="0.122156 0.051809 0.142001"/></geometry>
     </collision>
   </link>
   <link name="torso_collision_3">
     <visual>
-      <origin xyz="0.058887 0.237899 0.123475" rpy="0 0 -0.246847"/>
-      <geometry><box size="0.15442 0.198323 0.142001"/></geometry>
+      <origin xyz="0.064027 0.259027 0.123475" rpy="0 0 0"/>
+      <geometry><cylinder length="0.142001" radius="0.078002"/></geometry>
+      <material name="torso_collision_3_colour"><color rgba="0.7 0.7 0.7 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="0.045662 0.186656 0.123475" rpy="0 0 -0.248523"/>
+      <geometry><box size="0.144378 0.092635 0.142001"/></geometry>
       <material name="torso_collision_3_colour"><color rgba="0.7 0.7 0.7 1"/></material>
     </visual>
     <collision>
-      <origin xyz="0.058887 0.237899 0.123475" rpy="0 0 -0.246847"/>
-      <geometry><box size="0.15442 0.198323 0.142001"/></geometry>
+      <origin xyz="0.064027 0.259027 0.123475" rpy="0 0 0"/>
+      <geometry><cylinder length="0.142001" radius="0.078002"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.045662 0.186656 0.123475" rpy="0 0 -0.248523"/>
+      <geometry><box size="0.144378 0.092635 0.142001"/></geometry>
     </collision>
   </link>
   <link name="torso_collision_4">
     <visual>
-      <origin xyz="-0.139466 0 0.047068" rpy="0 -0.548505 0"/>
-      <geometry><box size="0.060547 0.452874 0.154934"/></geometry>
+      <origin xyz="-0.105913 -0.189704 0.015461" rpy="-2.242936 1.139604 -1.851178"/>
+      <geometry><cylinder length="0.150367" radius="0.026209"/></geometry>
       <material name="torso_collision_4_colour"><color rgba="0.7 0.7 0.7 1"/></material>
     </visual>
     <visual>
-      <origin xyz="-0.155041 0 0.3644" rpy="0 0.097425 0"/>
-      <geometry><box size="0.069397 0.452821 0.505932"/></geometry>
+      <origin xyz="-0.105894 0.189693 0.015447" rpy="2.242245 1.139878 1.85062"/>
+      <geometry><cylinder length="0.150324" radius="0.0262"/></geometry>
       <material name="torso_collision_4_colour"><color rgba="0.7 0.7 0.7 1"/></material>
     </visual>
     <visual>
-      <origin xyz="-0.06595 -0.174646 0.004468" rpy="0.646402 -0.00739 0.345843"/>
-      <geometry><box size="0.061967 0.040353 0.033466"/></geometry>
+      <origin xyz="-0.156734 2.5e-05 0.287662" rpy="-0.00011 0.00246 0"/>
+      <geometry><box size="0.044101 0.452874 0.483744"/></geometry>
       <material name="torso_collision_4_colour"><color rgba="0.7 0.7 0.7 1"/></material>
     </visual>
     <visual>
-      <origin xyz="-0.06595 0.174646 0.004468" rpy="-0.646406 -0.007386 -0.345838"/>
-      <geometry><box size="0.061967 0.040353 0.033466"/></geometry>
+      <origin xyz="-0.140821 0 0.571404" rpy="0 0.483361 0"/>
+      <geometry><box size="0.056262 0.396097 0.105093"/></geometry>
       <material name="torso_collision_4_colour"><color rgba="0.7 0.7 0.7 1"/></material>
     </visual>
     <collision>
-      <origin xyz="-0.139466 0 0.047068" rpy="0 -0.548505 0"/>
-      <geometry><box size="0.060547 0.452874 0.154934"/></geometry>
+      <origin xyz="-0.105913 -0.189704 0.015461" rpy="-2.242936 1.139604 -1.851178"/>
+      <geometry><cylinder length="0.150367" radius="0.026209"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.155041 0 0.3644" rpy="0 0.097425 0"/>
-      <geometry><box size="0.069397 0.452821 0.505932"/></geometry>
+      <origin xyz="-0.105894 0.189693 0.015447" rpy="2.242245 1.139878 1.85062"/>
+      <geometry><cylinder length="0.150324" radius="0.0262"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.06595 -0.174646 0.004468" rpy="0.646402 -0.00739 0.345843"/>
-      <geometry><box size="0.061967 0.040353 0.033466"/></geometry>
+      <origin xyz="-0.156734 2.5e-05 0.287662" rpy="-0.00011 0.00246 0"/>
+      <geometry><box size="0.044101 0.452874 0.483744"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.06595 0.174646 0.004468" rpy="-0.646406 -0.007386 -0.345838"/>
-      <geometry><box size="0.061967 0.040353 0.033466"/></geometry>
+      <origin xyz="-0.140821 0 0.571404" rpy="0 0.483361 0"/>
+      <geometry><box size="0.056262 0.396097 0.105093"/></geometry>
     </collision>
   </link>
   <link name="torso_collision_5">
     <visual>
-      <origin xyz="0.017765 8e-06 0.186047" rpy="0.001319 0.003564 0"/>
-      <geometry><box size="0.359526 0.447918 0.034926"/></geometry>
+      <origin xyz="-0.006624 -0.172301 0.186296" rpy="-1.581276 1.312203 -1.322348"/>
+      <geometry><cylinder length="0.31154" radius="0.019855"/></geometry>
+      <material name="torso_collision_5_colour"><color rgba="0.7 0.7 0.7 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="0.172778 -0.063151 0.185299" rpy="0.004643 -0.01178 -0.278652"/>
+      <geometry><box size="0.053991 0.17295 0.034965"/></geometry>
+      <material name="torso_collision_5_colour"><color rgba="0.7 0.7 0.7 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="-0.00965 0.167653 0.185936" rpy="-0.415045 -0.00128 -0.228196"/>
+      <geometry><box size="0.308629 0.036224 0.031793"/></geometry>
+      <material name="torso_collision_5_colour"><color rgba="0.7 0.7 0.7 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="0.166907 0.081534 0.185737" rpy="0.004767 0.010003 0.321315"/>
+      <geometry><box size="0.051293 0.142468 0.034881"/></geometry>
       <material name="torso_collision_5_colour"><color rgba="0.7 0.7 0.7 1"/></material>
     </visual>
     <collision>
-      <origin xyz="0.017765 8e-06 0.186047" rpy="0.001319 0.003564 0"/>
-      <geometry><box size="0.359526 0.447918 0.034926"/></geometry>
+      <origin xyz="-0.006624 -0.172301 0.186296" rpy="-1.581276 1.312203 -1.322348"/>
+      <geometry><cylinder length="0.31154" radius="0.019855"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.172778 -0.063151 0.185299" rpy="0.004643 -0.01178 -0.278652"/>
+      <geometry><box size="0.053991 0.17295 0.034965"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.00965 0.167653 0.185936" rpy="-0.415045 -0.00128 -0.228196"/>
+      <geometry><box size="0.308629 0.036224 0.031793"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.166907 0.081534 0.185737" rpy="0.004767 0.010003 0.321315"/>
+      <geometry><box size="0.051293 0.142468 0.034881"/></geometry>
     </collision>
   </link>
   <joint name="torso_t0" type="fixed">

@@ -96,13 +96,13 @@
   </link>
   <link name="torso_lift_link">
     <visual>
-      <origin xyz="-0.170228 6e-06 0.287023" rpy="-0.000135 0 0"/>
-      <geometry><box size="0.031973 0.274428 0.519084"/></geometry>
+      <origin xyz="-0.115279 0 0.287025" rpy="0 0 0"/>
+      <geometry><box size="0.14187 0.341815 0.51905"/></geometry>
       <material name="torso_lift_link_colour"><color rgba="1 1 1 1"/></material>
     </visual>
     <visual>
-      <origin xyz="-0.070321 0 0.287025" rpy="0 0 0"/>
-      <geometry><box size="0.171842 0.343678 0.519051"/></geometry>
+      <origin xyz="-0.015372 0 0.287025" rpy="0 0 0"/>
+      <geometry><box size="0.061945 0.343678 0.519051"/></geometry>
       <material name="torso_lift_link_colour"><color rgba="1 1 1 1"/></material>
     </visual>
     <visual>
@@ -176,12 +176,12 @@
       <material name="torso_lift_link_colour"><color rgba="1 1 1 1"/></material>
     </visual>
     <collision>
-      <origin xyz="-0.170228 6e-06 0.287023" rpy="-0.000135 0 0"/>
-      <geometry><box size="0.031973 0.274428 0.519084"/></geometry>
+      <origin xyz="-0.115279 0 0.287025" rpy="0 0 0"/>
+      <geometry><box size="0.14187 0.341815 0.51905"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.070321 0 0.287025" rpy="0 0 0"/>
-      <geometry><box size="0.171842 0.343678 0.519051"/></geometry>
+      <origin xyz="-0.015372 0 0.287025" rpy="0 0 0"/>
+      <geometry><box size="0.061945 0.343678 0.519051"/></geometry>
     </collision>
     <collision>
       <origin xyz="-0.115021 -1.5e-05 0.572688" rpy="0 0 0"/>
@@ -296,43 +296,52 @@
   </link>
   <link name="shoulder_pan_link">
     <visual>
-      <origin xyz="0.003208 -0.000923 0.022975" rpy="-0.00045 -0.23369 -0.303705"/>
-      <geometry><box size="0.142506 0.105961 0.162621"/></geometry>
+      <origin xyz="0.011277 -0.00344 0.025097" rpy="-0.000447 -0.233699 -0.303705"/>
+      <geometry><box size="0.159937 0.105984 0.162836"/></geometry>
       <material name="shoulder_pan_link_colour"><color rgba="1 1 1 1"/></material>
     </visual>
     <visual>
-      <origin xyz="0.120359 -0.037563 0.05728" rpy="0.001013 -0.234698 -0.302487"/>
-      <geometry><box size="0.125188 0.105958 0.153287"/></geometry>
+      <origin xyz="0.120054 -0.049941 0.059173" rpy="0 -0.237043 0"/>
+      <geometry><box size="0.11671 0.051119 0.147666"/></geometry>
+      <material name="shoulder_pan_link_colour"><color rgba="1 1 1 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="0.128391 -0.000822 0.061691" rpy="0 -0.247755 0"/>
+      <geometry><box size="0.099881 0.051119 0.146413"/></geometry>
       <material name="shoulder_pan_link_colour"><color rgba="1 1 1 1"/></material>
     </visual>
     <collision>
-      <origin xyz="0.003208 -0.000923 0.022975" rpy="-0.00045 -0.23369 -0.303705"/>
-      <geometry><box size="0.142506 0.105961 0.162621"/></geometry>
+      <origin xyz="0.011277 -0.00344 0.025097" rpy="-0.000447 -0.233699 -0.303705"/>
+      <geometry><box size="0.159937 0.105984 0.162836"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.120359 -0.037563 0.05728" rpy="0.001013 -0.234698 -0.302487"/>
-      <geometry><box size="0.125188 0.105958 0.153287"/></geometry>
+      <origin xyz="0.120054 -0.049941 0.059173" rpy="0 -0.237043 0"/>
+      <geometry><box size="0.11671 0.051119 0.147666"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.128391 -0.000822 0.061691" rpy="0 -0.247755 0"/>
+      <geometry><box size="0.099881 0.051119 0.146413"/></geometry>
     </collision>
   </link>
   <link name="shoulder_lift_link">
     <visual>
-      <origin xyz="0.009343 -0.015419 0.00048" rpy="-0.0043 0.022824 -0.186247"/>
-      <geometry><box size="0.019561 0.014456 0.104521"/></geometry>
+      <origin xyz="0.024386 -0.013203 -0.04829" rpy="0.67022 0.071333 -0.089676"/>
+      <geometry><box size="0.043179 0.003529 0.013253"/></geometry>
       <material name="shoulder_lift_link_colour"><color rgba="0.086 0.506 0.767 1"/></material>
     </visual>
     <visual>
-      <origin xyz="-0.011881 -0.014613 0.000603" rpy="0 0.016443 0"/>
-      <geometry><box size="0.028879 0.009379 0.092026"/></geometry>
+      <origin xyz="0.024387 -0.0132 0.048295" rpy="-0.670206 -0.071103 -0.089859"/>
+      <geometry><box size="0.04318 0.003529 0.013253"/></geometry>
       <material name="shoulder_lift_link_colour"><color rgba="0.086 0.506 0.767 1"/></material>
     </visual>
     <visual>
-      <origin xyz="0.034241 -0.028227 0" rpy="0 0 0"/>
-      <geometry><box size="0.023026 0.008107 0.071479"/></geometry>
+      <origin xyz="0.010693 -0.017724 -0.000126" rpy="0 -0.008514 -0.282669"/>
+      <geometry><box size="0.074979 0.009038 0.078486"/></geometry>
       <material name="shoulder_lift_link_colour"><color rgba="0.086 0.506 0.767 1"/></material>
     </visual>
     <visual>
-      <origin xyz="0.03069 -0.018049 0" rpy="0 0 0"/>
-      <geometry><box size="0.030127 0.01625 0.109339"/></geometry>
+      <origin xyz="0.01853 -0.015132 0" rpy="0 0 -0.238571"/>
+      <geometry><box size="0.05713 0.006748 0.0954"/></geometry>
       <material name="shoulder_lift_link_colour"><color rgba="0.086 0.506 0.767 1"/></material>
     </visual>
     <visual>
@@ -396,20 +405,20 @@
       <material name="shoulder_lift_link_colour"><color rgba="0.086 0.506 0.767 1"/></material>
     </visual>
     <collision>
-      <origin xyz="0.009343 -0.015419 0.00048" rpy="-0.0043 0.022824 -0.186247"/>
-      <geometry><box size="0.019561 0.014456 0.104521"/></geometry>
+      <origin xyz="0.024386 -0.013203 -0.04829" rpy="0.67022 0.071333 -0.089676"/>
+      <geometry><box size="0.043179 0.003529 0.013253"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.011881 -0.014613 0.000603" rpy="0 0.016443 0"/>
-      <geometry><box size="0.028879 0.009379 0.092026"/></geometry>
+      <origin xyz="0.024387 -0.0132 0.048295" rpy="-0.670206 -0.071103 -0.089859"/>
+      <geometry><box size="0.04318 0.003529 0.013253"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.034241 -0.028227 0" rpy="0 0 0"/>
-      <geometry><box size="0.023026 0.008107 0.071479"/></geometry>
+      <origin xyz="0.010693 -0.017724 -0.000126" rpy="0 -0.008514 -0.282669"/>
+      <geometry><box size="0.074979 0.009038 0.078486"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.03069 -0.018049 0" rpy="0 0 0"/>
-      <geometry><box size="0.030127 0.01625 0.109339"/></geometry>
+      <origin xyz="0.01853 -0.015132 0" rpy="0 0 -0.238571"/>
+      <geometry><box size="0.05713 0.006748 0.0954"/></geometry>
     </collision>
     <collision>
       <origin xyz="-0.052459 0.032632 0" rpy="0 0 0"/>
@@ -500,62 +509,98 @@
   </link>
   <link name="elbow_flex_link">
     <visual>
-      <origin xyz="0.058158 0.012206 -6e-06" rpy="0.002879 -0.000319 -0.154075"/>
-      <geometry><box size="0.233762 0.112979 0.106"/></geometry>
+      <origin xyz="0.057112 0 0" rpy="0 1.570796 0"/>
+      <geometry><cylinder length="0.219777" radius="0.018002"/></geometry>
+      <material name="elbow_flex_link_colour"><color rgba="0.086 0.506 0.767 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="-0.006529 0.020876 0" rpy="0 0 0"/>
+      <geometry><box size="0.092943 0.101249 0.105904"/></geometry>
+      <material name="elbow_flex_link_colour"><color rgba="0.086 0.506 0.767 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="0.102471 0.00925 0" rpy="0 0 0"/>
+      <geometry><box size="0.129058 0.124501 0.106001"/></geometry>
       <material name="elbow_flex_link_colour"><color rgba="0.086 0.506 0.767 1"/></material>
     </visual>
     <collision>
-      <origin xyz="0.058158 0.012206 -6e-06" rpy="0.002879 -0.000319 -0.154075"/>
-      <geometry><box size="0.233762 0.112979 0.106"/></geometry>
+      <origin xyz="0.057112 0 0" rpy="0 1.570796 0"/>
+      <geometry><cylinder length="0.219777" radius="0.018002"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.006529 0.020876 0" rpy="0 0 0"/>
+      <geometry><box size="0.092943 0.101249 0.105904"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.102471 0.00925 0" rpy="0 0 0"/>
+      <geometry><box size="0.129058 0.124501 0.106001"/></geometry>
     </collision>
   </link>
   <link name="forearm_roll_link">
     <visual>
-      <origin xyz="0.009125 -0.013465 0" rpy="0 0 0"/>
-      <geometry><box size="0.084251 0.13293 0.106001"/></geometry>
+      <origin xyz="0.068101 -0.01933 8e-06" rpy="0.000844 0.000131 -0.556604"/>
+      <geometry><box size="0.247352 0.057695 0.106002"/></geometry>
       <material name="forearm_roll_link_colour"><color rgba="1 1 1 1"/></material>
     </visual>
     <visual>
-      <origin xyz="0.067875 -0.035714 0" rpy="0 1.570796 0"/>
-      <geometry><cylinder length="0.037251" radius="0.061429"/></geometry>
+      <origin xyz="0.003096 -0.041346 -4.3e-05" rpy="0.000873 0.000572 -0.579952"/>
+      <geometry><box size="0.122787 0.058289 0.10594"/></geometry>
       <material name="forearm_roll_link_colour"><color rgba="1 1 1 1"/></material>
     </visual>
     <visual>
-      <origin xyz="0.115836 -0.074813 -2.5e-05" rpy="0.001265 0 0"/>
-      <geometry><box size="0.062672 0.026487 0.104169"/></geometry>
-      <material name="forearm_roll_link_colour"><color rgba="1 1 1 1"/></material>
-    </visual>
-    <visual>
-      <origin xyz="0.121611 -0.052433 1e-06" rpy="0.001073 0.000155 -0.556603"/>
-      <geometry><box size="0.12151 0.05737 0.106001"/></geometry>
+      <origin xyz="0.088741 -0.080962 -0.000443" rpy="0.001739 0.011894 -0.507447"/>
+      <geometry><box size="0.070917 0.035782 0.105442"/></geometry>
       <material name="forearm_roll_link_colour"><color rgba="1 1 1 1"/></material>
     </visual>
     <collision>
-      <origin xyz="0.009125 -0.013465 0" rpy="0 0 0"/>
-      <geometry><box size="0.084251 0.13293 0.106001"/></geometry>
+      <origin xyz="0.068101 -0.01933 8e-06" rpy="0.000844 0.000131 -0.556604"/>
+      <geometry><box size="0.247352 0.057695 0.106002"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.067875 -0.035714 0" rpy="0 1.570796 0"/>
-      <geometry><cylinder length="0.037251" radius="0.061429"/></geometry>
+      <origin xyz="0.003096 -0.041346 -4.3e-05" rpy="0.000873 0.000572 -0.579952"/>
+      <geometry><box size="0.122787 0.058289 0.10594"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.115836 -0.074813 -2.5e-05" rpy="0.001265 0 0"/>
-      <geometry><box size="0.062672 0.026487 0.104169"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="0.121611 -0.052433 1e-06" rpy="0.001073 0.000155 -0.556603"/>
-      <geometry><box size="0.12151 0.05737 0.106001"/></geometry>
+      <origin xyz="0.088741 -0.080962 -0.000443" rpy="0.001739 0.011894 -0.507447"/>
+      <geometry><box size="0.070917 0.035782 0.105442"/></geometry>
     </collision>
   </link>
   <link name="wrist_flex_link">
     <visual>
-      <origin xyz="0.03225 0.0065 0" rpy="0 0 0"/>
-      <geometry><box size="0.1705 0.123001 0.106001"/></geometry>
+      <origin xyz="0 0.0065 0" rpy="-1.570796 0 0"/>
+      <geometry><cylinder length="0.123001" radius="0.054002"/></geometry>
+      <material name="wrist_flex_link_colour"><color rgba="0.086 0.506 0.767 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="0.022609 0.004066 -0.051236" rpy="0 -0.415581 0"/>
+      <geometry><box size="0.025227 0.116666 0.010579"/></geometry>
+      <material name="wrist_flex_link_colour"><color rgba="0.086 0.506 0.767 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="0.022609 0.00409 0.051236" rpy="-7e-06 0.415579 -3e-06"/>
+      <geometry><box size="0.025227 0.116517 0.010579"/></geometry>
+      <material name="wrist_flex_link_colour"><color rgba="0.086 0.506 0.767 1"/></material>
+    </visual>
+    <visual>
+      <origin xyz="0.074001 0.005628 1e-06" rpy="0.000246 0 0"/>
+      <geometry><box size="0.086999 0.121062 0.106"/></geometry>
       <material name="wrist_flex_link_colour"><color rgba="0.086 0.506 0.767 1"/></material>
     </visual>
     <collision>
-      <origin xyz="0.03225 0.0065 0" rpy="0 0 0"/>
-      <geometry><box size="0.1705 0.123001 0.106001"/></geometry>
+      <origin xyz="0 0.0065 0" rpy="-1.570796 0 0"/>
+      <geometry><cylinder length="0.123001" radius="0.054002"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.022609 0.004066 -0.051236" rpy="0 -0.415581 0"/>
+      <geometry><box size="0.025227 0.116666 0.010579"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.022609 0.00409 0.051236" rpy="-7e-06 0.415579 -3e-06"/>
+      <geometry><box size="0.025227 0.116517 0.010579"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.074001 0.005628 1e-06" rpy="0.000246 0 0"/>
+      <geometry><box size="0.086999 0.121062 0.106"/></geometry>
     </collision>
   </link>
   <link name="wrist_roll_link">
