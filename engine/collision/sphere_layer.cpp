@@ -190,7 +190,11 @@ double obstacleDistance(const SphereObstacle& ob, const Vec3& p) {
     case SphereObstacle::kBox:
       return (l.cwiseAbs() - Vec3(ob.half[0], ob.half[1], ob.half[2])).cwiseMax(0.0).norm();
     case SphereObstacle::kCylinder:
-      return std::hypot(std::max(std::hypot(l[0], l[1]) - ob.radius, 0.0), std::max(std::abs(l[2]) - ob.half_length, 0.0));
+    {
+      const double er = std::max(std::sqrt(l[0] * l[0] + l[1] * l[1]) - ob.radius, 0.0);
+      const double ez = std::max(std::abs(l[2]) - ob.half_length, 0.0);
+      return std::sqrt(er * er + ez * ez);
+    }
   }
   return 0.0;
 }
@@ -373,6 +377,9 @@ std::unique_ptr<const SphereLayer> SphereLayer::build(const CollisionWorldImpl& 
       vars.push_back(j.mimic_source >= 0 ? m.joint(j.mimic_source).variable : j.variable);
     }
     std::reverse(vars.begin(), vars.end());  // from the root: the first to differ is found first
+    std::uint64_t mask = 0;
+    for (int v : vars) mask |= v < 64 ? std::uint64_t{1} << v : 0;
+    s.path_mask_.push_back(mask);
     s.path_vars_.push_back(std::move(vars));
   }
   for (const JointModel& j : m.joints())
@@ -449,7 +456,21 @@ std::uint32_t SphereLayer::certifyWith(SphereKernelInfo kernel, const double* co
     for (int i = 0; i < 3; ++i) r[3 * k + i] = root.matrix()(i, k);
   for (int i = 0; i < 3; ++i) r[9 + i] = root.translation()[i];
   const std::uint32_t* settled = nullptr;
-  if (ref && ref->set && sameBits(ref->root, root)) {
+  if (ref && ref->set && sameBits(ref->root, root) && w_->model->variableCount() <= 64) {
+    // Per lane, the variables that differ from the reference; a body is settled when none of
+    // those its pose depends on does.
+    std::uint64_t differ[kMaxSphereLanes] = {};
+    const std::size_t n = w_->model->variableCount();
+    for (int j = 0; j < count; ++j)
+      for (std::size_t v = 0; v < n; ++v)
+        differ[j] |= sameBits(q[j][v], ref->q[v]) ? 0 : std::uint64_t{1} << v;
+    for (std::size_t b = 0; b < path_mask_.size(); ++b) {
+      std::uint32_t bits = 0;
+      for (int j = 0; j < count; ++j) bits |= (differ[j] & path_mask_[b]) == 0 ? 1u << j : 0u;
+      ref->settled[b] = bits;
+    }
+    settled = ref->settled.data();
+  } else if (ref && ref->set && sameBits(ref->root, root)) {
     for (std::size_t b = 0; b < path_vars_.size(); ++b) {
       std::uint32_t bits = 0;
       for (int j = 0; j < count; ++j) {

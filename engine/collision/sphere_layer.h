@@ -128,6 +128,7 @@ class SphereLayer {
   std::vector<char> octomap_body_;  // per robot body: tested against the octomap
   std::vector<int> self_slot_;  // per self pair of the world: its index in the layer's order
   std::vector<std::vector<int>> path_vars_;  // per robot body: the variables its pose depends on
+  std::vector<std::uint64_t> path_mask_;     // the same as bits (models of up to 64 variables)
   std::vector<int> mimic_var_, mimic_src_;  // mimic joints: variable and source variable
   std::vector<std::shared_ptr<const std::vector<CoreSphere>>> core_;  // per robot body, may be null
   std::vector<double> mimic_mul_, mimic_off_;
