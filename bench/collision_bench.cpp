@@ -10,8 +10,12 @@
 // counters give the mean, median, 90th percentile and maximum per check, the mean over the checks that
 // found the state free (those test every pair) and the share of free states. Fetch (box_fetch,
 // arm_with_torso) and UR5 (box_ur5, manipulator) cases check 2 000 states once, for reference.
+// BulletMesh is mbm's check as a user gets it (isValid: the sphere layer in front of the exact
+// check for a mesh robot); BulletMeshExact the same without the layer (--no-spheres).
 // BulletPrimitive takes the primitive fast path (primitive_path.h); BulletPrimitiveGeneral
-// checks the same with it turned off. Collision/Kinematics times forward kinematics alone
+// checks the same with it turned off. SpheresMesh and SpheresPrimitive check the same states
+// in batches (validStates: four at a time through the layer), SphereKernel times the layer's
+// kernel alone on the free states, and parts of it. Collision/Kinematics times forward kinematics alone
 // (built-in Panda), the part every check shares. The last case, Collision/Ratios, divides the figures of the cases run before it
 // (with repetitions, each case's best). Needs
 // ../shared (or $MBM_SHARED); the cases skip with a message without it.
@@ -149,6 +153,15 @@ void bulletGeneralCase(benchmark::State& st, const std::string& name, const Robo
   if (unavailable(st, robot)) return;
   CollisionOptions options;
   options.primitive_fast_path = false;
+  CollisionContext ctx(CollisionWorld::create(robot.model, robot.scene, options));
+  timeChecks(st, name, robot, [&](KinematicState& s) { return ctx.isValid(s); });
+}
+
+// The same robot and scene without the sphere layer (--no-spheres): every state exactly.
+void bulletExactCase(benchmark::State& st, const std::string& name, const RobotCase& robot) {
+  if (unavailable(st, robot)) return;
+  CollisionOptions options;
+  options.sphere_layer = false;
   CollisionContext ctx(CollisionWorld::create(robot.model, robot.scene, options));
   timeChecks(st, name, robot, [&](KinematicState& s) { return ctx.isValid(s); });
 }
@@ -306,10 +319,17 @@ void ratios(benchmark::State& st) {
   st.counters["mesh_over_primitive_free_mean"] = bm.free_mean_ns / bp.free_mean_ns;
   if (f.count("FclPrimitive"))
     st.counters["fcl_prim_over_bullet_prim_mean"] = f.at("FclPrimitive").mean_ns / bp.mean_ns;
-  if (f.count("SpheresMesh")) {
+  if (f.count("BulletMeshExact")) {
+    const Figures& ex = f.at("BulletMeshExact");
+    st.counters["exact_free_over_mesh_free"] = ex.free_mean_ns / bm.free_mean_ns;  // one state at a time
+    st.counters["exact_over_mesh_mean"] = ex.mean_ns / bm.mean_ns;
+  }
+  st.counters["mesh_free_over_builtin_free"] = bm.free_mean_ns / bp.free_mean_ns;
+  if (f.count("SpheresMesh") && f.count("BulletMeshExact")) {
     const Figures& sm = f.at("SpheresMesh");
-    st.counters["mesh_free_over_spheres_mesh_free"] = bm.free_mean_ns / sm.free_mean_ns;
-    st.counters["mesh_over_spheres_mesh_mean"] = bm.mean_ns / sm.mean_ns;
+    const Figures& ex = f.at("BulletMeshExact");
+    st.counters["exact_free_over_spheres_mesh_free"] = ex.free_mean_ns / sm.free_mean_ns;  // batches
+    st.counters["exact_over_spheres_mesh_mean"] = ex.mean_ns / sm.mean_ns;
     if (f.count("SpheresPrimitive"))
       st.counters["spheres_mesh_over_spheres_primitive_free"] = sm.free_mean_ns / f.at("SpheresPrimitive").free_mean_ns;
   }
@@ -325,6 +345,9 @@ void registerAll() {
   const auto other = static_cast<benchmark::IterationCount>(kOtherStates);
   benchmark::RegisterBenchmark("Collision/BulletMesh", [](benchmark::State& st) {
     bulletCase(st, "BulletMesh", realPanda());
+  })->Iterations(panda);
+  benchmark::RegisterBenchmark("Collision/BulletMeshExact", [](benchmark::State& st) {
+    bulletExactCase(st, "BulletMeshExact", realPanda());
   })->Iterations(panda);
   benchmark::RegisterBenchmark("Collision/BulletPrimitive", [](benchmark::State& st) {
     bulletCase(st, "BulletPrimitive", builtinPanda());

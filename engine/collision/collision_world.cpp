@@ -327,6 +327,9 @@ CollisionContext::CollisionContext(CollisionWorldPtr world)
   if (const auto* layer = world_->impl().sphere_layer.get()) {
     scratch_->spheres.assign(layer->scratchDoubles(), 0.0);
     layer->initHits(scratch_->hits);
+    // The reference state's room, so that no check allocates (remember() fills it).
+    scratch_->reference.q.reserve(world_->impl().model->variableCount());
+    scratch_->reference.settled.reserve(world_->impl().robot_bodies.size());
   }
 }
 
@@ -466,11 +469,33 @@ class PairWalker {
 }  // namespace
 
 bool CollisionContext::isValid(KinematicState& state) {
-  // One state at a time the sphere layer does not pay yet (docs/PERFORMANCE.md, "The sphere
-  // layer"): its forward kinematics cost what the exact check's do, and a state it cannot
-  // clear pays both. It serves rows of states (firstCollision), four at a time.
-  forwardKinematics(state.model(), state);
-  return !inCollision(state);
+  // Mesh robots: one state through the sphere layer pays (its forward kinematics and sphere
+  // tests cost about half an exact check of the meshes, and clear most free states). On the
+  // primitive fast path the exact check is cheaper than the layer's tests.
+  const CollisionWorldImpl& w = world_->impl();
+  const auto* layer = w.sphere_layer.get();
+  if (!layer || w.primitive_path || &state.model() != w.model.get()) {
+    forwardKinematics(state.model(), state);
+    return !inCollision(state);
+  }
+  double* scratch = scratch_->spheres.data();
+  const double* q = state.positions().data();
+  const std::uint32_t free = layer->certify(&q, 1, state.rootPose(), scratch, &scratch_->reference, &scratch_->hits);
+  layer->writePoses(scratch, layer->lanes(), 0, state);  // forward kinematics' poses, as promised
+  ++checks_;
+  if (free & 1u) {
+    ++certified_;
+    return true;
+  }
+  if (layer->collides(scratch, layer->lanes(), 0, scratch_->hits)) {
+    ++proved_;
+    return false;
+  }
+  --checks_;  // exactCheck counts it
+  const detail::PairFilter filter = layer->filter(scratch_->hits, 0);
+  if (exactCheck(state, &filter)) return false;
+  layer->remember(scratch_->reference, state.positions().data(), state.rootPose());
+  return true;
 }
 
 template <class Verdict>

@@ -52,7 +52,7 @@ TEST_P(SphereIdentity, VerdictsAreTheExactChecksOnOneHundredThousandStates) {
   const RobotModelPtr model = loadRobot(robot, resolver, false);
   const std::vector<std::string> scenes = {"box", "bookshelf_small", "table_pick"};
   const std::size_t per_scene = 100000 / scenes.size() + 1;
-  std::size_t states = 0, valid = 0, certified = 0, rows_valid = 0, proved = 0;
+  std::size_t states = 0, valid = 0, certified = 0, rows_valid = 0, proved = 0, checks = 0;
   Rng rng(2024);
   for (const std::string& scene_name : scenes) {
     SCOPED_TRACE(scene_name);
@@ -108,6 +108,7 @@ TEST_P(SphereIdentity, VerdictsAreTheExactChecksOnOneHundredThousandStates) {
     }
     certified += a.certifiedCount();
     proved += a.provedCount();
+    checks += a.checkCount();
     // Straight motions between random states, 40 steps each: the first colliding step.
     std::vector<double> motion(41 * n);
     for (int m = 0; m < 200; ++m) {
@@ -149,9 +150,9 @@ TEST_P(SphereIdentity, VerdictsAreTheExactChecksOnOneHundredThousandStates) {
   RecordProperty("valid", static_cast<int>(valid));
   RecordProperty("certified", static_cast<int>(certified));
   RecordProperty("proved", static_cast<int>(proved));
-  std::printf("%s: %zu states, %zu valid; rows checked one at a time: %zu free, %zu certified, %zu proved colliding "
-              "by core spheres (windows and motions included)\n",
-              c.label, states, valid, rows_valid, certified, proved);
+  std::printf("%s: %zu states, %zu valid; rows checked one at a time: %zu free; of %zu checks (isValid, rows, "
+              "windows), %zu certified free by the spheres, %zu proved colliding by core spheres\n",
+              c.label, states, valid, rows_valid, checks, certified, proved);
   // Spheres inside the links meet the scenes' boxes and each other (the real UR5's concave
   // meshes have none: its few proofs come from its convex links).
   EXPECT_GT(proved, 0u);
@@ -160,7 +161,8 @@ TEST_P(SphereIdentity, VerdictsAreTheExactChecksOnOneHundredThousandStates) {
   if (c.certifies) {
     EXPECT_GT(certified, rows_valid / 10) << "the spheres certify too few free states to pay";
   }
-  EXPECT_LE(certified, valid);
+  // Every check is certified, proved or exact (isValid takes the layer too for mesh robots).
+  EXPECT_LE(certified + proved, checks);
 }
 
 INSTANTIATE_TEST_SUITE_P(
