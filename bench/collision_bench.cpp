@@ -148,22 +148,26 @@ void bulletCase(benchmark::State& st, const std::string& name, const RobotCase& 
   timeChecks(st, name, robot, [&](KinematicState& s) { return ctx.isValid(s); });
 }
 
-// The same robot and scene with the primitive fast path turned off: Bullet for every pair.
-void bulletGeneralCase(benchmark::State& st, const std::string& name, const RobotCase& robot) {
+// The same robot and scene in a world made with `options`.
+void bulletOptionsCase(benchmark::State& st, const std::string& name, const RobotCase& robot,
+                       const CollisionOptions& options) {
   if (unavailable(st, robot)) return;
-  CollisionOptions options;
-  options.primitive_fast_path = false;
   CollisionContext ctx(CollisionWorld::create(robot.model, robot.scene, options));
   timeChecks(st, name, robot, [&](KinematicState& s) { return ctx.isValid(s); });
 }
 
-// The same robot and scene without the sphere layer (--no-spheres): every state exactly.
+// The primitive fast path turned off: Bullet for every pair.
+void bulletGeneralCase(benchmark::State& st, const std::string& name, const RobotCase& robot) {
+  CollisionOptions options;
+  options.primitive_fast_path = false;
+  bulletOptionsCase(st, name, robot, options);
+}
+
+// Without the sphere layer (--no-spheres): every state exactly.
 void bulletExactCase(benchmark::State& st, const std::string& name, const RobotCase& robot) {
-  if (unavailable(st, robot)) return;
   CollisionOptions options;
   options.sphere_layer = false;
-  CollisionContext ctx(CollisionWorld::create(robot.model, robot.scene, options));
-  timeChecks(st, name, robot, [&](KinematicState& s) { return ctx.isValid(s); });
+  bulletOptionsCase(st, name, robot, options);
 }
 
 void fclCase(benchmark::State& st, const std::string& name, const RobotCase& robot) {
