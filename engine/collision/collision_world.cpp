@@ -7,6 +7,7 @@
 #include "world_impl.h"
 
 #include <algorithm>
+#include <chrono>
 #include <atomic>
 #include <cmath>
 #include <limits>
@@ -469,29 +470,48 @@ class PairWalker {
 }  // namespace
 
 bool CollisionContext::isValid(KinematicState& state) {
-  // Mesh robots: one state through the sphere layer pays (its forward kinematics and sphere
-  // tests cost about half an exact check of the meshes, and clear most free states). On the
-  // primitive fast path the exact check is cheaper than the layer's tests.
+  // Mesh robots: one state through the sphere layer mostly pays (the real Panda's forward
+  // kinematics and sphere tests cost about half an exact check of its meshes, and settle most
+  // states). Where it does not (the real Fetch: many spheres, concave meshes the layer rarely
+  // spares), a context times its first kCalibration states each way and keeps the faster. On
+  // the primitive fast path the exact check is cheaper than the layer's tests. The verdicts
+  // are the same either way.
   const CollisionWorldImpl& w = world_->impl();
-  const auto* layer = w.sphere_layer.get();
-  if (!layer || w.primitive_path || &state.model() != w.model.get()) {
-    forwardKinematics(state.model(), state);
-    return !inCollision(state);
-  }
+  const bool layered = w.sphere_layer && !w.primitive_path && &state.model() == w.model.get();
+  if (!layered || single_ == Single::Exact) return singleExact(state);
+  if (single_ == Single::Layer) return singleLayer(state);
+  constexpr std::size_t kCalibration = 128;
+  using clock = std::chrono::steady_clock;
+  const bool layer_turn = single_tries_ < kCalibration;
+  const auto t0 = clock::now();
+  const bool valid = layer_turn ? singleLayer(state) : singleExact(state);
+  const double ns = std::chrono::duration<double, std::nano>(clock::now() - t0).count();
+  (layer_turn ? single_layer_ns_ : single_exact_ns_) += ns;
+  if (++single_tries_ == 2 * kCalibration) single_ = single_layer_ns_ < single_exact_ns_ ? Single::Layer : Single::Exact;
+  return valid;
+}
+
+bool CollisionContext::singleExact(KinematicState& state) {
+  forwardKinematics(state.model(), state);
+  return !inCollision(state);
+}
+
+bool CollisionContext::singleLayer(KinematicState& state) {
+  const auto* layer = world_->impl().sphere_layer.get();
   double* scratch = scratch_->spheres.data();
   const double* q = state.positions().data();
   const std::uint32_t free = layer->certify(&q, 1, state.rootPose(), scratch, &scratch_->reference, &scratch_->hits);
   layer->writePoses(scratch, layer->lanes(), 0, state);  // forward kinematics' poses, as promised
-  ++checks_;
   if (free & 1u) {
+    ++checks_;
     ++certified_;
     return true;
   }
   if (layer->collides(scratch, layer->lanes(), 0, scratch_->hits)) {
+    ++checks_;
     ++proved_;
     return false;
   }
-  --checks_;  // exactCheck counts it
   const detail::PairFilter filter = layer->filter(scratch_->hits, 0);
   if (exactCheck(state, &filter)) return false;
   layer->remember(scratch_->reference, state.positions().data(), state.rootPose());

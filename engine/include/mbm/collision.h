@@ -198,6 +198,14 @@ class CollisionContext {
   std::size_t checks_ = 0;
   std::size_t certified_ = 0;
   std::size_t proved_ = 0;
+  // isValid of a mesh robot: the layer or the exact check, whichever its first states found
+  // faster (calibrating until then).
+  enum class Single { Calibrating, Layer, Exact };
+  Single single_ = Single::Calibrating;
+  std::size_t single_tries_ = 0;
+  double single_layer_ns_ = 0.0, single_exact_ns_ = 0.0;
+  bool singleExact(KinematicState& state);
+  bool singleLayer(KinematicState& state);
 };
 
 }  // namespace mbm
