@@ -1,5 +1,6 @@
 #include "sphere_layer.h"
 
+#include "model_cache.h"
 #include "primitive_path.h"
 #include "self_table.h"
 #include "core_spheres.h"
@@ -204,6 +205,21 @@ double obstacleDistance(const SphereObstacle& ob, const Vec3& p) {
 constexpr double kProofSlack = 1e-7;
 constexpr std::size_t kMaxCores = 24;  // core spheres per body a proof tests
 
+// Per geometry of a link body: the convex hull of a concave mesh, null for other geometry
+// (kept per model and link).
+using LinkHulls = std::vector<std::unique_ptr<Geom>>;
+std::shared_ptr<const LinkHulls> linkHulls(const CollisionWorldImpl& w, const RobotBody& rb) {
+  static ModelCache<int, LinkHulls> cache;
+  return cache.get(w.model, rb.link, [&] {
+    auto out = std::make_shared<LinkHulls>();
+    for (int i = rb.first; i < rb.last; ++i) {
+      const Geom& g = *w.robot_geoms[static_cast<std::size_t>(i)].geom;
+      out->push_back(g.kind == Geom::Kind::Concave ? makeHullOf(g) : nullptr);
+    }
+    return out;
+  });
+}
+
 // Rounding in the kernel's products and sums is far below this (m).
 constexpr double kRoundingSlack = 1e-9;
 
@@ -278,11 +294,19 @@ std::unique_ptr<const SphereLayer> SphereLayer::build(const CollisionWorldImpl& 
     // Concave meshes (a tree of triangles) cost too much per cell: the table tests their convex
     // hulls, which hold them (apart hulls, apart meshes).
     constexpr std::uint64_t kExactKey = 2;  // the links' geometry through testPair (0: the fast path's)
-    std::map<const Geom*, std::unique_ptr<Geom>> hulls;  // of concave meshes, while tables are built
+    // The hulls of a link's concave meshes, made once per model and link (a real UR5's take
+    // ~10 ms: not per world). Attached objects' meshes are not the model's: their pairs take
+    // no table (below).
     auto hullOf = [&](const Geom& g) -> const Geom* {
-      auto it = hulls.find(&g);
-      if (it == hulls.end()) it = hulls.emplace(&g, makeHullOf(g)).first;
-      return it->second.get();
+      for (const RobotBody& rb : w.robot_bodies) {
+        if (w.bodies[static_cast<std::size_t>(rb.body)].attached) continue;
+        for (int i = rb.first; i < rb.last; ++i)
+          if (w.robot_geoms[static_cast<std::size_t>(i)].geom.get() == &g) {
+            const auto hulls = linkHulls(w, rb);
+            return (*hulls)[static_cast<std::size_t>(i - rb.first)].get();
+          }
+      }
+      return nullptr;
     };
     std::uint64_t sphere_key = 1469598103934665603ull;  // FNV-1a of the spheres
     for (double x : s.sphere_) {
