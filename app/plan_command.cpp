@@ -35,7 +35,7 @@ CommandRun addPlanCommand(CLI::App& app, const GlobalOptions& global) {
       "plan",
       "Plan one problem with one OMPL planner.\n"
       "  mbm plan --robot R --scene S.yaml --request Q.yaml [--planner P] [--timeout T] [--out path.yaml]\n"
-      "P is an OMPL planner (RRTConnect, BKPIECE1, ...), a config name from --config, or either with\n"
+      "P is an OMPL planner (RRTConnect, BKPIECE1, ...) or mbm::RRTConnect, a config name from --config, or either with\n"
       "parameters: RRTConnect:range=0.5. Default: the request's planner_id, else RRTConnect.\n"
       "Exit status: 0 solved, 1 not solved, 2 bad input.");
   cmd->add_option("--robot", o->robot, "Robot description YAML, URDF, or a built-in robot name")->required();

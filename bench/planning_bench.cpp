@@ -450,6 +450,7 @@ void registerAll() {
   };
   plain("Planning/RRTConnect/Fcl", "RRTConnect", Checker::Fcl);
   plain("Planning/RRTConnect/Mbm", "RRTConnect", Checker::Mbm);
+  plain("Planning/RRTConnect:range=1/Fcl", "RRTConnect:range=1.0", Checker::Fcl);
   benchmark::RegisterBenchmark("Planning/RRTConnect/MbmPlan", [](benchmark::State& st) {
     planCase(st, "Planning/RRTConnect/MbmPlan");
   })->Iterations(n)->UseManualTime()->Unit(benchmark::kMillisecond);
@@ -487,6 +488,7 @@ void registerAll() {
     add("RRTConnect/Fcl", "RRTConnect", true, false);
     add("RRTConnect/MbmContextExact", "RRTConnect", false, false);
     add("RRTConnect/MbmContext", "RRTConnect", false, true);
+    add("RRTConnect:range=1/MbmContext", "RRTConnect:range=1.0", false, true);
     add("mbm::RRTConnect:range=1/MbmContext", "mbm::RRTConnect:range=1.0", false, true);
   }
   plain("Planning/Mbm/RRTConnect:range=0.5", "RRTConnect:range=0.5", Checker::Mbm);

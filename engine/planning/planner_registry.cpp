@@ -187,7 +187,7 @@ PlannerConfig PlannerRegistry::resolve(const std::string& spec) const {
   PlannerConfig pc = resolveName(spec);
   if (canonicalType(pc.type).empty())
     throw InputError(pc.source, "planner_configs." + pc.name + ".type",
-                     "planner type '" + pc.type + "' is not one of OMPL 1.5's geometric planners (known: " +
+                     "planner type '" + pc.type + "' is not one of OMPL 1.5's geometric planners or mbm's (known: " +
                          joinNames(plannerTypes()) + ")");
   return pc;
 }
