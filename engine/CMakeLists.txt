@@ -59,9 +59,6 @@ if(MBM_SIMD_AVX2 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
                               PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma")
   target_compile_definitions(mbm_collision PRIVATE MBM_SPHERE_AVX2)
 endif()
-if(MBM_DEV_BOUNDING_SPHERES)
-  target_compile_definitions(mbm_collision PRIVATE MBM_DEV_BOUNDING_SPHERES)
-endif()
 
 mbm_component(ik DEPS mbm_collision)
 

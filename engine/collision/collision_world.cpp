@@ -263,11 +263,7 @@ std::shared_ptr<const CollisionWorld> CollisionWorld::create(RobotModelPtr model
   // Not in front of the primitive fast path unless asked: that path is cheaper than the
   // spheres today (docs/PERFORMANCE.md, "The sphere layer").
   if (options.sphere_layer && !w.robot_bodies.empty() && (!w.primitive_path || options.sphere_layer_on_fast_path)) {
-#ifdef MBM_DEV_BOUNDING_SPHERES
-    w.spheres = options.spheres ? options.spheres : std::make_shared<const SphereModel>(boundingSphereModel(m));
-#else
     w.spheres = options.spheres ? options.spheres : sphereModelFor(model);
-#endif
     if (w.spheres) w.sphere_layer = detail::SphereLayer::build(w, *w.spheres, detail::bestSphereKernel());
   }
   return world;
