@@ -124,11 +124,18 @@ int runRandom(const CheckOptions& o, const ResourceResolver& resolver) {
   if (o.json) {
     nlohmann::json out = {{"robot", model->name()}, {"group", group.name}, {"seed", o.seed},
                           {"checks", s.checks},     {"valid", s.valid},     {"mean_ns", s.mean_ns},
-                          {"median_ns", s.median_ns}};
+                          {"median_ns", s.median_ns}, {"sphere_certified", s.certified},
+                          {"sphere_proved", s.proved}, {"batch_mean_ns", s.batch_mean_ns},
+                          {"batch_valid", s.batch_valid},
+                          {"sphere_layer", world->usesSphereLayer()}};
     std::cout << out.dump(2) << std::endl;
   } else {
     std::printf("%zu random states of %s: %zu valid; %.0f ns mean, %.0f ns median per check\n",
                 s.checks, group.name.c_str(), s.valid, s.mean_ns, s.median_ns);
+    if (world->usesSphereLayer())
+      std::printf("sphere layer (%s): %zu certified free and %zu proved colliding without the exact check; "
+                  "as one batch %.0f ns per state\n",
+                  world->sphereKernel().c_str(), s.certified, s.proved, s.batch_mean_ns);
   }
   return 0;
 }

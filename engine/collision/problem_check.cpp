@@ -115,6 +115,20 @@ RandomCheckStats checkRandomStates(const CollisionWorldPtr& world, const GroupMo
     std::nth_element(ns.begin(), ns.begin() + static_cast<std::ptrdiff_t>(n / 2), ns.end());
     stats.median_ns = ns[n / 2];
   }
+  stats.certified = ctx.certifiedCount();
+  stats.proved = ctx.provedCount();
+  // The same states as one batch, in a fresh context (the sphere layer takes them 4 at a time).
+  CollisionContext batch(world);
+  const std::size_t nv = static_cast<std::size_t>(model.variableCount());
+  std::vector<double> rows(n * nv);
+  for (std::size_t i = 0; i < n; ++i) {
+    state.setGroupPositions(group, samples.data() + i * dof);
+    std::copy(state.positions().data(), state.positions().data() + nv, rows.data() + i * nv);
+  }
+  std::vector<std::uint8_t> verdicts(n);
+  const auto t0 = clock::now();
+  stats.batch_valid = batch.validStates(state, rows.data(), n, nv, verdicts.data());
+  if (n > 0) stats.batch_mean_ns = std::chrono::duration<double, std::nano>(clock::now() - t0).count() / static_cast<double>(n);
   return stats;
 }
 

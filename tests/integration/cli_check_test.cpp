@@ -84,6 +84,13 @@ TEST(CliCheck, RandomModeReportsCountsAndTimes) {
   EXPECT_LT(j["valid"].get<int>(), 1900);
   EXPECT_GT(j["mean_ns"].get<double>(), 0);
   EXPECT_GT(j["median_ns"].get<double>(), 0);
+  // The real Panda's meshes take the sphere layer: it settles most of the states it sees alone
+  // (the first 128 at least, before a context times the other way), and the same states as one
+  // batch get the same verdicts.
+  EXPECT_TRUE(j["sphere_layer"].get<bool>());
+  EXPECT_GT(j["sphere_certified"].get<int>() + j["sphere_proved"].get<int>(), 64);
+  EXPECT_EQ(j["batch_valid"], j["valid"]);
+  EXPECT_GT(j["batch_mean_ns"].get<double>(), 0);
   // Same seed, same states, same count.
   const CliRun again = mbmRun("check --robot '" + robotFor("box_panda") + "' --scene '" +
                            (test::sharedDir() / "problems/box_panda/scene0001.yaml").string() +

@@ -60,6 +60,13 @@ struct RandomCheckStats {
   std::size_t valid = 0;
   double mean_ns = 0.0;
   double median_ns = 0.0;
+  /// Of the one-at-a-time checks: decided by the sphere layer alone (certified free, proved
+  /// colliding); the rest took the exact check.
+  std::size_t certified = 0, proved = 0;
+  /// The same states checked again as one batch (CollisionContext::validStates), per state;
+  /// batch_valid must equal valid.
+  double batch_mean_ns = 0.0;
+  std::size_t batch_valid = 0;
 };
 
 /// Checks `n` states drawn uniformly within the group's bounds (the other joints keep the
