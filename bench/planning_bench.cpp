@@ -146,6 +146,13 @@ Suite& suite(const std::string& robot = "panda") {
   return it->second;
 }
 
+/// Problem and run of iteration `it` of a case over `problems` problems: kRuns runs of each
+/// problem in turn, starting over after the last.
+std::pair<std::size_t, int> runAt(std::size_t it, std::size_t problems) {
+  const std::size_t runs = static_cast<std::size_t>(kRuns);
+  return {(it % (problems * runs)) / runs, static_cast<int>(it % runs)};
+}
+
 /// Seed of run k of problem i: the same in every case.
 std::uint64_t runSeed(std::size_t problem, int run) {
   return deriveSeed(kSeed, problem * static_cast<std::size_t>(kRuns) + static_cast<std::size_t>(run));
@@ -249,10 +256,7 @@ void plainCase(benchmark::State& st, const std::string& name, const std::string&
   Runs runs;
   std::size_t it = 0;
   for (auto _ : st) {
-    const std::size_t total = s.problems.size() * static_cast<std::size_t>(kRuns);
-    const std::size_t i = (it % total) / static_cast<std::size_t>(kRuns);
-    const int k = static_cast<int>(it % static_cast<std::size_t>(kRuns));
-    ++it;
+    const auto [i, k] = runAt(it++, s.problems.size());
     Problem& p = s.problems[i];
     const PlanningProblem& problem = *p.problem;
     CheckerFactory make;
@@ -307,10 +311,7 @@ void contextCase(benchmark::State& st, const std::string& name, const std::strin
   Runs runs;
   std::size_t it = 0;
   for (auto _ : st) {
-    const std::size_t total = s.problems.size() * static_cast<std::size_t>(kRuns);
-    const std::size_t i = (it % total) / static_cast<std::size_t>(kRuns);
-    const int k = static_cast<int>(it % static_cast<std::size_t>(kRuns));
-    ++it;
+    const auto [i, k] = runAt(it++, s.problems.size());
     const PlanningProblem& problem = spheres ? *s.problems[i].problem : *s.problems[i].exact;
     PlanningContext ctx(problem, config, kFraction, deriveSeed(runSeed(i, k), 0));
     const std::size_t checks0 = ctx.collisionChecks();
@@ -336,10 +337,7 @@ void planCase(benchmark::State& st, const std::string& name) {
   std::vector<double> wall;
   std::size_t it = 0;
   for (auto _ : st) {
-    const std::size_t total = s.problems.size() * static_cast<std::size_t>(kRuns);
-    const std::size_t i = (it % total) / static_cast<std::size_t>(kRuns);
-    const int k = static_cast<int>(it % static_cast<std::size_t>(kRuns));
-    ++it;
+    const auto [i, k] = runAt(it++, s.problems.size());
     PlanningOptions o;
     o.timeout = kTimeout;
     o.segment_fraction = kFraction;

@@ -503,15 +503,21 @@ bool CollisionContext::singleLayer(KinematicState& state) {
     ++certified_;
     return true;
   }
-  if (layer->collides(scratch, layer->lanes(), 0, scratch_->hits)) {
+  return !openLaneCollides(state, layer->lanes(), 0);
+}
+
+bool CollisionContext::openLaneCollides(const KinematicState& state, int lanes, int j) {
+  const auto* layer = world_->impl().sphere_layer.get();
+  if (layer->collides(scratch_->spheres.data(), lanes, j, scratch_->hits)) {
+    // Spheres inside the geometry meet something: a collision without the exact check.
     ++checks_;
     ++proved_;
-    return false;
+    return true;
   }
-  const detail::PairFilter filter = layer->filter(scratch_->hits, 0);
-  if (exactCheck(state, &filter)) return false;
+  const detail::PairFilter filter = layer->filter(scratch_->hits, j);
+  if (exactCheck(state, &filter)) return true;
   layer->remember(scratch_->reference, state.positions().data(), state.rootPose());
-  return true;
+  return false;
 }
 
 template <class Verdict>
@@ -547,16 +553,7 @@ std::size_t CollisionContext::checkRows(KinematicState& state, const double* row
         // The exact check of the pairs the spheres reach; the batch's poses are forwardKinematics'.
         state.positions() = Eigen::Map<const VecX>(rows + i * stride, n);
         layer->writePoses(scratch, lanes, j, state);
-        if (layer->collides(scratch, lanes, j, scratch_->hits)) {
-          // Spheres inside the geometry meet something: a collision without the exact check.
-          ++checks_;
-          ++proved_;
-          hit = true;
-        } else {
-          const detail::PairFilter filter = layer->filter(scratch_->hits, j);
-          hit = exactCheck(state, &filter);
-          if (!hit) layer->remember(scratch_->reference, state.positions().data(), state.rootPose());
-        }
+        hit = openLaneCollides(state, lanes, j);
       }
       if (verdict(i, hit)) return i;
     }

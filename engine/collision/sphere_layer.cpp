@@ -294,20 +294,6 @@ std::unique_ptr<const SphereLayer> SphereLayer::build(const CollisionWorldImpl& 
     // Concave meshes (a tree of triangles) cost too much per cell: the table tests their convex
     // hulls, which hold them (apart hulls, apart meshes).
     constexpr std::uint64_t kExactKey = 2;  // the links' geometry through testPair (0: the fast path's)
-    // The hulls of a link's concave meshes, made once per model and link (a real UR5's take
-    // ~10 ms: not per world). Attached objects' meshes are not the model's: their pairs take
-    // no table (below).
-    auto hullOf = [&](const Geom& g) -> const Geom* {
-      for (const RobotBody& rb : w.robot_bodies) {
-        if (w.bodies[static_cast<std::size_t>(rb.body)].attached) continue;
-        for (int i = rb.first; i < rb.last; ++i)
-          if (w.robot_geoms[static_cast<std::size_t>(i)].geom.get() == &g) {
-            const auto hulls = linkHulls(w, rb);
-            return (*hulls)[static_cast<std::size_t>(i - rb.first)].get();
-          }
-      }
-      return nullptr;
-    };
     std::uint64_t sphere_key = 1469598103934665603ull;  // FNV-1a of the spheres
     for (double x : s.sphere_) {
       std::uint64_t bits;
@@ -325,14 +311,6 @@ std::unique_ptr<const SphereLayer> SphereLayer::build(const CollisionWorldImpl& 
       const RobotBody& rb = w.robot_bodies[static_cast<std::size_t>(bp.b)];
       std::shared_ptr<const SelfTable> table;
       if (!w.bodies[static_cast<std::size_t>(ra.body)].attached && !w.bodies[static_cast<std::size_t>(rb.body)].attached) {
-        auto usable = [&](const RobotBody& body) {
-          for (int i = body.first; i < body.last; ++i) {
-            const Geom& g = *w.robot_geoms[static_cast<std::size_t>(i)].geom;
-            if (g.kind == Geom::Kind::Plane) return false;
-            if (g.kind == Geom::Kind::Concave && !hullOf(g)) return false;
-          }
-          return true;
-        };
         auto spheres = [&](int body, std::vector<PrimGeom>& store) {
           for (int i = s.body_first_[static_cast<std::size_t>(body)], e = i + s.body_count_[static_cast<std::size_t>(body)];
                i < e; ++i) {
@@ -344,26 +322,31 @@ std::unique_ptr<const SphereLayer> SphereLayer::build(const CollisionWorldImpl& 
             store.push_back(g);
           }
         };
+        // A link's geometry as the table tests it, concave meshes through their hulls (made
+        // once per model and link: a real UR5's take ~10 ms); false when some geometry has none.
         auto geoms = [&](const RobotBody& body, std::vector<PrimGeom>& store) {
+          const auto hulls = linkHulls(w, body);
           for (int i = body.first; i < body.last; ++i) {
             const Geom* original = w.robot_geoms[static_cast<std::size_t>(i)].geom.get();
-            const Geom& geom = original->kind == Geom::Kind::Concave ? *hullOf(*original) : *original;
+            const Geom* geom = original->kind == Geom::Kind::Concave ? (*hulls)[static_cast<std::size_t>(i - body.first)].get()
+                                                                     : original;
+            if (!geom || geom->kind == Geom::Kind::Plane) return false;
             PrimGeom g;
             g.kind = kExactGeometry;
-            g.geom = &geom;
-            g.rot = geom.local.linear();
-            g.pos = geom.local * geom.aabb_center;
-            g.bound = geom.aabb_half.norm() * (1 + 1e-12) + 1e-9;
+            g.geom = geom;
+            g.rot = geom->local.linear();
+            g.pos = geom->local * geom->aabb_center;
+            g.bound = geom->aabb_half.norm() * (1 + 1e-12) + 1e-9;
             g.link = body.link;
             store.push_back(g);
           }
+          return true;
         };
-        const bool exact = usable(ra) && usable(rb);
         std::vector<PrimGeom> sa, sb;
-        if (exact) {
-          geoms(ra, sa);
-          geoms(rb, sb);
-        } else {
+        const bool exact = geoms(ra, sa) && geoms(rb, sb);
+        if (!exact) {
+          sa.clear();
+          sb.clear();
           spheres(bp.a, sa);
           spheres(bp.b, sb);
         }

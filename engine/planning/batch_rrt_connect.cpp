@@ -62,14 +62,18 @@ void BatchRRTConnect::clear() {
   connection_ = {-1, -1};
 }
 
-double BatchRRTConnect::distance(const double* a, const double* b) const {
+double BatchRRTConnect::squaredDistance(const double* a, const double* b, double stop) const {
   double d2 = 0.0;
-  for (unsigned i = 0; i < dim_; ++i) {
+  for (unsigned i = 0; i < dim_ && d2 < stop; ++i) {
     double d = std::abs(a[i] - b[i]);
     if (wraps_[i]) d = std::min(d, 2 * M_PI - d);
     d2 += d * d;
   }
-  return std::sqrt(d2);
+  return d2;
+}
+
+double BatchRRTConnect::distance(const double* a, const double* b) const {
+  return std::sqrt(squaredDistance(a, b, std::numeric_limits<double>::infinity()));
 }
 
 int BatchRRTConnect::nearest(Tree& t, const double* x) {
@@ -93,12 +97,7 @@ int BatchRRTConnect::nearest(Tree& t, const double* x) {
   double best_d2 = std::numeric_limits<double>::infinity();
   const double* q = t.q.data();
   for (std::size_t v = 0; v < t.size(); ++v, q += dim_) {
-    double d2 = 0.0;
-    for (unsigned i = 0; i < dim_ && d2 < best_d2; ++i) {
-      double d = std::abs(q[i] - x[i]);
-      if (wraps_[i]) d = std::min(d, 2 * M_PI - d);
-      d2 += d * d;
-    }
+    const double d2 = squaredDistance(q, x, best_d2);  // stops once past the best
     if (d2 < best_d2) {
       best_d2 = d2;
       best = static_cast<int>(v);

@@ -53,6 +53,8 @@ class BatchRRTConnect : public ompl::base::Planner {
   };
   int nearest(Tree& t, const double* x);
   double distance(const double* a, const double* b) const;
+  /// The squared distance, or some value >= `stop` once the sum passes it.
+  double squaredDistance(const double* a, const double* b, double stop) const;
   int add(Tree& t, const double* x, int parent) const;
   void freeStates();
 

@@ -206,6 +206,10 @@ class CollisionContext {
   double single_layer_ns_ = 0.0, single_exact_ns_ = 0.0;
   bool singleExact(KinematicState& state);
   bool singleLayer(KinematicState& state);
+  /// Lane j of the last sphere-layer batch, which the spheres did not certify (its poses in
+  /// `state`): proved colliding by the core spheres, or the exact check of the pairs the spheres
+  /// reach (a free state becomes the layer's reference).
+  bool openLaneCollides(const KinematicState& state, int lanes, int j);
 };
 
 }  // namespace mbm

@@ -38,44 +38,57 @@ std::vector<detail::SphereKernelInfo> kernels() {
   return {detail::sphereKernelScalar(), detail::sphereKernelSse2(), detail::sphereKernelAvx2()};
 }
 
+// A world of `model` with the sphere layer on (bounding spheres, on the fast path too).
+CollisionWorldPtr layerWorld(const RobotModelPtr& model) {
+  CollisionOptions options;
+  options.spheres = std::make_shared<const SphereModel>(boundingSphereModel(*model));
+  options.sphere_layer_on_fast_path = true;
+  return CollisionWorld::create(model, PlanningScene{}, options);
+}
+
+// Every kernel's link poses at `trials` batches of random states (at root pose `root`) have
+// forwardKinematics' bits; returns the poses compared.
+std::size_t expectKernelPosesAreForwardKinematics(const RobotModelPtr& model, const Pose& root, int trials,
+                                                  std::uint64_t seed, bool wild) {
+  const auto world = layerWorld(model);
+  const auto* layer = world->impl().sphere_layer.get();
+  EXPECT_NE(layer, nullptr);
+  if (!layer) return 0;
+  KinematicState ref(model);
+  ref.setRootPose(root);
+  Rng rng(seed);
+  std::size_t compared = 0;
+  for (const auto& k : kernels()) {
+    std::vector<double> scratch(layer->program().scratchDoubles(k.lanes));
+    for (int trial = 0; trial < trials; ++trial) {
+      std::vector<std::vector<double>> rows;
+      const double* q[detail::kMaxSphereLanes];
+      for (int j = 0; j < k.lanes; ++j) rows.push_back(randomPositions(*model, rng, wild && trial % 3 == 0));
+      for (int j = 0; j < k.lanes; ++j) q[j] = rows[static_cast<std::size_t>(j)].data();
+      layer->certifyWith(k, q, k.lanes, root, scratch.data(), false);
+      for (int j = 0; j < k.lanes; ++j) {
+        ref.setPositions(Eigen::Map<const VecX>(q[j], model->variableCount()));
+        forwardKinematics(*model, ref);
+        for (std::size_t l = 0; l < model->links().size(); ++l) {
+          const bool same = sameBits(layer->pose(scratch.data(), k.lanes, j, static_cast<int>(l)), ref.linkPose(static_cast<int>(l)));
+          EXPECT_TRUE(same) << k.name << " lane " << j << " link " << model->link(static_cast<int>(l)).name;
+          if (!same) return compared;
+          ++compared;
+        }
+      }
+    }
+  }
+  return compared;
+}
+
 TEST(SphereLayer, BatchedForwardKinematicsHasTheScalarBitsOnEveryBuiltinRobot) {
   ResourceResolver resolver;
   for (const std::string& name : builtinRobots()) {
     SCOPED_TRACE(name);
-    const RobotModelPtr model = loadRobot(name, resolver, false);
-    CollisionOptions options;
-    options.spheres = std::make_shared<const SphereModel>(boundingSphereModel(*model));
-    options.sphere_layer_on_fast_path = true;
-    const auto world = CollisionWorld::create(model, PlanningScene{}, options);
-    const auto* layer = world->impl().sphere_layer.get();
-    ASSERT_NE(layer, nullptr);
-    KinematicState ref(model);
     Pose root = Pose::Identity();
     root.translate(Vec3(0.3, -0.2, 0.1));
     root.rotate(Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()));
-    ref.setRootPose(root);
-    Rng rng(7);
-    std::size_t compared = 0;
-    for (const auto& k : kernels()) {
-      std::vector<double> scratch(layer->program().scratchDoubles(k.lanes));
-      for (int trial = 0; trial < 300; ++trial) {
-        std::vector<std::vector<double>> rows;
-        const double* q[detail::kMaxSphereLanes];
-        for (int j = 0; j < k.lanes; ++j) rows.push_back(randomPositions(*model, rng, trial % 3 == 0));
-        for (int j = 0; j < k.lanes; ++j) q[j] = rows[static_cast<std::size_t>(j)].data();
-        layer->certifyWith(k, q, k.lanes, root, scratch.data(), false);
-        for (int j = 0; j < k.lanes; ++j) {
-          ref.setPositions(Eigen::Map<const VecX>(q[j], model->variableCount()));
-          forwardKinematics(*model, ref);
-          for (std::size_t l = 0; l < model->links().size(); ++l) {
-            ASSERT_TRUE(sameBits(layer->pose(scratch.data(), k.lanes, j, static_cast<int>(l)), ref.linkPose(static_cast<int>(l))))
-                << k.name << " lane " << j << " link " << model->link(static_cast<int>(l)).name;
-            ++compared;
-          }
-        }
-      }
-    }
-    EXPECT_GT(compared, 0u);
+    EXPECT_GT(expectKernelPosesAreForwardKinematics(loadRobot(name, resolver, false), root, 300, 7, true), 0u);
   }
 }
 
@@ -94,30 +107,7 @@ TEST(SphereLayer, ForwardKinematicsOfATurnedAxisAndAMimicJoint) {
   </robot>)";
   ResourceResolver resolver;
   const RobotModelPtr model = RobotModel::fromStrings(urdf, "", resolver);
-  CollisionOptions options;
-  options.spheres = std::make_shared<const SphereModel>(boundingSphereModel(*model));
-    options.sphere_layer_on_fast_path = true;
-  const auto world = CollisionWorld::create(model, PlanningScene{}, options);
-  const auto* layer = world->impl().sphere_layer.get();
-  ASSERT_NE(layer, nullptr);
-  KinematicState ref(model);
-  Rng rng(3);
-  for (const auto& k : kernels()) {
-    std::vector<double> scratch(layer->program().scratchDoubles(k.lanes));
-    for (int trial = 0; trial < 200; ++trial) {
-      std::vector<std::vector<double>> rows;
-      const double* q[detail::kMaxSphereLanes];
-      for (int j = 0; j < k.lanes; ++j) rows.push_back(randomPositions(*model, rng, false));
-      for (int j = 0; j < k.lanes; ++j) q[j] = rows[static_cast<std::size_t>(j)].data();
-      layer->certifyWith(k, q, k.lanes, Pose::Identity(), scratch.data(), false);
-      for (int j = 0; j < k.lanes; ++j) {
-        ref.setPositions(Eigen::Map<const VecX>(q[j], model->variableCount()));
-        forwardKinematics(*model, ref);
-        for (int l = 0; l < static_cast<int>(model->links().size()); ++l)
-          ASSERT_TRUE(sameBits(layer->pose(scratch.data(), k.lanes, j, l), ref.linkPose(l))) << k.name << " link " << l;
-      }
-    }
-  }
+  EXPECT_GT(expectKernelPosesAreForwardKinematics(model, Pose::Identity(), 200, 3, false), 0u);
 }
 
 // The layer's verdicts against the exact checker's, one state at a time and in rows; every
