@@ -280,7 +280,7 @@ void sphereKernelCase(benchmark::State& st, const RobotCase& robot) {
     for (int rep = 0; rep < 20; ++rep)
       for (std::size_t i = 0; i + static_cast<std::size_t>(lanes) <= free.size(); i += static_cast<std::size_t>(lanes)) {
         for (int j = 0; j < lanes; ++j) q[j] = free[i + static_cast<std::size_t>(j)].data();
-        sink ^= layer->kernel().run(prog, q, lanes, root.data(), scratch.data(), true, nullptr, nullptr);
+        sink ^= layer->kernel().run(prog, q, lanes, root.data(), scratch.data(), true, nullptr, nullptr, nullptr);
       }
     benchmark::DoNotOptimize(sink);
     const double n = 20.0 * static_cast<double>(free.size() / static_cast<std::size_t>(lanes) * static_cast<std::size_t>(lanes));
@@ -290,7 +290,8 @@ void sphereKernelCase(benchmark::State& st, const RobotCase& robot) {
   no_self.npairs = 0;
   const std::vector<int> no_obstacles(static_cast<std::size_t>(full.nbodies) + 1, 0);
   detail::SphereProgram fk_only = no_self;
-  fk_only.obs_begin = no_obstacles.data();
+  fk_only.node_first = no_obstacles.data();
+  fk_only.node_last = no_obstacles.data();
   st.counters["ns_kernel_alone"] = partTime(full);
   st.counters["ns_without_self"] = partTime(no_self);
   st.counters["ns_fk_and_bounds"] = partTime(fk_only);

@@ -465,6 +465,12 @@ void registerAll() {
   context("Planning/RRTConnect:range=1/MbmContext", "RRTConnect:range=1.0", true);
   context("Planning/mbm::RRTConnect/MbmContext", "mbm::RRTConnect", true);
   context("Planning/mbm::RRTConnect:range=1/MbmContext", "mbm::RRTConnect:range=1.0", true);
+  // MBM_BENCH_PLANNER=SPEC: one more case, that planner with the sphere layer (parameter sweeps).
+  if (const char* spec = std::getenv("MBM_BENCH_PLANNER"))
+    context(std::string("Planning/") + spec + "/MbmContext", spec, true);
+  // mbm::RRTConnect as OMPL's RRTConnect (VAMP's choices off).
+  context("Planning/mbm::RRTConnect:range=1,plain/MbmContext",
+          "mbm::RRTConnect:range=1.0,direct=0,balanced=0,dynamic_domain=0,halton=0", true);
   // The real UR5 and Fetch (their meshes), the same cases.
   for (const char* robot : {"ur5", "fetch"}) {
     const auto m = planningIterations(robot);

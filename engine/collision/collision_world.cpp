@@ -514,6 +514,11 @@ bool CollisionContext::openLaneCollides(const KinematicState& state, int lanes, 
     ++proved_;
     return true;
   }
+  return openLaneExact(state, j);
+}
+
+bool CollisionContext::openLaneExact(const KinematicState& state, int j) {
+  const auto* layer = world_->impl().sphere_layer.get();
   const detail::PairFilter filter = layer->filter(scratch_->hits, j);
   if (exactCheck(state, &filter)) return true;
   layer->remember(scratch_->reference, state.positions().data(), state.rootPose());
@@ -522,7 +527,7 @@ bool CollisionContext::openLaneCollides(const KinematicState& state, int lanes, 
 
 template <class Verdict>
 std::size_t CollisionContext::checkRows(KinematicState& state, const double* rows, std::size_t count,
-                                        std::size_t stride, Verdict&& verdict) {
+                                        std::size_t stride, bool any_order, Verdict&& verdict) {
   const auto* layer = world_->impl().sphere_layer.get();
   const RobotModel& model = state.model();
   const Eigen::Index n = static_cast<Eigen::Index>(model.variableCount());
@@ -542,7 +547,19 @@ std::size_t CollisionContext::checkRows(KinematicState& state, const double* row
   for (std::size_t first = 0; first < count; first += static_cast<std::size_t>(lanes)) {
     const int m = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(lanes), count - first));
     for (int j = 0; j < m; ++j) q[j] = rows + (first + static_cast<std::size_t>(j)) * stride;
-    const std::uint32_t free = layer->certify(q, m, state.rootPose(), scratch, &scratch_->reference, &scratch_->hits);
+    // In any order, the kernel tries the collision proofs (core spheres) as it goes and stops at
+    // the first: a proved lane ends the rows before any exact check; without one, the open
+    // lanes go to the exact check.
+    std::uint32_t proved = 0;
+    const std::uint32_t free = layer->certify(q, m, state.rootPose(), scratch, &scratch_->reference,
+                                              &scratch_->hits, any_order ? &proved : nullptr);
+    if (proved) {
+      const int j = __builtin_ctz(proved);
+      ++checks_;
+      ++proved_;
+      verdict(first + static_cast<std::size_t>(j), true);
+      return first + static_cast<std::size_t>(j);
+    }
     for (int j = 0; j < m; ++j) {
       const std::size_t i = first + static_cast<std::size_t>(j);
       bool hit = false;
@@ -553,7 +570,7 @@ std::size_t CollisionContext::checkRows(KinematicState& state, const double* row
         // The exact check of the pairs the spheres reach; the batch's poses are forwardKinematics'.
         state.positions() = Eigen::Map<const VecX>(rows + i * stride, n);
         layer->writePoses(scratch, lanes, j, state);
-        hit = openLaneCollides(state, lanes, j);
+        hit = any_order ? openLaneExact(state, j) : openLaneCollides(state, lanes, j);
       }
       if (verdict(i, hit)) return i;
     }
@@ -563,13 +580,17 @@ std::size_t CollisionContext::checkRows(KinematicState& state, const double* row
 
 std::size_t CollisionContext::firstCollision(KinematicState& state, const double* rows, std::size_t count,
                                              std::size_t stride) {
-  return checkRows(state, rows, count, stride, [](std::size_t, bool hit) { return hit; });
+  return checkRows(state, rows, count, stride, false, [](std::size_t, bool hit) { return hit; });
+}
+
+bool CollisionContext::anyCollision(KinematicState& state, const double* rows, std::size_t count, std::size_t stride) {
+  return checkRows(state, rows, count, stride, true, [](std::size_t, bool hit) { return hit; }) < count;
 }
 
 std::size_t CollisionContext::validStates(KinematicState& state, const double* rows, std::size_t count,
                                           std::size_t stride, std::uint8_t* valid) {
   std::size_t n = 0;
-  checkRows(state, rows, count, stride, [&](std::size_t i, bool hit) {
+  checkRows(state, rows, count, stride, false, [&](std::size_t i, bool hit) {
     valid[i] = hit ? 0 : 1;
     n += hit ? 0 : 1;
     return false;

@@ -18,6 +18,8 @@ namespace mbm::detail {
 
 /// Most lanes of any kernel.
 inline constexpr int kMaxSphereLanes = 4;
+/// Core spheres per body that a proof of a collision tests (the rest prove nothing).
+inline constexpr int kMaxCoreSpheres = 24;
 
 /// A world obstacle as the spheres see it (world frame).
 struct SphereObstacle {
@@ -37,6 +39,17 @@ struct SphereObstacle {
   bool exact = true;
   /// Its axis-aligned bounding box in the world (the first, cheapest test); half-spaces: none.
   double box_c[3] = {0, 0, 0}, box_half[3] = {0, 0, 0};
+  bool bounded = true;
+};
+
+/// A node of a body's tree of world obstacles (bounding volumes of their world boxes), stored
+/// depth first: a test that misses node n goes on at `skip` (the node after its subtree).
+/// Leaves hold one obstacle; unbounded obstacles (half-spaces) are leaves of their own, always
+/// tested.
+struct SphereNode {
+  double c[3] = {0, 0, 0}, half[3] = {0, 0, 0};  // world axis-aligned box (bounded nodes)
+  int skip = 0;
+  int obstacle = -1;  // index into obstacles; -1: an inner node
   bool bounded = true;
 };
 
@@ -79,10 +92,19 @@ struct SphereProgram {
   /// reads them afterwards).
   bool lazy_centres = true;
 
-  // World: per robot body, the obstacles it is tested against, [obs_begin[b], obs_begin[b + 1]).
+  /// Per robot body, spheres inside its geometry (core_spheres.h; x, y, z, radius in its link's
+  /// frame), for proofs of a collision: [core_first[b], core_first[b] + core_count[b]).
+  const int* core_first = nullptr;
+  const int* core_count = nullptr;
+  const double* core = nullptr;
+  double proof_slack = 0.0;  // a core sphere proves a collision only this much inside the padding
+
+  // World: per robot body, the obstacles it is tested against as a tree, nodes
+  // [node_first[b], node_last[b]) (bodies with the same obstacles share one tree).
   const SphereObstacle* obstacles = nullptr;
-  const int* obs_begin = nullptr;
-  const int* obs_index = nullptr;
+  const SphereNode* nodes = nullptr;
+  const int* node_first = nullptr;
+  const int* node_last = nullptr;
 
   // Self pairs of robot bodies.
   int npairs = 0;
@@ -116,9 +138,12 @@ struct SphereProgram {
 /// check found free: its world pairs, and its self pairs with another such body, are free.
 /// `hits` (may be null; npairs + nbodies words): per self pair, then per body (its world
 /// obstacles), the lanes where some sphere reaches it; every pair is then followed to the end.
+/// `proved` (may be null, then no proofs): where spheres reach a pair, the pair's core spheres
+/// are tested too; when they prove some lane colliding, the kernel sets *proved to those lanes
+/// and returns 0 at once (`hits` then incomplete). Left 0 otherwise.
 using SphereKernel = std::uint32_t (*)(const SphereProgram& p, const double* const* q, int count,
                                        const double* root, double* scratch, bool stop_early,
-                                       const std::uint32_t* settled, std::uint32_t* hits);
+                                       const std::uint32_t* settled, std::uint32_t* hits, std::uint32_t* proved);
 
 struct SphereKernelInfo {
   SphereKernel run = nullptr;

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <experimental/simd>
 
 #ifndef MBM_SPHERE_NS
@@ -212,12 +213,12 @@ struct Kernel {
     return M(true);
   }
 
-  // Lanes where a sphere at c of radius `reach` reaches the obstacle's world axis-aligned box
-  // (which holds it): the cheap first test.
-  static M reachesBox(const SphereObstacle& o, const V* c, double reach) {
+  // Lanes where a sphere at c of radius `reach` reaches a world axis-aligned box (centre bc,
+  // half extents bh): the cheap first test.
+  static M reachesBox(const double* bc, const double* bh, const V* c, double reach) {
     V d2(0.0);
     for (int k = 0; k < 3; ++k) {
-      const V e = stdx::max(stdx::abs(c[k] - V(o.box_c[k])) - V(o.box_half[k]), V(0.0));
+      const V e = stdx::max(stdx::abs(c[k] - V(bc[k])) - V(bh[k]), V(0.0));
       d2 = d2 + e * e;
     }
     return d2 <= V(reach * reach);
@@ -243,7 +244,8 @@ struct Kernel {
   }
 
   static std::uint32_t run(const SphereProgram& p, const double* const* q, int count, const double* root,
-                           double* scratch, bool stop_early, const std::uint32_t* settled, std::uint32_t* hits) {
+                           double* scratch, bool stop_early, const std::uint32_t* settled, std::uint32_t* hits,
+                           std::uint32_t* proved) {
     const double* lanes[L];
     for (int j = 0; j < L; ++j) lanes[j] = q[j < count ? j : count - 1];
     forward(p, lanes, root, scratch);
@@ -256,7 +258,7 @@ struct Kernel {
     const M padding_lanes = bad;
     auto open = [&]() { return hits ? !padding_lanes : !bad; };
     if (hits)
-      for (int k = 0; k < p.npairs + p.nbodies; ++k) hits[k] = 0;
+      std::memset(hits, 0, sizeof(std::uint32_t) * static_cast<std::size_t>(p.npairs + p.nbodies));
     // Each body's bounding-sphere centre in the world; its spheres' centres when a test needs
     // them (all of them for callers that read them: lazy_centres off).
     double* body_centres = scratch + p.bodyCentresOffset() * L;
@@ -296,6 +298,41 @@ struct Kernel {
       const V dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
       return dx * dx + dy * dy + dz * dz <= V(R * R);
     };
+    if (proved) *proved = 0;
+    // Proofs: lanes of `lanes` where a core sphere of body a comes within the padding (less the
+    // slack) of a core sphere of body b, or of obstacle o (b < 0).
+    auto core = [&](int i, int b, V* c) {
+      const double* s = p.core + 4 * i;
+      place(poses + 12 * p.body_link[b] * L, s[0], s[1], s[2], c);
+    };
+    auto proveSelf = [&](int a, int b, const M& lanes) {
+      M out(false);
+      V cb[kMaxCoreSpheres][3];  // b's core centres, placed once
+      const int nb = p.core_count[b] < kMaxCoreSpheres ? p.core_count[b] : kMaxCoreSpheres;
+      for (int j = 0; j < nb; ++j) core(p.core_first[b] + j, b, cb[j]);
+      for (int i = p.core_first[a], ie = i + p.core_count[a]; i < ie; ++i) {
+        V ci[3];
+        core(i, a, ci);
+        for (int j = 0; j < nb; ++j) {
+          const double R = p.core[4 * i + 3] + p.core[4 * (p.core_first[b] + j) + 3] + p.pad - p.proof_slack;
+          if (R > 0.0) out = out || (within(ci, cb[j], R) && lanes);
+        }
+        if (stdx::any_of(out)) return out;
+      }
+      return out;
+    };
+    auto proveWorld = [&](int b, const SphereObstacle& o, const M& lanes) {
+      M out(false);
+      for (int i = p.core_first[b], ie = i + p.core_count[b]; i < ie; ++i) {
+        const double R = p.core[4 * i + 3] + p.pad - p.proof_slack;
+        if (R <= 0.0) continue;
+        V ci[3];
+        core(i, b, ci);
+        out = out || (reaches(o, ci, R) && lanes);
+        if (stdx::any_of(out)) return out;
+      }
+      return out;
+    };
     // Self pairs first: more random states collide with the robot itself than with the world.
     for (int k = 0; k < p.npairs; ++k) {
       const int a = p.pair_a[k], b = p.pair_b[k];
@@ -330,23 +367,36 @@ struct Kernel {
       }
       bad = bad || hit;
       if (hits) hits[k] = bits(hit);
+      if (proved && stdx::any_of(hit) && p.core_count[a] && p.core_count[b]) {
+        const M yes = proveSelf(a, b, hit);
+        if (stdx::any_of(yes)) {
+          *proved = bits(yes);
+          return 0;
+        }
+      }
       if (stop_early && !hits && stdx::all_of(bad)) return 0;
     }
     for (int b = 0; b < p.nbodies; ++b) {
-      const int ob = p.obs_begin[b], oe = p.obs_begin[b + 1];
-      if (ob == oe) continue;
+      const int nb = p.node_first[b], ne = p.node_last[b];
+      if (nb == ne) continue;
       const M moved = (settled ? !maskOf(settled[b]) : M(true)) && open();
       if (stdx::none_of(moved)) continue;
       V cb[3];
       bodyCentre(b, cb);
       const double breach = p.body_sphere[4 * b + 3] + p.pad;
-      for (int n = ob; n < oe; ++n) {
-        const SphereObstacle& o = p.obstacles[p.obs_index[n]];
+      for (int n = nb; n < ne;) {
+        const SphereNode& nd = p.nodes[n];
         M live = moved && open();
-        if (o.bounded) {
-          live = live && reachesBox(o, cb, breach);
-          if (stdx::none_of(live)) continue;
+        if (nd.bounded) {
+          live = live && reachesBox(nd.c, nd.half, cb, breach);
+          if (stdx::none_of(live)) {
+            n = nd.skip;
+            continue;
+          }
         }
+        ++n;
+        if (nd.obstacle < 0) continue;  // an inner node: its children next
+        const SphereObstacle& o = p.obstacles[nd.obstacle];
         live = live && reaches(o, cb, breach);
         if (stdx::none_of(live)) continue;
         M hit(false);
@@ -358,6 +408,13 @@ struct Kernel {
         }
         bad = bad || hit;
         if (hits) hits[p.npairs + b] |= bits(hit);
+        if (proved && o.exact && p.core_count[b] && stdx::any_of(hit)) {
+          const M yes = proveWorld(b, o, hit);
+          if (stdx::any_of(yes)) {
+            *proved = bits(yes);
+            return 0;
+          }
+        }
         if (stop_early && !hits && stdx::all_of(bad)) return 0;
       }
     }

@@ -173,6 +173,65 @@ void setWorldBox(SphereObstacle& o) {
   }
 }
 
+// Appends the tree of `list` (indices into `obs`) to `nodes`: half-spaces first, each a leaf of
+// its own; then the bounded obstacles, split at the median of their box centres along the
+// widest spread, down to one obstacle per leaf.
+void buildObstacleTree(const std::vector<SphereObstacle>& obs, std::vector<int> list, std::vector<SphereNode>& nodes) {
+  std::vector<int> bounded;
+  for (int i : list) {
+    if (obs[static_cast<std::size_t>(i)].bounded) {
+      bounded.push_back(i);
+      continue;
+    }
+    SphereNode leaf;
+    leaf.bounded = false;
+    leaf.obstacle = i;
+    leaf.skip = static_cast<int>(nodes.size()) + 1;
+    nodes.push_back(leaf);
+  }
+  auto build = [&](auto& self, int* first, int* last) -> void {
+    const int at = static_cast<int>(nodes.size());
+    nodes.emplace_back();
+    Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    Vec3 clo = lo, chi = hi;  // the centres' spread
+    for (int* i = first; i < last; ++i) {
+      const SphereObstacle& o = obs[static_cast<std::size_t>(*i)];
+      const Vec3 c(o.box_c[0], o.box_c[1], o.box_c[2]), h(o.box_half[0], o.box_half[1], o.box_half[2]);
+      lo = lo.cwiseMin(c - h);
+      hi = hi.cwiseMax(c + h);
+      clo = clo.cwiseMin(c);
+      chi = chi.cwiseMax(c);
+    }
+    SphereNode node;
+    if (last - first == 1) {
+      const SphereObstacle& o = obs[static_cast<std::size_t>(*first)];
+      for (int k = 0; k < 3; ++k) {
+        node.c[k] = o.box_c[k];
+        node.half[k] = o.box_half[k];
+      }
+      node.obstacle = *first;
+    } else {
+      for (int k = 0; k < 3; ++k) {
+        node.c[k] = 0.5 * (lo[k] + hi[k]);
+        // Rounding: the box must hold its children's.
+        node.half[k] = (0.5 * (hi[k] - lo[k])) * (1 + 1e-12) + 1e-9;
+      }
+      int axis = 0;
+      (chi - clo).maxCoeff(&axis);
+      int* mid = first + (last - first) / 2;
+      std::nth_element(first, mid, last, [&](int a, int b) {
+        const double ca = obs[static_cast<std::size_t>(a)].box_c[axis], cb = obs[static_cast<std::size_t>(b)].box_c[axis];
+        return ca < cb || (ca == cb && a < b);
+      });
+      self(self, first, mid);
+      self(self, mid, last);
+    }
+    node.skip = static_cast<int>(nodes.size());
+    nodes[static_cast<std::size_t>(at)] = node;
+  };
+  if (!bounded.empty()) build(build, bounded.data(), bounded.data() + bounded.size());
+}
+
 // The distance from point p to an obstacle's shape (0 inside; half-spaces: signed), in plain
 // code.
 double obstacleDistance(const SphereObstacle& ob, const Vec3& p) {
@@ -203,7 +262,7 @@ double obstacleDistance(const SphereObstacle& ob, const Vec3& p) {
 // A core sphere proves a collision only this much (m) inside the padding: rounding in its
 // placement and in the distances is far below it.
 constexpr double kProofSlack = 1e-7;
-constexpr std::size_t kMaxCores = 24;  // core spheres per body a proof tests
+constexpr std::size_t kMaxCores = kMaxCoreSpheres;  // core spheres per body a proof tests
 
 // Per geometry of a link body: the convex hull of a concave mesh, null for other geometry
 // (kept per model and link).
@@ -270,6 +329,15 @@ std::unique_ptr<const SphereLayer> SphereLayer::build(const CollisionWorldImpl& 
     for (const CollisionSphere& sp : own) R = std::max(R, (sp.centre - c).norm() + sp.radius + kRoundingSlack);
     s.body_sphere_.insert(s.body_sphere_.end(), {c.x(), c.y(), c.z(), R + kRoundingSlack});
   }
+  // The core spheres as plain data for the kernel's proofs (at most kMaxCores per body, as
+  // collides()).
+  for (const auto& c : s.core_) {
+    s.core_first_.push_back(static_cast<int>(s.core_data_.size() / 4));
+    const std::size_t n = c ? std::min(c->size(), kMaxCores) : 0;
+    for (std::size_t i = 0; i < n; ++i)
+      s.core_data_.insert(s.core_data_.end(), {(*c)[i].centre.x(), (*c)[i].centre.y(), (*c)[i].centre.z(), (*c)[i].radius});
+    s.core_count_.push_back(static_cast<int>(n));
+  }
   // World obstacles per robot body, from its world pairs (the ACM already applied).
   for (const GeomRef& g : w.world_geoms) {
     s.obstacles_.push_back(obstacleOf(*g.geom));
@@ -286,6 +354,19 @@ std::unique_ptr<const SphereLayer> SphereLayer::build(const CollisionWorldImpl& 
   }
   s.obs_begin_.push_back(static_cast<int>(s.obs_index_.size()));
   if (!w.options.check_world) s.octomap_body_.assign(w.robot_bodies.size(), 0);
+  // Each body's obstacles as a tree of their world boxes (one tree per distinct list).
+  std::map<std::vector<int>, std::pair<int, int>> trees;
+  for (std::size_t b = 0; b < w.robot_bodies.size(); ++b) {
+    std::vector<int> list(s.obs_index_.begin() + s.obs_begin_[b], s.obs_index_.begin() + s.obs_begin_[b + 1]);
+    auto [it, added] = trees.try_emplace(list, 0, 0);
+    if (added) {
+      const int first = static_cast<int>(s.nodes_.size());
+      buildObstacleTree(s.obstacles_, list, s.nodes_);
+      it->second = {first, static_cast<int>(s.nodes_.size())};
+    }
+    s.node_first_.push_back(it->second.first);
+    s.node_last_.push_back(it->second.second);
+  }
   if (w.options.check_self) {
     // Pairs across few joints first (they touch most often: a check stops at its first hit);
     // each link pair with a configuration-space table of its exact geometry (self_table.h):
@@ -418,8 +499,13 @@ std::unique_ptr<const SphereLayer> SphereLayer::build(const CollisionWorldImpl& 
   p.pad = w.options.padding;
   p.lazy_centres = !w.octomap;  // octomapFree reads every centre after the kernel
   p.obstacles = s.obstacles_.data();
-  p.obs_begin = s.obs_begin_.data();
-  p.obs_index = s.obs_index_.data();
+  p.core_first = s.core_first_.data();
+  p.core_count = s.core_count_.data();
+  p.core = s.core_data_.data();
+  p.proof_slack = kProofSlack;
+  p.nodes = s.nodes_.data();
+  p.node_first = s.node_first_.data();
+  p.node_last = s.node_last_.data();
   p.npairs = static_cast<int>(s.pair_a_.size());
   p.pair_a = s.pair_a_.data();
   p.pair_b = s.pair_b_.data();
@@ -457,7 +543,7 @@ PairFilter SphereLayer::filter(const SphereHits& hits, int j) const {
 
 std::uint32_t SphereLayer::certifyWith(SphereKernelInfo kernel, const double* const* q, int count, const Pose& root,
                                        double* scratch, bool stop_early, SphereReference* ref,
-                                       SphereHits* hits) const {
+                                       SphereHits* hits, std::uint32_t* proved) const {
   double r[12];
   for (int k = 0; k < 3; ++k)
     for (int i = 0; i < 3; ++i) r[3 * k + i] = root.matrix()(i, k);
@@ -489,8 +575,10 @@ std::uint32_t SphereLayer::certifyWith(SphereKernelInfo kernel, const double* co
     }
     settled = ref->settled.data();
   }
-  std::uint32_t mask = kernel.run(program_, q, count, r, scratch, stop_early, settled, hits ? hits->kernel.data() : nullptr);
+  std::uint32_t mask =
+      kernel.run(program_, q, count, r, scratch, stop_early, settled, hits ? hits->kernel.data() : nullptr, proved);
   if (hits) std::fill(hits->octomap.begin(), hits->octomap.end(), 0u);
+  if (proved && *proved) return 0;
   if (w_->octomap && (mask || hits))
     for (int j = 0; j < count; ++j)
       if (((mask >> j & 1u) || hits) && !octomapFree(scratch, kernel.lanes, j, hits)) mask &= ~(1u << j);
@@ -498,8 +586,8 @@ std::uint32_t SphereLayer::certifyWith(SphereKernelInfo kernel, const double* co
 }
 
 std::uint32_t SphereLayer::certify(const double* const* q, int count, const Pose& root, double* scratch,
-                                   SphereReference* ref, SphereHits* hits) const {
-  return certifyWith(kernel_, q, count, root, scratch, true, ref, hits);
+                                   SphereReference* ref, SphereHits* hits, std::uint32_t* proved) const {
+  return certifyWith(kernel_, q, count, root, scratch, true, ref, hits, proved);
 }
 
 bool SphereLayer::octomapFree(const double* scratch, int lanes, int j, SphereHits* hits) const {

@@ -74,14 +74,17 @@ class SphereLayer {
 
   /// Bit j set when state j of `count` (<= lanes(); positions rows q[j], root pose `root`) is
   /// certainly collision-free. `scratch`: scratchDoubles(), holds the link poses afterwards.
-  /// `ref` (may be null) lets settled bodies skip their tests.
+  /// `ref` (may be null) lets settled bodies skip their tests. `proved` (may be null): the
+  /// kernel also tests core spheres where spheres reach a pair (collides()) and stops at the
+  /// first proof: then *proved holds the lanes proved colliding and `hits` is incomplete; else
+  /// *proved is 0 and collides() would prove nothing.
   std::uint32_t certify(const double* const* q, int count, const Pose& root, double* scratch,
-                        SphereReference* ref, SphereHits* hits = nullptr) const;
+                        SphereReference* ref, SphereHits* hits = nullptr, std::uint32_t* proved = nullptr) const;
   /// The same with a kernel of `kernel` (tests compare the kernels; lanes <= kMaxSphereLanes
   /// and scratch for that kernel's lanes).
   std::uint32_t certifyWith(SphereKernelInfo kernel, const double* const* q, int count, const Pose& root,
                             double* scratch, bool stop_early, SphereReference* ref = nullptr,
-                            SphereHits* hits = nullptr) const;
+                            SphereHits* hits = nullptr, std::uint32_t* proved = nullptr) const;
   /// Sizes `hits` for this layer.
   void initHits(SphereHits& hits) const;
   /// The exact check's filter for lane j of the last certify() with `hits`.
@@ -122,6 +125,8 @@ class SphereLayer {
   std::vector<int> body_link_, body_first_, body_count_, obs_begin_, obs_index_, pair_a_, pair_b_;
   std::vector<double> body_sphere_, sphere_;
   std::vector<SphereObstacle> obstacles_;
+  std::vector<SphereNode> nodes_;            // the bodies' obstacle trees
+  std::vector<int> node_first_, node_last_;  // per robot body: its tree
   std::vector<std::shared_ptr<const SelfTable>> tables_;  // per self pair, may be null
   std::vector<SphereTable> table_data_;
   std::vector<const SphereTable*> table_ptr_;
@@ -132,6 +137,8 @@ class SphereLayer {
   std::vector<int> mimic_var_, mimic_src_;  // mimic joints: variable and source variable
   std::vector<std::shared_ptr<const std::vector<CoreSphere>>> core_;  // per robot body, may be null
   std::vector<double> mimic_mul_, mimic_off_;
+  std::vector<int> core_first_, core_count_;  // the kernel's view of core_ (SphereProgram::core)
+  std::vector<double> core_data_;
 };
 
 }  // namespace mbm::detail

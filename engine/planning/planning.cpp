@@ -342,6 +342,8 @@ class GroupValidityChecker : public ob::StateValidityChecker {
       const double* v = x->as<ob::RealVectorStateSpace::StateType>()->values;
       for (std::size_t i = 0; i < group.variables.size(); ++i) row[group.variables[i]] = v[i];
     }
+    if (!last_valid)  // any colliding state decides
+      return limit == count && !c.collision.anyCollision(c.state, c.rows.data(), count, n);
     const std::size_t first = std::min(limit, c.collision.firstCollision(c.state, c.rows.data(), limit, n));
     if (first == count) return true;
     if (last_valid) {

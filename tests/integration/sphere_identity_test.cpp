@@ -52,7 +52,7 @@ TEST_P(SphereIdentity, VerdictsAreTheExactChecksOnOneHundredThousandStates) {
   const RobotModelPtr model = loadRobot(robot, resolver, false);
   const std::vector<std::string> scenes = {"box", "bookshelf_small", "table_pick"};
   const std::size_t per_scene = 100000 / scenes.size() + 1;
-  std::size_t states = 0, valid = 0, certified = 0, rows_valid = 0, proved = 0, checks = 0;
+  std::size_t states = 0, valid = 0, certified = 0, rows_valid = 0, proved = 0, checks = 0, free_motions = 0;
   Rng rng(2024);
   for (const std::string& scene_name : scenes) {
     SCOPED_TRACE(scene_name);
@@ -100,6 +100,7 @@ TEST_P(SphereIdentity, VerdictsAreTheExactChecksOnOneHundredThousandStates) {
       for (std::size_t k = 0; k < 9 && expected == 9; ++k)
         if (!exact[first + k]) expected = k;
       ASSERT_EQ(a.firstCollision(s, rows.data() + first * n, 9, n), expected) << "window at " << first;
+      ASSERT_EQ(a.anyCollision(s, rows.data() + first * n, 9, n), expected < 9) << "window at " << first;
     }
     // Every row one at a time too: how many of the free ones the spheres clear whole.
     for (std::size_t i = 0; i < exact.size(); ++i) {
@@ -109,19 +110,43 @@ TEST_P(SphereIdentity, VerdictsAreTheExactChecksOnOneHundredThousandStates) {
     certified += a.certifiedCount();
     proved += a.provedCount();
     checks += a.checkCount();
-    // Straight motions between random states, 40 steps each: the first colliding step.
+    // The straight motion qa -> qb in `steps` steps into `motion`; returns the exact check's
+    // first colliding state (steps + 1 when none).
     std::vector<double> motion(41 * n);
-    for (int m = 0; m < 200; ++m) {
-      const std::vector<double> qa = groupSample(*model, group, rng), qb = groupSample(*model, group, rng);
-      std::size_t expected = 41;
-      for (int k = 0; k <= 40; ++k) {
-        std::vector<double> q(qa.size());
-        for (std::size_t d = 0; d < q.size(); ++d) q[d] = qa[d] + (qb[d] - qa[d]) * (k / 40.0);
+    auto straight = [&](const std::vector<double>& qa, const std::vector<double>& qb, int steps) {
+      std::size_t expected = static_cast<std::size_t>(steps) + 1;
+      std::vector<double> q(qa.size());
+      for (int k = 0; k <= steps; ++k) {
+        for (std::size_t d = 0; d < q.size(); ++d) q[d] = qa[d] + (qb[d] - qa[d]) * (k / static_cast<double>(steps));
         t.setGroupPositions(group, q.data());
         std::copy(t.positions().data(), t.positions().data() + n, motion.data() + static_cast<std::size_t>(k) * n);
-        if (expected == 41 && !b.isValid(t)) expected = static_cast<std::size_t>(k);
+        if (expected == static_cast<std::size_t>(steps) + 1 && !b.isValid(t)) expected = static_cast<std::size_t>(k);
       }
+      return expected;
+    };
+    // Straight motions between random states, 40 steps each: the first colliding step, and
+    // whether any state collides when taken in any order (anyCollision, the planners' motion
+    // check).
+    for (int m = 0; m < 200; ++m) {
+      const std::vector<double> qa = groupSample(*model, group, rng), qb = groupSample(*model, group, rng);
+      const std::size_t expected = straight(qa, qb, 40);
       ASSERT_EQ(a.firstCollision(s, motion.data(), 41, n), expected) << "motion " << m;
+      ASSERT_EQ(a.anyCollision(s, motion.data(), 41, n), expected < 41) << "motion " << m;
+    }
+    // Short motions (0.15 rad per joint at most) from free states, many of them free: the same.
+    for (int m = 0; m < 300; ++m) {
+      std::vector<double> qa = groupSample(*model, group, rng);
+      for (int tries = 0; tries < 1000; ++tries) {
+        t.setGroupPositions(group, qa.data());
+        if (b.isValid(t)) break;
+        qa = groupSample(*model, group, rng);
+      }
+      std::vector<double> qb = qa;
+      for (double& x : qb) x += rng.uniform(-0.15, 0.15);
+      const std::size_t expected = straight(qa, qb, 10);
+      free_motions += expected == 11;
+      ASSERT_EQ(a.firstCollision(s, motion.data(), 11, n), expected) << "short motion " << m;
+      ASSERT_EQ(a.anyCollision(s, motion.data(), 11, n), expected < 11) << "short motion " << m;
     }
     // Two threads with their own contexts on the shared world answer as one thread did.
     // (single states through isValid, batches through the sphere layer).
@@ -151,12 +176,14 @@ TEST_P(SphereIdentity, VerdictsAreTheExactChecksOnOneHundredThousandStates) {
   RecordProperty("certified", static_cast<int>(certified));
   RecordProperty("proved", static_cast<int>(proved));
   std::printf("%s: %zu states, %zu valid; rows checked one at a time: %zu free; of %zu checks (isValid, rows, "
-              "windows), %zu certified free by the spheres, %zu proved colliding by core spheres\n",
-              c.label, states, valid, rows_valid, checks, certified, proved);
+              "windows), %zu certified free by the spheres, %zu proved colliding by core spheres; %zu of 900 short "
+              "motions free\n",
+              c.label, states, valid, rows_valid, checks, certified, proved, free_motions);
   // Spheres inside the links meet the scenes' boxes and each other (the real UR5's concave
   // meshes have none: its few proofs come from its convex links).
   EXPECT_GT(proved, 0u);
   EXPECT_GT(valid, states / 20);
+  EXPECT_GT(free_motions, 0u);  // of the short motions: both verdicts were exercised
   // certified counts the rows (and the windows' rows) the spheres cleared whole.
   if (c.certifies) {
     EXPECT_GT(certified, rows_valid / 10) << "the spheres certify too few free states to pay";

@@ -161,6 +161,9 @@ class CollisionContext {
   /// sphere layer several states at a time. `state` is scratch (left at an unspecified state of
   /// the rows, forward kinematics done). Counts a check per state decided.
   std::size_t firstCollision(KinematicState& state, const double* rows, std::size_t count, std::size_t stride);
+  /// Whether some row collides (firstCollision's verdict, the rows taken in any order: a
+  /// collision the sphere layer proves ends the check before the exact checks of earlier rows).
+  bool anyCollision(KinematicState& state, const double* rows, std::size_t count, std::size_t stride);
   /// Checks `count` independent states (rows as for firstCollision) and sets valid[i] to 1 when
   /// row i is collision-free, else 0: isValid()'s verdicts, the sphere layer taking several
   /// states at a time. Returns how many are valid. Counts a check per state.
@@ -189,10 +192,11 @@ class CollisionContext {
   /// takes them all.
   bool exactCheck(const KinematicState& state, const detail::PairFilter* filter);
   /// firstCollision and validStates: verdict(i, collides) per row in order, stopping when it
-  /// returns true (then returns i); returns count otherwise.
+  /// returns true (then returns i); returns count otherwise. With `any_order`, a row the spheres
+  /// prove colliding is reported (and ends the rows) before earlier rows' exact checks.
   template <class Verdict>
   std::size_t checkRows(KinematicState& state, const double* rows, std::size_t count, std::size_t stride,
-                        Verdict&& verdict);
+                        bool any_order, Verdict&& verdict);
   CollisionWorldPtr world_;
   std::unique_ptr<Scratch> scratch_;
   std::size_t checks_ = 0;
@@ -210,6 +214,8 @@ class CollisionContext {
   /// `state`): proved colliding by the core spheres, or the exact check of the pairs the spheres
   /// reach (a free state becomes the layer's reference).
   bool openLaneCollides(const KinematicState& state, int lanes, int j);
+  /// The exact check of lane j (its poses in `state`) that the proofs left open.
+  bool openLaneExact(const KinematicState& state, int j);
 };
 
 }  // namespace mbm
