@@ -280,7 +280,7 @@ void sphereKernelCase(benchmark::State& st, const RobotCase& robot) {
     for (int rep = 0; rep < 20; ++rep)
       for (std::size_t i = 0; i + static_cast<std::size_t>(lanes) <= free.size(); i += static_cast<std::size_t>(lanes)) {
         for (int j = 0; j < lanes; ++j) q[j] = free[i + static_cast<std::size_t>(j)].data();
-        sink ^= layer->kernel().run(prog, q, lanes, root.data(), scratch.data(), true, nullptr, nullptr, nullptr);
+        sink ^= layer->kernel().run(prog, q, lanes, root.data(), scratch.data(), true, nullptr, nullptr, nullptr, 0);
       }
     benchmark::DoNotOptimize(sink);
     const double n = 20.0 * static_cast<double>(free.size() / static_cast<std::size_t>(lanes) * static_cast<std::size_t>(lanes));

@@ -14,7 +14,7 @@ ee_offset:
   orientation: [0, -0.7071067811865477, 0, 0.7071067811865475]
 ee_dependency: false
 mbm:
-  version: OMPL 1.5.2, mbm 0.1.0 (git a50c57f)
+  version: OMPL 1.5.2, mbm 0.1.0 (git 77c6a68)
   source_config: package://mbm/configs/problems/bookshelf_thin_baxter.yaml
   robot: package://mbm/assets/robots/baxter/baxter.yaml
   robot_name: baxter

@@ -18,7 +18,7 @@ ee_offset:
     ee_tip: right_gripper
 ee_dependency: false
 mbm:
-  version: OMPL 1.5.2, mbm 0.1.0 (git a50c57f)
+  version: OMPL 1.5.2, mbm 0.1.0 (git 77c6a68)
   source_config: package://mbm/configs/problems/table_bars_baxter.yaml
   robot: package://mbm/assets/robots/baxter/baxter.yaml
   robot_name: baxter

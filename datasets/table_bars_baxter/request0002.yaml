@@ -4,7 +4,7 @@ workspace_parameters:
 start_state:
   joint_state:
     name: [left_s0, left_s1, left_e0, left_e1, left_w0, left_w1, left_w2, right_s0, right_s1, right_e0, right_e1, right_w0, right_w1, right_w2]
-    position: [0.5135359338881412, -0.4330098068921476, -2.2162268854276523, 2.438923101787024, -0.7716812450514537, -1.2951491606440078, 1.6080525473471623, 0.6311034738084963, 0.536491994137452, 2.9653324971141166, 2.6156292994981416, -3.059, 2.063843921554023, 0.18315663273740007]
+    position: [0.9544354394176046, -0.9300337042081691, -2.321731948175012, 2.41320332254009, 2.3283577298765477, 0.9137486318208591, -1.9953715027334236, -1.70167993878, -1.2796805373736873, 2.7077950498132854, 2.2820042869614037, 0.4732356631107584, -0.5172327765524926, -0.5367032839502742]
   multi_dof_joint_state:
     joint_names: [virtual_joint]
     transforms: [{translation: [0, 0, 0], rotation: [0, 0, 0, 1]}]
@@ -13,33 +13,33 @@ start_state:
 goal_constraints:
   - joint_constraints:
       - joint_name: left_s0
-        position: -0.9011633639582671
+        position: 1.182489954223286
       - joint_name: left_s1
-        position: 0.16080331531691433
+        position: 1.0183924020121093
       - joint_name: left_e0
-        position: -1.056759711078363
+        position: -0.7056314374598539
       - joint_name: left_e1
-        position: 1.8820198848130454
+        position: 2.252515380240401
       - joint_name: left_w0
-        position: -3.0512486583552327
+        position: 0.9026865089631947
       - joint_name: left_w1
-        position: 2.053829308162678
+        position: -0.662333400397604
       - joint_name: left_w2
-        position: -2.0539642419903523
+        position: 1.959486459076647
       - joint_name: right_s0
-        position: 1.6660180266829057
+        position: 0.3087053848381621
       - joint_name: right_s1
-        position: -0.5015214413502925
+        position: -0.27002169538625337
       - joint_name: right_e0
-        position: 0.15047060624668465
+        position: 0.3939170010126872
       - joint_name: right_e1
-        position: 1.9123516601967954
+        position: 2.484265553749357
       - joint_name: right_w0
-        position: 0.937487703134207
+        position: 2.7702857134623686
       - joint_name: right_w1
-        position: -1.57079632679
+        position: 2.020879805518838
       - joint_name: right_w2
-        position: -0.20924483256722315
+        position: 2.5738823127474983
 planner_id: RRTConnectkConfigDefault
 group_name: both_arms
 num_planning_attempts: 2

@@ -150,7 +150,12 @@ RunRecord runOnce(const PlanningProblem& problem, const PlannerConfig& config, c
   rec.run_index = task.run;
   solved_out = false;
   using clock = std::chrono::steady_clock;
-  const auto t0 = clock::now();
+  // The run's clock starts once the first attempt's context is made (as OMPL's Benchmark times
+  // solve() alone): that set-up (state space, checker, planner) is recorded on its own as
+  // `setup time`. Later attempts count wholly.
+  const auto setup0 = clock::now();
+  auto t0 = setup0;
+  double setup_time = 0.0;
   auto seconds = [&] { return std::chrono::duration<double>(clock::now() - t0).count(); };
   double next_sample = o.progress_interval;
   const ob::Planner::PlannerProgressProperties* progress_fns = nullptr;
@@ -188,6 +193,10 @@ RunRecord runOnce(const PlanningProblem& problem, const PlannerConfig& config, c
     ++attempts;
     PlanningContext& c = *ctx_ptr;
     progress_fns = &c.planner()->getPlannerProgressProperties();
+    if (attempts == 1) {
+      t0 = clock::now();
+      setup_time = std::chrono::duration<double>(t0 - setup0).count();
+    }
     if (!c.startValid()) {
       status = ob::PlannerStatus::INVALID_START;
       break;
@@ -216,6 +225,7 @@ RunRecord runOnce(const PlanningProblem& problem, const PlannerConfig& config, c
   const ob::PlannerPtr& planner = ctx.planner();
   const bool exact = ss.haveExactSolutionPath();
   add(rec, "time", "REAL", num(time));
+  add(rec, "setup time", "REAL", num(setup_time));
   add(rec, "memory", "REAL", num(residentMb()));
   add(rec, "status", "ENUM", std::to_string(static_cast<int>(static_cast<ob::PlannerStatus::StatusType>(status))));
   add(rec, "valid segment fraction", "REAL",

@@ -496,25 +496,21 @@ bool CollisionContext::singleLayer(KinematicState& state) {
   const auto* layer = world_->impl().sphere_layer.get();
   double* scratch = scratch_->spheres.data();
   const double* q = state.positions().data();
-  const std::uint32_t free = layer->certify(&q, 1, state.rootPose(), scratch, &scratch_->reference, &scratch_->hits);
+  std::uint32_t proved = 0;
+  const std::uint32_t free =
+      layer->certify(&q, 1, state.rootPose(), scratch, &scratch_->reference, &scratch_->hits, &proved, 1u);
   layer->writePoses(scratch, layer->lanes(), 0, state);  // forward kinematics' poses, as promised
   if (free & 1u) {
     ++checks_;
     ++certified_;
     return true;
   }
-  return !openLaneCollides(state, layer->lanes(), 0);
-}
-
-bool CollisionContext::openLaneCollides(const KinematicState& state, int lanes, int j) {
-  const auto* layer = world_->impl().sphere_layer.get();
-  if (layer->collides(scratch_->spheres.data(), lanes, j, scratch_->hits)) {
-    // Spheres inside the geometry meet something: a collision without the exact check.
+  if (proved & 1u) {
     ++checks_;
     ++proved_;
-    return true;
+    return false;
   }
-  return openLaneExact(state, j);
+  return !openLaneExact(state, 0);
 }
 
 bool CollisionContext::openLaneExact(const KinematicState& state, int j) {
@@ -527,7 +523,7 @@ bool CollisionContext::openLaneExact(const KinematicState& state, int j) {
 
 template <class Verdict>
 std::size_t CollisionContext::checkRows(KinematicState& state, const double* rows, std::size_t count,
-                                        std::size_t stride, bool any_order, Verdict&& verdict) {
+                                        std::size_t stride, RowOrder order, Verdict&& verdict) {
   const auto* layer = world_->impl().sphere_layer.get();
   const RobotModel& model = state.model();
   const Eigen::Index n = static_cast<Eigen::Index>(model.variableCount());
@@ -547,14 +543,16 @@ std::size_t CollisionContext::checkRows(KinematicState& state, const double* row
   for (std::size_t first = 0; first < count; first += static_cast<std::size_t>(lanes)) {
     const int m = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(lanes), count - first));
     for (int j = 0; j < m; ++j) q[j] = rows + (first + static_cast<std::size_t>(j)) * stride;
-    // In any order, the kernel tries the collision proofs (core spheres) as it goes and stops at
-    // the first: a proved lane ends the rows before any exact check; without one, the open
-    // lanes go to the exact check.
+    // The kernel tries the collision proofs (core spheres) as it goes. A proof that settles the
+    // rows ends it: any proved lane in any order, the batch's first lane in order (every
+    // earlier row was free). Otherwise it tried every proof: the lanes it neither certified nor
+    // proved go to the exact check.
+    const std::uint32_t stop = order == RowOrder::Any ? ~0u : order == RowOrder::First ? 1u : 0u;
     std::uint32_t proved = 0;
-    const std::uint32_t free = layer->certify(q, m, state.rootPose(), scratch, &scratch_->reference,
-                                              &scratch_->hits, any_order ? &proved : nullptr);
-    if (proved) {
-      const int j = __builtin_ctz(proved);
+    const std::uint32_t free =
+        layer->certify(q, m, state.rootPose(), scratch, &scratch_->reference, &scratch_->hits, &proved, stop);
+    if (proved & stop) {
+      const int j = __builtin_ctz(proved & stop);
       ++checks_;
       ++proved_;
       verdict(first + static_cast<std::size_t>(j), true);
@@ -566,11 +564,15 @@ std::size_t CollisionContext::checkRows(KinematicState& state, const double* row
       if (free >> j & 1u) {
         ++checks_;
         ++certified_;
+      } else if (proved >> j & 1u) {
+        ++checks_;
+        ++proved_;
+        hit = true;
       } else {
         // The exact check of the pairs the spheres reach; the batch's poses are forwardKinematics'.
         state.positions() = Eigen::Map<const VecX>(rows + i * stride, n);
         layer->writePoses(scratch, lanes, j, state);
-        hit = any_order ? openLaneExact(state, j) : openLaneCollides(state, lanes, j);
+        hit = openLaneExact(state, j);
       }
       if (verdict(i, hit)) return i;
     }
@@ -580,17 +582,17 @@ std::size_t CollisionContext::checkRows(KinematicState& state, const double* row
 
 std::size_t CollisionContext::firstCollision(KinematicState& state, const double* rows, std::size_t count,
                                              std::size_t stride) {
-  return checkRows(state, rows, count, stride, false, [](std::size_t, bool hit) { return hit; });
+  return checkRows(state, rows, count, stride, RowOrder::First, [](std::size_t, bool hit) { return hit; });
 }
 
 bool CollisionContext::anyCollision(KinematicState& state, const double* rows, std::size_t count, std::size_t stride) {
-  return checkRows(state, rows, count, stride, true, [](std::size_t, bool hit) { return hit; }) < count;
+  return checkRows(state, rows, count, stride, RowOrder::Any, [](std::size_t, bool hit) { return hit; }) < count;
 }
 
 std::size_t CollisionContext::validStates(KinematicState& state, const double* rows, std::size_t count,
                                           std::size_t stride, std::uint8_t* valid) {
   std::size_t n = 0;
-  checkRows(state, rows, count, stride, false, [&](std::size_t i, bool hit) {
+  checkRows(state, rows, count, stride, RowOrder::All, [&](std::size_t i, bool hit) {
     valid[i] = hit ? 0 : 1;
     n += hit ? 0 : 1;
     return false;

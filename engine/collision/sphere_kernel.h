@@ -139,11 +139,14 @@ struct SphereProgram {
 /// `hits` (may be null; npairs + nbodies words): per self pair, then per body (its world
 /// obstacles), the lanes where some sphere reaches it; every pair is then followed to the end.
 /// `proved` (may be null, then no proofs): where spheres reach a pair, the pair's core spheres
-/// are tested too; when they prove some lane colliding, the kernel sets *proved to those lanes
-/// and returns 0 at once (`hits` then incomplete). Left 0 otherwise.
+/// are tested too (as SphereLayer::collides), and *proved receives the lanes proved colliding.
+/// A proof of a lane in `proof_stop` ends the kernel at once (it returns 0; `hits` and *proved
+/// are then incomplete); otherwise every pair the spheres reach is tried, so a lane left out of
+/// *proved has no proof.
 using SphereKernel = std::uint32_t (*)(const SphereProgram& p, const double* const* q, int count,
                                        const double* root, double* scratch, bool stop_early,
-                                       const std::uint32_t* settled, std::uint32_t* hits, std::uint32_t* proved);
+                                       const std::uint32_t* settled, std::uint32_t* hits, std::uint32_t* proved,
+                                       std::uint32_t proof_stop);
 
 struct SphereKernelInfo {
   SphereKernel run = nullptr;

@@ -245,7 +245,7 @@ struct Kernel {
 
   static std::uint32_t run(const SphereProgram& p, const double* const* q, int count, const double* root,
                            double* scratch, bool stop_early, const std::uint32_t* settled, std::uint32_t* hits,
-                           std::uint32_t* proved) {
+                           std::uint32_t* proved, std::uint32_t proof_stop) {
     const double* lanes[L];
     for (int j = 0; j < L; ++j) lanes[j] = q[j < count ? j : count - 1];
     forward(p, lanes, root, scratch);
@@ -298,6 +298,7 @@ struct Kernel {
       const V dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
       return dx * dx + dy * dy + dz * dz <= V(R * R);
     };
+    std::uint32_t proofs = 0;  // lanes proved colliding so far
     if (proved) *proved = 0;
     // Proofs: lanes of `lanes` where a core sphere of body a comes within the padding (less the
     // slack) of a core sphere of body b, or of obstacle o (b < 0).
@@ -367,11 +368,12 @@ struct Kernel {
       }
       bad = bad || hit;
       if (hits) hits[k] = bits(hit);
-      if (proved && stdx::any_of(hit) && p.core_count[a] && p.core_count[b]) {
-        const M yes = proveSelf(a, b, hit);
-        if (stdx::any_of(yes)) {
-          *proved = bits(yes);
-          return 0;
+      if (proved && p.core_count[a] && p.core_count[b]) {
+        const M open_hit = hit && !maskOf(proofs);
+        if (stdx::any_of(open_hit)) {
+          proofs |= bits(proveSelf(a, b, open_hit));
+          *proved = proofs;
+          if (proofs & proof_stop) return 0;
         }
       }
       if (stop_early && !hits && stdx::all_of(bad)) return 0;
@@ -408,11 +410,12 @@ struct Kernel {
         }
         bad = bad || hit;
         if (hits) hits[p.npairs + b] |= bits(hit);
-        if (proved && o.exact && p.core_count[b] && stdx::any_of(hit)) {
-          const M yes = proveWorld(b, o, hit);
-          if (stdx::any_of(yes)) {
-            *proved = bits(yes);
-            return 0;
+        if (proved && o.exact && p.core_count[b]) {
+          const M open_hit = hit && !maskOf(proofs);
+          if (stdx::any_of(open_hit)) {
+            proofs |= bits(proveWorld(b, o, open_hit));
+            *proved = proofs;
+            if (proofs & proof_stop) return 0;
           }
         }
         if (stop_early && !hits && stdx::all_of(bad)) return 0;

@@ -12,15 +12,17 @@ namespace {
 namespace stdx = std::experimental;
 using Scalar = base::Kernel<stdx::simd<double, stdx::simd_abi::scalar>>;
 std::uint32_t runScalar(const SphereProgram& p, const double* const* q, int count, const double* root,
-                        double* scratch, bool stop_early, const std::uint32_t* settled, std::uint32_t* hits, std::uint32_t* proved) {
-  return Scalar::run(p, q, count, root, scratch, stop_early, settled, hits, proved);
+                        double* scratch, bool stop_early, const std::uint32_t* settled, std::uint32_t* hits, std::uint32_t* proved,
+                      std::uint32_t proof_stop) {
+  return Scalar::run(p, q, count, root, scratch, stop_early, settled, hits, proved, proof_stop);
 }
 #ifdef __SSE2__
 using Sse2 = base::Kernel<stdx::simd<double, stdx::simd_abi::_VecBuiltin<16>>>;
 static_assert(Sse2::L == 2);
 std::uint32_t runSse2(const SphereProgram& p, const double* const* q, int count, const double* root, double* scratch,
-                      bool stop_early, const std::uint32_t* settled, std::uint32_t* hits, std::uint32_t* proved) {
-  return Sse2::run(p, q, count, root, scratch, stop_early, settled, hits, proved);
+                      bool stop_early, const std::uint32_t* settled, std::uint32_t* hits, std::uint32_t* proved,
+                      std::uint32_t proof_stop) {
+  return Sse2::run(p, q, count, root, scratch, stop_early, settled, hits, proved, proof_stop);
 }
 #endif
 }  // namespace

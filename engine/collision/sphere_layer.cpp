@@ -543,7 +543,7 @@ PairFilter SphereLayer::filter(const SphereHits& hits, int j) const {
 
 std::uint32_t SphereLayer::certifyWith(SphereKernelInfo kernel, const double* const* q, int count, const Pose& root,
                                        double* scratch, bool stop_early, SphereReference* ref,
-                                       SphereHits* hits, std::uint32_t* proved) const {
+                                       SphereHits* hits, std::uint32_t* proved, std::uint32_t proof_stop) const {
   double r[12];
   for (int k = 0; k < 3; ++k)
     for (int i = 0; i < 3; ++i) r[3 * k + i] = root.matrix()(i, k);
@@ -576,9 +576,10 @@ std::uint32_t SphereLayer::certifyWith(SphereKernelInfo kernel, const double* co
     settled = ref->settled.data();
   }
   std::uint32_t mask =
-      kernel.run(program_, q, count, r, scratch, stop_early, settled, hits ? hits->kernel.data() : nullptr, proved);
+      kernel.run(program_, q, count, r, scratch, stop_early, settled, hits ? hits->kernel.data() : nullptr, proved,
+                 proof_stop);
   if (hits) std::fill(hits->octomap.begin(), hits->octomap.end(), 0u);
-  if (proved && *proved) return 0;
+  if (proved && (*proved & proof_stop)) return 0;
   if (w_->octomap && (mask || hits))
     for (int j = 0; j < count; ++j)
       if (((mask >> j & 1u) || hits) && !octomapFree(scratch, kernel.lanes, j, hits)) mask &= ~(1u << j);
@@ -586,8 +587,9 @@ std::uint32_t SphereLayer::certifyWith(SphereKernelInfo kernel, const double* co
 }
 
 std::uint32_t SphereLayer::certify(const double* const* q, int count, const Pose& root, double* scratch,
-                                   SphereReference* ref, SphereHits* hits, std::uint32_t* proved) const {
-  return certifyWith(kernel_, q, count, root, scratch, true, ref, hits, proved);
+                                   SphereReference* ref, SphereHits* hits, std::uint32_t* proved,
+                                   std::uint32_t proof_stop) const {
+  return certifyWith(kernel_, q, count, root, scratch, true, ref, hits, proved, proof_stop);
 }
 
 bool SphereLayer::octomapFree(const double* scratch, int lanes, int j, SphereHits* hits) const {

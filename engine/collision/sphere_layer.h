@@ -75,16 +75,18 @@ class SphereLayer {
   /// Bit j set when state j of `count` (<= lanes(); positions rows q[j], root pose `root`) is
   /// certainly collision-free. `scratch`: scratchDoubles(), holds the link poses afterwards.
   /// `ref` (may be null) lets settled bodies skip their tests. `proved` (may be null): the
-  /// kernel also tests core spheres where spheres reach a pair (collides()) and stops at the
-  /// first proof: then *proved holds the lanes proved colliding and `hits` is incomplete; else
-  /// *proved is 0 and collides() would prove nothing.
+  /// kernel also tests core spheres where spheres reach a pair (as collides()) and *proved
+  /// receives the lanes proved colliding; a proof of a lane in `proof_stop` ends it at once
+  /// (`hits` and *proved incomplete), else collides() would prove no other lane.
   std::uint32_t certify(const double* const* q, int count, const Pose& root, double* scratch,
-                        SphereReference* ref, SphereHits* hits = nullptr, std::uint32_t* proved = nullptr) const;
+                        SphereReference* ref, SphereHits* hits = nullptr, std::uint32_t* proved = nullptr,
+                        std::uint32_t proof_stop = 0) const;
   /// The same with a kernel of `kernel` (tests compare the kernels; lanes <= kMaxSphereLanes
   /// and scratch for that kernel's lanes).
   std::uint32_t certifyWith(SphereKernelInfo kernel, const double* const* q, int count, const Pose& root,
                             double* scratch, bool stop_early, SphereReference* ref = nullptr,
-                            SphereHits* hits = nullptr, std::uint32_t* proved = nullptr) const;
+                            SphereHits* hits = nullptr, std::uint32_t* proved = nullptr,
+                            std::uint32_t proof_stop = 0) const;
   /// Sizes `hits` for this layer.
   void initHits(SphereHits& hits) const;
   /// The exact check's filter for lane j of the last certify() with `hits`.

@@ -56,9 +56,11 @@ struct CollisionOptions {
   /// not certify free take the exact check, so the answers are the exact checker's. Off: the
   /// exact check for every state (`--no-spheres`).
   bool sphere_layer = sphereLayerDefault();
-  /// The sphere layer also where every geometry takes the primitive fast path (off: that path
-  /// alone is faster today).
-  bool sphere_layer_on_fast_path = false;
+  /// The sphere layer also where every geometry takes the primitive fast path (the built-in
+  /// robots): batches and motions through the layer are faster than that path alone (single
+  /// states: a context keeps whichever of the two is faster, as for mesh robots). Off: that
+  /// path alone.
+  bool sphere_layer_on_fast_path = true;
   /// The links' spheres; null: sphereModelFor(model) (beside the robot, cached, or fitted).
   SphereModelPtr spheres;
 };
@@ -191,12 +193,15 @@ class CollisionContext {
   /// The exact check, of the pairs `filter` names only (null: all); the primitive fast path
   /// takes them all.
   bool exactCheck(const KinematicState& state, const detail::PairFilter* filter);
-  /// firstCollision and validStates: verdict(i, collides) per row in order, stopping when it
-  /// returns true (then returns i); returns count otherwise. With `any_order`, a row the spheres
-  /// prove colliding is reported (and ends the rows) before earlier rows' exact checks.
+  /// How checkRows takes its rows: First (firstCollision) and All (validStates) give
+  /// verdict(i, collides) per row in order; Any (anyCollision) reports a row the spheres prove
+  /// colliding before earlier rows' exact checks.
+  enum class RowOrder { First, Any, All };
+  /// verdict(i, collides) per row, stopping when it returns true (then returns i); returns count
+  /// otherwise.
   template <class Verdict>
   std::size_t checkRows(KinematicState& state, const double* rows, std::size_t count, std::size_t stride,
-                        bool any_order, Verdict&& verdict);
+                        RowOrder order, Verdict&& verdict);
   CollisionWorldPtr world_;
   std::unique_ptr<Scratch> scratch_;
   std::size_t checks_ = 0;
@@ -210,11 +215,9 @@ class CollisionContext {
   double single_layer_ns_ = 0.0, single_exact_ns_ = 0.0;
   bool singleExact(KinematicState& state);
   bool singleLayer(KinematicState& state);
-  /// Lane j of the last sphere-layer batch, which the spheres did not certify (its poses in
-  /// `state`): proved colliding by the core spheres, or the exact check of the pairs the spheres
-  /// reach (a free state becomes the layer's reference).
-  bool openLaneCollides(const KinematicState& state, int lanes, int j);
-  /// The exact check of lane j (its poses in `state`) that the proofs left open.
+  /// Lane j of the last sphere-layer batch, which the spheres neither certified nor proved
+  /// colliding (its poses in `state`): the exact check of the pairs the spheres reach (a free
+  /// state becomes the layer's reference).
   bool openLaneExact(const KinematicState& state, int j);
 };
 
