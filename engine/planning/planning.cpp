@@ -290,9 +290,11 @@ class GroupValidityChecker : public ob::StateValidityChecker {
 
   /// Whether the motion from s1 to s2 is valid: s2 and the interpolated states at j / nd,
   /// j = 1 .. nd - 1 (nd = the space's valid segment count), as OMPL's
-  /// DiscreteMotionValidator checks them, in the same bisection order, checked several at a
-  /// time (CollisionContext::firstCollision). With `last_valid`, the states are checked from s1
-  /// on, s2 last, and it receives the last valid state and its fraction, as OMPL's.
+  /// DiscreteMotionValidator checks them, in the same bisection order, a batch of the sphere
+  /// layer at a time (CollisionContext::anyCollision: the first collision found in any order
+  /// decides). With `last_valid`, the states are checked from s1 on, s2 last
+  /// (CollisionContext::firstCollision), and it receives the last valid state and its
+  /// fraction, as OMPL's.
   bool motionValid(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>* last_valid) const {
     Context& c = context();
     const ob::StateSpace& space = *si_->getStateSpace();
@@ -319,32 +321,42 @@ class GroupValidityChecker : public ob::StateValidityChecker {
     }
     const std::size_t n = static_cast<std::size_t>(problem_.model()->variableCount());
     const std::size_t count = c.order.size();
-    c.rows.resize(count * n);
-    std::size_t limit = count;  // the first state outside the bounds
     const GroupModel& group = problem_.group();
     const double* base = c.state.positions().data();
     // Between two states within the bounds every interpolated state is within them (a box;
     // wrapping joints have none), up to rounding far below the bounds' tolerance.
     const bool inside = si_->satisfiesBounds(s1) && si_->satisfiesBounds(s2);
-    for (std::size_t k = 0; k < count; ++k) {
-      const int j = c.order[k];
-      const ob::State* x = s2;
-      if (j < nd) {
-        space.interpolate(s1, s2, static_cast<double>(j) / static_cast<double>(nd), c.scratch);
-        x = c.scratch;
+    // The states a batch of the sphere layer at a time: a motion that collides early is spared
+    // the interpolation of the rest.
+    const std::size_t chunk = static_cast<std::size_t>(std::max(1, c.collision.world().batchLanes()));
+    c.rows.resize(chunk * n);
+    std::size_t first = count;  // the first invalid state, in checking order
+    for (std::size_t k0 = 0; k0 < count && first == count; k0 += chunk) {
+      const std::size_t m = std::min(chunk, count - k0);
+      std::size_t limit = m;  // the first state outside the bounds
+      for (std::size_t k = 0; k < m; ++k) {
+        const int j = c.order[k0 + k];
+        const ob::State* x = s2;
+        if (j < nd) {
+          space.interpolate(s1, s2, static_cast<double>(j) / static_cast<double>(nd), c.scratch);
+          x = c.scratch;
+        }
+        if (!inside && !si_->satisfiesBounds(x)) {
+          limit = k;
+          break;
+        }
+        double* row = c.rows.data() + k * n;
+        std::copy(base, base + n, row);
+        const double* v = x->as<ob::RealVectorStateSpace::StateType>()->values;
+        for (std::size_t i = 0; i < group.variables.size(); ++i) row[group.variables[i]] = v[i];
       }
-      if (!inside && !si_->satisfiesBounds(x)) {
-        limit = k;
-        break;
+      if (!last_valid) {  // any colliding state decides
+        if (limit < m || c.collision.anyCollision(c.state, c.rows.data(), m, n)) return false;
+        continue;
       }
-      double* row = c.rows.data() + k * n;
-      std::copy(base, base + n, row);
-      const double* v = x->as<ob::RealVectorStateSpace::StateType>()->values;
-      for (std::size_t i = 0; i < group.variables.size(); ++i) row[group.variables[i]] = v[i];
+      const std::size_t hit = std::min(limit, c.collision.firstCollision(c.state, c.rows.data(), limit, n));
+      if (hit < m) first = k0 + hit;
     }
-    if (!last_valid)  // any colliding state decides
-      return limit == count && !c.collision.anyCollision(c.state, c.rows.data(), count, n);
-    const std::size_t first = std::min(limit, c.collision.firstCollision(c.state, c.rows.data(), limit, n));
     if (first == count) return true;
     if (last_valid) {
       const int j = c.order[first];  // the first invalid state: j / nd

@@ -110,8 +110,10 @@ TEST_F(CliBenchmark, BoxPandaDatabaseLogsCsvAndResume) {
   for (const char* c : {"time", "solved", "approximate_solution", "correct_solution", "solution_length",
                         "solution_clearance", "solution_smoothness", "solution_segments",
                         "simplified_solution_length", "simplification_time", "graph_states", "graph_motions",
-                        "valid_segment_fraction", "memory", "status", "collision_checks"})
+                        "valid_segment_fraction", "memory", "status", "collision_checks", "setup_time"})
     EXPECT_THAT(names, ::testing::Contains(std::string(c)));
+  // The context's set-up is timed on its own, before the run's clock starts.
+  EXPECT_EQ(sqlInt(db, "SELECT COUNT(*) FROM runs WHERE setup_time > 0 AND time > 0"), 30);
   // RRTConnect solves every box_panda problem well within 5 s.
   EXPECT_EQ(sqlInt(db, "SELECT COUNT(*) FROM runs JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id "
                        "WHERE plannerConfigs.name LIKE '%RRTConnect%' AND runs.solved = 1"),

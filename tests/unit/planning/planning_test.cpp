@@ -75,7 +75,7 @@ TEST(Planning, RRTConnectSolvesEveryOriginalProblem) {
 // the start to the goal, the same path for the same seed, and its trees in the planner data.
 TEST(Planning, MbmRRTConnectSolvesEveryOriginalProblem) {
   MBM_REQUIRE_SHARED();
-  int problems = 0;
+  int problems = 0, reseeded_differ = 0;
   for (const auto& e : fs::directory_iterator(test::sharedDir() / "problems")) {
     const std::string dataset = e.path().filename().string();
     for (const auto& f : listProblems(e.path())) {
@@ -83,7 +83,12 @@ TEST(Planning, MbmRRTConnectSolvesEveryOriginalProblem) {
       // The Baxter's config sets range 0.5 (OMPL's RRTConnect does not solve it in 10 s at its
       // default range either).
       const bool baxter = dataset.find("baxter") != std::string::npos;
-      for (const char* spec : {baxter ? "mbm::RRTConnect:range=0.5" : "mbm::RRTConnect", "mbm::RRTConnect:range=1.0"}) {
+      // Its defaults, the fastest set-up, OMPL's algorithm (VAMP's choices off) and dynamic
+      // domains.
+      for (const char* spec : {baxter ? "mbm::RRTConnect:range=0.5" : "mbm::RRTConnect", "mbm::RRTConnect:range=1.0",
+                               baxter ? "mbm::RRTConnect:range=0.5,direct=0,balanced=0,halton=0"
+                                      : "mbm::RRTConnect:range=1.0,direct=0,balanced=0,halton=0",
+                               baxter ? "mbm::RRTConnect:range=0.5,dynamic_domain=4" : "mbm::RRTConnect:range=1.0,dynamic_domain=4"}) {
         PlanningOptions options;
         options.timeout = 10.0;
         options.seed = 7;
@@ -98,10 +103,16 @@ TEST(Planning, MbmRRTConnectSolvesEveryOriginalProblem) {
         const PlanResult again = plan(*problem, config, options);
         ASSERT_EQ(again.path.size(), r.path.size()) << problem->name();
         for (std::size_t i = 0; i < r.path.size(); ++i) EXPECT_EQ(again.path[i], r.path[i]) << problem->name();
+        // Another seed, other samples (the Halton sequence's shift comes from the seed).
+        options.seed = 8;
+        const PlanResult other = plan(*problem, config, options);
+        ASSERT_TRUE(other.solved()) << problem->name() << " " << spec;
+        reseeded_differ += other.path != r.path;
       }
     }
   }
-  EXPECT_GE(problems, 38);
+  EXPECT_GE(problems, 76);
+  EXPECT_GT(reseeded_differ, problems / 4);
 }
 
 TEST(Planning, MbmRRTConnectTreesAreItsPlannerData) {
