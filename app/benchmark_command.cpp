@@ -34,14 +34,15 @@ struct BenchmarkCli {
 
 std::vector<std::string> splitPlanners(const std::string& s) {
   // Commas separate planners, except inside one planner's ":param=value,param=value" list:
-  // a piece without ':' that contains '=' continues the previous planner's parameters.
+  // a piece with '=' before any ':' (param=value, or a sweep param=LO..HI:STEP) continues the
+  // previous planner's parameters.
   std::vector<std::string> out;
   std::size_t start = 0;
   while (start <= s.size()) {
     std::size_t comma = s.find(',', start);
     std::string piece = s.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
     if (!piece.empty()) {
-      if (!out.empty() && piece.find('=') != std::string::npos && piece.find(':') == std::string::npos &&
+      if (!out.empty() && piece.find('=') != std::string::npos && piece.find('=') < piece.find(':') &&
           out.back().find(':') != std::string::npos)
         out.back() += "," + piece;
       else
@@ -68,7 +69,9 @@ CommandRun addBenchmarkCommand(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("--robot", o->robot,
                   "Robot description YAML, URDF, or a built-in robot name (default: the dataset's config.yaml)");
   cmd->add_option("--planners", o->planners,
-                  "Comma-separated planners: OMPL types, config names from --config, with :param=value "
+                  "Comma-separated planners: OMPL types, config names from --config, with :param=value; "
+                  "param=LO..HI:STEP sweeps a parameter, several make a grid (RRTConnect:range=0.1..2.0:0.1 "
+                  "runs RRTConnect[range=0.1] ... RRTConnect[range=2]) "
                   "(default: the dataset's verification planner, else RRTConnect)");
   cmd->add_option("--config", o->config,
                   "MoveIt ompl_planning.yaml with planner_configs (default: the dataset's ompl_config)");
@@ -108,7 +111,8 @@ CommandRun addBenchmarkCommand(CLI::App& app, const GlobalOptions& global) {
       out = folder(o->resume && n > 1 ? n - 1 : n);
     }
     BenchmarkOptions opts;
-    for (const std::string& spec : splitPlanners(planners)) opts.planners.push_back(registry.resolve(spec));
+    for (const std::string& spec : splitPlanners(planners))
+      for (PlannerConfig& pc : registry.resolveSweep(spec)) opts.planners.push_back(std::move(pc));
     opts.runs = o->runs;
     opts.timeout = o->timeout;
     opts.threads = o->jobs;

@@ -46,6 +46,8 @@
 #include <ompl/geometric/planners/stride/STRIDE.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <cctype>
 #include <functional>
 
@@ -183,6 +185,18 @@ GroupPlanningSettings PlannerRegistry::group(const std::string& name) const {
   return it == groups_.end() ? GroupPlanningSettings{} : it->second;
 }
 
+namespace {
+
+// Where a spec's parameters start: its first single colon ("geometric::X" contains "::"), npos
+// when it has none.
+std::size_t paramSplit(const std::string& spec) {
+  for (std::size_t i = 0; i < spec.size(); ++i)
+    if (spec[i] == ':' && (i + 1 >= spec.size() || spec[i + 1] != ':') && (i == 0 || spec[i - 1] != ':')) return i;
+  return std::string::npos;
+}
+
+}  // namespace
+
 PlannerConfig PlannerRegistry::resolve(const std::string& spec) const {
   PlannerConfig pc = resolveName(spec);
   if (canonicalType(pc.type).empty())
@@ -192,14 +206,71 @@ PlannerConfig PlannerRegistry::resolve(const std::string& spec) const {
   return pc;
 }
 
-PlannerConfig PlannerRegistry::resolveName(const std::string& spec) const {
-  // "geometric::X" contains "::" — only a single colon starts parameters.
-  std::size_t split = std::string::npos;
-  for (std::size_t i = 0; i < spec.size(); ++i)
-    if (spec[i] == ':' && (i + 1 >= spec.size() || spec[i + 1] != ':') && (i == 0 || spec[i - 1] != ':')) {
-      split = i;
-      break;
+std::vector<PlannerConfig> PlannerRegistry::resolveSweep(const std::string& spec) const {
+  const PlannerConfig base = resolve(spec);
+  // Per swept parameter, its values as text.
+  std::vector<std::pair<std::string, std::vector<std::string>>> swept;
+  std::size_t points = 1;
+  for (const auto& [key, value] : base.params) {
+    const auto dots = value.find("..");
+    if (dots == std::string::npos) continue;
+    const auto colon = value.find(':', dots + 2);
+    auto number = [&](const std::string& text, double& out) {
+      std::size_t used = 0;
+      try {
+        out = std::stod(text, &used);
+      } catch (const std::exception&) {
+        return false;
+      }
+      return used == text.size() && std::isfinite(out);
+    };
+    double lo = 0, hi = 0, step = 0;
+    if (colon == std::string::npos || !number(value.substr(0, dots), lo) ||
+        !number(value.substr(dots + 2, colon - dots - 2), hi) || !number(value.substr(colon + 1), step) || lo > hi ||
+        !(step > 0))
+      throw InputError("planner '" + spec + "'", key,
+                       "expected a value or a sweep LO..HI:STEP with LO <= HI and STEP > 0, got '" + value + "'");
+    const double span = (hi - lo) / step;
+    if (span > 10000)
+      throw InputError("planner '" + spec + "'", key, "a sweep of at most 10000 points, got '" + value + "'");
+    std::vector<std::string> values;
+    // Points as LO + i * STEP, up to HI give or take rounding, written with 12 digits (0.3, not
+    // 0.30000000000000004).
+    for (long i = 0; i <= static_cast<long>(std::floor(span + 1e-9)); ++i) {
+      char text[32];
+      std::snprintf(text, sizeof text, "%.12g", lo + static_cast<double>(i) * step);
+      values.emplace_back(text);
     }
+    points *= values.size();
+    if (points > 10000)
+      throw InputError("planner '" + spec + "'", "", "a sweep of at most 10000 points, got " + std::to_string(points));
+    swept.emplace_back(key, std::move(values));
+  }
+  if (swept.empty()) return {base};
+  const std::string who = spec.substr(0, paramSplit(spec));
+  std::vector<PlannerConfig> out;
+  std::vector<std::size_t> at(swept.size(), 0);  // the grid point, as an odometer
+  for (std::size_t n = 0; n < points; ++n) {
+    PlannerConfig pc = base;
+    for (std::size_t k = 0; k < swept.size(); ++k) pc.params[swept[k].first] = swept[k].second[at[k]];
+    std::string name = who + "[";
+    bool first = true;
+    for (const auto& [key, value] : pc.params) {
+      name += (first ? "" : ",") + key + "=" + value;
+      first = false;
+    }
+    pc.name = name + "]";
+    out.push_back(std::move(pc));
+    for (std::size_t k = swept.size(); k-- > 0;) {  // the last parameter turns fastest
+      if (++at[k] < swept[k].second.size()) break;
+      at[k] = 0;
+    }
+  }
+  return out;
+}
+
+PlannerConfig PlannerRegistry::resolveName(const std::string& spec) const {
+  const std::size_t split = paramSplit(spec);
   const std::string name = spec.substr(0, split);
   PlannerConfig pc;
   if (auto it = configs_.find(name); it != configs_.end()) {

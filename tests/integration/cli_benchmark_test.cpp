@@ -184,6 +184,26 @@ TEST_F(CliBenchmark, CollidingStartIsRecordedAsInvalidStart) {
             1);
 }
 
+TEST_F(CliBenchmark, ParameterSweepsRunOneConfigPerPoint) {
+  const fs::path out = tmp_ / "out";
+  const std::string dataset = quote(builtinDataset());
+  const CliRun r = mbmRun("benchmark " + dataset +
+                          " --robot panda --planners 'RRTConnect:range=0.5..1.0:0.5,intermediate_states=0..1:1,BiEST' "
+                          "--runs 1 --timeout 5 --out " +
+                          quote(out));
+  ASSERT_EQ(r.status, 0) << r.err << r.out;
+  const fs::path db = out / "results.db";
+  EXPECT_EQ(sql(db, "SELECT DISTINCT name FROM plannerConfigs ORDER BY name"),
+            "BiEST\n"
+            "RRTConnect[intermediate_states=0,range=0.5]\n"
+            "RRTConnect[intermediate_states=0,range=1]\n"
+            "RRTConnect[intermediate_states=1,range=0.5]\n"
+            "RRTConnect[intermediate_states=1,range=1]");
+  expectError(mbmRun("benchmark " + dataset + " --robot panda --planners 'RRTConnect:range=1..0.5:0.1' "
+                     "--runs 1 --out " + quote(tmp_ / "bad")),
+              {"RRTConnect:range=1..0.5:0.1", "range", "LO..HI:STEP"});
+}
+
 TEST_F(CliBenchmark, BuiltinPandaInTheBuiltinScene) {
   const fs::path out = tmp_ / "out";
   const CliRun r = mbmRun("benchmark " + quote(builtinDataset()) +

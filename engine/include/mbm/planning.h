@@ -58,6 +58,13 @@ class PlannerRegistry {
   /// or either followed by ":param=value,param=value" (e.g. "RRTConnect:range=0.5").
   /// Throws InputError naming the spec and listing what is known.
   PlannerConfig resolve(const std::string& spec) const;
+  /// resolve() with parameter sweeps: a value LO..HI:STEP (e.g. "RRTConnect:range=0.1..2.0:0.1")
+  /// stands for LO, LO + STEP, ... up to HI; several swept parameters make a grid (every
+  /// combination). One config per point, named by the planner and its parameters
+  /// ("RRTConnect[range=0.3]", "RRTConnect[intermediate_states=1,range=0.3]"). A spec without
+  /// a sweep gives resolve(spec) alone. Throws InputError naming the spec for a malformed range
+  /// (LO > HI, STEP <= 0, not numbers) or more than 10 000 points.
+  std::vector<PlannerConfig> resolveSweep(const std::string& spec) const;
 
   const std::map<std::string, PlannerConfig>& configs() const { return configs_; }
   /// Whether a spec names a config of this registry or an OMPL planner type.

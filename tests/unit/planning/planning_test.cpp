@@ -224,6 +224,35 @@ TEST(PlannerRegistry, NamesSpecsAndParameters) {
   EXPECT_INPUT_ERROR(reg.resolve("RRTConnect:range"), "expected param=value");
 }
 
+TEST(PlannerRegistry, SweepsExpandToOneConfigPerPointNamedByItsValues) {
+  PlannerRegistry reg;
+  const std::vector<PlannerConfig> one = reg.resolveSweep("RRTConnect:range=0.5");
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_EQ(one[0].name, "RRTConnect:range=0.5");  // no sweep: resolve() as it is
+  const std::vector<PlannerConfig> r = reg.resolveSweep("RRTConnect:range=0.1..2.0:0.1");
+  ASSERT_EQ(r.size(), 20u);
+  EXPECT_EQ(r[0].name, "RRTConnect[range=0.1]");
+  EXPECT_EQ(r[2].name, "RRTConnect[range=0.3]");  // 12 digits: not 0.30000000000000004
+  EXPECT_EQ(r[2].params.at("range"), "0.3");
+  EXPECT_EQ(r[19].params.at("range"), "2");
+  EXPECT_EQ(r[19].type, "RRTConnect");
+  // A grid, with a fixed parameter kept; the last parameter (by name) turns fastest.
+  const std::vector<PlannerConfig> g =
+      reg.resolveSweep("mbm::RRTConnect:range=0.5..1.5:0.5,balanced=0..1:1,halton=0");
+  ASSERT_EQ(g.size(), 6u);
+  EXPECT_EQ(g[0].name, "mbm::RRTConnect[balanced=0,halton=0,range=0.5]");
+  EXPECT_EQ(g[1].name, "mbm::RRTConnect[balanced=0,halton=0,range=1]");
+  EXPECT_EQ(g[3].name, "mbm::RRTConnect[balanced=1,halton=0,range=0.5]");
+  EXPECT_EQ(g[5].params.at("range"), "1.5");
+  EXPECT_EQ(g[5].params.at("halton"), "0");
+  EXPECT_INPUT_ERROR(reg.resolveSweep("RRTConnect:range=2..1:0.1"), "'RRTConnect:range=2..1:0.1'", "range",
+                     "LO..HI:STEP");
+  EXPECT_INPUT_ERROR(reg.resolveSweep("RRTConnect:range=0.1..1:0"), "STEP > 0");
+  EXPECT_INPUT_ERROR(reg.resolveSweep("RRTConnect:range=0.1..1"), "LO..HI:STEP", "'0.1..1'");
+  EXPECT_INPUT_ERROR(reg.resolveSweep("RRTConnect:range=a..1:0.1"), "LO..HI:STEP");
+  EXPECT_INPUT_ERROR(reg.resolveSweep("RRTConnect:range=0..1:0.00001"), "at most 10000 points");
+}
+
 TEST(PlannerRegistry, UnknownParameterListsTheKnownOnes) {
   MBM_REQUIRE_SHARED();
   auto problem = load("box_panda", "0001");
