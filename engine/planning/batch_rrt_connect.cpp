@@ -118,7 +118,11 @@ void BatchRRTConnect::setup() {
   const auto& bounds = si_->getStateSpace()->as<ob::RealVectorStateSpace>()->getBounds();
   lo_.assign(bounds.low.begin(), bounds.low.end());
   width_.resize(dim_);
-  for (unsigned i = 0; i < dim_; ++i) width_[i] = bounds.high[i] - bounds.low[i];
+  finite_bounds_ = true;
+  for (unsigned i = 0; i < dim_; ++i) {
+    width_[i] = bounds.high[i] - bounds.low[i];
+    finite_bounds_ = finite_bounds_ && std::isfinite(width_[i]) && std::isfinite(lo_[i]);
+  }
   if (!a_) {
     a_ = si_->allocState();
     b_ = si_->allocState();
@@ -191,7 +195,7 @@ int BatchRRTConnect::add(Tree& t, const double* x, int parent) const {
 }
 
 void BatchRRTConnect::sample(double* out) {
-  if (!use_halton_) {
+  if (!use_halton_ || !finite_bounds_) {  // OMPL's sampler (also for unbounded dimensions)
     sampler_->sampleUniform(c_);
     std::copy(values(c_), values(c_) + dim_, out);
     return;

@@ -91,6 +91,7 @@ class BatchRRTConnect : public ompl::base::Planner {
 
   double range_ = 0.0;
   bool direct_ = true, balanced_ = true, use_halton_ = true;
+  bool finite_bounds_ = true;  // Halton samples need them
   double dd_radius_ = 0.0;
   static constexpr double kDdAlpha = 1e-4, kDdMinRadius = 1.0;
   std::vector<double> lo_, width_, shift_;  // the space's bounds; the Halton sequence's offset
