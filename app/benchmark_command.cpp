@@ -4,16 +4,17 @@
 #include "progress.h"
 
 #include <mbm/benchmark.h>
+#include <mbm/benchmark_results.h>
 #include <mbm/error.h>
 #include <mbm/log.h>
 #include <mbm/problem_config.h>
 
+#include <algorithm>
 #include <atomic>
-#include <optional>
-
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 namespace mbm::app {
 
@@ -135,6 +136,23 @@ CommandRun addBenchmarkCommand(CLI::App& app, const GlobalOptions& global) {
     std::printf("%zu %s problems x %zu planners x %d runs: %zu runs done (%zu solved), %zu already recorded\n",
                 problems.size(), o->sensed ? "sensed" : "geometric", opts.planners.size(), opts.runs, s.progress.done, s.progress.solved,
                 s.progress.skipped);
+    // Per planner, over every run recorded (earlier ones too, after --resume).
+    const auto tallies = ResultsDatabase(s.database).plannerTallies();
+    std::size_t width = 7;
+    for (const auto& t : tallies) width = std::max(width, t.planner.size());
+    auto seconds = [](double x) {
+      char text[32];
+      if (x < 1.0)
+        std::snprintf(text, sizeof text, "%.3g ms", x * 1e3);
+      else
+        std::snprintf(text, sizeof text, "%.3g s", x);
+      return std::string(text);
+    };
+    std::printf("  %-*s  %6s  %6s  %12s  %12s\n", static_cast<int>(width), "planner", "runs", "solved", "median time",
+                "mean time");
+    for (const auto& t : tallies)
+      std::printf("  %-*s  %6zu  %6zu  %12s  %12s\n", static_cast<int>(width), t.planner.c_str(), t.runs, t.solved,
+                  seconds(t.median_time).c_str(), seconds(t.mean_time).c_str());
     std::printf("  database: %s\n  logs:     %s\n  csv:      %s\n", s.database.c_str(), s.logs_dir.c_str(),
                 s.csv.c_str());
     if (s.interrupted) {

@@ -519,6 +519,38 @@ std::vector<PlannerRecord> ResultsDatabase::loadRuns(int experiment_id) const {
   return out;
 }
 
+std::vector<ResultsDatabase::PlannerTally> ResultsDatabase::plannerTallies() const {
+  std::vector<PlannerTally> out;
+  std::vector<std::vector<double>> times;
+  Impl::Statement s(*impl_,
+                    "SELECT plannerConfigs.name, runs.time, runs.solved FROM runs JOIN plannerConfigs ON "
+                    "runs.plannerid = plannerConfigs.id ORDER BY runs.id");
+  while (s.step()) {
+    const std::string name = s.columnText(0);
+    auto it = std::find_if(out.begin(), out.end(), [&](const PlannerTally& t) { return t.planner == name; });
+    if (it == out.end()) {
+      out.push_back({name});
+      times.emplace_back();
+      it = out.end() - 1;
+    }
+    const std::size_t k = static_cast<std::size_t>(it - out.begin());
+    ++it->runs;
+    it->solved += s.columnInt(2) != 0 ? 1 : 0;
+    if (!s.columnText(1).empty()) times[k].push_back(std::stod(s.columnText(1)));
+  }
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    std::vector<double>& t = times[k];
+    if (t.empty()) continue;
+    std::sort(t.begin(), t.end());
+    const std::size_t n = t.size();
+    out[k].median_time = n % 2 ? t[n / 2] : 0.5 * (t[n / 2 - 1] + t[n / 2]);
+    double sum = 0.0;
+    for (double x : t) sum += x;
+    out[k].mean_time = sum / static_cast<double>(n);
+  }
+  return out;
+}
+
 std::size_t ResultsDatabase::runCount() const {
   Impl::Statement s(*impl_, "SELECT count(*) FROM runs");
   s.step();

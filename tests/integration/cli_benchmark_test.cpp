@@ -192,6 +192,10 @@ TEST_F(CliBenchmark, ParameterSweepsRunOneConfigPerPoint) {
                           "--runs 1 --timeout 5 --out " +
                           quote(out));
   ASSERT_EQ(r.status, 0) << r.err << r.out;
+  // The closing table: per config its runs, solved runs and times.
+  EXPECT_THAT(r.out, HasSubstr("median time"));
+  EXPECT_THAT(r.out, ::testing::ContainsRegex("RRTConnect\\[intermediate_states=1,range=1\\] +1 +1 +[0-9.]+ ms"));
+  EXPECT_THAT(r.out, ::testing::ContainsRegex("BiEST +1 +[01] "));
   const fs::path db = out / "results.db";
   EXPECT_EQ(sql(db, "SELECT DISTINCT name FROM plannerConfigs ORDER BY name"),
             "BiEST\n"

@@ -105,6 +105,16 @@ class ResultsDatabase {
 
   std::size_t runCount() const;
 
+  /// Per planner config name (in the order first recorded), over every experiment: runs,
+  /// solved runs, and the median and mean of `time` over all its runs (seconds; an unsolved
+  /// run counts with the time it took, as PlannerArena's time plots count it).
+  struct PlannerTally {
+    std::string planner;
+    std::size_t runs = 0, solved = 0;
+    double median_time = 0.0, mean_time = 0.0;
+  };
+  std::vector<PlannerTally> plannerTallies() const;
+
   /// Every run recorded for an experiment, grouped by planner (in the order first recorded),
   /// as they were added: for writing logs and CSV after a resumed benchmark.
   std::vector<PlannerRecord> loadRuns(int experiment_id) const;
