@@ -14,6 +14,8 @@
 #include <algorithm>
 #include <cctype>
 #include <functional>
+#include <limits>
+#include <unordered_map>
 
 namespace mbm {
 
@@ -521,32 +523,40 @@ std::vector<PlannerRecord> ResultsDatabase::loadRuns(int experiment_id) const {
 
 std::vector<ResultsDatabase::PlannerTally> ResultsDatabase::plannerTallies() const {
   std::vector<PlannerTally> out;
-  std::vector<std::vector<double>> times;
+  std::vector<std::vector<double>> times, solved_times;  // per tally
+  std::unordered_map<std::string, std::size_t> index;
   Impl::Statement s(*impl_,
                     "SELECT plannerConfigs.name, runs.time, runs.solved FROM runs JOIN plannerConfigs ON "
                     "runs.plannerid = plannerConfigs.id ORDER BY runs.id");
   while (s.step()) {
-    const std::string name = s.columnText(0);
-    auto it = std::find_if(out.begin(), out.end(), [&](const PlannerTally& t) { return t.planner == name; });
-    if (it == out.end()) {
-      out.push_back({name});
+    const auto [it, added] = index.try_emplace(s.columnText(0), out.size());
+    if (added) {
+      out.push_back({it->first});
       times.emplace_back();
-      it = out.end() - 1;
+      solved_times.emplace_back();
     }
-    const std::size_t k = static_cast<std::size_t>(it - out.begin());
-    ++it->runs;
-    it->solved += s.columnInt(2) != 0 ? 1 : 0;
-    if (!s.columnText(1).empty()) times[k].push_back(std::stod(s.columnText(1)));
+    PlannerTally& t = out[it->second];
+    const bool solved = s.columnInt(2) != 0;
+    ++t.runs;
+    t.solved += solved ? 1 : 0;
+    const std::string time = s.columnText(1);
+    if (time.empty()) continue;
+    times[it->second].push_back(std::stod(time));
+    if (solved) solved_times[it->second].push_back(std::stod(time));
   }
+  auto median = [](std::vector<double>& v) {
+    if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+    std::sort(v.begin(), v.end());
+    const std::size_t m = v.size() / 2;
+    return v.size() % 2 ? v[m] : (v[m - 1] + v[m]) / 2;
+  };
   for (std::size_t k = 0; k < out.size(); ++k) {
-    std::vector<double>& t = times[k];
-    if (t.empty()) continue;
-    std::sort(t.begin(), t.end());
-    const std::size_t n = t.size();
-    out[k].median_time = n % 2 ? t[n / 2] : 0.5 * (t[n / 2 - 1] + t[n / 2]);
+    out[k].median_solved_time = median(solved_times[k]);
+    if (times[k].empty()) continue;
+    out[k].median_time = median(times[k]);
     double sum = 0.0;
-    for (double x : t) sum += x;
-    out[k].mean_time = sum / static_cast<double>(n);
+    for (double x : times[k]) sum += x;
+    out[k].mean_time = sum / static_cast<double>(times[k].size());
   }
   return out;
 }

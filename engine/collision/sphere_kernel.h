@@ -139,7 +139,7 @@ struct SphereProgram {
 /// `hits` (may be null; npairs + nbodies words): per self pair, then per body (its world
 /// obstacles), the lanes where some sphere reaches it; every pair is then followed to the end.
 /// `proved` (may be null, then no proofs): where spheres reach a pair, the pair's core spheres
-/// are tested too (as SphereLayer::collides), and *proved receives the lanes proved colliding.
+/// are tested too (core_spheres.h), and *proved receives the lanes proved colliding.
 /// A proof of a lane in `proof_stop` ends the kernel at once (it returns 0; `hits` and *proved
 /// are then incomplete); otherwise every pair the spheres reach is tried, so a lane left out of
 /// *proved has no proof.

@@ -300,16 +300,16 @@ struct Kernel {
     };
     std::uint32_t proofs = 0;  // lanes proved colliding so far
     if (proved) *proved = 0;
-    // Proofs: lanes of `lanes` where a core sphere of body a comes within the padding (less the
-    // slack) of a core sphere of body b, or of obstacle o (b < 0).
+    // Proofs: the lanes of `lanes` where a core sphere of body a comes within the padding (less
+    // the slack) of a core sphere of body b (proveSelf), or of body b of obstacle o (proveWorld).
     auto core = [&](int i, int b, V* c) {
       const double* s = p.core + 4 * i;
       place(poses + 12 * p.body_link[b] * L, s[0], s[1], s[2], c);
     };
     auto proveSelf = [&](int a, int b, const M& lanes) {
       M out(false);
-      V cb[kMaxCoreSpheres][3];  // b's core centres, placed once
-      const int nb = p.core_count[b] < kMaxCoreSpheres ? p.core_count[b] : kMaxCoreSpheres;
+      V cb[kMaxCoreSpheres][3];  // b's core centres, placed once (the layer keeps at most these)
+      const int nb = p.core_count[b];
       for (int j = 0; j < nb; ++j) core(p.core_first[b] + j, b, cb[j]);
       for (int i = p.core_first[a], ie = i + p.core_count[a]; i < ie; ++i) {
         V ci[3];

@@ -10,7 +10,6 @@
 #include <mbm/kinematics.h>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -176,7 +175,8 @@ void setWorldBox(SphereObstacle& o) {
 // Appends the tree of `list` (indices into `obs`) to `nodes`: half-spaces first, each a leaf of
 // its own; then the bounded obstacles, split at the median of their box centres along the
 // widest spread, down to one obstacle per leaf.
-void buildObstacleTree(const std::vector<SphereObstacle>& obs, std::vector<int> list, std::vector<SphereNode>& nodes) {
+void buildObstacleTree(const std::vector<SphereObstacle>& obs, const std::vector<int>& list,
+                       std::vector<SphereNode>& nodes) {
   std::vector<int> bounded;
   for (int i : list) {
     if (obs[static_cast<std::size_t>(i)].bounded) {
@@ -262,7 +262,6 @@ double obstacleDistance(const SphereObstacle& ob, const Vec3& p) {
 // A core sphere proves a collision only this much (m) inside the padding: rounding in its
 // placement and in the distances is far below it.
 constexpr double kProofSlack = 1e-7;
-constexpr std::size_t kMaxCores = kMaxCoreSpheres;  // core spheres per body a proof tests
 
 // Per geometry of a link body: the convex hull of a concave mesh, null for other geometry
 // (kept per model and link).
@@ -293,6 +292,7 @@ std::unique_ptr<const SphereLayer> SphereLayer::build(const CollisionWorldImpl& 
   s.w_ = &w;
   s.kernel_ = kernel;
   s.fk_ = std::make_shared<const FkProgram>(m);
+  std::vector<std::shared_ptr<const std::vector<CoreSphere>>> cores;  // per robot body, may be null
   for (const RobotBody& rb : w.robot_bodies) {
     const Body& body = w.bodies[static_cast<std::size_t>(rb.body)];
     std::vector<CollisionSphere> own;
@@ -310,9 +310,9 @@ std::unique_ptr<const SphereLayer> SphereLayer::build(const CollisionWorldImpl& 
     if (!body.attached) {
       std::vector<const Geom*> geoms;
       for (int g = rb.first; g < rb.last; ++g) geoms.push_back(w.robot_geoms[static_cast<std::size_t>(g)].geom.get());
-      s.core_.push_back(linkCoreSpheres(w.model, rb.link, geoms));
+      cores.push_back(linkCoreSpheres(w.model, rb.link, geoms));
     } else {
-      s.core_.push_back(nullptr);
+      cores.push_back(nullptr);
     }
     s.body_link_.push_back(rb.link);
     s.body_first_.push_back(static_cast<int>(s.sphere_.size() / 4));
@@ -329,11 +329,11 @@ std::unique_ptr<const SphereLayer> SphereLayer::build(const CollisionWorldImpl& 
     for (const CollisionSphere& sp : own) R = std::max(R, (sp.centre - c).norm() + sp.radius + kRoundingSlack);
     s.body_sphere_.insert(s.body_sphere_.end(), {c.x(), c.y(), c.z(), R + kRoundingSlack});
   }
-  // The core spheres as plain data for the kernel's proofs (at most kMaxCores per body, as
-  // collides()).
-  for (const auto& c : s.core_) {
+  // The core spheres as plain data for the kernel's proofs (at most kMaxCoreSpheres per body:
+  // the rest prove nothing).
+  for (const auto& c : cores) {
     s.core_first_.push_back(static_cast<int>(s.core_data_.size() / 4));
-    const std::size_t n = c ? std::min(c->size(), kMaxCores) : 0;
+    const std::size_t n = c ? std::min(c->size(), static_cast<std::size_t>(kMaxCoreSpheres)) : 0;
     for (std::size_t i = 0; i < n; ++i)
       s.core_data_.insert(s.core_data_.end(), {(*c)[i].centre.x(), (*c)[i].centre.y(), (*c)[i].centre.z(), (*c)[i].radius});
     s.core_count_.push_back(static_cast<int>(n));
@@ -666,47 +666,6 @@ std::vector<std::string> SphereLayer::blockers(const KinematicState& state, cons
     }
   }
   return out;
-}
-
-bool SphereLayer::collides(const double* scratch, int lanes, int j, const SphereHits& hits) const {
-  const std::uint32_t bit = 1u << j;
-  const double pad = program_.pad;
-  // World centres of a body's core spheres (at most kMaxCores: the rest prove nothing).
-  std::array<Vec3, kMaxCores> placed, other;
-  auto cores = [&](int b, std::array<Vec3, kMaxCores>& out) -> std::size_t {
-    const auto& c = core_[static_cast<std::size_t>(b)];
-    if (!c || c->empty()) return 0;
-    const Pose P = pose(scratch, lanes, j, body_link_[static_cast<std::size_t>(b)]);
-    const std::size_t n = std::min(c->size(), kMaxCores);
-    for (std::size_t i = 0; i < n; ++i) out[i] = P * (*c)[i].centre;
-    return n;
-  };
-  for (int k = 0; k < program_.npairs; ++k) {
-    if (!(hits.kernel[static_cast<std::size_t>(k)] & bit)) continue;
-    const int a = pair_a_[static_cast<std::size_t>(k)], b = pair_b_[static_cast<std::size_t>(k)];
-    const std::size_t na = cores(a, placed);
-    if (!na) continue;
-    const std::size_t nb = cores(b, other);
-    const auto& ca = *core_[static_cast<std::size_t>(a)];
-    for (std::size_t l = 0; l < nb; ++l) {
-      const double rb = (*core_[static_cast<std::size_t>(b)])[l].radius;
-      for (std::size_t i = 0; i < na; ++i)
-        if ((placed[i] - other[l]).norm() < ca[i].radius + rb + pad - kProofSlack) return true;
-    }
-  }
-  for (int b = 0; b < program_.nbodies; ++b) {
-    if (!(hits.kernel[static_cast<std::size_t>(program_.npairs + b)] & bit)) continue;
-    const std::size_t nc = cores(b, placed);
-    if (!nc) continue;
-    const auto& cb = *core_[static_cast<std::size_t>(b)];
-    for (int n = obs_begin_[static_cast<std::size_t>(b)]; n < obs_begin_[static_cast<std::size_t>(b) + 1]; ++n) {
-      const SphereObstacle& o = obstacles_[static_cast<std::size_t>(obs_index_[static_cast<std::size_t>(n)])];
-      if (!o.exact) continue;
-      for (std::size_t i = 0; i < nc; ++i)
-        if (obstacleDistance(o, placed[i]) < cb[i].radius + pad - kProofSlack) return true;
-    }
-  }
-  return false;
 }
 
 Pose SphereLayer::pose(const double* scratch, int lanes, int j, int link) const {

@@ -74,10 +74,12 @@ class SphereLayer {
 
   /// Bit j set when state j of `count` (<= lanes(); positions rows q[j], root pose `root`) is
   /// certainly collision-free. `scratch`: scratchDoubles(), holds the link poses afterwards.
-  /// `ref` (may be null) lets settled bodies skip their tests. `proved` (may be null): the
-  /// kernel also tests core spheres where spheres reach a pair (as collides()) and *proved
-  /// receives the lanes proved colliding; a proof of a lane in `proof_stop` ends it at once
-  /// (`hits` and *proved incomplete), else collides() would prove no other lane.
+  /// `ref` (may be null) lets settled bodies skip their tests. `proved` (may be null): where
+  /// spheres reach a pair, the kernel also tests the spheres inside the geometry
+  /// (core_spheres.h: one within the padding of an obstacle of exact shape, or of a core sphere
+  /// of a body it is checked against, proves a collision) and *proved receives the lanes proved
+  /// colliding; a proof of a lane in `proof_stop` ends it at once (`hits` and *proved
+  /// incomplete), else every proof was tried.
   std::uint32_t certify(const double* const* q, int count, const Pose& root, double* scratch,
                         SphereReference* ref, SphereHits* hits = nullptr, std::uint32_t* proved = nullptr,
                         std::uint32_t proof_stop = 0) const;
@@ -95,11 +97,6 @@ class SphereLayer {
   /// root already.
   void remember(SphereReference& ref, const double* q, const Pose& root) const;
 
-  /// Whether lane j (after certify with `hits`) certainly collides: a sphere inside some link's
-  /// geometry (core_spheres.h) comes within the padding of an obstacle of exact shape, or of a
-  /// core sphere of a link it is checked against, among the pairs the spheres reach. False
-  /// proves nothing.
-  bool collides(const double* scratch, int lanes, int j, const SphereHits& hits) const;
 
   /// Copies lane j's link poses (after certify) into `state` as forwardKinematics would set them
   /// (and its mimic joints' positions).
@@ -137,9 +134,8 @@ class SphereLayer {
   std::vector<std::vector<int>> path_vars_;  // per robot body: the variables its pose depends on
   std::vector<std::uint64_t> path_mask_;     // the same as bits (models of up to 64 variables)
   std::vector<int> mimic_var_, mimic_src_;  // mimic joints: variable and source variable
-  std::vector<std::shared_ptr<const std::vector<CoreSphere>>> core_;  // per robot body, may be null
   std::vector<double> mimic_mul_, mimic_off_;
-  std::vector<int> core_first_, core_count_;  // the kernel's view of core_ (SphereProgram::core)
+  std::vector<int> core_first_, core_count_;  // per robot body: its core spheres (SphereProgram::core)
   std::vector<double> core_data_;
 };
 

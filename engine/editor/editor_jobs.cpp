@@ -755,23 +755,6 @@ void GenerateJob::wait() const { impl_->worker.wait(); }
 
 // ---- BenchmarkJob -----------------------------------------------------------------------------
 
-namespace {
-
-const Property* findProperty(const RunRecord& r, const std::string& name) {
-  for (const Property& p : r.properties)
-    if (p.name == name) return &p;
-  return nullptr;
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
-  std::sort(v.begin(), v.end());
-  const std::size_t m = v.size() / 2;
-  return v.size() % 2 ? v[m] : (v[m - 1] + v[m]) / 2;
-}
-
-}  // namespace
-
 struct BenchmarkJob::Impl {
   std::mutex control;  // start() against start() and the destructor
   mutable std::mutex mutex;
@@ -808,7 +791,8 @@ void BenchmarkJob::Impl::run(const Request& req) {
       out = req.dataset / ("benchmark-" + std::to_string(n));
     }
     BenchmarkOptions opts;
-    for (const std::string& spec : planners) opts.planners.push_back(registry.resolve(spec));
+    for (const std::string& spec : planners)
+      for (PlannerConfig& pc : registry.resolveSweep(spec)) opts.planners.push_back(std::move(pc));
     opts.runs = req.runs;
     opts.timeout = req.timeout;
     opts.threads = req.threads;
@@ -827,28 +811,13 @@ void BenchmarkJob::Impl::run(const Request& req) {
     o.problems = problems.size();
 
     // The table from the database runBenchmark wrote: every run recorded, per planner.
-    std::vector<std::vector<double>> times(opts.planners.size());
-    for (const PlannerConfig& pc : opts.planners) o.table.push_back({pc.name, 0, 0, 0.0});
-    {
-      ResultsDatabase db(o.summary.database);
-      for (const BenchmarkProblem& bp : problems) {
-        ExperimentRecord key;
-        key.name = bp.name;  // recorded: addExperiment() finds it and adds nothing
-        for (const PlannerRecord& pr : db.loadRuns(db.addExperiment(key))) {
-          auto it = std::find_if(o.table.begin(), o.table.end(), [&](const PlannerRow& r) { return r.planner == pr.name; });
-          if (it == o.table.end()) continue;
-          const std::size_t j = static_cast<std::size_t>(it - o.table.begin());
-          for (const RunRecord& run : pr.runs) {
-            ++it->runs;
-            const Property* solved = findProperty(run, "solved");
-            if (!solved || solved->value != "1") continue;
-            ++it->successes;
-            if (const Property* t = findProperty(run, "time")) times[j].push_back(std::stod(t->value));
-          }
-        }
-      }
+    const auto tallies = ResultsDatabase(o.summary.database).plannerTallies();
+    for (const PlannerConfig& pc : opts.planners) {
+      PlannerRow row{pc.name, 0, 0, std::numeric_limits<double>::quiet_NaN()};
+      for (const auto& t : tallies)
+        if (t.planner == pc.name) row = {pc.name, t.runs, t.solved, t.median_solved_time};
+      o.table.push_back(row);
     }
-    for (std::size_t j = 0; j < o.table.size(); ++j) o.table[j].median_time = median(times[j]);
     const bool interrupted = o.summary.interrupted;
     {
       std::lock_guard<std::mutex> lock(mutex);

@@ -47,11 +47,10 @@ namespace detail {
 // sequence's coordinate), a chunk of digits at a time: table[k] is the radical inverse of k for
 // k < size = the largest power of b up to 4096 (b itself when b is larger).
 struct RadicalInverse {
-  unsigned base = 2;
   std::uint64_t size = 1;
   double scale = 1.0;  // 1 / size
   std::vector<double> table;
-  explicit RadicalInverse(unsigned b) : base(b) {
+  explicit RadicalInverse(unsigned b) {
     while (size * b <= 4096 || size == 1) size *= b;
     scale = 1.0 / static_cast<double>(size);
     table.resize(size);
@@ -161,8 +160,8 @@ int BatchRRTConnect::nearest(Tree& t, const double* x) {
       t.nn.reset(ompl::tools::SelfConfig::getDefaultNearestNeighbors<int>(this));
       Tree* tree = &t;
       t.nn->setDistanceFunction([this, tree](const int& a, const int& b) {
-        const double* qa = a < 0 ? query_.data() : tree->q.data() + static_cast<std::size_t>(a) * dim_;
-        const double* qb = b < 0 ? query_.data() : tree->q.data() + static_cast<std::size_t>(b) * dim_;
+        const double* qa = a < 0 ? query_.data() : at(*tree, a);
+        const double* qb = b < 0 ? query_.data() : at(*tree, b);
         return distance(qa, qb);
       });
       std::vector<int> all(t.size());
@@ -219,10 +218,7 @@ bool BatchRRTConnect::finish(int in_start, int in_goal, const ob::GoalSampleable
     while (t.parent[static_cast<std::size_t>(v)] >= 0) v = t.parent[static_cast<std::size_t>(v)];
     return v;
   };
-  auto load = [&](ob::State* s, const Tree& t, int v) {
-    const double* q = t.q.data() + static_cast<std::size_t>(v) * dim_;
-    std::copy(q, q + dim_, values(s));
-  };
+  auto load = [&](ob::State* s, const Tree& t, int v) { std::copy(at(t, v), at(t, v) + dim_, values(s)); };
   load(a_, start_, root(start_, in_start));
   load(b_, goal_, root(goal_, in_goal));
   if (!goal.isStartGoalPairValid(b_, a_)) return false;
@@ -269,7 +265,6 @@ ob::PlannerStatus BatchRRTConnect::solve(const ob::PlannerTerminationCondition& 
   connection_ = {-1, -1};
 
   auto load = [&](ob::State* s, const double* q) { std::copy(q, q + dim_, values(s)); };
-  auto vertex = [&](const Tree& t, int v) { return t.q.data() + static_cast<std::size_t>(v) * dim_; };
   bool tried_direct = !direct_;
   while (!ptc) {
     // Goal states as OMPL's RRTConnect takes them: one at first, more as the goal tree grows.
@@ -283,8 +278,8 @@ ob::PlannerStatus BatchRRTConnect::solve(const ob::PlannerTerminationCondition& 
     }
     if (!tried_direct) {  // the straight motion from the start to the first goal
       tried_direct = true;
-      load(a_, vertex(start_, 0));
-      load(b_, vertex(goal_, 0));
+      load(a_, at(start_, 0));
+      load(b_, at(goal_, 0));
       if (si_->checkMotion(a_, b_) && finish(0, 0, *goal, false)) return ob::PlannerStatus::EXACT_SOLUTION;
     }
     // Extend one tree toward a sample by at most `range`: the motion from its nearest vertex to
@@ -294,12 +289,12 @@ ob::PlannerStatus BatchRRTConnect::solve(const ob::PlannerTerminationCondition& 
     Tree& tree = grow_start ? start_ : goal_;
     Tree& other = grow_start ? goal_ : start_;
     const int near = nearest(tree, x.data());
-    const double d = distance(vertex(tree, near), x.data());
+    const double d = distance(at(tree, near), x.data());
     double& domain = tree.radius[static_cast<std::size_t>(near)];
     if (dynamic && d > domain) continue;  // outside the nearest vertex's domain: sample again
     const bool tree_is_start = grow_start;
     grow_start = !grow_start;
-    load(a_, vertex(tree, near));
+    load(a_, at(tree, near));
     load(c_, x.data());
     if (d > range_) space.interpolate(a_, c_, range_ / d, c_);
     if (!si_->checkMotion(a_, c_)) {
@@ -315,7 +310,7 @@ ob::PlannerStatus BatchRRTConnect::solve(const ob::PlannerTerminationCondition& 
     // Connect `other` to it: the whole line from other's nearest vertex, checked in order up to
     // the first colliding state; a vertex every `range` along the free part.
     const int from = nearest(other, x.data());
-    load(a_, vertex(other, from));
+    load(a_, at(other, from));
     load(b_, x.data());
     const double dc = distance(values(a_), x.data());
     std::pair<ob::State*, double> last{nullptr, 0.0};

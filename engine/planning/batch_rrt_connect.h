@@ -77,6 +77,8 @@ class BatchRRTConnect : public ompl::base::Planner {
     std::shared_ptr<ompl::NearestNeighbors<int>> nn;  // vertex indices, once the tree is large
     std::size_t size() const { return parent.size(); }
   };
+  /// Vertex v's values.
+  const double* at(const Tree& t, int v) const { return t.q.data() + static_cast<std::size_t>(v) * dim_; }
   int nearest(Tree& t, const double* x);
   double distance(const double* a, const double* b) const;
   /// The squared distance, or some value >= `stop` once the sum passes it.

@@ -211,19 +211,19 @@ std::vector<PlannerConfig> PlannerRegistry::resolveSweep(const std::string& spec
   // Per swept parameter, its values as text.
   std::vector<std::pair<std::string, std::vector<std::string>>> swept;
   std::size_t points = 1;
+  auto number = [](const std::string& text, double& out) {  // the whole text, a finite number
+    std::size_t used = 0;
+    try {
+      out = std::stod(text, &used);
+    } catch (const std::exception&) {
+      return false;
+    }
+    return used == text.size() && std::isfinite(out);
+  };
   for (const auto& [key, value] : base.params) {
     const auto dots = value.find("..");
     if (dots == std::string::npos) continue;
     const auto colon = value.find(':', dots + 2);
-    auto number = [&](const std::string& text, double& out) {
-      std::size_t used = 0;
-      try {
-        out = std::stod(text, &used);
-      } catch (const std::exception&) {
-        return false;
-      }
-      return used == text.size() && std::isfinite(out);
-    };
     double lo = 0, hi = 0, step = 0;
     if (colon == std::string::npos || !number(value.substr(0, dots), lo) ||
         !number(value.substr(dots + 2, colon - dots - 2), hi) || !number(value.substr(colon + 1), step) || lo > hi ||

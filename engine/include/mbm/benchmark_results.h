@@ -107,11 +107,12 @@ class ResultsDatabase {
 
   /// Per planner config name (in the order first recorded), over every experiment: runs,
   /// solved runs, and the median and mean of `time` over all its runs (seconds; an unsolved
-  /// run counts with the time it took, as PlannerArena's time plots count it).
+  /// run counts with the time it took, as PlannerArena's time plots count it), and the median
+  /// over its solved runs (NaN when none).
   struct PlannerTally {
     std::string planner;
     std::size_t runs = 0, solved = 0;
-    double median_time = 0.0, mean_time = 0.0;
+    double median_time = 0.0, mean_time = 0.0, median_solved_time = 0.0;
   };
   std::vector<PlannerTally> plannerTallies() const;
 

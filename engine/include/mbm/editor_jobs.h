@@ -227,7 +227,8 @@ class BenchmarkJob {
     std::string robot;                // empty: the manifest's (an InputError without one)
     std::filesystem::path ompl_config;  // empty: the manifest's ompl_config
     /// Planner specs, each as one --planners entry ("RRTConnect", "BiEST:range=0.5", a config
-    /// name); empty: the manifest's verification planner, else RRTConnect.
+    /// name, a sweep "RRTConnect:range=0.5..1.5:0.5"); empty: the manifest's verification
+    /// planner, else RRTConnect.
     std::vector<std::string> planners;
     int runs = 10;
     double timeout = 10.0;  // seconds per run
@@ -247,7 +248,7 @@ class BenchmarkJob {
     BenchmarkSummary summary;
     std::filesystem::path out_dir;
     std::size_t problems = 0;
-    std::vector<PlannerRow> table;  // in the order of the request's planners
+    std::vector<PlannerRow> table;  // in the order of the request's planners (sweeps expanded)
   };
 
   BenchmarkJob();
