@@ -20,7 +20,6 @@ namespace mbm::app {
 
 namespace {
 
-
 struct BenchmarkCli {
   std::string dataset, robot, planners, config, out;
   int runs = 10;
@@ -32,28 +31,6 @@ struct BenchmarkCli {
   bool no_simplify = false;
   bool sensed = false;
 };
-
-std::vector<std::string> splitPlanners(const std::string& s) {
-  // Commas separate planners, except inside one planner's ":param=value,param=value" list:
-  // a piece with '=' before any ':' (param=value, or a sweep param=LO..HI:STEP) continues the
-  // previous planner's parameters.
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (start <= s.size()) {
-    std::size_t comma = s.find(',', start);
-    std::string piece = s.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    if (!piece.empty()) {
-      if (!out.empty() && piece.find('=') != std::string::npos && piece.find('=') < piece.find(':') &&
-          out.back().find(':') != std::string::npos)
-        out.back() += "," + piece;
-      else
-        out.push_back(piece);
-    }
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return out;
-}
 
 }  // namespace
 
@@ -112,7 +89,7 @@ CommandRun addBenchmarkCommand(CLI::App& app, const GlobalOptions& global) {
       out = folder(o->resume && n > 1 ? n - 1 : n);
     }
     BenchmarkOptions opts;
-    for (const std::string& spec : splitPlanners(planners))
+    for (const std::string& spec : PlannerRegistry::splitSpecs(planners))
       for (PlannerConfig& pc : registry.resolveSweep(spec)) opts.planners.push_back(std::move(pc));
     opts.runs = o->runs;
     opts.timeout = o->timeout;

@@ -12,6 +12,7 @@
 #include <mbm/log.h>
 #include <mbm/paths.h>
 #include <mbm/pictures.h>
+#include <mbm/planning.h>
 #include <mbm/render.h>
 #include <mbm/scene_sampler.h>
 
@@ -1310,9 +1311,7 @@ void Editor::startBenchmark() {
   BenchmarkJob::Request r;
   r.dataset = bench_dir_;
   r.resolver = resolver_;
-  std::stringstream in(bench_planners_);
-  for (std::string p; std::getline(in, p, ',');)
-    if (!trim(p).empty()) r.planners.push_back(trim(p));
+  r.planners = PlannerRegistry::splitSpecs(bench_planners_);  // as `mbm benchmark --planners`
   r.runs = std::max(bench_runs_, 1);
   r.timeout = std::max(bench_timeout_, 0.1);
   r.threads = static_cast<unsigned>(std::max(gen_jobs_, 1));

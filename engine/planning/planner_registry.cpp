@@ -206,6 +206,27 @@ PlannerConfig PlannerRegistry::resolve(const std::string& spec) const {
   return pc;
 }
 
+std::vector<std::string> PlannerRegistry::splitSpecs(const std::string& list) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start <= list.size()) {
+    const std::size_t comma = list.find(',', start);
+    std::string piece = list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    piece.erase(0, piece.find_first_not_of(" \t"));
+    piece.erase(piece.find_last_not_of(" \t") + 1);
+    if (!piece.empty()) {
+      if (!out.empty() && piece.find('=') != std::string::npos && piece.find('=') < piece.find(':') &&
+          out.back().find(':') != std::string::npos)
+        out.back() += "," + piece;
+      else
+        out.push_back(piece);
+    }
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
 std::vector<PlannerConfig> PlannerRegistry::resolveSweep(const std::string& spec) const {
   const PlannerConfig base = resolve(spec);
   // Per swept parameter, its values as text.

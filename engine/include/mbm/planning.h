@@ -65,6 +65,11 @@ class PlannerRegistry {
   /// a sweep gives resolve(spec) alone. Throws InputError naming the spec for a malformed range
   /// (LO > HI, STEP <= 0, not numbers) or more than 10 000 points.
   std::vector<PlannerConfig> resolveSweep(const std::string& spec) const;
+  /// A --planners list split into specs: commas separate planners, except inside one planner's
+  /// ":param=value,param=value" list (a piece with '=' before any ':', a parameter or a sweep,
+  /// continues the previous planner's parameters). Pieces are trimmed of spaces; empty ones
+  /// are dropped.
+  static std::vector<std::string> splitSpecs(const std::string& list);
 
   const std::map<std::string, PlannerConfig>& configs() const { return configs_; }
   /// Whether a spec names a config of this registry or an OMPL planner type.

@@ -253,6 +253,14 @@ TEST(PlannerRegistry, SweepsExpandToOneConfigPerPointNamedByItsValues) {
   EXPECT_INPUT_ERROR(reg.resolveSweep("RRTConnect:range=0..1:0.00001"), "at most 10000 points");
 }
 
+TEST(PlannerRegistry, SplitSpecsKeepsEachPlannersParameters) {
+  EXPECT_EQ(PlannerRegistry::splitSpecs("RRTConnect, BiEST"), (std::vector<std::string>{"RRTConnect", "BiEST"}));
+  EXPECT_EQ(PlannerRegistry::splitSpecs("RRTConnect:range=0.5,intermediate_states=1,BiEST:range=1,,"),
+            (std::vector<std::string>{"RRTConnect:range=0.5,intermediate_states=1", "BiEST:range=1"}));
+  EXPECT_EQ(PlannerRegistry::splitSpecs("mbm::RRTConnect:range=0.5..1.5:0.5,balanced=0..1:1,geometric::PRM"),
+            (std::vector<std::string>{"mbm::RRTConnect:range=0.5..1.5:0.5,balanced=0..1:1", "geometric::PRM"}));
+}
+
 TEST(PlannerRegistry, UnknownParameterListsTheKnownOnes) {
   MBM_REQUIRE_SHARED();
   auto problem = load("box_panda", "0001");
