@@ -30,6 +30,7 @@ CommandRun addDemoCommand(CLI::App& app, const GlobalOptions& global);
 CommandRun addRenderCommand(CLI::App& app, const GlobalOptions& global);
 CommandRun addEditorCommand(CLI::App& app, const GlobalOptions& global);
 CommandRun addSenseCommand(CLI::App& app, const GlobalOptions& global);
+CommandRun addReportCommand(CLI::App& app, const GlobalOptions& global);
 
 /// Writes scene_sensedNNNN.yaml (and .pcd / .bt) beside every problem of a dataset folder that
 /// lacks one (`all`: every problem), with the sensors file given (empty: the manifest's).

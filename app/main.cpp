@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
   add(mbm::app::addRenderCommand);
   add(mbm::app::addEditorCommand);
   add(mbm::app::addSenseCommand);
+  add(mbm::app::addReportCommand);
 
   try {
     app.parse(argc, argv);

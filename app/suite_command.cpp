@@ -8,6 +8,7 @@
 #include <mbm/generator.h>
 #include <mbm/log.h>
 #include <mbm/paths.h>
+#include <mbm/report.h>
 #include <mbm/suite.h>
 
 #include <cstdio>
@@ -145,14 +146,15 @@ CommandRun addDemoCommand(CLI::App& app, const GlobalOptions& global) {
   CLI::App* demo = app.add_subcommand(
       "demo",
       "Built-ins only, end to end: generates 10 problems of the built-in Panda in the built-in box,\n"
-      "benchmarks three planners on them (3 runs each) and prints where the results are.");
+      "benchmarks three planners on them (3 runs each), reports the results (HTML, plots) and prints\n"
+      "where they are.");
   demo->add_option("--out", *out, "Folder for the dataset and the results")->capture_default_str();
   demo->add_option("-j,--jobs", *jobs, "Worker threads (default: one per core)");
   return [out, jobs, &global]() {
     const ResourceResolver resolver = makeResolver(global);
     const fs::path config_file = builtinConfigsDir() / "problems/box_panda.yaml";
     const fs::path dataset = fs::path(*out) / "box_panda";
-    std::printf("== 1/2 mbm generate %s --out %s --samples 10 --seed 1\n", config_file.c_str(), dataset.c_str());
+    std::printf("== 1/3 mbm generate %s --out %s --samples 10 --seed 1\n", config_file.c_str(), dataset.c_str());
     std::fflush(stdout);
     const ProblemConfig config = loadProblemConfig(config_file, resolver);
     const auto generator = ProblemGenerator::create(config, resolver, {});
@@ -181,7 +183,7 @@ CommandRun addDemoCommand(CLI::App& app, const GlobalOptions& global) {
     b.out_dir = fs::path(*out) / ("results-" + std::to_string(n));
     b.dataset_name = "box_panda";
     b.robot_name = generator->model()->name();
-    std::printf("== 2/2 mbm benchmark %s --planners RRTConnectkConfigDefault,BiESTkConfigDefault,KPIECEkConfigDefault "
+    std::printf("== 2/3 mbm benchmark %s --planners RRTConnectkConfigDefault,BiESTkConfigDefault,KPIECEkConfigDefault "
                 "--runs 3 --timeout 5 --out %s\n",
                 dataset.c_str(), b.out_dir.c_str());
     std::fflush(stdout);
@@ -192,9 +194,16 @@ CommandRun addDemoCommand(CLI::App& app, const GlobalOptions& global) {
     const BenchmarkSummary bs = runBenchmark(loadBenchmarkProblems(generator->model(), dataset, resolver), b);
     guard.reset();
     std::printf("   %zu runs, %zu solved\n", bs.progress.done, bs.progress.solved);
-    std::printf("== results\n   dataset:    %s\n   PlannerArena database: %s\n   OMPL logs:  %s\n   CSV:        %s\n",
-                dataset.c_str(), bs.database.c_str(), bs.logs_dir.c_str(), bs.csv.c_str());
-    return bs.interrupted ? 130 : 0;
+    if (bs.interrupted) return 130;
+    ReportOptions r;
+    r.out = b.out_dir / "report";
+    std::printf("== 3/3 mbm report %s --out %s\n", bs.database.c_str(), r.out.c_str());
+    std::fflush(stdout);
+    const ReportOutput ro = writeReport({readResults(bs.database)}, r);
+    std::printf("== results\n   dataset:    %s\n   report:     %s (open it in a browser)\n   PlannerArena database: %s\n"
+                "   OMPL logs:  %s\n   CSV:        %s\n",
+                dataset.c_str(), ro.index.c_str(), bs.database.c_str(), bs.logs_dir.c_str(), bs.csv.c_str());
+    return 0;
   };
 }
 

@@ -77,6 +77,12 @@ if(NOT MBM_GIT_REVISION)
 endif()
 target_compile_definitions(mbm_benchmark PRIVATE MBM_VERSION="${PROJECT_VERSION}" MBM_GIT_REVISION="${MBM_GIT_REVISION}")
 
+# Reading results (mbm report): statistics (bootstrap intervals, rank tests, the "wrong hypothesis"
+# search), results databases of mbm and of OMPL's ompl_benchmark_statistics read through SQLite,
+# plots drawn by gnuplot (gnuplot-nox, run as a program: PNG through its cairo terminal and SVG)
+# and a self-contained HTML page.
+mbm_component(report DEPS mbm_core PRIVATE_DEPS SQLite::SQLite3)
+
 # Dataset generation. It writes the manifest with the scene component's YAML helpers.
 mbm_component(generate DEPS mbm_planning PRIVATE_DEPS yaml-cpp)
 target_include_directories(mbm_generate PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/scene)

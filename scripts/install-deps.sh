@@ -13,7 +13,10 @@ packages=(
   libosmesa6-dev libgl-dev libpng-dev libgif-dev libstb-dev fonts-dejavu-core
   libmeshoptimizer-dev zlib1g-dev libqhull-dev
   libimgui-dev libglfw3-dev libgl1-mesa-dri xvfb xauth xdotool
+  gnuplot-nox chromium
 )
+# gnuplot-nox: mbm report draws its plots with gnuplot (PNG through cairo, SVG); chromium: the
+# report's test opens the page in headless Chromium and takes a screenshot.
 
 missing=()
 for p in "${packages[@]}"; do

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The quick start's first command: installs what mbm needs, builds it, and runs `mbm demo`,
 # which uses built-in data only: it generates 10 problems of the built-in Panda in the built-in
-# box scene, benchmarks three planners on them and prints where the results are.
+# box scene, benchmarks three planners on them, reports the results (an HTML page with plots)
+# and prints where they are.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/install-deps.sh"

@@ -24,11 +24,9 @@ using ::testing::HasSubstr;
 using test::CliRun;
 using test::mbmRun;
 using test::quote;
+using test::haveCommand;
+using test::readFile;
 using test::shellRun;
-
-bool haveCommand(const std::string& name) {
-  return std::system(("command -v " + name + " >/dev/null 2>&1").c_str()) == 0;
-}
 
 // One value (or one value per line) from a query, through the sqlite3 command-line tool.
 std::string sql(const fs::path& db, const std::string& query) {
@@ -45,13 +43,6 @@ std::size_t lineCount(const fs::path& file) {
   std::size_t lines = 0;
   for (std::string line; std::getline(in, line);) ++lines;
   return lines;
-}
-
-std::string readFile(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 fs::path realPanda() { return test::sharedDir() / "packages/motion_bench_maker/configs/robots/panda.yaml"; }

@@ -261,6 +261,7 @@ TEST_F(CliSuite, DemoRunsOnBuiltinsOnly) {
   EXPECT_THAT(r.out, ::testing::HasSubstr("10 problems made"));
   EXPECT_THAT(r.out, ::testing::HasSubstr("90 runs"));
   EXPECT_TRUE(std::filesystem::exists(tmp_ / "results-1/results.db"));
+  EXPECT_TRUE(std::filesystem::exists(tmp_ / "results-1/report/index.html"));
   EXPECT_TRUE(std::filesystem::exists(tmp_ / "box_panda/config.yaml"));
 }
 

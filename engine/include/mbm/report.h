@@ -1,0 +1,88 @@
+// Reading benchmark results: `mbm report`. Reads results databases (mbm's results.db, or what
+// OMPL's ompl_benchmark_statistics makes of any OMPL log) and writes a self-contained HTML page
+// (opens from a file, offline) with plots through gnuplot (one PNG, one SVG and the gnuplot
+// script per plot), summary statistics with bootstrap confidence intervals, the best planner per
+// dataset with a significance test, parameter sweeps, and side-by-side comparison of several
+// databases.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace mbm {
+
+/// One run as a report reads it. Values the database does not have are NaN.
+struct ReportRun {
+  int id = 0;            // runs.id
+  int experiment = 0;    // index into ResultsSet::experiments
+  int planner = 0;       // index into ResultsSet::planners (by name: configs of one name are one planner)
+  bool solved = false;
+  double time = 0.0;     // seconds, as recorded (an unsolved run: the time it took)
+  double solution_length = 0.0, simplified_length = 0.0;
+  double collision_checks = 0.0, planning_attempts = 0.0;
+};
+
+/// One experiment row (mbm: one problem of a dataset).
+struct ReportExperiment {
+  std::string name;     // e.g. "box_panda/0001"
+  std::string dataset;  // experiments.dataset when the database has it, else the name
+  double time_limit = 0.0;  // seconds
+  std::string version, host, date;
+};
+
+/// Everything one database holds that a report uses.
+struct ResultsSet {
+  std::filesystem::path file;
+  std::string label;  // the file's name without extension unless given
+  std::vector<ReportExperiment> experiments;
+  std::vector<std::string> planners;  // in the order first recorded
+  std::vector<ReportRun> runs;
+  /// Progress samples of runs that have a best cost: run id -> (seconds, best cost), by time.
+  std::map<int, std::vector<std::pair<double, double>>> progress;
+  /// Run properties the database records (column names of `runs`).
+  std::vector<std::string> columns;
+};
+
+/// Reads a results database (read-only). Throws InputError naming the file when it is not an
+/// SQLite database, lacks OMPL's tables (experiments, plannerConfigs, runs) or the run
+/// columns `time` and `solved`, or has no runs.
+ResultsSet readResults(const std::filesystem::path& file, const std::string& label = "");
+
+struct ReportOptions {
+  std::filesystem::path out;  // the report's folder (created)
+  std::uint64_t seed = 1;     // the bootstrap's resamples
+  int resamples = 2000;
+  std::string gnuplot = "gnuplot";  // the program that draws the plots
+  int jobs = 0;                     // gnuplot processes at once (0: one per core, at most 4)
+  /// Planners to rank by the "wrong hypothesis" search (report --flip A,B); empty: none.
+  std::vector<std::pair<std::string, std::string>> flips;
+};
+
+/// What a report wrote.
+struct ReportOutput {
+  std::filesystem::path index;  // DIR/index.html
+  std::size_t plots = 0;        // plots drawn (each a PNG and an SVG)
+  std::size_t runs = 0;         // runs read
+  std::vector<std::string> flips;  // per --flip pair and set: the finding in one sentence
+};
+
+/// Writes DIR/index.html and DIR/plots/ (NAME.png, NAME.svg, NAME.gp, NAME.dat) for `sets`
+/// (one set: a report of it; several: side by side, the first the baseline). Every file is
+/// written under a temporary name and renamed. Throws InputError for a --flip planner that no
+/// set has, and when gnuplot cannot be run (naming the program) or fails (its message).
+ReportOutput writeReport(const std::vector<ResultsSet>& sets, const ReportOptions& options);
+
+/// A parameter sweep's configs: planner names of the form "BASE[PARAM=VALUE]" (what
+/// `--planners "BASE:PARAM=LO..HI:STEP"` names them), grouped by BASE and PARAM when at least
+/// two configs vary only PARAM. Each point: the planner's index and the value.
+struct SweepSeries {
+  std::string base, parameter;
+  std::vector<std::pair<int, double>> points;  // by value
+};
+std::vector<SweepSeries> findSweeps(const std::vector<std::string>& planners);
+
+}  // namespace mbm
