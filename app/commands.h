@@ -3,6 +3,7 @@
 #pragma once
 
 #include <mbm/paths.h>
+#include <mbm/report.h>
 
 #include <CLI/CLI.hpp>
 
@@ -31,6 +32,12 @@ CommandRun addRenderCommand(CLI::App& app, const GlobalOptions& global);
 CommandRun addEditorCommand(CLI::App& app, const GlobalOptions& global);
 CommandRun addSenseCommand(CLI::App& app, const GlobalOptions& global);
 CommandRun addReportCommand(CLI::App& app, const GlobalOptions& global);
+CommandRun addProfileCommand(CLI::App& app, const GlobalOptions& global);
+
+/// The profile of a dataset folder's problems (mbm profile): its robot from `robot` or the
+/// dataset's config.yaml. Throws InputError.
+DatasetProfile profileDatasetFolder(const std::string& dir, const std::string& robot, bool sensed,
+                                    const ResourceResolver& resolver);
 
 /// Writes scene_sensedNNNN.yaml (and .pcd / .bt) beside every problem of a dataset folder that
 /// lacks one (`all`: every problem), with the sensors file given (empty: the manifest's).

@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
   add(mbm::app::addEditorCommand);
   add(mbm::app::addSenseCommand);
   add(mbm::app::addReportCommand);
+  add(mbm::app::addProfileCommand);
 
   try {
     app.parse(argc, argv);

@@ -15,7 +15,8 @@ namespace mbm::app {
 namespace {
 
 struct ReportArgs {
-  std::vector<std::string> databases, flips;
+  std::vector<std::string> databases, flips, profiles;
+  std::string robot;
   std::string out, labels, gnuplot = "gnuplot";
   std::uint64_t seed = 1;
   int resamples = 2000, jobs = 0;
@@ -32,7 +33,7 @@ std::vector<std::string> splitComma(const std::string& s) {
 
 }  // namespace
 
-CommandRun addReportCommand(CLI::App& app, const GlobalOptions&) {
+CommandRun addReportCommand(CLI::App& app, const GlobalOptions& global) {
   auto o = std::make_shared<ReportArgs>();
   CLI::App* cmd = app.add_subcommand(
       "report",
@@ -50,12 +51,16 @@ CommandRun addReportCommand(CLI::App& app, const GlobalOptions&) {
   cmd->add_option("--flip", o->flips,
                   "A,B: the fewest problems whose removal reverses the ranking of planners A and B by median time "
                   "(the paper's \"wrong hypothesis\"); repeatable");
+  cmd->add_option("--profile", o->profiles,
+                  "DATASET: add the dataset's profile (clearances, straight motions, difficulty; as mbm profile); "
+                  "repeatable");
+  cmd->add_option("--robot", o->robot, "The robot of --profile datasets (default: each dataset's config.yaml)");
   cmd->add_option("--seed", o->seed, "Seed of the bootstrap resamples")->capture_default_str();
   cmd->add_option("--resamples", o->resamples, "Bootstrap resamples per interval")->capture_default_str();
   cmd->add_option("--gnuplot", o->gnuplot, "The gnuplot program")->capture_default_str();
   cmd->add_option("-j,--jobs", o->jobs, "gnuplot processes at once (0: one per core)")->capture_default_str();
   cmd->add_flag("--timing", o->timing, "Print the time taken on stderr");
-  return [o]() {
+  return [o, &global]() {
     const auto t0 = std::chrono::steady_clock::now();
     std::vector<std::string> labels;
     if (!o->labels.empty()) {
@@ -88,6 +93,8 @@ CommandRun addReportCommand(CLI::App& app, const GlobalOptions&) {
           if (sets[i].label == sets[j].label)
             throw InputError("--labels", "", "databases " + sets[j].file.string() + " and " + sets[i].file.string() +
                                                  " have the same name: give --labels");
+    for (const std::string& d : o->profiles)
+      options.profiles.push_back(profileDatasetFolder(d, o->robot, false, makeResolver(global)));
     const ReportOutput out = writeReport(sets, options);
     for (const std::string& line : out.flips) std::printf("%s\n", line.c_str());
     std::printf("report: %s (%zu runs, %zu plots)\n", out.index.string().c_str(), out.runs, out.plots);

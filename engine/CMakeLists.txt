@@ -69,19 +69,20 @@ target_include_directories(mbm_planning SYSTEM PUBLIC "$<BUILD_INTERFACE:${OMPL_
 target_link_libraries(mbm_planning PUBLIC "$<BUILD_INTERFACE:${OMPL_LIBRARIES}>" $<INSTALL_INTERFACE:mbm::ompl>)
 
 find_package(SQLite3 REQUIRED)
-mbm_component(benchmark DEPS mbm_planning PRIVATE_DEPS SQLite::SQLite3 nlohmann_json::nlohmann_json)
+# Reading results (mbm report): statistics (bootstrap intervals, rank tests, the "wrong hypothesis"
+# search), results databases of mbm and of OMPL's ompl_benchmark_statistics read through SQLite,
+# plots drawn by gnuplot (gnuplot-nox, run as a program: PNG through its cairo terminal and SVG)
+# and a self-contained HTML page.
+mbm_component(report DEPS mbm_core PRIVATE_DEPS SQLite::SQLite3)
+
+# The benchmark runner and dataset profiles (whose results types are the report's).
+mbm_component(benchmark DEPS mbm_planning mbm_report PRIVATE_DEPS SQLite::SQLite3 nlohmann_json::nlohmann_json)
 execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                 OUTPUT_VARIABLE MBM_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 if(NOT MBM_GIT_REVISION)
   set(MBM_GIT_REVISION unknown)
 endif()
 target_compile_definitions(mbm_benchmark PRIVATE MBM_VERSION="${PROJECT_VERSION}" MBM_GIT_REVISION="${MBM_GIT_REVISION}")
-
-# Reading results (mbm report): statistics (bootstrap intervals, rank tests, the "wrong hypothesis"
-# search), results databases of mbm and of OMPL's ompl_benchmark_statistics read through SQLite,
-# plots drawn by gnuplot (gnuplot-nox, run as a program: PNG through its cairo terminal and SVG)
-# and a self-contained HTML page.
-mbm_component(report DEPS mbm_core PRIVATE_DEPS SQLite::SQLite3)
 
 # Dataset generation. It writes the manifest with the scene component's YAML helpers.
 mbm_component(generate DEPS mbm_planning PRIVATE_DEPS yaml-cpp)

@@ -156,6 +156,20 @@ Plot progressPlot(const std::string& name, const std::string& title, const std::
   return p;
 }
 
+Plot scatter(const std::string& name, const std::string& title, const std::string& xlabel, const std::string& ylabel,
+             const std::string& blocks, const std::vector<std::string>& names, bool log_y) {
+  Plot p{name, title, "", blocks, 640, 440};
+  std::string s = header(p) + "set xlabel " + quote(xlabel) + " noenhanced\nset ylabel " + quote(ylabel) +
+                  " noenhanced\nset key below horizontal noenhanced\nset grid xtics lc rgb \"#e0e0e0\" lt 1\n";
+  if (log_y) s += "set logscale y\nset format y \"%g\"\n";
+  s += "set offsets graph 0.03, graph 0.03, graph 0.03, graph 0.03\nplot ";
+  for (std::size_t i = 0; i < names.size(); ++i)
+    s += (i ? ", \\\n  " : "") + quote(name + ".dat") + " index " + std::to_string(i) + " using 1:2 with points lt " +
+         std::to_string(i % 10 + 1) + " pt " + (i == 0 ? "7" : "5") + " ps 0.8 title " + quote(names[i]);
+  p.script = s + "\n" + footer(p);
+  return p;
+}
+
 void drawPlots(const std::vector<Plot>& plots, const fs::path& dir, const std::string& gnuplot, int jobs) {
   if (plots.empty()) return;
   // The program: a path, or a name on PATH.

@@ -37,6 +37,10 @@ Plot sweepPlot(const std::string& name, const std::string& title, const std::str
 Plot progressPlot(const std::string& name, const std::string& title, const std::string& blocks,
                   const std::vector<std::string>& names);
 
+/// Points: blocks "x \t y", one per name, separated by two blank lines.
+Plot scatter(const std::string& name, const std::string& title, const std::string& xlabel, const std::string& ylabel,
+             const std::string& blocks, const std::vector<std::string>& names, bool log_y);
+
 /// Writes every plot's script and data and runs `gnuplot` on them (`jobs` processes at once; 0:
 /// one per core, at most 4) in a temporary folder beside `dir`, then moves NAME.{gp,dat,png,svg}
 /// into `dir` (created). Throws InputError when gnuplot is missing or fails (its message).

@@ -56,6 +56,7 @@ tr.better td { background: #e8f4ea; }
 figure { display: inline-block; width: calc(50% - 22px); min-width: 420px; margin: 10px 18px 10px 0; vertical-align: top; }
 figure img { width: 100%; height: auto; border: 1px solid #eee; }
 .scroll { overflow-x: auto; }
+.tall { max-height: 480px; overflow-y: auto; }
 figcaption { font-size: 12px; color: #555; }
 figcaption a { color: #1f3a5f; }
 code { font-size: 12px; }

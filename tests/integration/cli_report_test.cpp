@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include <unistd.h>
 
@@ -109,6 +110,57 @@ TEST_F(CliReport, BenchmarkSweepThenReportInChromium) {
     }
   EXPECT_GT(dark, 1000u);
   EXPECT_GT(light, 50000u);
+}
+
+TEST_F(CliReport, DatasetProfileAloneAndInAReport) {
+  if (!haveCommand("gnuplot")) GTEST_SKIP() << "gnuplot is absent";
+  const fs::path dataset = test::sourceDir() / "datasets/box_panda";
+  const CliRun alone = mbmRun("profile " + quote(dataset) + " --out " + quote(tmp_ / "p"));
+  ASSERT_EQ(alone.status, 0) << alone.err;
+  EXPECT_THAT(alone.out, HasSubstr("2 problems of box_panda"));
+  // profile.csv: a row per problem; clearances positive (valid starts and goals), the distance
+  // the joint-space distance between the request's start and goal.
+  std::istringstream csv(readFile(tmp_ / "p" / "profile.csv"));
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "problem,has_goal,start_clearance,goal_clearance,joint_distance,straight_valid,runs,solved,median_time\r");
+  int rows = 0;
+  while (std::getline(csv, line)) {
+    ++rows;
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+    ASSERT_GE(f.size(), 8u) << line;
+    EXPECT_EQ(f[0], "box_panda/000" + std::to_string(rows));
+    EXPECT_GT(std::stod(f[2]), 0.0);
+    EXPECT_GT(std::stod(f[3]), 0.0);
+    EXPECT_GT(std::stod(f[4]), 0.1);
+    EXPECT_EQ(f[6], "0");  // no results given
+  }
+  EXPECT_EQ(rows, 2);
+  EXPECT_TRUE(fs::exists(tmp_ / "p" / "plots" / "profile-box_panda-clearance.svg"));
+
+  // With results: the difficulty of each problem is its runs over every planner.
+  const CliRun bench = mbmRun("benchmark " + quote(dataset) + " --planners RRTConnect,BiEST --runs 2 --timeout 2 --out " +
+                              quote(tmp_ / "b"));
+  ASSERT_EQ(bench.status, 0) << bench.err;
+  const CliRun with = mbmRun("profile " + quote(dataset) + " --results " + quote(tmp_ / "b" / "results.db") +
+                             " --out " + quote(tmp_ / "p2"));
+  ASSERT_EQ(with.status, 0) << with.err;
+  EXPECT_THAT(readFile(tmp_ / "p2" / "profile.csv"), HasSubstr(",4,"));  // 2 planners x 2 runs per problem
+  EXPECT_TRUE(fs::exists(tmp_ / "p2" / "plots" / "profile-box_panda-time-clearance.svg"));
+  const CliRun rep = mbmRun("report " + quote(tmp_ / "b" / "results.db") + " --profile " + quote(dataset) + " --out " +
+                            quote(tmp_ / "r"));
+  ASSERT_EQ(rep.status, 0) << rep.err;
+  EXPECT_THAT(readFile(tmp_ / "r" / "index.html"), HasSubstr("Profile: box_panda"));
+  EXPECT_TRUE(fs::exists(tmp_ / "r" / "profile-box_panda.csv"));
+
+  // Results of other problems, and a folder that is no dataset.
+  MBM_REQUIRE_SHARED();
+  test::expectCliError(mbmRun("profile " + quote(dataset) + " --results " +
+                              quote(test::sharedDir() / "reference" / "reference.db") + " --out " + quote(tmp_ / "p3")),
+                       {"reference.db", "box_panda/0001", "found none"});
+  test::expectCliError(mbmRun("profile " + quote(tmp_ / "nowhere") + " --robot panda"), {"nowhere", "dataset folder"});
 }
 
 TEST_F(CliReport, OmplReferenceAndAComparison) {

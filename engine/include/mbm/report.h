@@ -52,6 +52,28 @@ struct ResultsSet {
 /// columns `time` and `solved`, or has no runs.
 ResultsSet readResults(const std::filesystem::path& file, const std::string& label = "");
 
+/// One problem of a dataset as `mbm profile` measures it (dataset_profile.h computes the
+/// geometry; addDifficulty the rest from results). NaN: not known.
+struct ProblemProfile {
+  std::string name;  // as mbm benchmark names the experiment: "DATASET/NNNN"
+  bool has_goal = true;      // false: a pose goal IK found no state for
+  double start_clearance = 0.0, goal_clearance = 0.0;  // m, to the nearest world obstacle (< 0: penetrating)
+  double joint_distance = 0.0;  // start to goal in the group's state space (rad / m)
+  bool straight_valid = false;  // the straight start-goal motion is collision-free
+  // Difficulty, over every planner's runs in the results (addDifficulty).
+  std::size_t runs = 0, solved = 0;
+  double median_time = 0.0;  // s, over every run (NaN without runs)
+};
+
+struct DatasetProfile {
+  std::string dataset;
+  std::vector<ProblemProfile> problems;
+};
+
+/// Fills runs, solved and median_time of each problem from the experiments of `results` of the
+/// same name (every planner). Returns the number of problems matched.
+std::size_t addDifficulty(DatasetProfile& profile, const ResultsSet& results);
+
 struct ReportOptions {
   std::filesystem::path out;  // the report's folder (created)
   std::uint64_t seed = 1;     // the bootstrap's resamples
@@ -60,6 +82,8 @@ struct ReportOptions {
   int jobs = 0;                     // gnuplot processes at once (0: one per core, at most 4)
   /// Planners to rank by the "wrong hypothesis" search (report --flip A,B); empty: none.
   std::vector<std::pair<std::string, std::string>> flips;
+  /// Dataset profiles to add to the report (report --profile DATASET), with their difficulty.
+  std::vector<DatasetProfile> profiles;
 };
 
 /// What a report wrote.
@@ -75,6 +99,12 @@ struct ReportOutput {
 /// written under a temporary name and renamed. Throws InputError for a --flip planner that no
 /// set has, and when gnuplot cannot be run (naming the program) or fails (its message).
 ReportOutput writeReport(const std::vector<ResultsSet>& sets, const ReportOptions& options);
+
+/// Writes DIR/index.html, DIR/profile.csv and DIR/plots/ for a dataset profile (no results
+/// needed): a row per problem; plots of the clearances, and with difficulty (addDifficulty)
+/// median time against clearance and against the start-goal distance. Throws InputError as
+/// writeReport does.
+ReportOutput writeProfileReport(const DatasetProfile& profile, const ReportOptions& options);
 
 /// A parameter sweep's configs: planner names of the form "BASE[PARAM=VALUE]" (what
 /// `--planners "BASE:PARAM=LO..HI:STEP"` names them), grouped by BASE and PARAM when at least
