@@ -113,5 +113,5 @@ mbm_component(pictures DEPS mbm_render mbm_planning)
 mbm_component(sensing DEPS mbm_render mbm_generate octomap)
 
 # The editor's document model (no GUI): config, scene, queries, variation, undo, saving changed files.
-mbm_component(editor DEPS mbm_generate mbm_benchmark PRIVATE_DEPS yaml-cpp)
+mbm_component(editor DEPS mbm_generate mbm_benchmark mbm_image PRIVATE_DEPS yaml-cpp)
 target_include_directories(mbm_editor PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/scene)

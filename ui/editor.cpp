@@ -252,6 +252,11 @@ class Editor {
   std::string gen_out_, bench_planners_ = "RRTConnect,BiEST", bench_dir_;
   int bench_runs_ = 5;
   double bench_timeout_ = 5.0;
+  // The report's plots of the last benchmark as textures (made on this thread from the
+  // pictures the job decoded; remade when another outcome arrives).
+  std::vector<unsigned> plot_textures_;
+  const Image* plot_key_ = nullptr;
+  void freePlotTextures();
   void drawRunTab();
   void startGenerate();
   void startBenchmark();  // a tab of the right panel to bring forward (a dataset opened, a script)
@@ -1319,6 +1324,13 @@ void Editor::startBenchmark() {
   status_ = "benchmarking " + bench_dir_;
 }
 
+void Editor::freePlotTextures() {
+  if (renderer_)
+    for (unsigned t : plot_textures_) renderer_->deleteTexture(t);
+  plot_textures_.clear();
+  plot_key_ = nullptr;
+}
+
 // Generation and benchmarks on background threads, through the engine calls the CLI makes.
 void Editor::drawRunTab() {
   ImGui::TextUnformatted("Generate a dataset (mbm generate)");
@@ -1374,7 +1386,7 @@ void Editor::drawRunTab() {
       if (ImGui::BeginTable("results", 3, ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg)) {
         ImGui::TableSetupColumn("planner");
         ImGui::TableSetupColumn("solved");
-        ImGui::TableSetupColumn("median time");
+        ImGui::TableSetupColumn("median time (solved)");
         ImGui::TableHeadersRow();
         for (const auto& row : out->table) {
           ImGui::TableNextRow();
@@ -1384,9 +1396,30 @@ void Editor::drawRunTab() {
           ImGui::Text("%zu / %zu", row.successes, row.runs);
           ImGui::TableNextColumn();
           if (std::isnan(row.median_time)) ImGui::TextDisabled("-");
-          else ImGui::Text("%.3f s", row.median_time);
+          else if (row.median_time < 1.0) ImGui::Text("%.3g ms", row.median_time * 1e3);
+          else ImGui::Text("%.3g s", row.median_time);
         }
         ImGui::EndTable();
+      }
+      // The same plots as `mbm report` (the report is written beside the results).
+      if (!out->report_error.empty()) ImGui::TextColored(ImVec4(0.85f, 0.15f, 0.1f, 1), "no report: %s", out->report_error.c_str());
+      const Image* key = out->plots.empty() ? nullptr : out->plots.front().image.get();
+      if (key != plot_key_ && renderer_) {
+        freePlotTextures();
+        for (const auto& p : out->plots) plot_textures_.push_back(renderer_->createTexture(*p.image));
+        plot_key_ = key;
+      }
+      if (!out->report.empty()) {
+        ImGui::TextWrapped("report: %s", out->report.string().c_str());
+        for (std::size_t i = 0; i < out->plots.size() && i < plot_textures_.size(); ++i) {
+          const Image& img = *out->plots[i].image;
+          // Open at first: the time box plots, what a benchmark is run for.
+          const bool open = out->plots[i].title.find("planning time") != std::string::npos;
+          if (!ImGui::CollapsingHeader(out->plots[i].title.c_str(), open ? ImGuiTreeNodeFlags_DefaultOpen : 0)) continue;
+          const float w = std::max(ImGui::GetContentRegionAvail().x, 120.0f);
+          ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(plot_textures_[i])),
+                       ImVec2(w, w * static_cast<float>(img.height) / static_cast<float>(std::max(img.width, 1))));
+        }
       }
     }
   }
@@ -2189,6 +2222,7 @@ int Editor::run() {
     std::cerr << "mbm: error: " << e.what() << "\n";
     status = 2;
   }
+  freePlotTextures();
   renderer_.reset();
   if (ImGui::GetCurrentContext()) {
     ImGui_ImplOpenGL3_Shutdown();

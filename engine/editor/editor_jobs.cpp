@@ -5,6 +5,7 @@
 #include <mbm/collision.h>
 #include <mbm/error.h>
 #include <mbm/kinematics.h>
+#include <mbm/report.h>
 #include <mbm/rng.h>
 #include <mbm/scene_sampler.h>
 
@@ -819,6 +820,19 @@ void BenchmarkJob::Impl::run(const Request& req) {
       o.table.push_back(row);
     }
     const bool interrupted = o.summary.interrupted;
+    // The report of every run recorded, its plots decoded here for the run panel to show.
+    if (!interrupted) {
+      try {
+        ReportOptions ro;
+        ro.out = out / "report";
+        const ReportOutput r = writeReport({readResults(o.summary.database)}, ro);
+        o.report = r.index;
+        for (const ReportOutput::PlotFile& f : r.plot_files)
+          o.plots.push_back({f.title, std::make_shared<const Image>(loadPng(f.png))});
+      } catch (const std::exception& e) {
+        o.report_error = e.what();
+      }
+    }
     {
       std::lock_guard<std::mutex> lock(mutex);
       progress = o.summary.progress;

@@ -252,8 +252,9 @@ std::vector<PlannerConfig> PlannerRegistry::resolveSweep(const std::string& spec
       throw InputError("planner '" + spec + "'", key,
                        "expected a value or a sweep LO..HI:STEP with LO <= HI and STEP > 0, got '" + value + "'");
     const double span = (hi - lo) / step;
-    if (span > 10000)
-      throw InputError("planner '" + spec + "'", key, "a sweep of at most 10000 points, got '" + value + "'");
+    if (span > kMaxSweepPoints)
+      throw InputError("planner '" + spec + "'", key,
+                       "a sweep of at most " + std::to_string(kMaxSweepPoints) + " configs, got '" + value + "'");
     std::vector<std::string> values;
     // Points as LO + i * STEP, up to HI give or take rounding, written with 12 digits (0.3, not
     // 0.30000000000000004).
@@ -263,8 +264,9 @@ std::vector<PlannerConfig> PlannerRegistry::resolveSweep(const std::string& spec
       values.emplace_back(text);
     }
     points *= values.size();
-    if (points > 10000)
-      throw InputError("planner '" + spec + "'", "", "a sweep of at most 10000 points, got " + std::to_string(points));
+    if (points > kMaxSweepPoints)
+      throw InputError("planner '" + spec + "'", "",
+                       "a sweep of at most " + std::to_string(kMaxSweepPoints) + " configs, got " + std::to_string(points));
     swept.emplace_back(key, std::move(values));
   }
   if (swept.empty()) return {base};

@@ -75,7 +75,12 @@ namespace mbm {
   X(PFNGLCHECKFRAMEBUFFERSTATUSPROC, CheckFramebufferStatus)                  \
   X(PFNGLDELETERENDERBUFFERSPROC, DeleteRenderbuffers)                        \
   X(PFNGLBLITFRAMEBUFFERPROC, BlitFramebuffer)                                \
-  X(PFNGLDRAWBUFFERSPROC, DrawBuffers)
+  X(PFNGLDRAWBUFFERSPROC, DrawBuffers)                                        \
+  X(PFNGLGENTEXTURESPROC, GenTextures)                                        \
+  X(PFNGLBINDTEXTUREPROC, BindTexture)                                        \
+  X(PFNGLTEXIMAGE2DPROC, TexImage2D)                                          \
+  X(PFNGLTEXPARAMETERIPROC, TexParameteri)                                    \
+  X(PFNGLDELETETEXTURESPROC, DeleteTextures)
 
 struct GlFunctions {
 #define MBM_GL_MEMBER(type, name) type name = nullptr;

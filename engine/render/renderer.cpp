@@ -659,6 +659,28 @@ std::vector<std::uint32_t> Renderer::renderIds(const DrawList& list, const Camer
   return out;
 }
 
+unsigned Renderer::createTexture(const Image& image) {
+  const GlFunctions& gl = impl_->gl;
+  GLuint t = 0;
+  gl.GenTextures(1, &t);
+  gl.BindTexture(GL_TEXTURE_2D, t);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  gl.PixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+  gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                image.pixels.data());
+  gl.BindTexture(GL_TEXTURE_2D, 0);
+  return t;
+}
+
+void Renderer::deleteTexture(unsigned texture) {
+  const GLuint t = texture;
+  if (t) impl_->gl.DeleteTextures(1, &t);
+}
+
 std::string Renderer::describe() const {
   const auto* renderer = reinterpret_cast<const char*>(impl_->gl.GetString(GL_RENDERER));
   const auto* version = reinterpret_cast<const char*>(impl_->gl.GetString(GL_VERSION));

@@ -723,6 +723,7 @@ ReportOutput writeReport(const std::vector<ResultsSet>& sets, const ReportOption
   out.plots = plots.size();
   out.runs = total_runs;
   out.flips = flip_lines;
+  for (const Plot& p : plots) out.plot_files.push_back({p.title, options.out / "plots" / (p.name + ".png")});
   return out;
 }
 
@@ -761,6 +762,7 @@ ReportOutput writeProfileReport(const DatasetProfile& profile, const ReportOptio
   out.index = options.out / "index.html";
   out.plots = plots.size();
   for (const ProblemProfile& p : profile.problems) out.runs += p.runs;
+  for (const Plot& p : plots) out.plot_files.push_back({p.title, options.out / "plots" / (p.name + ".png")});
   return out;
 }
 

@@ -148,7 +148,8 @@ TEST(EditorWindow, ScriptedEditsSaveAndCapture) {
   EXPECT_GT(green, 2000) << "the IK ghost is green when the query is reached";
   // Generation made 3 problems from the saved config (the can moved 5 cm), with a manifest;
   // the benchmark wrote its database.
-  for (const char* f : {"config.yaml", "scene0001.yaml", "request0003.yaml", "benchmark-1/results.db"})
+  for (const char* f : {"config.yaml", "scene0001.yaml", "request0003.yaml", "benchmark-1/results.db",
+                        "benchmark-1/report/index.html", "benchmark-1/report/plots/1-data-time.png"})
     EXPECT_TRUE(fs::exists(work / "data" / f)) << f;
   const PlanningScene generated = loadPlanningScene(work / "data" / "scene0001.yaml", resolver);
   EXPECT_TRUE(generated.findObject("can"));

@@ -21,6 +21,7 @@
 #include <mbm/editor_document.h>
 #include <mbm/generator.h>
 #include <mbm/ik.h>
+#include <mbm/image.h>
 #include <mbm/paths.h>
 #include <mbm/problem_config.h>
 #include <mbm/scene.h>
@@ -244,11 +245,21 @@ class BenchmarkJob {
     /// Median "time" (s) of the successful runs; NaN when none succeeded.
     double median_time = 0.0;
   };
+  /// A plot of the report made of the results (mbm report's PNG, decoded off the UI thread).
+  struct PlotPicture {
+    std::string title;
+    std::shared_ptr<const Image> image;
+  };
   struct Outcome {
     BenchmarkSummary summary;
     std::filesystem::path out_dir;
     std::size_t problems = 0;
     std::vector<PlannerRow> table;  // in the order of the request's planners (sweeps expanded)
+    /// The report of the results (as `mbm report OUT/results.db --out OUT/report`), once the
+    /// benchmark finished; report_error says why there is none (e.g. no gnuplot).
+    std::filesystem::path report;
+    std::string report_error;
+    std::vector<PlotPicture> plots;
   };
 
   BenchmarkJob();

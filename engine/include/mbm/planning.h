@@ -41,6 +41,9 @@ struct GroupPlanningSettings {
 };
 
 /// The geometric planners of OMPL 1.5 and the configurations of an ompl_planning.yaml.
+/// Planner configs one --planners sweep may expand to.
+inline constexpr std::size_t kMaxSweepPoints = 1000;
+
 class PlannerRegistry {
  public:
   /// Every OMPL geometric planner type mbm can run, e.g. {"ABITstar", "AITstar", "BFMT", ...}.
@@ -63,7 +66,7 @@ class PlannerRegistry {
   /// combination). One config per point, named by the planner and its parameters
   /// ("RRTConnect[range=0.3]", "RRTConnect[intermediate_states=1,range=0.3]"). A spec without
   /// a sweep gives resolve(spec) alone. Throws InputError naming the spec for a malformed range
-  /// (LO > HI, STEP <= 0, not numbers) or more than 10 000 points.
+  /// (LO > HI, STEP <= 0, not numbers) or more than kMaxSweepPoints points (a grid: in all).
   std::vector<PlannerConfig> resolveSweep(const std::string& spec) const;
   /// A --planners list split into specs: commas separate planners, except inside one planner's
   /// ":param=value,param=value" list (a piece with '=' before any ':', a parameter or a sweep,

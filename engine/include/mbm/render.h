@@ -188,6 +188,11 @@ class Renderer {
   /// versions of meshes where they were drawn).
   std::size_t trianglesDrawn() const;
 
+  /// A 2D texture of `image` (RGBA, rows top to bottom as stored, linear filtering) for a GUI
+  /// to show, e.g. ImGui::Image; its GL name. Free it with deleteTexture.
+  unsigned createTexture(const Image& image);
+  void deleteTexture(unsigned texture);
+
   /// The GL_RENDERER and GL_VERSION strings of the context.
   std::string describe() const;
 

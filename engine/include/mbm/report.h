@@ -92,6 +92,12 @@ struct ReportOutput {
   std::size_t plots = 0;        // plots drawn (each a PNG and an SVG)
   std::size_t runs = 0;         // runs read
   std::vector<std::string> flips;  // per --flip pair and set: the finding in one sentence
+  /// Every plot in the page's order: its title and PNG (a GUI shows them).
+  struct PlotFile {
+    std::string title;
+    std::filesystem::path png;
+  };
+  std::vector<PlotFile> plot_files;
 };
 
 /// Writes DIR/index.html and DIR/plots/ (NAME.png, NAME.svg, NAME.gp, NAME.dat) for `sets`

@@ -4,6 +4,7 @@
 // benchmarking as the CLI does them.
 #include "fixture.h"
 
+#include <cstdlib>
 #include <mbm/benchmark.h>
 #include <mbm/collision.h>
 #include <mbm/editor_document.h>
@@ -484,6 +485,23 @@ TEST_F(GenerateAndBenchmark, BenchmarkTableHasOneRowPerPlanner) {
   EXPECT_EQ(bench.progress().done, 6u);
   EXPECT_TRUE(fs::exists(o->summary.database));
   EXPECT_TRUE(fs::exists(o->summary.csv));
+  // The report of the results, its plots decoded for the run panel (gnuplot installed by
+  // scripts/install-deps.sh; without it report_error says so).
+  if (std::system("gnuplot --version >/dev/null 2>&1") == 0) {
+    EXPECT_TRUE(o->report_error.empty()) << o->report_error;
+    EXPECT_TRUE(fs::exists(o->report));
+    ASSERT_GE(o->plots.size(), 2u);
+    for (const auto& p : o->plots) {
+      ASSERT_TRUE(p.image);
+      EXPECT_GT(p.image->width, 300);
+      EXPECT_GT(p.image->height, 200);
+    }
+    bool time_plot = false;
+    for (const auto& p : o->plots) time_plot = time_plot || p.title.find("planning time") != std::string::npos;
+    EXPECT_TRUE(time_plot);
+  } else {
+    EXPECT_THAT(o->report_error, ::testing::HasSubstr("gnuplot"));
+  }
   std::printf("BenchmarkJob: %s %zu/%zu solved, median %.3f s\n", row.planner.c_str(), row.successes, row.runs,
               row.median_time);
 

@@ -250,7 +250,11 @@ TEST(PlannerRegistry, SweepsExpandToOneConfigPerPointNamedByItsValues) {
   EXPECT_INPUT_ERROR(reg.resolveSweep("RRTConnect:range=0.1..1:0"), "STEP > 0");
   EXPECT_INPUT_ERROR(reg.resolveSweep("RRTConnect:range=0.1..1"), "LO..HI:STEP", "'0.1..1'");
   EXPECT_INPUT_ERROR(reg.resolveSweep("RRTConnect:range=a..1:0.1"), "LO..HI:STEP");
-  EXPECT_INPUT_ERROR(reg.resolveSweep("RRTConnect:range=0..1:0.00001"), "at most 10000 points");
+  EXPECT_INPUT_ERROR(reg.resolveSweep("RRTConnect:range=0..1:0.00001"), "at most 1000 configs");
+  // A grid counts every point: 40 x 40 > 1000.
+  EXPECT_INPUT_ERROR(reg.resolveSweep("RRTConnect:range=0.1..4.0:0.1,intermediate_states=0..39:1"), "at most 1000 configs",
+                     "1600");
+  EXPECT_EQ(reg.resolveSweep("RRTConnect:range=0.001..1.0:0.001").size(), 1000u);
 }
 
 TEST(PlannerRegistry, SplitSpecsKeepsEachPlannersParameters) {
