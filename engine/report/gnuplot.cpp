@@ -130,13 +130,14 @@ Plot clusteredBars(const std::string& name, const std::string& title, const std:
 
 Plot sweepPlot(const std::string& name, const std::string& title, const std::string& xlabel,
                const std::string& ylabel, const std::string& table, std::size_t ncurves, bool log_y) {
-  Plot p{name, title, "", table, 720, 440};
+  Plot p{name, title, "", table, 640, 440};
   std::string s = header(p) + "set xlabel " + quote(xlabel) + " noenhanced\nset ylabel " + quote(ylabel) + "\n";
   if (log_y) s += "set logscale y\nset format y \"%g\"\n";
   else s += "set yrange [0:105]\n";
-  s += "set key outside right top noenhanced\nset offsets graph 0.03, graph 0.03, 0, 0\n";
-  s += "plot for [i=2:" + std::to_string(ncurves + 1) + "] " + quote(name + ".dat") +
-       " using 1:i with linespoints title columnheader(i)\n";
+  s += "set key below horizontal noenhanced\nset offsets graph 0.03, graph 0.03, 0, 0\nset bars 2\n";
+  // Per curve three columns: the value and its 95 % interval.
+  s += "plot for [i=0:" + std::to_string(ncurves - 1) + "] " + quote(name + ".dat") +
+       " using 1:(column(2+3*i)):(column(3+3*i)):(column(4+3*i)) with yerrorlines lt (i+1) title columnheader(2+3*i)\n";
   p.script = s + footer(p);
   return p;
 }

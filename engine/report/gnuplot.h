@@ -29,7 +29,8 @@ Plot boxPlot(const std::string& name, const std::string& title, const std::strin
 /// Clustered bars: a header row "category \t series...", then a row per category; NaN: none.
 Plot clusteredBars(const std::string& name, const std::string& title, const std::string& ylabel,
                    const std::string& table, std::size_t nseries, bool log_y, int width, double ymin, double ymax);
-/// Curves against a parameter: a header row "parameter \t curve...", then a row per value.
+/// Curves with error bars against a parameter: a header row "parameter \t (curve \t lo \t hi)...",
+/// then a row per value.
 Plot sweepPlot(const std::string& name, const std::string& title, const std::string& xlabel,
                const std::string& ylabel, const std::string& table, std::size_t ncurves, bool log_y);
 /// Median and band over time: blocks "t \t median \t lo \t hi", one per name, separated by two

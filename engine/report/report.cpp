@@ -564,7 +564,9 @@ ReportOutput writeReport(const std::vector<ResultsSet>& sets, const ReportOption
     for (std::size_t s = 0; s < sets.size(); ++s)
       for (const SweepSeries& sw : findSweeps(sets[s].planners)) {
         std::string head = sw.parameter;
-        for (const std::string& ds : datasets) head += "\t" + report_detail::tsvField(ds);
+        for (const std::string& ds : datasets)
+          head += "\t" + report_detail::tsvField(ds) + "\t" + report_detail::tsvField(ds) + " lo\t" +
+                  report_detail::tsvField(ds) + " hi";
         std::string rate = head + "\n", med = head + "\n";
         for (const auto& [planner, value] : sw.points) {
           const std::size_t i = static_cast<std::size_t>(series_of.at({static_cast<int>(s), planner}));
@@ -572,17 +574,22 @@ ReportOutput writeReport(const std::vector<ResultsSet>& sets, const ReportOption
           med += fmt(value, "%.9g");
           for (std::size_t d = 0; d < datasets.size(); ++d) {
             const Group& g = groups[d][i];
-            rate += "\t" + (g.runs ? fmt(100.0 * static_cast<double>(g.solved) / static_cast<double>(g.runs), "%.6g") : "NaN");
-            med += "\t" + (g.runs ? fmt(g.median.value, "%.9g") : "NaN");
+            auto three = [&](const Estimate& e, double scale) {
+              if (!g.runs) return std::string("\tNaN\tNaN\tNaN");
+              return "\t" + fmt(scale * e.value, "%.9g") + "\t" + fmt(scale * e.lo, "%.9g") + "\t" +
+                     fmt(scale * e.hi, "%.9g");
+            };
+            rate += three(g.success, 100.0);
+            med += three(g.median, 1.0);
           }
           rate += "\n";
           med += "\n";
         }
         const std::string name = (several ? sets[s].label + ": " : "") + sw.base;
         const std::string stem = "sweep-" + slug(name) + "-" + slug(sw.parameter);
-        const Plot a = report_detail::sweepPlot(stem + "-success", name + ": success rate against " + sw.parameter,
+        const Plot a = report_detail::sweepPlot(stem + "-success", name + ": success rate against " + sw.parameter + " (95 % CI)",
                                                 sw.parameter, "solved (%)", rate, datasets.size(), false);
-        const Plot b = report_detail::sweepPlot(stem + "-time", name + ": median time against " + sw.parameter,
+        const Plot b = report_detail::sweepPlot(stem + "-time", name + ": median time against " + sw.parameter + " (95 % CI)",
                                                 sw.parameter, "median time (s)", med, datasets.size(), true);
         body += html.plot(a) + html.plot(b);
         plots.push_back(a);
