@@ -73,7 +73,7 @@ find_package(SQLite3 REQUIRED)
 # search), results databases of mbm and of OMPL's ompl_benchmark_statistics read through SQLite,
 # plots drawn by gnuplot (gnuplot-nox, run as a program: PNG through its cairo terminal and SVG)
 # and a self-contained HTML page.
-mbm_component(report DEPS mbm_core PRIVATE_DEPS SQLite::SQLite3)
+mbm_component(report DEPS mbm_core PRIVATE_DEPS SQLite::SQLite3 nlohmann_json::nlohmann_json)
 
 # The benchmark runner and dataset profiles (whose results types are the report's).
 mbm_component(benchmark DEPS mbm_planning mbm_report PRIVATE_DEPS SQLite::SQLite3 nlohmann_json::nlohmann_json)

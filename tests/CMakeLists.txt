@@ -41,7 +41,7 @@ if(MBM_BUILD_GUI)
 endif()
 target_link_libraries(test_assets PRIVATE urdfdom::urdfdom_model mbm_fit)
 find_package(SQLite3 REQUIRED)
-target_link_libraries(test_report PRIVATE SQLite::SQLite3)  # its tests write databases
+target_link_libraries(test_report PRIVATE SQLite::SQLite3 nlohmann_json::nlohmann_json)  # databases, JSON
 # The collision tests reach into the engine's internal headers (the fast path, its tables).
 target_include_directories(test_collision PRIVATE ${PROJECT_SOURCE_DIR}/engine/collision)
 target_link_libraries(test_collision PRIVATE PkgConfig::BULLET)

@@ -1,4 +1,5 @@
 // mbm report: statistics, gnuplot plots and the HTML page (report.h).
+#include "format.h"
 #include "gnuplot.h"
 #include "html.h"
 
@@ -19,7 +20,11 @@
 namespace mbm {
 
 namespace fs = std::filesystem;
+using report_detail::fmt;
+using report_detail::fmtP;
+using report_detail::fmtTime;
 using report_detail::Plot;
+using report_detail::slug;
 
 namespace {
 
@@ -50,37 +55,6 @@ struct Group {
   Estimate success, median, mean, p95;
 };
 
-std::string fmtTime(double s) {
-  if (std::isnan(s)) return "–";
-  char buf[64];
-  if (s >= 1.0)
-    std::snprintf(buf, sizeof buf, "%.3g s", s);
-  else if (s >= 1e-3)
-    std::snprintf(buf, sizeof buf, "%.3g ms", s * 1e3);
-  else
-    std::snprintf(buf, sizeof buf, "%.3g µs", s * 1e6);
-  return buf;
-}
-
-std::string fmt(double v, const char* f = "%.3g") {
-  if (std::isnan(v)) return "–";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
-
-std::string fmtP(double p) {
-  if (std::isnan(p)) return "–";
-  if (p < 1e-4) return "< 0.0001";
-  return fmt(p, "%.4f");
-}
-
-std::string slug(const std::string& s) {
-  std::string out;
-  for (char c : s) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
-  return out;
-}
-
 /// Rows "series \t value" for a box plot, only finite values (and > 0 on a log axis).
 std::string boxData(const std::vector<Series>& series, const std::vector<const Group*>& groups,
                     std::vector<double> Group::*field, bool log_axis) {
@@ -91,135 +65,6 @@ std::string boxData(const std::vector<Series>& series, const std::vector<const G
       if (std::isfinite(v) && (!log_axis || v > 0)) out += report_detail::tsvField(series[i].name) + "\t" + fmt(v, "%.9g") + "\n";
   }
   return out;
-}
-
-/// Spearman's rank correlation of (x, y) pairs (mid-ranks for ties); NaN under 3 pairs.
-double spearman(const std::vector<double>& x, const std::vector<double>& y) {
-  const std::size_t n = x.size();
-  if (n < 3) return kNaN;
-  auto ranks = [n](const std::vector<double>& v) {
-    std::vector<std::size_t> idx(n);
-    for (std::size_t i = 0; i < n; ++i) idx[i] = i;
-    std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return v[a] < v[b]; });
-    std::vector<double> r(n);
-    for (std::size_t i = 0; i < n;) {
-      std::size_t j = i;
-      while (j + 1 < n && v[idx[j + 1]] == v[idx[i]]) ++j;
-      for (std::size_t k = i; k <= j; ++k) r[idx[k]] = 0.5 * static_cast<double>(i + j) + 1.0;
-      i = j + 1;
-    }
-    return r;
-  };
-  const std::vector<double> rx = ranks(x), ry = ranks(y);
-  const double mx = mean(rx), my = mean(ry);
-  double sxy = 0, sxx = 0, syy = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    sxy += (rx[i] - mx) * (ry[i] - my);
-    sxx += (rx[i] - mx) * (rx[i] - mx);
-    syy += (ry[i] - my) * (ry[i] - my);
-  }
-  return sxx > 0 && syy > 0 ? sxy / std::sqrt(sxx * syy) : kNaN;
-}
-
-/// The profile's section body (a table and its plots, appended to `plots`).
-std::string profileSection(const DatasetProfile& profile, std::vector<Plot>& plots, const report_detail::Html& html) {
-  const std::string stem = "profile-" + slug(profile.dataset);
-  std::size_t straight = 0, with_goal = 0, with_runs = 0;
-  std::vector<double> clear_min, times, dists, times_d;
-  std::string blocks[2], blocks_t[2], blocks_d[2];
-  for (const ProblemProfile& p : profile.problems) {
-    if (!p.has_goal) continue;
-    ++with_goal;
-    straight += p.straight_valid;
-    const int k = p.straight_valid ? 1 : 0;
-    blocks[k] += fmt(1e3 * p.start_clearance, "%.9g") + "\t" + fmt(1e3 * p.goal_clearance, "%.9g") + "\n";
-    if (p.runs && std::isfinite(p.median_time) && p.median_time > 0) {
-      ++with_runs;
-      const double c = 1e3 * std::min(p.start_clearance, p.goal_clearance);
-      blocks_t[k] += fmt(c, "%.9g") + "\t" + fmt(p.median_time, "%.9g") + "\n";
-      blocks_d[k] += fmt(p.joint_distance, "%.9g") + "\t" + fmt(p.median_time, "%.9g") + "\n";
-      clear_min.push_back(c);
-      times.push_back(p.median_time);
-      dists.push_back(p.joint_distance);
-    }
-  }
-  const char* const labels[2] = {"straight motion collides", "straight motion valid"};
-  auto pick = [&](const std::string* b, std::string& data, std::vector<std::string>& names) {
-    for (int k = 0; k < 2; ++k)
-      if (!b[k].empty()) {
-        data += b[k] + "\n\n";
-        names.push_back(labels[k]);
-      }
-  };
-  std::string body = "<p>" + std::to_string(profile.problems.size()) + " problems";
-  if (with_goal < profile.problems.size())
-    body += " (" + std::to_string(profile.problems.size() - with_goal) + " without a goal state: IK found none)";
-  body += "; the straight start–goal motion is valid in " + std::to_string(straight) + " of " +
-          std::to_string(with_goal) + ".";
-  std::vector<double> sc, gc, jd;
-  for (const ProblemProfile& p : profile.problems)
-    if (p.has_goal) {
-      sc.push_back(1e3 * p.start_clearance);
-      gc.push_back(1e3 * p.goal_clearance);
-      jd.push_back(p.joint_distance);
-    }
-  body += " Median start clearance " + fmt(median(sc), "%.3g") + " mm, goal clearance " + fmt(median(gc), "%.3g") +
-          " mm, start–goal distance " + fmt(median(jd), "%.3g") + ".";
-  if (with_runs >= 3)
-    body += " Over the " + std::to_string(with_runs) + " problems with runs, Spearman's ρ between the smaller clearance "
-            "and the median time is " + fmt(spearman(clear_min, times), "%.2f") +
-            ", between the start–goal distance and the median time " + fmt(spearman(dists, times), "%.2f") + ".";
-  body += "</p>";
-  std::vector<Plot> out;
-  {
-    std::string data;
-    std::vector<std::string> names;
-    pick(blocks, data, names);
-    if (!names.empty())
-      out.push_back(report_detail::scatter(stem + "-clearance", profile.dataset + ": start and goal clearance",
-                                           "start clearance (mm)", "goal clearance (mm)", data, names, false));
-  }
-  {
-    std::string data;
-    std::vector<std::string> names;
-    pick(blocks_t, data, names);
-    if (!names.empty())
-      out.push_back(report_detail::scatter(stem + "-time-clearance", profile.dataset + ": difficulty against clearance",
-                                           "smaller of start and goal clearance (mm)", "median time over planners (s)",
-                                           data, names, true));
-  }
-  {
-    std::string data;
-    std::vector<std::string> names;
-    pick(blocks_d, data, names);
-    if (!names.empty())
-      out.push_back(report_detail::scatter(stem + "-time-distance", profile.dataset + ": difficulty against distance",
-                                           "start-goal distance in joint space", "median time over planners (s)", data,
-                                           names, true));
-  }
-  for (const Plot& p : out) body += html.plot(p);
-  plots.insert(plots.end(), out.begin(), out.end());
-  body += "<div class=\"scroll tall\"><table class=\"stats\"><tr><th>problem</th><th>start clearance</th><th>goal "
-          "clearance</th><th>start–goal distance</th><th>straight motion</th><th>runs</th><th>solved</th><th>median "
-          "time</th></tr>";
-  for (const ProblemProfile& p : profile.problems)
-    body += "<tr><td>" + report_detail::esc(p.name) + "</td><td>" + fmt(1e3 * p.start_clearance, "%.1f") +
-            " mm</td><td>" + (p.has_goal ? fmt(1e3 * p.goal_clearance, "%.1f") + " mm" : "no goal") + "</td><td>" +
-            fmt(p.joint_distance, "%.3f") + "</td><td>" + (p.has_goal ? (p.straight_valid ? "valid" : "collides") : "–") +
-            "</td><td>" + std::to_string(p.runs) + "</td><td>" + std::to_string(p.solved) + "</td><td>" +
-            (p.runs ? fmtTime(p.median_time) : "–") + "</td></tr>";
-  body += "</table></div>";
-  return body;
-}
-
-std::string profileCsv(const DatasetProfile& profile) {
-  std::string csv = "problem,has_goal,start_clearance,goal_clearance,joint_distance,straight_valid,runs,solved,median_time\r\n";
-  auto exact = [](double v) { return std::isnan(v) ? std::string() : fmt(v, "%.17g"); };
-  for (const ProblemProfile& p : profile.problems)
-    csv += p.name + "," + (p.has_goal ? "1" : "0") + "," + exact(p.start_clearance) + "," + exact(p.goal_clearance) +
-           "," + exact(p.joint_distance) + "," + (p.straight_valid ? "1" : "0") + "," + std::to_string(p.runs) + "," +
-           std::to_string(p.solved) + "," + (p.runs ? exact(p.median_time) : "") + "\r\n";
-  return csv;
 }
 
 }  // namespace
@@ -554,8 +399,9 @@ ReportOutput writeReport(const std::vector<ResultsSet>& sets, const ReportOption
   for (DatasetProfile profile : options.profiles) {
     for (const ResultsSet& set : sets)
       if (addDifficulty(profile, set) > 0) break;  // the first set that ran these problems
-    html.section("Profile: " + profile.dataset, "profile-" + slug(profile.dataset), profileSection(profile, plots, html));
-    profile_csvs.emplace_back("profile-" + slug(profile.dataset) + ".csv", profileCsv(profile));
+    html.section("Profile: " + profile.dataset, "profile-" + slug(profile.dataset),
+                 report_detail::profileSection(profile, nullptr, "profile-" + slug(profile.dataset), plots, html));
+    profile_csvs.emplace_back("profile-" + slug(profile.dataset) + ".csv", report_detail::profileCsv(profile));
   }
 
   // Parameter sweeps: success and median time against the parameter, one curve per dataset.
@@ -730,45 +576,6 @@ ReportOutput writeReport(const std::vector<ResultsSet>& sets, const ReportOption
   out.plots = plots.size();
   out.runs = total_runs;
   out.flips = flip_lines;
-  for (const Plot& p : plots) out.plot_files.push_back({p.title, options.out / "plots" / (p.name + ".png")});
-  return out;
-}
-
-std::size_t addDifficulty(DatasetProfile& profile, const ResultsSet& results) {
-  std::map<std::string, int> experiment;
-  for (std::size_t i = 0; i < results.experiments.size(); ++i) experiment.emplace(results.experiments[i].name, static_cast<int>(i));
-  std::vector<std::vector<double>> times(results.experiments.size());
-  std::vector<std::size_t> solved(results.experiments.size(), 0);
-  for (const ReportRun& r : results.runs) {
-    times[static_cast<std::size_t>(r.experiment)].push_back(r.time);
-    solved[static_cast<std::size_t>(r.experiment)] += r.solved;
-  }
-  std::size_t matched = 0;
-  for (ProblemProfile& p : profile.problems) {
-    const auto it = experiment.find(p.name);
-    if (it == experiment.end()) continue;
-    const std::size_t e = static_cast<std::size_t>(it->second);
-    p.runs = times[e].size();
-    p.solved = solved[e];
-    p.median_time = median(times[e]);
-    matched += p.runs > 0;
-  }
-  return matched;
-}
-
-ReportOutput writeProfileReport(const DatasetProfile& profile, const ReportOptions& options) {
-  std::vector<Plot> plots;
-  report_detail::Html html;
-  html.begin("mbm profile: " + profile.dataset);
-  html.section(profile.dataset, "profile", profileSection(profile, plots, html));
-  fs::create_directories(options.out);
-  writeFileAtomic(options.out / "profile.csv", profileCsv(profile));
-  report_detail::drawPlots(plots, options.out / "plots", options.gnuplot, options.jobs);
-  writeFileAtomic(options.out / "index.html", html.finish(plots, options.out / "plots"));
-  ReportOutput out;
-  out.index = options.out / "index.html";
-  out.plots = plots.size();
-  for (const ProblemProfile& p : profile.problems) out.runs += p.runs;
   for (const Plot& p : plots) out.plot_files.push_back({p.title, options.out / "plots" / (p.name + ".png")});
   return out;
 }

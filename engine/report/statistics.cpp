@@ -318,6 +318,42 @@ RankTest mannWhitney(const std::vector<double>& a, const std::vector<double>& b)
   return r;
 }
 
+KsTest ksTwoSample(const std::vector<double>& a_in, const std::vector<double>& b_in) {
+  std::vector<double> a, b;
+  for (double v : a_in)
+    if (!std::isnan(v)) a.push_back(v);
+  for (double v : b_in)
+    if (!std::isnan(v)) b.push_back(v);
+  KsTest out;
+  if (a.empty() || b.empty()) return out;
+  std::sort(a.begin(), a.end());
+  std::sort(b.begin(), b.end());
+  const double na = static_cast<double>(a.size()), nb = static_cast<double>(b.size());
+  std::size_t i = 0, j = 0;
+  while (i < a.size() && j < b.size()) {
+    // Step both CDFs past the next value (ties move together).
+    const double x = std::min(a[i], b[j]);
+    while (i < a.size() && a[i] <= x) ++i;
+    while (j < b.size() && b[j] <= x) ++j;
+    out.d = std::max(out.d, std::abs(static_cast<double>(i) / na - static_cast<double>(j) / nb));
+  }
+  const double en = std::sqrt(na * nb / (na + nb));
+  const double lambda = (en + 0.12 + 0.11 / en) * out.d;
+  if (lambda < 1e-3) {
+    out.p = 1.0;
+    return out;
+  }
+  double sum = 0.0, sign = 1.0;
+  for (int k = 1; k <= 100; ++k) {
+    const double term = sign * std::exp(-2.0 * k * k * lambda * lambda);
+    sum += term;
+    if (std::abs(term) < 1e-12 * std::abs(sum)) break;
+    sign = -sign;
+  }
+  out.p = std::clamp(2.0 * sum, 0.0, 1.0);
+  return out;
+}
+
 double fisherExact(std::size_t sa, std::size_t na, std::size_t sb, std::size_t nb) {
   if (na == 0 || nb == 0) return 1.0;
   sa = std::min(sa, na);

@@ -117,10 +117,11 @@ TEST_F(CliReport, DatasetProfileAloneAndInAReport) {
   const fs::path dataset = test::sourceDir() / "datasets/box_panda";
   const CliRun alone = mbmRun("profile " + quote(dataset) + " --out " + quote(tmp_ / "p"));
   ASSERT_EQ(alone.status, 0) << alone.err;
-  EXPECT_THAT(alone.out, HasSubstr("2 problems of box_panda"));
+  EXPECT_THAT(alone.out, HasSubstr("box_panda: 2 problems"));
+  EXPECT_THAT(alone.out, HasSubstr("straight motion valid"));
   // profile.csv: a row per problem; clearances positive (valid starts and goals), the distance
   // the joint-space distance between the request's start and goal.
-  std::istringstream csv(readFile(tmp_ / "p" / "profile.csv"));
+  std::istringstream csv(readFile(tmp_ / "p" / "profile-1-box_panda.csv"));
   std::string line;
   std::getline(csv, line);
   EXPECT_EQ(line, "problem,has_goal,start_clearance,goal_clearance,joint_distance,straight_valid,runs,solved,median_time\r");
@@ -138,7 +139,8 @@ TEST_F(CliReport, DatasetProfileAloneAndInAReport) {
     EXPECT_EQ(f[6], "0");  // no results given
   }
   EXPECT_EQ(rows, 2);
-  EXPECT_TRUE(fs::exists(tmp_ / "p" / "plots" / "profile-box_panda-clearance.svg"));
+  EXPECT_TRUE(fs::exists(tmp_ / "p" / "plots" / "profile-1-box_panda-clearance.svg"));
+  EXPECT_THAT(readFile(tmp_ / "p" / "profile.json"), HasSubstr("\"straight motion valid\""));
 
   // With results: the difficulty of each problem is its runs over every planner.
   const CliRun bench = mbmRun("benchmark " + quote(dataset) + " --planners RRTConnect,BiEST --runs 2 --timeout 2 --out " +
@@ -147,8 +149,20 @@ TEST_F(CliReport, DatasetProfileAloneAndInAReport) {
   const CliRun with = mbmRun("profile " + quote(dataset) + " --results " + quote(tmp_ / "b" / "results.db") +
                              " --out " + quote(tmp_ / "p2"));
   ASSERT_EQ(with.status, 0) << with.err;
-  EXPECT_THAT(readFile(tmp_ / "p2" / "profile.csv"), HasSubstr(",4,"));  // 2 planners x 2 runs per problem
-  EXPECT_TRUE(fs::exists(tmp_ / "p2" / "plots" / "profile-box_panda-time-clearance.svg"));
+  EXPECT_THAT(readFile(tmp_ / "p2" / "profile-1-box_panda.csv"), HasSubstr(",4,"));  // 2 planners x 2 runs per problem
+  EXPECT_TRUE(fs::exists(tmp_ / "p2" / "plots" / "profile-1-box_panda-time-clearance.svg"));
+  // A fixed planner measures the difficulty; against a reference (here the same dataset): every
+  // measure alike.
+  const CliRun fixed = mbmRun("profile " + quote(dataset) + " --reference " + quote(dataset) +
+                              " --planner RRTConnect --runs 2 --timeout 2 --out " + quote(tmp_ / "p4"));
+  ASSERT_EQ(fixed.status, 0) << fixed.err;
+  EXPECT_THAT(fixed.out, HasSubstr("box_panda: 2 problems (against box_panda)"));
+  EXPECT_THAT(fixed.out, HasSubstr("time per run"));
+  EXPECT_TRUE(fs::exists(tmp_ / "p4" / "difficulty" / "1-box_panda" / "results.db"));
+  const std::string json = readFile(tmp_ / "p4" / "profile.json");
+  EXPECT_THAT(json, HasSubstr("\"reference\""));
+  EXPECT_THAT(json, HasSubstr("\"test\": \"Kolmogorov-Smirnov\""));
+  EXPECT_THAT(json, HasSubstr("\"runs\": 4"));
   const CliRun rep = mbmRun("report " + quote(tmp_ / "b" / "results.db") + " --profile " + quote(dataset) + " --out " +
                             quote(tmp_ / "r"));
   ASSERT_EQ(rep.status, 0) << rep.err;
@@ -161,6 +175,10 @@ TEST_F(CliReport, DatasetProfileAloneAndInAReport) {
                               quote(test::sharedDir() / "reference" / "reference.db") + " --out " + quote(tmp_ / "p3")),
                        {"reference.db", "box_panda/0001", "found none"});
   test::expectCliError(mbmRun("profile " + quote(tmp_ / "nowhere") + " --robot panda"), {"nowhere", "dataset folder"});
+  test::expectCliError(mbmRun("profile " + quote(dataset) + " " + quote(dataset)), {"--out", "several datasets"});
+  test::expectCliError(mbmRun("profile " + quote(dataset) + " --planner 'RRTConnect:range=0.5..1:0.5' --out " +
+                              quote(tmp_ / "p5")),
+                       {"--planner", "one planner"});
 }
 
 TEST_F(CliReport, OmplReferenceAndAComparison) {

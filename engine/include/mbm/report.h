@@ -68,11 +68,34 @@ struct ProblemProfile {
 struct DatasetProfile {
   std::string dataset;
   std::vector<ProblemProfile> problems;
+  // Difficulty (addDifficulty): every run on these problems, and where they come from.
+  std::string difficulty_source;  // e.g. the results file
+  std::vector<double> run_times;  // s, every run (unsolved ones with the time they took)
+  std::size_t runs = 0, unsolved = 0;
 };
 
-/// Fills runs, solved and median_time of each problem from the experiments of `results` of the
-/// same name (every planner). Returns the number of problems matched.
+/// Fills runs, solved and median_time of each problem, and the profile's run_times, runs and
+/// unsolved, from the experiments of `results` of the same name (every planner). Returns the
+/// number of problems matched.
 std::size_t addDifficulty(DatasetProfile& profile, const ResultsSet& results);
+
+/// One measure of a profile, and against a reference profile: a two-sample Kolmogorov-Smirnov
+/// test of the per-problem values (of the runs, for run times); for shares (straight motions
+/// valid, unsolved runs) Fisher's exact test, with d the difference of the shares.
+struct ProfileMeasure {
+  std::string name;        // e.g. "start-goal distance"
+  std::string unit;        // e.g. "rad", "mm", "%", "s"
+  double median = 0.0;     // the profile's median (shares: the share, in %)
+  double ref_median = 0.0; // the reference's (NaN without one)
+  double d = 0.0, p = 1.0; // the test (NaN without a reference or without data)
+  std::size_t n = 0, ref_n = 0;
+};
+/// The measures: start-goal distance, start and goal clearance, straight motions valid, and with
+/// difficulty the median time per problem, every run's time and the unsolved runs.
+std::vector<ProfileMeasure> profileMeasures(const DatasetProfile& profile, const DatasetProfile* reference);
+
+/// The profiles (and the reference's, with the measures against it) as JSON.
+std::string profileJson(const std::vector<DatasetProfile>& profiles, const DatasetProfile* reference);
 
 struct ReportOptions {
   std::filesystem::path out;  // the report's folder (created)
@@ -106,11 +129,12 @@ struct ReportOutput {
 /// set has, and when gnuplot cannot be run (naming the program) or fails (its message).
 ReportOutput writeReport(const std::vector<ResultsSet>& sets, const ReportOptions& options);
 
-/// Writes DIR/index.html, DIR/profile.csv and DIR/plots/ for a dataset profile (no results
-/// needed): a row per problem; plots of the clearances, and with difficulty (addDifficulty)
-/// median time against clearance and against the start-goal distance. Throws InputError as
-/// writeReport does.
-ReportOutput writeProfileReport(const DatasetProfile& profile, const ReportOptions& options);
+/// Writes DIR/index.html, DIR/profile.json, DIR/profile-DATASET.csv per profile and DIR/plots/
+/// (no results needed): per dataset a row per problem; plots of the clearances, and with
+/// difficulty (addDifficulty) median time against clearance and against the start-goal
+/// distance; with a reference, each measure against it. Throws InputError as writeReport does.
+ReportOutput writeProfileReport(const std::vector<DatasetProfile>& profiles, const DatasetProfile* reference,
+                                const ReportOptions& options);
 
 /// A parameter sweep's configs: planner names of the form "BASE[PARAM=VALUE]" (what
 /// `--planners "BASE:PARAM=LO..HI:STEP"` names them), grouped by BASE and PARAM when at least

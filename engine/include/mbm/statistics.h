@@ -54,6 +54,16 @@ RankTest mannWhitney(const std::vector<double>& a, const std::vector<double>& b)
 /// (sa of na against sb of nb). p in [0, 1]; 1 when na or nb is 0.
 double fisherExact(std::size_t sa, std::size_t na, std::size_t sb, std::size_t nb);
 
+/// Two-sample Kolmogorov-Smirnov test: d = the largest gap between the two empirical CDFs, p
+/// two-sided from the asymptotic Kolmogorov distribution with Stephens' small-sample
+/// correction (lambda = (sqrt(ne) + 0.12 + 0.11 / sqrt(ne)) d, ne = n m / (n + m)). NaN values
+/// are left out; p = 1 (d = 0) when either sample is empty.
+struct KsTest {
+  double d = 0.0;
+  double p = 1.0;
+};
+KsTest ksTwoSample(const std::vector<double>& a, const std::vector<double>& b);
+
 /// The paper's "wrong hypothesis": problems p = 0..n-1, each with the run times of planners A
 /// and B on it (a[p], b[p]). Pooling every run of the chosen problems, A is ranked ahead of B
 /// when median(A's times) < median(B's times). `flipRemoval` finds a smallest set of problems
