@@ -33,6 +33,7 @@ struct GenerateCli {
   bool json = false;
   bool render = false;
   bool sensed = false, pointcloud = false;
+  std::string compat;
 };
 
 std::string failuresText(const std::map<std::string, std::size_t>& m) {
@@ -65,7 +66,13 @@ CommandRun addGenerateCommand(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("--planner", o->planner,
                   "Verification planner: an OMPL type or a config of the ompl_config (default: its "
                   "RRTConnectkConfigDefault if there is one, else RRTConnect)");
-  cmd->add_option("--timeout", o->timeout, "Seconds per verification")->capture_default_str();
+  CLI::Option* timeout =
+      cmd->add_option("--timeout", o->timeout, "Seconds per verification (default 10; 60 with --compat original)")
+          ->capture_default_str();
+  cmd->add_option("--compat", o->compat,
+                  "original: generate as the original does where its choices shape the datasets (its swapped "
+                  "variation types, IK not seeded from the start, approximate IK within 0.05, two 60 s "
+                  "verification runs; docs/FIDELITY.md); mbm: mbm's own (default: the config's compat key, else mbm)");
   CLI::Option* max_tries = cmd->add_option("--max-tries", o->max_tries,
                                            "Attempts per problem before giving up on it (default 500; 2000 with --sensed, "
                                            "whose OctoMaps reject more scenes)");
@@ -79,12 +86,15 @@ CommandRun addGenerateCommand(CLI::App& app, const GlobalOptions& global) {
                 "Sensed problems too: each sampled scene is sensed (the config's sensors file) and the queries and "
                 "verification avoid its objects and its OctoMap; scene_sensedNNNN.yaml beside each problem");
   cmd->add_flag("--pointcloud", o->pointcloud, "With --sensed: also scene_pcdNNNN.pcd, the depth cameras' cloud");
-  return [o, &global, max_tries]() {
+  return [o, &global, max_tries, timeout]() {
     const ResourceResolver resolver = makeResolver(global);
     const ProblemConfig config = loadProblemConfig(o->config, resolver, o->robot);
     GeneratorOptions gopts;
     gopts.verify = !o->no_verify;
     gopts.planner = o->planner;
+    if (!o->compat.empty()) gopts.compat = o->compat;
+    const bool original = o->compat.empty() ? config.compat == "original" : o->compat == "original";
+    if (original && timeout->count() == 0) o->timeout = 60.0;  // the original's allowed_planning_time
     gopts.planner_timeout = o->timeout;
     if (o->sensed && max_tries->count() == 0) o->max_tries = 2000;
     gopts.max_tries = o->max_tries;

@@ -128,6 +128,12 @@ std::shared_ptr<const ProblemGenerator> ProblemGenerator::create(const ProblemCo
   g->options_.multi_tip_approximate = approximate;
   if (approximate != kDefaultApproximate) g->config_.ik_approximate = approximate;
   if (options.planner_timeout <= 0) throw InputError("--timeout", "", "expected a positive number of seconds");
+  if (options.compat) {
+    if (*options.compat != "original" && *options.compat != "mbm")
+      throw InputError("--compat", "", "expected original or mbm, got '" + *options.compat + "'");
+    g->config_.compat = *options.compat == "original" ? "original" : "";
+  }
+  g->options_.compat = g->config_.compat.empty() ? "mbm" : g->config_.compat;
   g->model_ = loadRobot(config.robot_file.empty() ? config.robot_description : config.robot_file.string(), resolver,
                         false);
   const RobotModel& model = *g->model_;
@@ -173,7 +179,7 @@ std::shared_ptr<const ProblemGenerator> ProblemGenerator::create(const ProblemCo
     g->touch_links_.push_back(touch);
   }
 
-  g->sampler_ = std::make_unique<SceneSampler>(SceneSampler::load(config, resolver, g->model_));
+  g->sampler_ = std::make_unique<SceneSampler>(SceneSampler::load(g->config_, resolver, g->model_));
   const QuerySet qs = loadQueries(config.queries_file);
   const PlanningScene nominal = g->sampler_->nominal();
   for (const auto* list : {&qs.start, &qs.goal})
@@ -216,6 +222,26 @@ std::shared_ptr<const ProblemGenerator> ProblemGenerator::create(const ProblemCo
   state.setToDefault();
   g->default_state_ = state.positions();
   g->acm_ = srdfMatrix(model);
+  if (g->options_.compat == "original" && !g->sampler_->articulated()) {
+    // The original's goals start their IK from its last solution, a goal of the previous
+    // problem: near where the query is solved in scenes like this one. Seed each goal query's
+    // IK from its solution in the nominal scene (a fixed stream: the same for every problem).
+    PlanningScene nominal = g->sampler_->nominal();
+    nominal.robot_state = stateMessage(model, g->default_state_);
+    nominal.acm = g->acm_;
+    CollisionContext ctx(CollisionWorld::create(g->model_, nominal));
+    IkOptions ik;
+    ik.timeout = 1e9;
+    ik.max_attempts = options.ik_attempts;
+    ik.approximate_distance = g->tips_.size() > 1 ? *g->options_.multi_tip_approximate : 0.05;
+    Rng rng(deriveSeed(0x6d626d, 17));
+    for (const Query& q : g->goal_queries_) {
+      KinematicState s(g->model_);
+      s.setPositions(g->default_state_);
+      const IkResult r = solveIk(model, *g->group_, s, g->targets(q, nominal), &ctx, rng, ik);
+      g->nominal_goal_seeds_.push_back(r.usable() ? r.q : VecX());
+    }
+  }
   return g;
 }
 
@@ -246,7 +272,10 @@ GeneratedProblem ProblemGenerator::generate(int index, std::uint64_t seed, const
   IkOptions ik;
   ik.timeout = 1e9;  // attempts only: a time budget would make results depend on the machine
   ik.max_attempts = options_.ik_attempts;
+  const bool original = options_.compat == "original";
   if (tips_.size() > 1) ik.approximate_distance = *options_.multi_tip_approximate;
+  // The original accepts any IK state within 0.05 of the tolerances (validate, valid_distance).
+  else if (original) ik.approximate_distance = 0.05;
   for (int attempt = 0; attempt < options_.max_tries; ++attempt) {
     if (stop && *stop) {
       out.interrupted = true;
@@ -285,6 +314,21 @@ GeneratedProblem ProblemGenerator::generate(int index, std::uint64_t seed, const
       KinematicState state(model_);
       state.setPositions(default_state_);
       CollisionContext ctx(world);
+      // The original's IK starts from the robot's scratch state, which holds the last solution
+      // it found (the previous problem's, or the previous query's): where a query's IK starts
+      // from anything but the start it plans from, start here from a random state instead.
+      // The goal query's nominal solution (see create()), else a random state.
+      auto originalSeed = [&]() {
+        const std::size_t gi = static_cast<std::size_t>(goal_query - goal_queries_.data());
+        if (gi < nominal_goal_seeds_.size() && nominal_goal_seeds_[gi].size() > 0) {
+          state.setGroupPositions(*group_, nominal_goal_seeds_[gi].data());
+          return;
+        }
+        for (std::size_t k = 0; k < group_->active_joints.size(); ++k) {
+          const JointModel& j = model.joints()[static_cast<std::size_t>(group_->active_joints[k])];
+          state.setPosition(group_->variables[k], rng.uniform(j.lower, j.upper));
+        }
+      };
       auto solve = [&](const Query& q, CollisionContext& c, std::map<std::string, std::size_t>& failures) {
         const IkResult r = solveIk(model, *group_, state, targets(q, scene), &c, rng, ik);
         ++st.ik_solves;
@@ -299,6 +343,7 @@ GeneratedProblem ProblemGenerator::generate(int index, std::uint64_t seed, const
         return false;
       };
       if (start_query) {
+        if (original) originalSeed();  // the previous problem's goal, in the original
         if (!solve(*start_query, ctx, st.start_ik_failures)) return false;
       } else if (!ctx.isValid(state)) {
         ++st.start_collisions;
@@ -334,6 +379,7 @@ GeneratedProblem ProblemGenerator::generate(int index, std::uint64_t seed, const
           goal_world = CollisionWorld::create(model_, withStartAttachments(check_scene, request));
       }
       CollisionContext goal_ctx(goal_world);
+      if (original && !start_query) originalSeed();  // a goal after a query's start: seeded from it, as the original
       if (!solve(*goal_query, goal_ctx, st.goal_ik_failures)) return false;
       Constraints goal;
       const VecX q_goal = state.groupPositions(*group_);
@@ -353,7 +399,12 @@ GeneratedProblem ProblemGenerator::generate(int index, std::uint64_t seed, const
         po.timeout = options_.planner_timeout;
         po.seed = rng.next();
         po.seeded_simplify = true;
-        const PlanResult r = plan(*problem, planner_, po);
+        PlanResult r = plan(*problem, planner_, po);
+        // The original asks for two planning attempts (num_planning_attempts: 2).
+        if (original && !r.solved()) {
+          po.seed = rng.next();
+          r = plan(*problem, planner_, po);
+        }
         st.plan_seconds += since(t0);
         if (!r.solved()) {
           ++st.planner_failures;

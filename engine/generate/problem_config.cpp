@@ -89,7 +89,7 @@ ProblemConfig loadProblemConfig(const std::filesystem::path& file, const Resourc
   if (!doc.isMap()) doc.failExpected("a problem config (a map with robot_description, scene, queries, ...)");
   doc.warnUnknownKeys({"robot_description", "ompl_config", "scene", "queries", "variation", "sensors",
                        "planning_group", "samples", "base_offset", "ee_offset", "ee_dependency", "ik_approximate",
-                       "mbm"});
+                       "compat", "mbm"});
   ProblemConfig c;
   c.file = file;
   if (!robot_override.empty()) {
@@ -136,6 +136,12 @@ ProblemConfig loadProblemConfig(const std::filesystem::path& file, const Resourc
   if (const Yaml a = doc["ik_approximate"]; a.defined()) {
     c.ik_approximate = a.asDouble();
     if (!(*c.ik_approximate >= 0)) a.fail("expected a distance >= 0 (m + rad per end-effector)");
+  }
+
+  if (const Yaml a = doc["compat"]; a.defined()) {
+    c.compat = a.asString();
+    if (c.compat == "mbm") c.compat.clear();
+    else if (c.compat != "original") a.fail("expected \"original\" or \"mbm\", got '" + c.compat + "'");
   }
 
   const Yaml m = doc["mbm"];
@@ -196,6 +202,10 @@ std::string problemConfigToYaml(const ProblemConfig& c, const GenerationRecord& 
   if (c.ik_approximate) {
     out << YAML::Key << "ik_approximate" << YAML::Value;
     msg::emitDouble(out, *c.ik_approximate);
+  }
+  if (!c.compat.empty()) {
+    out << YAML::Key << "compat" << YAML::Value;
+    msg::emitString(out, c.compat);
   }
   out << YAML::Key << "mbm" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "version" << YAML::Value;

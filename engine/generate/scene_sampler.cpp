@@ -44,8 +44,23 @@ std::vector<Variation> loadVariations(const std::filesystem::path& file) {
   return out;
 }
 
-Pose sampleVariation(const Variation& v, Rng& rng) {
+Pose sampleVariation(const Variation& v, Rng& rng, bool original) {
   Vec3 p, rpy;
+  if (original) {
+    // robowflex's TF::samplePoseGaussian / samplePoseUniform, called the other way round by the
+    // original's sampler (`type.compare("uniform")` is 0, false, for "uniform").
+    const bool gaussian_position = v.type == Variation::Type::Uniform;
+    for (int k = 0; k < 3; ++k)
+      p[k] = !(v.position[k] > 0) ? 0.0
+             : gaussian_position  ? rng.gaussian(0.0, v.position[k])
+                                  : rng.uniform(-v.position[k], v.position[k]);
+    Variation uniform = v;
+    uniform.type = Variation::Type::Uniform;
+    uniform.position = Vec3::Zero();
+    Pose t = sampleVariation(uniform, rng, false);  // orientation: uniform within the bounds (RNG::uniformRPY)
+    t.translation() = p;
+    return t;
+  }
   if (v.type == Variation::Type::Gaussian) {
     for (int k = 0; k < 3; ++k) p[k] = v.position[k] > 0 ? rng.gaussian(0.0, v.position[k]) : 0.0;
     for (int k = 0; k < 3; ++k) rpy[k] = v.orientation[k] > 0 ? rng.gaussian(0.0, v.orientation[k]) : 0.0;
@@ -217,16 +232,21 @@ void SceneSampler::validate(const PlanningScene& scene, const std::string& sourc
 SceneSampler SceneSampler::load(const ProblemConfig& config, const ResourceResolver& resolver,
                                 const RobotModelPtr& robot) {
   std::vector<Variation> vars = loadVariations(config.variation_file);
-  if (config.scene_is_urdf)
-    return SceneSampler(ArticulatedScene::load(config.scene_file, resolver), config.base_offset, std::move(vars),
-                        config.variation_file.string());
+  if (config.scene_is_urdf) {
+    SceneSampler sampler(ArticulatedScene::load(config.scene_file, resolver), config.base_offset, std::move(vars),
+                         config.variation_file.string());
+    sampler.setOriginalSampling(config.compat == "original");
+    return sampler;
+  }
   PlanningScene nominal = loadPlanningScene(config.scene_file, resolver);
   KinematicState state(robot);
   state.setToDefault();
   if (!nominal.robot_state.empty()) state.apply(nominal.robot_state, config.scene_file.string() + ": robot_state");
   forwardKinematics(*robot, state);
   resolveObjectFrames(nominal, *robot, state);
-  return SceneSampler(std::move(nominal), config.base_offset, std::move(vars), config.variation_file.string());
+  SceneSampler sampler(std::move(nominal), config.base_offset, std::move(vars), config.variation_file.string());
+  sampler.setOriginalSampling(config.compat == "original");
+  return sampler;
 }
 
 PlanningScene SceneSampler::nominal() const {
@@ -241,12 +261,12 @@ PlanningScene SceneSampler::sample(Rng& rng, bool& ok) const {
   for (CollisionObject& o : s.objects) moveObjectGlobal(o, base_offset_);
   for (const Variation& v : variations_) {
     if (v.isWorld()) {
-      const Pose t = sampleVariation(v, rng);
+      const Pose t = sampleVariation(v, rng, original_sampling_);
       for (CollisionObject& o : s.objects) moveObjectGlobal(o, t);
     } else {
       for (const std::string& n : v.names) {
         auto it = std::find_if(s.objects.begin(), s.objects.end(), [&](const CollisionObject& o) { return o.id == n; });
-        const Pose t = sampleVariation(v, rng);  // drawn even if absent, so draws stay aligned
+        const Pose t = sampleVariation(v, rng, original_sampling_);  // drawn even if absent, so draws stay aligned
         if (it != s.objects.end()) moveObjectLocal(*it, t);
       }
     }

@@ -84,6 +84,13 @@ struct GeneratorOptions {
   /// them all, as the original does (0.05). 0: exact only. Single end-effectors: always exact.
   /// Unset: the config's ik_approximate, else 0.05 (ProblemGenerator::options() has it set).
   std::optional<double> multi_tip_approximate;
+  /// "original": generate as the original does where its choices shape the datasets
+  /// (docs/FIDELITY.md): its swapped variation types; IK seeded as the original's, which starts
+  /// from the last solution it found (the previous problem's goal): here from the goal query's
+  /// solution in the nominal scene, so that problem i still depends on the seed and i only;
+  /// IK solutions within 0.05 of the tolerances accepted for every end-effector; two
+  /// verification runs. "mbm" or unset: the config's `compat`, else mbm's own behaviour.
+  std::optional<std::string> compat;
 };
 
 /// The sensed version of a sampled scene (mbm generate --sensed): the OctoMap-only scene the
@@ -137,6 +144,9 @@ class ProblemGenerator {
   /// Start and goal queries, one ObjectQuery per end-effector each.
   const std::vector<Query>& startQueries() const { return start_queries_; }
   const std::vector<Query>& goalQueries() const { return goal_queries_; }
+  /// --compat original: per goal query, where its goals' IK starts (its solution in the nominal
+  /// scene; empty when it has none there, then a random state). Empty otherwise.
+  const std::vector<VecX>& nominalGoalSeeds() const { return nominal_goal_seeds_; }
   /// The IK targets of a query in a scene (tip i at object pose * offset * ee_offset^-1).
   std::vector<IkTarget> targets(const Query& query, const PlanningScene& scene) const;
   /// The robot state every problem without start queries starts from.
@@ -151,6 +161,9 @@ class ProblemGenerator {
   std::unique_ptr<SceneSampler> sampler_;
   std::vector<Query> start_queries_, goal_queries_;
   std::vector<std::pair<std::size_t, std::size_t>> pairs_;  // (start, goal) with different names
+  /// --compat original: per goal query, its IK solution in the nominal scene (empty: none), where
+  /// the IK of its goals starts.
+  std::vector<VecX> nominal_goal_seeds_;
   PlannerConfig planner_;
   VecX default_state_;
   AllowedCollisionMatrix acm_;  // the SRDF's disabled pairs, written into every scene

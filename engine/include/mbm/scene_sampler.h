@@ -41,7 +41,10 @@ struct Variation {
 std::vector<Variation> loadVariations(const std::filesystem::path& file);
 
 /// A transform drawn from a variation: translation, then rotation Rx(roll) Ry(pitch) Rz(yaw).
-Pose sampleVariation(const Variation& v, Rng& rng);
+/// `original`: as the original samples them (its scene sampler swaps the two types: a
+/// `uniform` variation draws its position from a gaussian with those deviations, a `gaussian`
+/// one uniformly within those bounds; the orientation is uniform within the bounds for both).
+Pose sampleVariation(const Variation& v, Rng& rng, bool original = false);
 
 /// The pose of an object as the original reads it: the object pose times its first shape's.
 Pose objectPose(const CollisionObject& object);
@@ -97,6 +100,8 @@ class SceneSampler {
   PlanningScene nominal() const;
   const std::vector<Variation>& variations() const { return variations_; }
   bool articulated() const { return articulated_ != nullptr; }
+  /// Variations drawn as the original draws them (sampleVariation's `original`).
+  void setOriginalSampling(bool on) { original_sampling_ = on; }
 
  private:
   void validate(const PlanningScene& scene, const std::string& source) const;
@@ -104,6 +109,7 @@ class SceneSampler {
   std::shared_ptr<const ArticulatedScene> articulated_;
   Pose base_offset_ = Pose::Identity();
   std::vector<Variation> variations_;
+  bool original_sampling_ = false;
 };
 
 }  // namespace mbm

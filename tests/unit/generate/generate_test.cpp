@@ -612,3 +612,125 @@ TEST(Generator, BuiltinBoxConfigNeedsNothingOutsideTheProject) {
 
 }  // namespace
 }  // namespace mbm
+
+// ---- --compat original (issue 17) ------------------------------------------------------------
+
+namespace mbm {
+namespace {
+
+// The original's sampler swaps the types: a `uniform` variation draws a gaussian position with
+// those deviations, a `gaussian` one a uniform position within those bounds; the orientation
+// is uniform within its bounds either way (robowflex's TF::samplePose*).
+TEST(CompatOriginal, VariationTypesAreSwappedAsTheOriginalDoes) {
+  const int n = 40000;
+  for (const auto type : {Variation::Type::Uniform, Variation::Type::Gaussian}) {
+    Variation v;
+    v.names = {"Can1"};
+    v.type = type;
+    v.position = Vec3(0.1, 0.0, 0.0);
+    v.orientation = Vec3(0.0, 0.0, 0.3);
+    Rng rng(12);
+    std::vector<double> x, yaw;
+    for (int i = 0; i < n; ++i) {
+      const Pose t = sampleVariation(v, rng, true);
+      x.push_back(t.translation().x());
+      EXPECT_EQ(t.translation().y(), 0.0);
+      yaw.push_back(std::atan2(t.linear()(1, 0), t.linear()(0, 0)));
+    }
+    const Moments mx = moments(x), myaw = moments(yaw);
+    if (type == Variation::Type::Uniform) {  // a gaussian of deviation 0.1: unbounded
+      EXPECT_NEAR(mx.var, 0.01, 0.03 * 0.01);
+      EXPECT_GT(mx.hi, 0.3);
+    } else {  // uniform within +-0.1
+      EXPECT_NEAR(mx.var, 0.01 / 3, 0.02 * 0.01 / 3);
+      EXPECT_LE(mx.hi, 0.1);
+      EXPECT_GE(mx.lo, -0.1);
+    }
+    // The yaw uniform within +-0.3 for both types.
+    EXPECT_LE(myaw.hi, 0.3 + 1e-12);
+    EXPECT_GE(myaw.lo, -0.3 - 1e-12);
+    EXPECT_NEAR(myaw.var, 0.09 / 3, 0.02 * 0.09 / 3);
+  }
+}
+
+TEST(CompatOriginal, RecordedDeterministicAndGoalsSeededFromTheNominalSolutions) {
+  // The built-in box for the built-in Panda: nothing from ../shared.
+  setWarningsEnabled(false);
+  const ResourceResolver r;
+  const ProblemConfig config = loadProblemConfig(test::sourceDir() / "configs/problems/box_panda.yaml", r);
+  GeneratorOptions o;
+  o.verify = false;
+  const auto plain = ProblemGenerator::create(config, r, o);
+  o.compat = "original";
+  const auto original = ProblemGenerator::create(config, r, o);
+  EXPECT_EQ(original->config().compat, "original");
+  EXPECT_EQ(original->options().compat, "original");
+  EXPECT_EQ(plain->options().compat, "mbm");
+  // The manifest records it (a config's `compat: original` sets it as the flag does).
+  const std::string yaml = problemConfigToYaml(original->config(), {});
+  EXPECT_NE(yaml.find("compat: original"), std::string::npos) << yaml;
+  EXPECT_EQ(problemConfigToYaml(plain->config(), {}).find("compat:"), std::string::npos);
+
+  // Each goal query has its solution in the nominal scene, where its goals' IK starts; mbm's
+  // start from the start state. So the original's goals lie nearer those solutions than
+  // mbm's do, and farther from the start. Deterministic per (seed, index).
+  const std::vector<VecX>& seeds = original->nominalGoalSeeds();
+  ASSERT_EQ(seeds.size(), original->goalQueries().size());
+  EXPECT_TRUE(plain->nominalGoalSeeds().empty());
+  auto nearestSeed = [&](const VecX& q) {
+    double best = 1e300;
+    for (const VecX& s : seeds)
+      if (s.size() == q.size()) best = std::min(best, (q - s).norm());
+    return best;
+  };
+  double plain_to_seed = 0.0, original_to_seed = 0.0;
+  for (int i = 1; i <= 12; ++i) {
+    const GeneratedProblem a = plain->generate(i, 3), b = original->generate(i, 3);
+    ASSERT_TRUE(a.ok && b.ok) << i;
+    plain_to_seed += nearestSeed(PlanningProblem::create(plain->model(), a.scene, a.request)->goal());
+    original_to_seed += nearestSeed(PlanningProblem::create(original->model(), b.scene, b.request)->goal());
+    EXPECT_EQ(motionPlanRequestToYaml(original->generate(i, 3).request), motionPlanRequestToYaml(b.request));
+  }
+  std::printf("mean distance of the goals to the nearest nominal solution: mbm %.3f, --compat original %.3f\n",
+              plain_to_seed / 12, original_to_seed / 12);
+  EXPECT_LT(original_to_seed, plain_to_seed);
+
+  // Bad values are one clear error.
+  o.compat = "ros";
+  EXPECT_INPUT_ERROR(ProblemGenerator::create(config, r, o), "--compat", "original or mbm", "ros");
+  setWarningsEnabled(true);
+}
+
+TEST(CompatOriginal, SameBytesWhateverTheThreads) {
+  setWarningsEnabled(false);
+  const ResourceResolver r;
+  ProblemConfig config = loadProblemConfig(test::sourceDir() / "configs/problems/box_panda.yaml", r);
+  config.compat = "original";  // as the config key `compat: original` sets it
+  GeneratorOptions go;
+  go.planner_timeout = 5;
+  const auto g = ProblemGenerator::create(config, r, go);
+  GenerateOptions o;
+  o.samples = 4;
+  o.seed = 2;
+  o.robot = "panda";
+  const fs::path d1 = tempDir("compat1"), d2 = tempDir("compat2");
+  o.out_dir = d1;
+  o.threads = 1;
+  generateDataset(*g, o, r);
+  o.out_dir = d2;
+  o.threads = 2;
+  generateDataset(*g, o, r);
+  std::size_t files = 0;
+  for (const auto& e : fs::directory_iterator(d1)) {
+    ++files;
+    EXPECT_EQ(readAll(e.path()), readAll(d2 / e.path().filename())) << e.path().filename();
+  }
+  EXPECT_EQ(files, 4u * 3 + 1);
+  EXPECT_NE(readAll(d1 / "config.yaml").find("compat: original"), std::string::npos);
+  fs::remove_all(d1);
+  fs::remove_all(d2);
+  setWarningsEnabled(true);
+}
+
+}  // namespace
+}  // namespace mbm
