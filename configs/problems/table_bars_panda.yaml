@@ -3,7 +3,7 @@
 robot_description: package://mbm/assets/robots/panda/panda.yaml
 ompl_config: package://mbm/configs/ompl/ompl_planning_panda.yaml
 scene: package://mbm/configs/scenes/table_bars/table_bars.urdf
-queries: package://mbm/configs/scenes/table_bars/single_arm_queries.yaml
+queries: package://mbm/configs/scenes/table_bars/panda_queries.yaml
 variation: package://mbm/configs/scenes/table_bars/variation.yaml
 sensors: package://mbm/configs/scenes/table_bars/sensors.yaml
 planning_group: panda_arm

@@ -13,19 +13,19 @@ start_state:
 goal_constraints:
   - joint_constraints:
       - joint_name: panda_joint1
-        position: 1.9350007287972668
+        position: 0.6387628436514248
       - joint_name: panda_joint2
-        position: -1.755824925531726
+        position: -1.6102228654812545
       - joint_name: panda_joint3
-        position: 1.3759730496313323
+        position: -1.5948767886233675
       - joint_name: panda_joint4
-        position: -1.1889170352772769
+        position: -1.208173042909987
       - joint_name: panda_joint5
-        position: -2.9671
+        position: -0.2760065864024997
       - joint_name: panda_joint6
-        position: 2.245236034953933
+        position: 3.324921554624335
       - joint_name: panda_joint7
-        position: 2.4955836912369938
+        position: 2.6024582898661106
 planner_id: RRTConnectkConfigDefault
 group_name: panda_arm
 num_planning_attempts: 2

@@ -13,19 +13,19 @@ start_state:
 goal_constraints:
   - joint_constraints:
       - joint_name: panda_joint1
-        position: -2.7063305160328706
+        position: -2.11281334791593
       - joint_name: panda_joint2
-        position: -0.9840725393432918
+        position: 1.0941752146140071
       - joint_name: panda_joint3
-        position: 1.6205170917546443
+        position: 1.5718055149602577
       - joint_name: panda_joint4
-        position: -1.8998222280840307
+        position: -1.9391174502470476
       - joint_name: panda_joint5
-        position: 2.9337704413599544
+        position: -2.8898311099012224
       - joint_name: panda_joint6
-        position: 2.5727961980031298
+        position: 2.479229055270704
       - joint_name: panda_joint7
-        position: 1.9578281191316997
+        position: -0.5311222241384026
 planner_id: RRTConnectkConfigDefault
 group_name: panda_arm
 num_planning_attempts: 2

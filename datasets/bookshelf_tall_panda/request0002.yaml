@@ -13,19 +13,19 @@ start_state:
 goal_constraints:
   - joint_constraints:
       - joint_name: panda_joint1
-        position: 0.48839022284943595
+        position: 0.43756096210674683
       - joint_name: panda_joint2
-        position: 1.4205298082450333
+        position: 1.533164474963223
       - joint_name: panda_joint3
-        position: 1.0924747014111618
+        position: 1.1835649310725125
       - joint_name: panda_joint4
-        position: -1.5812117539557515
+        position: -1.5750418958552215
       - joint_name: panda_joint5
-        position: 2.9671
+        position: 2.8973
       - joint_name: panda_joint6
-        position: 2.124462659473654
+        position: 2.1468931228185246
       - joint_name: panda_joint7
-        position: -0.21716525806007822
+        position: -0.31692934309739
 planner_id: RRTConnectkConfigDefault
 group_name: panda_arm
 num_planning_attempts: 2

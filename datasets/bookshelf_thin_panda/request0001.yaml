@@ -13,19 +13,19 @@ start_state:
 goal_constraints:
   - joint_constraints:
       - joint_name: panda_joint1
-        position: 1.4391933876537273
+        position: 1.3326844865982193
       - joint_name: panda_joint2
-        position: -1.8326
+        position: -1.628654313183333
       - joint_name: panda_joint3
-        position: -1.0514476183516033
+        position: -1.264775929771217
       - joint_name: panda_joint4
-        position: -1.6150983204677074
+        position: -1.6437467594174817
       - joint_name: panda_joint5
-        position: -1.5499178928711055
+        position: -1.2637701467444151
       - joint_name: panda_joint6
-        position: 2.6022761561829237
+        position: 2.8144184853743237
       - joint_name: panda_joint7
-        position: -2.620485269016041
+        position: -2.685485703647668
 planner_id: RRTConnectkConfigDefault
 group_name: panda_arm
 num_planning_attempts: 2

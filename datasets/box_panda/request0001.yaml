@@ -13,19 +13,19 @@ start_state:
 goal_constraints:
   - joint_constraints:
       - joint_name: panda_joint1
-        position: 0.6719154460198336
+        position: 0.6717942870841717
       - joint_name: panda_joint2
-        position: 0.7125300387581203
+        position: 0.7024638823823219
       - joint_name: panda_joint3
-        position: -0.7309875205239549
+        position: -0.7281903898706998
       - joint_name: panda_joint4
-        position: -2.0861055101479593
+        position: -2.0908255526376833
       - joint_name: panda_joint5
-        position: -2.885579537799648
+        position: -2.8730322454990485
       - joint_name: panda_joint6
-        position: 2.1417885865952684
+        position: 2.154724368549518
       - joint_name: panda_joint7
-        position: 1.1184447216355957
+        position: 1.1087298588953698
 planner_id: RRTConnectkConfigDefault
 group_name: panda_arm
 num_planning_attempts: 2

@@ -13,19 +13,19 @@ start_state:
 goal_constraints:
   - joint_constraints:
       - joint_name: panda_joint1
-        position: -2.9658035276617247
+        position: 0.8951221580410306
       - joint_name: panda_joint2
-        position: -0.7976798542653301
+        position: 0.9198484734610092
       - joint_name: panda_joint3
-        position: -2.918243842579508
+        position: -0.6307974813158457
       - joint_name: panda_joint4
-        position: -1.641458600871011
+        position: -1.6109703084377593
       - joint_name: panda_joint5
-        position: -2.9671
+        position: -2.765994133536185
       - joint_name: panda_joint6
-        position: 2.2647654662107035
+        position: 2.3908305039325617
       - joint_name: panda_joint7
-        position: 0.5270603057087893
+        position: 1.0039942248814464
 planner_id: RRTConnectkConfigDefault
 group_name: panda_arm
 num_planning_attempts: 2

@@ -14,7 +14,7 @@ ee_offset:
   orientation: [0, 0, 0.9237852448929422, 0.3829109835432867]
 ee_dependency: false
 mbm:
-  version: OMPL 1.5.2, mbm 0.1.0 (git a50c57f)
+  version: OMPL 1.5.2, mbm 0.1.0 (git b0352e6)
   source_config: package://mbm/configs/problems/cage_panda.yaml
   robot: package://mbm/assets/robots/panda/panda.yaml
   robot_name: panda

@@ -13,19 +13,19 @@ start_state:
 goal_constraints:
   - joint_constraints:
       - joint_name: panda_joint1
-        position: 0.6190170267563456
+        position: 2.782716223515435
       - joint_name: panda_joint2
-        position: 0.48586398212424764
+        position: -0.2794650430240446
       - joint_name: panda_joint3
-        position: -0.35811580474196614
+        position: -2.6466410164919734
       - joint_name: panda_joint4
-        position: -1.7883933552368798
+        position: -1.8131399050619006
       - joint_name: panda_joint5
-        position: -2.9671
+        position: 2.8973
       - joint_name: panda_joint6
-        position: 2.4787218308783885
+        position: 2.654800701441973
       - joint_name: panda_joint7
-        position: -2.31900029161285
+        position: -2.281119548287392
 planner_id: RRTConnectkConfigDefault
 group_name: panda_arm
 num_planning_attempts: 2

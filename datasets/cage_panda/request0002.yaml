@@ -13,19 +13,19 @@ start_state:
 goal_constraints:
   - joint_constraints:
       - joint_name: panda_joint1
-        position: 0.0999997089704597
+        position: 0.0580983399123106
       - joint_name: panda_joint2
-        position: 0.5856625518355734
+        position: 0.5839428924501071
       - joint_name: panda_joint3
-        position: 0.09633423455127381
+        position: 0.1453365767178332
       - joint_name: panda_joint4
-        position: -1.5908471610537536
+        position: -1.6028260861079857
       - joint_name: panda_joint5
-        position: 2.891246513012068
+        position: 2.8906756559298445
       - joint_name: panda_joint6
-        position: 2.523645294330068
+        position: 2.520334090531918
       - joint_name: panda_joint7
-        position: -2.2094358991431187
+        position: -2.235051075595591
 planner_id: RRTConnectkConfigDefault
 group_name: panda_arm
 num_planning_attempts: 2

@@ -4,7 +4,7 @@ workspace_parameters:
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1, panda_finger_joint2]
-    position: [0.8499796100214517, 1.0662522237276681, -1.9675235552960677, -0.9708907879752426, 1.8348008052735638, 2.4976044252618332, -2.773382100867796, 0.065, 0.065]
+    position: [0.868753712558194, 1.0191921373131612, -1.8922258441031548, -0.9663385918455799, 1.754147675048057, 2.5387463733131828, -2.783743535444392, 0.065, 0.065]
   multi_dof_joint_state:
     joint_names: [virtual_joint]
     transforms: [{translation: [0, 0, 0], rotation: [0, 0, 0, 1]}]
@@ -13,19 +13,19 @@ start_state:
 goal_constraints:
   - joint_constraints:
       - joint_name: panda_joint1
-        position: 2.468928075805451
+        position: 2.5377174867978587
       - joint_name: panda_joint2
-        position: -1.2637908148897417
+        position: -1.2759273748255078
       - joint_name: panda_joint3
-        position: 2.9671
+        position: 2.8973
       - joint_name: panda_joint4
-        position: -1.601507388059309
+        position: -1.6085499176970028
       - joint_name: panda_joint5
-        position: 2.421798056817207
+        position: 2.483459697631561
       - joint_name: panda_joint6
-        position: 1.6828805783584515
+        position: 1.645614356125641
       - joint_name: panda_joint7
-        position: 1.087281454984585
+        position: 1.1238770087540002
 planner_id: RRTConnectkConfigDefault
 group_name: panda_arm
 num_planning_attempts: 2

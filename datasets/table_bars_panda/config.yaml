@@ -1,7 +1,7 @@
 robot_description: package://mbm/assets/robots/panda/panda.yaml
 ompl_config: package://mbm/configs/ompl/ompl_planning_panda.yaml
 scene: package://mbm/configs/scenes/table_bars/table_bars.urdf
-queries: package://mbm/configs/scenes/table_bars/single_arm_queries.yaml
+queries: package://mbm/configs/scenes/table_bars/panda_queries.yaml
 variation: package://mbm/configs/scenes/table_bars/variation.yaml
 sensors: package://mbm/configs/scenes/table_bars/sensors.yaml
 planning_group: panda_arm
@@ -14,7 +14,7 @@ ee_offset:
   orientation: [-0.2710406591485372, -0.6530979720442611, -0.2710406591485372, 0.6530979720442611]
 ee_dependency: false
 mbm:
-  version: OMPL 1.5.2, mbm 0.1.0 (git a50c57f)
+  version: OMPL 1.5.2, mbm 0.1.0 (git b0352e6)
   source_config: package://mbm/configs/problems/table_bars_panda.yaml
   robot: package://mbm/assets/robots/panda/panda.yaml
   robot_name: panda

@@ -4,7 +4,7 @@ workspace_parameters:
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1, panda_finger_joint2]
-    position: [-0.20911865436557936, 0.6363043777037164, 0.27120530626953077, -1.0308432915008938, -2.9245557105137125, 3.0580563676460057, 0.4156021760420893, 0.065, 0.065]
+    position: [-0.2048429305371943, 0.6368798656012528, 0.26807955572478487, -1.0268449308507852, -2.8973, 3.060542924500618, 0.39315332332304315, 0.065, 0.065]
   multi_dof_joint_state:
     joint_names: [virtual_joint]
     transforms: [{translation: [0, 0, 0], rotation: [0, 0, 0, 1]}]
@@ -13,19 +13,19 @@ start_state:
 goal_constraints:
   - joint_constraints:
       - joint_name: panda_joint1
-        position: -0.7352947851794878
+        position: 2.4540020988076994
       - joint_name: panda_joint2
-        position: 1.8326
+        position: -1.7573847787286305
       - joint_name: panda_joint3
-        position: 1.3835765962068942
+        position: -1.9289768738482542
       - joint_name: panda_joint4
-        position: -1.0917519496879737
+        position: -1.0784566495122108
       - joint_name: panda_joint5
-        position: 2.3919359973649486
+        position: 2.4221443384827945
       - joint_name: panda_joint6
-        position: 2.6478319731244815
+        position: 2.5701399394110025
       - joint_name: panda_joint7
-        position: -0.13943639907451608
+        position: 0.018163905054272584
 planner_id: RRTConnectkConfigDefault
 group_name: panda_arm
 num_planning_attempts: 2

@@ -4,7 +4,7 @@ workspace_parameters:
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1, panda_finger_joint2]
-    position: [-0.20911865436557936, 0.6363043777037164, 0.27120530626953077, -1.0308432915008938, -2.9245557105137125, 3.0580563676460057, 0.4156021760420893, 0.065, 0.065]
+    position: [-0.2048429305371943, 0.6368798656012528, 0.26807955572478487, -1.0268449308507852, -2.8973, 3.060542924500618, 0.39315332332304315, 0.065, 0.065]
   multi_dof_joint_state:
     joint_names: [virtual_joint]
     transforms: [{translation: [0, 0, 0], rotation: [0, 0, 0, 1]}]
@@ -13,19 +13,19 @@ start_state:
 goal_constraints:
   - joint_constraints:
       - joint_name: panda_joint1
-        position: -0.7353223199863441
+        position: 2.456158661742448
       - joint_name: panda_joint2
-        position: 1.8326
+        position: -1.7546401090691137
       - joint_name: panda_joint3
-        position: 1.3838146087727219
+        position: -1.9339534563531182
       - joint_name: panda_joint4
-        position: -1.091715375988518
+        position: -1.0874837061595446
       - joint_name: panda_joint5
-        position: 2.391802610279989
+        position: 2.4341907038812463
       - joint_name: panda_joint6
-        position: 2.6479428453024183
+        position: 2.55050944429448
       - joint_name: panda_joint7
-        position: -0.13960001420295334
+        position: 0.01872297810598449
 planner_id: RRTConnectkConfigDefault
 group_name: panda_arm
 num_planning_attempts: 2

@@ -13,19 +13,19 @@ start_state:
 goal_constraints:
   - joint_constraints:
       - joint_name: panda_joint1
-        position: -1.6061435746513868
+        position: -1.6200808535215454
       - joint_name: panda_joint2
-        position: -0.6775337175005213
+        position: -0.671922477019609
       - joint_name: panda_joint3
-        position: 2.5657506109968473
+        position: 2.583438395341419
       - joint_name: panda_joint4
-        position: -1.5446811421181277
+        position: -1.5453259427111727
       - joint_name: panda_joint5
-        position: -2.8878702759990893
+        position: -2.88705107566382
       - joint_name: panda_joint6
-        position: 2.6068364063440397
+        position: 2.6051752977001934
       - joint_name: panda_joint7
-        position: 0.920098012331905
+        position: 0.9072058696529993
 planner_id: RRTConnectkConfigDefault
 group_name: panda_arm
 num_planning_attempts: 2

@@ -13,19 +13,19 @@ start_state:
 goal_constraints:
   - joint_constraints:
       - joint_name: panda_joint1
-        position: -1.6697938429610633
+        position: -1.6432181933144883
       - joint_name: panda_joint2
-        position: -1.0493218751184383
+        position: -1.0666670222766699
       - joint_name: panda_joint3
-        position: 2.559951139813423
+        position: 2.5142981247185907
       - joint_name: panda_joint4
-        position: -1.1577968824221374
+        position: -1.1532498024393336
       - joint_name: panda_joint5
-        position: -2.7660598259173854
+        position: -2.756060146659885
       - joint_name: panda_joint6
-        position: 2.6518113178352425
+        position: 2.6617539203375986
       - joint_name: panda_joint7
-        position: 0.9582492708589481
+        position: 0.990984525140849
 planner_id: RRTConnectkConfigDefault
 group_name: panda_arm
 num_planning_attempts: 2

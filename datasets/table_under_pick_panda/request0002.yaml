@@ -4,7 +4,7 @@ workspace_parameters:
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1, panda_finger_joint2]
-    position: [0.7894601077359849, 1.7713083031695227, 0.4260633346535072, -0.8119291467788555, 2.758696243516365, 2.215106076635706, 0.5836173058555439, 0.065, 0.065]
+    position: [-0.2536807641647082, 1.5160681039969708, 0.6924932244169574, -1.2158820940917145, 2.8973, 2.153883277954985, 0.2126147167393801, 0.065, 0.065]
   multi_dof_joint_state:
     joint_names: [virtual_joint]
     transforms: [{translation: [0, 0, 0], rotation: [0, 0, 0, 1]}]
@@ -13,19 +13,19 @@ start_state:
 goal_constraints:
   - joint_constraints:
       - joint_name: panda_joint1
-        position: 1.6449665881843538
+        position: -2.7884899786933532
       - joint_name: panda_joint2
-        position: 0.9348144200231422
+        position: -0.8744840425308482
       - joint_name: panda_joint3
-        position: -0.753096850707139
+        position: 2.8973
       - joint_name: panda_joint4
-        position: -1.3779646011889362
+        position: -0.9235450647697717
       - joint_name: panda_joint5
-        position: -2.9671
+        position: -2.4891397449912778
       - joint_name: panda_joint6
-        position: 2.606229340474221
+        position: 2.9094022929174232
       - joint_name: panda_joint7
-        position: 1.223541837982772
+        position: 0.3343709034107322
 planner_id: RRTConnectkConfigDefault
 group_name: panda_arm
 num_planning_attempts: 2

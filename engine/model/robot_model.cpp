@@ -229,6 +229,13 @@ void RobotModelBuilder::buildTree(const urdf::ModelInterface& urdf) {
             jm.lower = j->limits->lower;
             jm.upper = j->limits->upper;
           }
+          // A <safety_controller>'s soft limits bound the joint within its hard limits, as MoveIt
+          // reads a URDF (RobotModel's jointBoundsFromURDF): the original's IK and planners never
+          // leave them (the Panda's joint 6 stays above -0.0175, not -0.0873).
+          if (j->safety && (jm.type == JointModel::Type::Revolute || jm.type == JointModel::Type::Prismatic)) {
+            jm.lower = j->limits ? std::max(jm.lower, j->safety->soft_lower_limit) : j->safety->soft_lower_limit;
+            jm.upper = j->limits ? std::min(jm.upper, j->safety->soft_upper_limit) : j->safety->soft_upper_limit;
+          }
           if (j->limits) {
             jm.max_velocity = j->limits->velocity;
             jm.max_effort = j->limits->effort;

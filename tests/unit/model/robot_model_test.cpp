@@ -233,6 +233,68 @@ TEST(ForwardKinematics, PerformsNoHeapAllocation) {
   EXPECT_EQ(test::allocationCount() - before, 0);
 }
 
+// ---- Joint limits as MoveIt reads them ---------------------------------------------------------
+
+// A <safety_controller>'s soft limits bound a joint within its hard limits (MoveIt's
+// jointBoundsFromURDF), never beyond them; continuous joints keep [-pi, pi].
+TEST(RobotModelLimits, SafetyControllerSoftLimitsWithinTheHardOnes) {
+  ResourceResolver r;
+  const std::string urdf = R"(<robot name="soft">
+  <link name="base"/><link name="a"/><link name="b"/><link name="c"/><link name="d"/>
+  <joint name="narrow" type="revolute"><parent link="base"/><child link="a"/><axis xyz="0 0 1"/>
+    <limit lower="-2" upper="2" effort="1" velocity="1"/>
+    <safety_controller soft_lower_limit="-1.5" soft_upper_limit="1.25" k_position="100" k_velocity="40"/></joint>
+  <joint name="wider" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 1 0"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/>
+    <safety_controller soft_lower_limit="-3" soft_upper_limit="0.5" k_position="100" k_velocity="40"/></joint>
+  <joint name="slide" type="prismatic"><parent link="b"/><child link="c"/><axis xyz="1 0 0"/>
+    <limit lower="0" upper="0.4" effort="1" velocity="1"/>
+    <safety_controller soft_lower_limit="0.05" soft_upper_limit="0.35" k_velocity="40"/></joint>
+  <joint name="spin" type="continuous"><parent link="c"/><child link="d"/><axis xyz="0 0 1"/>
+    <safety_controller soft_lower_limit="-1" soft_upper_limit="1" k_velocity="40"/></joint>
+</robot>)";
+  const auto m = RobotModel::fromStrings(urdf, "", r, "soft.urdf");
+  auto joint = [&](const char* name) -> const JointModel& {
+    for (const JointModel& j : m->joints())
+      if (j.name == name) return j;
+    throw std::runtime_error(name);
+  };
+  EXPECT_DOUBLE_EQ(joint("narrow").lower, -1.5);
+  EXPECT_DOUBLE_EQ(joint("narrow").upper, 1.25);
+  EXPECT_DOUBLE_EQ(joint("wider").lower, -1.0);  // the hard limit: soft limits never widen
+  EXPECT_DOUBLE_EQ(joint("wider").upper, 0.5);
+  EXPECT_DOUBLE_EQ(joint("slide").lower, 0.05);
+  EXPECT_DOUBLE_EQ(joint("slide").upper, 0.35);
+  EXPECT_DOUBLE_EQ(joint("spin").lower, -M_PI);
+  EXPECT_DOUBLE_EQ(joint("spin").upper, M_PI);
+}
+
+// The Panda (real and built-in: both URDFs carry the safety controllers) is bounded as MoveIt
+// bounds it: joint 2 within +-1.7628, joint 6 from -0.0175, as the original's problems are.
+TEST(RobotModelLimits, PandaSoftLimits) {
+  const ResourceResolver r;
+  const auto builtin = loadRobot("panda", r, false);
+  const double lo[7] = {-2.8973, -1.7628, -2.8973, -3.0718, -2.8973, -0.0175, -2.8973};
+  const double hi[7] = {2.8973, 1.7628, 2.8973, 0.0175, 2.8973, 3.7525, 2.8973};
+  const GroupModel& arm = *builtin->findGroup("panda_arm");
+  ASSERT_EQ(arm.active_joints.size(), 7u);
+  for (std::size_t k = 0; k < 7; ++k) {
+    const JointModel& j = builtin->joints()[static_cast<std::size_t>(arm.active_joints[k])];
+    EXPECT_DOUBLE_EQ(j.lower, lo[k]) << j.name;
+    EXPECT_DOUBLE_EQ(j.upper, hi[k]) << j.name;
+  }
+  if (!test::haveShared()) return;
+  const auto real =
+      loadRobot((test::sharedDir() / "packages/motion_bench_maker/configs/robots/panda.yaml").string(),
+                test::sharedResolver(), false);
+  const GroupModel& real_arm = *real->findGroup("panda_arm");
+  for (std::size_t k = 0; k < 7; ++k) {
+    const JointModel& j = real->joints()[static_cast<std::size_t>(real_arm.active_joints[k])];
+    EXPECT_DOUBLE_EQ(j.lower, lo[k]) << j.name;
+    EXPECT_DOUBLE_EQ(j.upper, hi[k]) << j.name;
+  }
+}
+
 // ---- Rejected input --------------------------------------------------------------------------
 
 const char* kTinyUrdf = R"(<robot name="tiny">
