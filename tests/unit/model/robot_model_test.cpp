@@ -39,7 +39,8 @@ TEST(RobotModel, LoadsTheRealPanda) {
   EXPECT_EQ(m->link(arm.tips[0]).name, "panda_link8");
   // joint_limits.yaml overrides the URDF's velocity.
   EXPECT_DOUBLE_EQ(m->joint(m->jointIndex("panda_joint1")).max_velocity, 2.175);
-  EXPECT_DOUBLE_EQ(m->joint(m->jointIndex("panda_joint1")).upper, 2.9671);
+  // The safety controller's soft limit within the URDF's hard 2.9671, as MoveIt bounds it.
+  EXPECT_DOUBLE_EQ(m->joint(m->jointIndex("panda_joint1")).upper, 2.8973);
   // Mimic finger.
   const JointModel& f2 = m->joint(m->jointIndex("panda_finger_joint2"));
   EXPECT_EQ(f2.mimic_source, m->jointIndex("panda_finger_joint1"));
