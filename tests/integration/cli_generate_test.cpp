@@ -267,3 +267,29 @@ TEST_F(CliSuite, DemoRunsOnBuiltinsOnly) {
 
 }  // namespace
 }  // namespace mbm
+
+namespace mbm {
+namespace {
+
+// --compat original from the command line (built-ins only): recorded in the manifest, the same
+// folder continues with it and refuses mbm's own settings; a bad value is one error line.
+TEST(CliCompat, OriginalIsRecordedAndChecked) {
+  const fs::path tmp = fs::temp_directory_path() / ("mbm_cli_compat_" + std::to_string(::getpid()));
+  fs::remove_all(tmp);
+  const std::string config = test::quote(test::sourceDir() / "configs/problems/box_panda.yaml");
+  const std::string out = " --out " + test::quote(tmp / "d");
+  test::CliRun r = mbmBuiltin("generate " + config + out + " --samples 2 --compat original --timeout 5");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_THAT(test::readFile(tmp / "d" / "config.yaml"), ::testing::HasSubstr("compat: original"));
+  r = mbmBuiltin("generate " + config + out + " --samples 3 --compat original --timeout 5");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_THAT(r.out, ::testing::HasSubstr("1 problems made"));
+  test::expectCliError(mbmBuiltin("generate " + config + out + " --samples 3 --timeout 5"),
+                       {"config.yaml", "other settings"});
+  test::expectCliError(mbmBuiltin("generate " + config + " --out " + test::quote(tmp / "e") + " --compat ros"),
+                       {"--compat", "original or mbm", "ros"});
+  fs::remove_all(tmp);
+}
+
+}  // namespace
+}  // namespace mbm
