@@ -437,6 +437,19 @@ FlipResult flipRemoval(const std::vector<std::vector<double>>& a, const std::vec
     removed.push_back(static_cast<int>(best));
     if (flips(pa.median(), pb.median())) break;
   }
+  // Then prune: put back every removed problem (in the order removed) whose return keeps the
+  // ranking reversed, so that the set is irreducible (no problem of it can be kept).
+  std::vector<int> kept;
+  for (int p : removed) {
+    const std::size_t q = static_cast<std::size_t>(p);
+    pa.restore(q);
+    pb.restore(q);
+    if (flips(pa.median(), pb.median())) continue;  // not needed: it stays in the pools
+    pa.remove(q);
+    pb.remove(q);
+    kept.push_back(p);
+  }
+  removed = std::move(kept);
   std::sort(removed.begin(), removed.end());
   result.found = true;
   result.removed = std::move(removed);

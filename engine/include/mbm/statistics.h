@@ -71,7 +71,8 @@ KsTest ksTwoSample(const std::vector<double>& a, const std::vector<double>& b);
 /// the other way, and the reverse); problems with no runs of either planner count as present
 /// but change nothing. Exact (subsets by increasing size) while the search stays under
 /// `exact_budget` subsets, else greedy (remove the problem whose removal moves the pooled
-/// medians most toward a flip, repeat). `removed` lists problem indices in increasing order;
+/// medians most toward a flip, repeat; then put back each removed problem whose return keeps
+/// the ranking reversed, so that the set is irreducible). `removed` lists problem indices in increasing order;
 /// empty with found = false when no removal flips it (e.g. a single problem).
 struct FlipResult {
   bool a_ahead = true;   // the ranking on every problem

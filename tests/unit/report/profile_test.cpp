@@ -168,3 +168,53 @@ TEST(ProfileMeasures, DifficultyFromResults) {
 
 }  // namespace
 }  // namespace mbm
+
+namespace mbm {
+namespace {
+
+// The greedy flip search (over its exact budget) returns an irreducible set: the ranking stays
+// reversed without each removed problem, and comes back when any one of them is returned.
+double pooled(const std::vector<std::vector<double>>& runs, const std::vector<int>& removed) {
+  std::vector<double> all;
+  for (std::size_t p = 0; p < runs.size(); ++p)
+    if (std::find(removed.begin(), removed.end(), static_cast<int>(p)) == removed.end())
+      all.insert(all.end(), runs[p].begin(), runs[p].end());
+  return median(all);
+}
+
+TEST(FlipRemovalGreedy, SetsAreIrreducible) {
+  Rng rng(21);
+  int checked = 0, pruned_somewhere = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const std::size_t n = 6 + rng.below(20);
+    std::vector<std::vector<double>> a(n), b(n);
+    for (std::size_t p = 0; p < n; ++p) {
+      const double scale_a = std::exp(2.0 * rng.gaussian()), scale_b = std::exp(2.0 * rng.gaussian());
+      for (int r = 0; r < 3; ++r) {
+        a[p].push_back(scale_a * (1.0 + 0.1 * rng.uniform01()));
+        b[p].push_back(scale_b * (1.1 + 0.1 * rng.uniform01()));
+      }
+    }
+    const FlipResult f = flipRemoval(a, b, 0);  // no exact search: greedy at once
+    if (!f.found) continue;
+    ++checked;
+    EXPECT_FALSE(f.exact);
+    const auto reversed = [&](const std::vector<int>& removed) {
+      const double ma = pooled(a, removed), mb = pooled(b, removed);
+      return f.a_ahead ? ma > mb : ma < mb;
+    };
+    ASSERT_TRUE(reversed(f.removed)) << trial;
+    EXPECT_DOUBLE_EQ(f.median_a_after, pooled(a, f.removed));
+    for (std::size_t k = 0; k < f.removed.size(); ++k) {
+      std::vector<int> fewer = f.removed;
+      fewer.erase(fewer.begin() + static_cast<std::ptrdiff_t>(k));
+      EXPECT_FALSE(reversed(fewer)) << "trial " << trial << ": problem " << f.removed[k] << " is not needed";
+    }
+    pruned_somewhere += f.removed.size() < n / 2;
+  }
+  EXPECT_GT(checked, 100);
+  EXPECT_GT(pruned_somewhere, 0);
+}
+
+}  // namespace
+}  // namespace mbm
