@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include <functional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,15 @@ namespace mbm::app {
 struct GlobalOptions {
   std::vector<std::string> packages;  // --packages DIR (repeatable)
 };
+
+/// "a,b,,c" -> {"a", "b", "", "c"}, as std::getline splits (a trailing comma adds nothing).
+inline std::vector<std::string> splitCommas(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  std::string item;
+  while (std::getline(in, item, ',')) out.push_back(item);
+  return out;
+}
 
 /// The exit status a command's run function returns.
 using CommandRun = std::function<int()>;

@@ -20,21 +20,41 @@ namespace mbm::app {
 
 namespace fs = std::filesystem;
 
-DatasetProfile profileDatasetFolder(const std::string& dir, const std::string& robot_arg, bool sensed,
-                                    const ResourceResolver& resolver) {
+namespace {
+
+/// A dataset folder's robot (from `robot_arg`, else its manifest) and problems, loaded once for
+/// its profile and for the runs that measure its difficulty.
+struct LoadedDataset {
+  std::string name;
+  std::optional<DatasetManifest> manifest;
+  RobotModelPtr model;
+  std::vector<BenchmarkProblem> problems;
+};
+
+LoadedDataset loadDatasetFolder(const std::string& dir, const std::string& robot_arg, bool sensed,
+                                const ResourceResolver& resolver) {
   if (!fs::is_directory(dir)) throw InputError(dir, "", "expected a dataset folder, no such folder");
-  const auto manifest = loadDatasetManifest(dir, resolver);
+  LoadedDataset d;
+  d.manifest = loadDatasetManifest(dir, resolver);
   std::string robot = robot_arg;
   if (robot.empty()) {
-    if (!manifest) throw InputError("--robot", "", "required: " + dir + " has no config.yaml naming its robot");
-    robot = manifest->robot;
+    if (!d.manifest) throw InputError("--robot", "", "required: " + dir + " has no config.yaml naming its robot");
+    robot = d.manifest->robot;
   }
-  const RobotModelPtr model = loadRobot(robot, resolver, false);
-  const auto problems = loadBenchmarkProblems(model, dir, resolver, {}, sensed);
-  if (problems.empty()) throw InputError(dir, "", "expected problems (sceneNNNN.yaml with requestNNNN.yaml), found none");
+  d.model = loadRobot(robot, resolver, false);
+  d.problems = loadBenchmarkProblems(d.model, dir, resolver, {}, sensed);
+  if (d.problems.empty()) throw InputError(dir, "", "expected problems (sceneNNNN.yaml with requestNNNN.yaml), found none");
   const fs::path p(dir);
-  const std::string dataset = p.filename().empty() ? p.parent_path().filename().string() : p.filename().string();
-  return profileProblems(dataset, problems);
+  d.name = p.filename().empty() ? p.parent_path().filename().string() : p.filename().string();
+  return d;
+}
+
+}  // namespace
+
+DatasetProfile profileDatasetFolder(const std::string& dir, const std::string& robot_arg, bool sensed,
+                                    const ResourceResolver& resolver) {
+  const LoadedDataset d = loadDatasetFolder(dir, robot_arg, sensed, resolver);
+  return profileProblems(d.name, d.problems);
 }
 
 namespace {
@@ -49,19 +69,10 @@ struct ProfileArgs {
   bool sensed = false;
 };
 
-std::string datasetName(const std::string& dir) {
-  const fs::path p(dir);
-  return p.filename().empty() ? p.parent_path().filename().string() : p.filename().string();
-}
-
 /// Difficulty by one planner: `runs` runs of it on every problem (mbm benchmark into `out`,
 /// resumed when run before with the same settings).
-void measureDifficulty(DatasetProfile& profile, const std::string& dir, const std::string& robot_arg,
-                       const ProfileArgs& o, const fs::path& out, const ResourceResolver& resolver) {
-  const auto manifest = loadDatasetManifest(dir, resolver);
-  const std::string robot = robot_arg.empty() && manifest ? manifest->robot : robot_arg;
-  const RobotModelPtr model = loadRobot(robot, resolver, false);
-  const fs::path config = manifest ? manifest->ompl_file : fs::path();
+void measureDifficulty(DatasetProfile& profile, const LoadedDataset& d, const ProfileArgs& o, const fs::path& out) {
+  const fs::path config = d.manifest ? d.manifest->ompl_file : fs::path();
   const PlannerRegistry registry = config.empty() ? PlannerRegistry() : PlannerRegistry::fromYaml(config);
   BenchmarkOptions b;
   b.planners = registry.resolveSweep(o.planner);
@@ -72,11 +83,11 @@ void measureDifficulty(DatasetProfile& profile, const std::string& dir, const st
   b.seed = o.seed;
   b.out_dir = out;
   b.resume = true;
-  b.robot_name = model->name();
+  b.robot_name = d.model->name();
   std::printf("  %s: %s x %d runs per problem (%.3g s each at most) -> %s\n", profile.dataset.c_str(), o.planner.c_str(),
               o.runs, o.timeout, out.c_str());
   std::fflush(stdout);
-  const BenchmarkSummary s = runBenchmark(loadBenchmarkProblems(model, dir, resolver, {}, o.sensed), b);
+  const BenchmarkSummary s = runBenchmark(d.problems, b);
   if (s.interrupted) throw InputError("mbm profile", "", "interrupted; run the same command again to continue");
   addDifficulty(profile, readResults(s.database));
 }
@@ -136,11 +147,19 @@ CommandRun addProfileCommand(CLI::App& app, const GlobalOptions& global) {
     if (!(o->timeout > 0)) throw InputError("--timeout", "", "expected a positive number of seconds");
     if (o->out.empty() && o->datasets.size() > 1) throw InputError("--out", "", "required with several datasets");
     const fs::path out = o->out.empty() ? fs::path(o->datasets.front()) / "profile" : fs::path(o->out);
+    std::vector<LoadedDataset> loaded;
     std::vector<DatasetProfile> profiles;
-    for (const std::string& d : o->datasets) profiles.push_back(profileDatasetFolder(d, o->robot, o->sensed, resolver));
+    for (const std::string& d : o->datasets) {
+      loaded.push_back(loadDatasetFolder(d, o->robot, o->sensed, resolver));
+      profiles.push_back(profileProblems(loaded.back().name, loaded.back().problems));
+    }
+    std::optional<LoadedDataset> loaded_reference;
     std::optional<DatasetProfile> reference;
     const std::string ref_robot = o->reference_robot.empty() ? o->robot : o->reference_robot;
-    if (!o->reference.empty()) reference = profileDatasetFolder(o->reference, ref_robot, o->sensed, resolver);
+    if (!o->reference.empty()) {
+      loaded_reference = loadDatasetFolder(o->reference, ref_robot, o->sensed, resolver);
+      reference = profileProblems(loaded_reference->name, loaded_reference->problems);
+    }
     if (!o->results.empty()) {
       const ResultsSet set = readResults(o->results);
       std::size_t matched = 0;
@@ -153,11 +172,9 @@ CommandRun addProfileCommand(CLI::App& app, const GlobalOptions& global) {
     }
     if (!o->planner.empty()) {
       for (std::size_t i = 0; i < profiles.size(); ++i)
-        measureDifficulty(profiles[i], o->datasets[i], o->robot, *o,
-                          out / "difficulty" / (std::to_string(i + 1) + "-" + datasetName(o->datasets[i])), resolver);
+        measureDifficulty(profiles[i], loaded[i], *o, out / "difficulty" / (std::to_string(i + 1) + "-" + loaded[i].name));
       if (reference)
-        measureDifficulty(*reference, o->reference, ref_robot, *o, out / "difficulty" / ("reference-" + datasetName(o->reference)),
-                          resolver);
+        measureDifficulty(*reference, *loaded_reference, *o, out / "difficulty" / ("reference-" + loaded_reference->name));
     }
     ReportOptions options;
     options.out = out;

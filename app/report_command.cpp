@@ -8,7 +8,6 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
-#include <sstream>
 
 namespace mbm::app {
 
@@ -22,14 +21,6 @@ struct ReportArgs {
   int resamples = 2000, jobs = 0;
   bool timing = false;
 };
-
-std::vector<std::string> splitComma(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string part;
-  while (std::getline(ss, part, ',')) out.push_back(part);
-  return out;
-}
 
 }  // namespace
 
@@ -64,7 +55,7 @@ CommandRun addReportCommand(CLI::App& app, const GlobalOptions& global) {
     const auto t0 = std::chrono::steady_clock::now();
     std::vector<std::string> labels;
     if (!o->labels.empty()) {
-      labels = splitComma(o->labels);
+      labels = splitCommas(o->labels);
       if (labels.size() != o->databases.size())
         throw InputError("--labels", "", "expected one label per database (" + std::to_string(o->databases.size()) +
                                              "), got " + std::to_string(labels.size()));
@@ -79,7 +70,7 @@ CommandRun addReportCommand(CLI::App& app, const GlobalOptions& global) {
     options.gnuplot = o->gnuplot;
     options.jobs = o->jobs;
     for (const std::string& f : o->flips) {
-      const std::vector<std::string> pair = splitComma(f);
+      const std::vector<std::string> pair = splitCommas(f);
       if (pair.size() != 2 || pair[0].empty() || pair[1].empty() || pair[0] == pair[1])
         throw InputError("--flip", "", "expected two different planners A,B, got '" + f + "'");
       options.flips.emplace_back(pair[0], pair[1]);

@@ -11,6 +11,7 @@
 #include <mbm/report.h>
 #include <mbm/suite.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -23,11 +24,8 @@ namespace {
 namespace fs = std::filesystem;
 
 std::vector<std::string> splitList(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  std::string item;
-  while (std::getline(in, item, ','))
-    if (!item.empty()) out.push_back(item);
+  std::vector<std::string> out = splitCommas(s);
+  out.erase(std::remove(out.begin(), out.end(), std::string()), out.end());
   return out;
 }
 

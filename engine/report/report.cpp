@@ -38,6 +38,9 @@ std::uint64_t fnv1a(const std::string& s) {
   return h;
 }
 
+/// Run times per problem (experiment name).
+using TimesByProblem = std::map<std::string, std::vector<double>>;
+
 /// One line of the report: a planner of one set (several sets: "label: planner").
 struct Series {
   int set = 0;
@@ -51,7 +54,7 @@ struct Group {
   std::size_t runs = 0, solved = 0;
   std::vector<int> run_ids;
   /// Per experiment (problem) of the dataset, the times: for --flip.
-  std::map<std::string, std::vector<double>> problem_times;
+  TimesByProblem problem_times;
   Estimate success, median, mean, p95;
 };
 
@@ -63,6 +66,19 @@ std::string boxData(const std::vector<Series>& series, const std::vector<const G
     if (!groups[i]) continue;
     for (double v : groups[i]->*field)
       if (std::isfinite(v) && (!log_axis || v > 0)) out += report_detail::tsvField(series[i].name) + "\t" + fmt(v, "%.9g") + "\n";
+  }
+  return out;
+}
+
+/// Each planner's run times per problem of `names`, in that order (none where it has none):
+/// flipRemoval's input.
+std::pair<std::vector<std::vector<double>>, std::vector<std::vector<double>>> alignByProblem(
+    const std::vector<std::string>& names, const TimesByProblem& a, const TimesByProblem& b) {
+  std::pair<std::vector<std::vector<double>>, std::vector<std::vector<double>>> out;
+  for (const std::string& n : names) {
+    const auto ia = a.find(n), ib = b.find(n);
+    out.first.push_back(ia == a.end() ? std::vector<double>{} : ia->second);
+    out.second.push_back(ib == b.end() ? std::vector<double>{} : ib->second);
   }
   return out;
 }
@@ -289,11 +305,7 @@ ReportOutput writeReport(const std::vector<ResultsSet>& sets, const ReportOption
       for (const auto& [n, _] : b.problem_times)
         if (!a.problem_times.count(n)) names.push_back(n);
       if (names.size() > 1) {
-        std::vector<std::vector<double>> ta, tb;
-        for (const std::string& n : names) {
-          ta.push_back(a.problem_times.count(n) ? a.problem_times.at(n) : std::vector<double>{});
-          tb.push_back(b.problem_times.count(n) ? b.problem_times.at(n) : std::vector<double>{});
-        }
+        const auto [ta, tb] = alignByProblem(names, a.problem_times, b.problem_times);
         const FlipResult f = flipRemoval(ta, tb);
         if (f.found)
           verdict += " By median time, removing " + std::to_string(f.removed.size()) + " of " +
@@ -503,20 +515,15 @@ ReportOutput writeReport(const std::vector<ResultsSet>& sets, const ReportOption
         const auto ib = std::find(sets[s].planners.begin(), sets[s].planners.end(), pb);
         if (ia == sets[s].planners.end() || ib == sets[s].planners.end()) continue;
         const int a = static_cast<int>(ia - sets[s].planners.begin()), b = static_cast<int>(ib - sets[s].planners.begin());
-        std::vector<std::string> names;
-        std::map<std::string, std::vector<double>> ta, tb;
+        std::vector<std::string> names;  // in the order first run
+        TimesByProblem ta, tb;
         for (const ReportRun& r : sets[s].runs) {
           if (r.planner != a && r.planner != b) continue;
           const std::string& n = sets[s].experiments[static_cast<std::size_t>(r.experiment)].name;
           if (!ta.count(n) && !tb.count(n)) names.push_back(n);
           (r.planner == a ? ta : tb)[n].push_back(r.time);
-          (r.planner == a ? tb : ta)[n];
         }
-        std::vector<std::vector<double>> va, vb;
-        for (const std::string& n : names) {
-          va.push_back(ta[n]);
-          vb.push_back(tb[n]);
-        }
+        const auto [va, vb] = alignByProblem(names, ta, tb);
         const FlipResult f = flipRemoval(va, vb);
         const std::string first = f.a_ahead ? pa : pb, second = f.a_ahead ? pb : pa;
         std::string line = (several ? sets[s].label + ": " : "") + "over all " + std::to_string(names.size()) +
