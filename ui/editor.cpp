@@ -1382,11 +1382,15 @@ void Editor::drawRunTab() {
     if (ImGui::Button("Benchmark")) startBenchmark();
     if (bs == JobState::Failed) ImGui::TextColored(ImVec4(0.85f, 0.15f, 0.1f, 1), "%s", benchmark_.error().c_str());
     if (const auto out = benchmark_.outcome()) {
+      // The status bar said "benchmarking ..." while it ran.
+      if (status_.rfind("benchmarking ", 0) == 0)
+        status_ = std::string(bs == JobState::Cancelled ? "benchmark cancelled: " : "benchmarked: ") + "results in " +
+                  out->out_dir.string();
       ImGui::Text("%zu problems; results in %s", out->problems, out->out_dir.string().c_str());
       if (ImGui::BeginTable("results", 3, ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg)) {
         ImGui::TableSetupColumn("planner");
         ImGui::TableSetupColumn("solved");
-        ImGui::TableSetupColumn("median time (solved)");
+        ImGui::TableSetupColumn("median (solved)");
         ImGui::TableHeadersRow();
         for (const auto& row : out->table) {
           ImGui::TableNextRow();
