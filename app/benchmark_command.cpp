@@ -66,6 +66,11 @@ CommandRun addBenchmarkCommand(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("--out", o->out, "Output folder (default: DATASET/benchmark-N, the first N not taken)");
   return [o, &global]() {
     const ResourceResolver resolver = makeResolver(global);
+    std::error_code ec;
+    if (!std::filesystem::is_directory(o->dataset, ec))
+      throw InputError(o->dataset, "", std::filesystem::exists(o->dataset, ec)
+                                           ? "not a folder (expected a dataset folder with sceneNNNN.yaml files)"
+                                           : "no such folder (expected a dataset folder with sceneNNNN.yaml files)");
     // A generated dataset's manifest gives what the command line leaves out.
     const auto manifest = loadDatasetManifest(o->dataset, resolver);
     std::string robot = o->robot;

@@ -6,6 +6,7 @@
 #include <mbm/kinematics.h>
 #include <mbm/paths.h>
 #include <mbm/problem_check.h>
+#include <mbm/problem_config.h>
 #include <mbm/request.h>
 #include <mbm/scene.h>
 
@@ -65,7 +66,7 @@ int runProblems(const CheckOptions& o, const ResourceResolver& resolver) {
   for (const auto& f : files) {
     const PlanningScene scene = loadPlanningScene(f.scene, resolver);
     const MotionPlanRequest request = loadMotionPlanRequest(f.request, resolver);
-    ProblemCheck pc = checkProblem(model, scene, request, copts);
+    ProblemCheck pc = checkProblem(model, scene, request, copts, f.request.string());
     start_valid += pc.start.valid ? 1 : 0;
     if (pc.goal.checked) {
       ++goal_checked;
@@ -155,12 +156,12 @@ CommandRun addCheckCommand(CLI::App& app, const GlobalOptions& global) {
       "Check start and goal states of problems for collisions, or time collision checks at "
       "random states.\n"
       "  mbm check --robot R --scene S.yaml --request Q.yaml\n"
-      "  mbm check --robot R --dataset DIR [--sensed] --json\n"
+      "  mbm check [--robot R] --dataset DIR [--sensed] --json   (robot: the dataset's config.yaml by default)\n"
       "  mbm check --robot R --scene S.yaml --random N [--group G] [--seed K] --json\n"
       "Exit status: 0 all checked states valid, 1 some in collision, 2 bad input.");
   cmd->add_option("--robot", o->robot,
-                  "Robot description YAML, URDF, or the name of a built-in robot (panda)")
-      ->required();
+                  "Robot description YAML, URDF, or the name of a built-in robot (panda); with --dataset, "
+                  "the dataset's config.yaml names it by default");
   auto* scene = cmd->add_option("--scene", o->scene, "PlanningScene YAML (sceneNNNN.yaml)");
   auto* request = cmd->add_option("--request", o->request, "MotionPlanRequest YAML");
   auto* dataset = cmd->add_option("--dataset", o->dataset,
@@ -185,6 +186,14 @@ CommandRun addCheckCommand(CLI::App& app, const GlobalOptions& global) {
     }
     if (dataset->count() == 0 && (scene->count() == 0 || request->count() == 0))
       throw InputError("mbm check", "", "give --dataset DIR, or --scene and --request, or --scene and --random N");
+    if (o->robot.empty() && dataset->count() > 0) {
+      std::error_code ec;
+      if (!std::filesystem::is_directory(o->dataset, ec))
+        throw InputError(o->dataset, "", "not a folder (expected a dataset folder with sceneNNNN.yaml files)");
+      if (const auto manifest = loadDatasetManifest(o->dataset, resolver)) o->robot = manifest->robot;
+      else throw InputError("--robot", "", "required: " + o->dataset + " has no config.yaml naming its robot");
+    }
+    if (o->robot.empty()) throw InputError("--robot", "", "required: the robot the scene and request are for");
     return runProblems(*o, resolver);
   };
 }

@@ -4,6 +4,7 @@
 #include <mbm/error.h>
 #include <mbm/log.h>
 #include <mbm/planning.h>
+#include <mbm/problem_config.h>
 #include <mbm/request.h>
 #include <mbm/scene.h>
 
@@ -57,16 +58,26 @@ CommandRun addPlanCommand(CLI::App& app, const GlobalOptions& global) {
     const RobotModelPtr model = loadRobot(o->robot, resolver, false);
     const PlanningScene scene = loadPlanningScene(o->scene, resolver);
     const MotionPlanRequest request = loadMotionPlanRequest(o->request, resolver);
-    const PlannerRegistry registry =
-        o->config.empty() ? PlannerRegistry() : PlannerRegistry::fromYaml(resolver.resolve(o->config));
+    // Without --config, a request in a generated dataset's folder resolves its planner_id by
+    // the dataset's ompl_config, as mbm benchmark does.
+    std::filesystem::path ompl_file = o->config.empty() ? std::filesystem::path() : resolver.resolve(o->config);
+    if (ompl_file.empty()) {
+      try {
+        const auto manifest = loadDatasetManifest(std::filesystem::path(o->request).parent_path(), resolver);
+        if (manifest) ompl_file = manifest->ompl_file;
+      } catch (const InputError&) {
+        // A folder's config.yaml that is no usable manifest: --robot is given, plan without it.
+      }
+    }
+    const PlannerRegistry registry = ompl_file.empty() ? PlannerRegistry() : PlannerRegistry::fromYaml(ompl_file);
     std::string spec = o->planner;
     if (spec.empty()) {
       spec = "RRTConnect";
       if (!request.planner_id.empty() && registry.knows(request.planner_id)) spec = request.planner_id;
       else if (!request.planner_id.empty())
         warn(o->request + ": planner_id '" + request.planner_id + "' is not " +
-             (o->config.empty() ? "an OMPL planner (pass --config ompl_planning.yaml to resolve configs)"
-                                : "defined in " + o->config) +
+             (ompl_file.empty() ? "an OMPL planner (pass --config ompl_planning.yaml to resolve configs)"
+                                : "defined in " + ompl_file.string()) +
              "; using RRTConnect");
     }
     const PlannerConfig config = registry.resolve(spec);

@@ -10,6 +10,36 @@ namespace fs = std::filesystem;
 
 namespace mbm {
 
+void validateRequest(const RobotModel& model, const MotionPlanRequest& request, const std::string& source) {
+  if (!model.findGroup(request.group_name)) {
+    std::string known;
+    for (const auto& g : model.groups()) known += (known.empty() ? "" : ", ") + g.name;
+    throw InputError(source, "group_name",
+                     "unknown group '" + request.group_name + "' for robot '" + model.name() + "' (expected one of: " +
+                         (known.empty() ? "none, the robot has no SRDF" : known) + ")");
+  }
+  if (request.goal_constraints.empty() || request.goal_constraints.front().empty())
+    throw InputError(source, "goal_constraints",
+                     "expected a goal: joint_constraints, or position_constraints and orientation_constraints");
+  for (std::size_t i = 0; i < request.goal_constraints.size(); ++i) {
+    const Constraints& c = request.goal_constraints[i];
+    const std::string at = "goal_constraints[" + std::to_string(i) + "].";
+    for (std::size_t k = 0; k < c.joint_constraints.size(); ++k)
+      if (model.variableIndex(c.joint_constraints[k].joint_name) < 0)
+        throw InputError(source, at + "joint_constraints[" + std::to_string(k) + "].joint_name",
+                         "unknown joint '" + c.joint_constraints[k].joint_name + "' for robot '" + model.name() +
+                             "' (expected a moving joint of the robot)");
+    for (std::size_t k = 0; k < c.position_constraints.size(); ++k)
+      if (model.linkIndex(c.position_constraints[k].link_name) < 0)
+        throw InputError(source, at + "position_constraints[" + std::to_string(k) + "].link_name",
+                         "unknown link '" + c.position_constraints[k].link_name + "' for robot '" + model.name() + "'");
+    for (std::size_t k = 0; k < c.orientation_constraints.size(); ++k)
+      if (model.linkIndex(c.orientation_constraints[k].link_name) < 0)
+        throw InputError(source, at + "orientation_constraints[" + std::to_string(k) + "].link_name",
+                         "unknown link '" + c.orientation_constraints[k].link_name + "' for robot '" + model.name() + "'");
+  }
+}
+
 void applyStartState(const PlanningScene& scene, const MotionPlanRequest& request,
                      KinematicState& state, const std::string& source) {
   state.setToDefault();
@@ -43,14 +73,16 @@ StateCheck checkState(CollisionContext& ctx, KinematicState& state) {
 }  // namespace
 
 ProblemCheck checkProblem(const RobotModelPtr& model, const PlanningScene& scene,
-                          const MotionPlanRequest& request, const CollisionOptions& options) {
+                          const MotionPlanRequest& request, const CollisionOptions& options,
+                          const std::string& source) {
+  validateRequest(*model, request, source);
   ProblemCheck out;
   // Objects the request's start state holds ride on their links (as MoveIt reads it).
   CollisionContext ctx(CollisionWorld::create(model, withStartAttachments(scene, request), options));
   KinematicState state(model);
-  applyStartState(scene, request, state);
+  applyStartState(scene, request, state, source);
   out.start = checkState(ctx, state);
-  if (applyGoalJoints(request, state)) out.goal = checkState(ctx, state);
+  if (applyGoalJoints(request, state, source)) out.goal = checkState(ctx, state);
   return out;
 }
 

@@ -5,7 +5,6 @@
 
 namespace mbm {
 
-namespace {
 std::string joinParts(const std::string& file, const std::string& field,
                       const std::string& message) {
   std::string out;
@@ -13,7 +12,6 @@ std::string joinParts(const std::string& file, const std::string& field,
   if (!field.empty()) out += field + ": ";
   return out + message;
 }
-}  // namespace
 
 InputError::InputError(const std::string& file, const std::string& field,
                        const std::string& message)

@@ -234,6 +234,7 @@ std::shared_ptr<const ProblemGenerator> ProblemGenerator::create(const ProblemCo
     ik.timeout = 1e9;
     ik.max_attempts = options.ik_attempts;
     ik.approximate_distance = g->tips_.size() > 1 ? *g->options_.multi_tip_approximate : 0.05;
+    ik.first_acceptable = true;
     Rng rng(deriveSeed(0x6d626d, 17));
     for (const Query& q : g->goal_queries_) {
       KinematicState s(g->model_);
@@ -276,6 +277,9 @@ GeneratedProblem ProblemGenerator::generate(int index, std::uint64_t seed, const
   if (tips_.size() > 1) ik.approximate_distance = *options_.multi_tip_approximate;
   // The original accepts any IK state within 0.05 of the tolerances (validate, valid_distance).
   else if (original) ik.approximate_distance = 0.05;
+  // ... and takes the first attempt that ends within it, collision-free (KDL returns its first
+  // collision-free result, robowflex validates its distance), not the first exact one.
+  ik.first_acceptable = original;
   for (int attempt = 0; attempt < options_.max_tries; ++attempt) {
     if (stop && *stop) {
       out.interrupted = true;

@@ -184,6 +184,7 @@ IkResult solveIk(const RobotModel& model, const GroupModel& group, KinematicStat
           best_approx_error = worst;
           best_approx_p = wp;
           best_approx_r = wr;
+          if (options.first_acceptable) break;
         } else {
           found_colliding = true;  // an acceptable approximation, but in collision
         }

@@ -49,6 +49,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cctype>
+#include <cerrno>
+#include <cstdlib>
 #include <functional>
 
 namespace mbm {
@@ -329,6 +331,46 @@ PlannerConfig PlannerRegistry::resolveName(const std::string& spec) const {
   return pc;
 }
 
+namespace {
+
+bool parseNumber(const std::string& text, double& v) {
+  if (text.empty()) return false;
+  errno = 0;
+  char* end = nullptr;
+  v = std::strtod(text.c_str(), &end);
+  return end == text.c_str() + text.size() && errno != ERANGE;
+}
+
+// Sets one parameter, refusing what OMPL would choke on or take silently: a number parameter
+// set to anything but a finite number, a negative value where OMPL's range suggestion starts
+// at 0 (a range, a bias), a fraction above 1.
+void setPlannerParam(ob::Planner& planner, const std::string& where, const std::string& key, std::string value) {
+  const ob::GenericParamPtr param = planner.params().getParams().at(key);
+  double current = 0;
+  if (parseNumber(param->getValue(), current)) {
+    if (value == "true") value = "1";
+    if (value == "false") value = "0";
+    double v = 0;
+    if (!parseNumber(value, v) || !std::isfinite(v))
+      throw InputError(where, key, "expected a finite number, got '" + value + "'");
+    double lo = 0, step = 0, hi = 0;
+    const std::string range = param->getRangeSuggestion();
+    if (std::sscanf(range.c_str(), "%lf:%lf:%lf", &lo, &step, &hi) == 3 && lo == 0) {
+      if (v < 0) throw InputError(where, key, "expected a number >= 0, got '" + value + "'");
+      if (hi == 1 && step < 1 && v > 1) throw InputError(where, key, "expected a number in [0, 1], got '" + value + "'");
+    }
+  }
+  bool ok = false;
+  try {
+    ok = param->setValue(value);
+  } catch (const std::exception&) {
+    ok = false;
+  }
+  if (!ok) throw InputError(where, key, "cannot set to '" + value + "' (OMPL refused it)");
+}
+
+}  // namespace
+
 std::shared_ptr<ob::Planner> allocatePlanner(const PlannerConfig& config, const ob::SpaceInformationPtr& si) {
   const std::string type = PlannerRegistry::canonicalType(config.type);
   auto it = allocators().find(type);
@@ -340,8 +382,8 @@ std::shared_ptr<ob::Planner> allocatePlanner(const PlannerConfig& config, const 
   for (const auto& [key, value] : config.params) {
     if (isMoveItKey(key)) continue;
     if (planner->params().hasParam(key)) {
-      if (!planner->params().setParam(key, value))
-        throw InputError("planner '" + config.name + "'", key, "cannot set to '" + value + "'");
+      setPlannerParam(*planner, from_file ? config.source + ": planner_configs." + config.name : "planner '" + config.name + "'",
+                      key, value);
       continue;
     }
     std::vector<std::string> known;

@@ -130,6 +130,7 @@ std::shared_ptr<const PlanningProblem> PlanningProblem::create(RobotModelPtr mod
   p->name_ = name;
   p->model_ = model;
   p->request_ = request;
+  validateRequest(*model, request, name.empty() ? "request" : name);
   p->group_ = &model->group(request.group_name);
   p->world_ = CollisionWorld::create(model, withStartAttachments(scene, request), options);
   KinematicState state(model);

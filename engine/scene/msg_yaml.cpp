@@ -91,15 +91,25 @@ Quat stableQuat(const Xyzw& a) {
   return q;
 }
 
+// A quaternion of all zeros (an empty message) means no rotation, as MoveIt reads it; it
+// warns, and so does mbm, naming the file and field.
+Xyzw zeroIsIdentity(const Yaml& node, const Xyzw& a) {
+  if (a[0] == 0 && a[1] == 0 && a[2] == 0 && a[3] == 0) {
+    warn(joinParts(node.file(), node.field(), "zero quaternion: read as no rotation (0, 0, 0, 1), as MoveIt does"));
+    return {0, 0, 0, 1};
+  }
+  return a;
+}
+
 Xyzw readXyzw(const Yaml& node) {
   if (node.isSequence()) {
     if (node.size() != 4) node.asDoubles(4);  // throws "expected 4 numbers, got N"
-    return {readFinite(node[0]), readFinite(node[1]), readFinite(node[2]), readFinite(node[3])};
+    return zeroIsIdentity(node, {readFinite(node[0]), readFinite(node[1]), readFinite(node[2]), readFinite(node[3])});
   }
   if (node.isMap()) {
     node.warnUnknownKeys({"x", "y", "z", "w"});
-    return {readFinite(node.required("x", "a number")), readFinite(node.required("y", "a number")),
-            readFinite(node.required("z", "a number")), readFinite(node.required("w", "a number"))};
+    return zeroIsIdentity(node, {readFinite(node.required("x", "a number")), readFinite(node.required("y", "a number")),
+                                 readFinite(node.required("z", "a number")), readFinite(node.required("w", "a number"))});
   }
   node.failExpected("a quaternion [x, y, z, w]");
 }

@@ -19,6 +19,9 @@ class InputError : public std::runtime_error {
   InputError(const std::string& file, const std::string& field, const std::string& message);
 };
 
+/// "file: field: message", leaving out the parts that are empty (for errors and warnings).
+std::string joinParts(const std::string& file, const std::string& field, const std::string& message);
+
 /// Reports a violated internal invariant and aborts.
 [[noreturn]] void assertionFailed(const char* condition, const char* file, int line);
 

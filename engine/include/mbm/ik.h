@@ -46,6 +46,10 @@ struct IkOptions {
   /// The original MotionBenchMaker accepts such solutions (0.05) for several tips at once,
   /// whose full poses often cannot all be met (a hand's five fingertips).
   double approximate_distance = 0.0;
+  /// Accept the first attempt that ends collision-free within approximate_distance, as the
+  /// original's IK does (KDL returns its first collision-free result, robowflex validates it
+  /// against valid_distance), instead of searching every attempt for an exact solution first.
+  bool first_acceptable = false;
 };
 
 enum class IkStatus {

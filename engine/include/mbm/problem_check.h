@@ -13,6 +13,12 @@
 
 namespace mbm {
 
+/// Checks a request against the robot before anything is planned or checked: its group_name is
+/// one of the robot's groups, it has a goal (joint constraints, or position and orientation
+/// constraints), and its goal's joints and constraint links are the robot's. Throws InputError
+/// naming `source` (the request's file), the field and what was expected.
+void validateRequest(const RobotModel& model, const MotionPlanRequest& request, const std::string& source);
+
 /// The robot state a request starts from: the scene's robot state, then the request's start
 /// state over it (as MoveIt does). Throws InputError for unknown joints.
 void applyStartState(const PlanningScene& scene, const MotionPlanRequest& request,
@@ -41,7 +47,8 @@ struct ProblemCheck {
 
 /// Checks the start and goal of one problem.
 ProblemCheck checkProblem(const RobotModelPtr& model, const PlanningScene& scene,
-                          const MotionPlanRequest& request, const CollisionOptions& options = {});
+                          const MotionPlanRequest& request, const CollisionOptions& options = {},
+                          const std::string& source = "request");
 
 /// A dataset folder's problems: sceneNNNN.yaml files with their requestNNNN.yaml, in
 /// number order. With `sensed`, each problem's scene is its scene_sensedNNNN.yaml (the

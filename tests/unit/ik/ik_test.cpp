@@ -101,6 +101,35 @@ TEST(Ik, ToleranceIsHonouredAndUnreachableIsAStatus) {
   EXPECT_GE(std::abs(d.x()), 0.009);  // it stopped at the tolerance, not at the centre
 }
 
+TEST(Ik, FirstAcceptableTakesTheFirstApproximationAsTheOriginalDoes) {
+  MBM_REQUIRE_SHARED();
+  auto model = loadShared("packages/motion_bench_maker/configs/robots/panda.yaml");
+  const GroupModel& g = model->group("panda_arm");
+  KinematicState state(model);
+  forwardKinematics(*model, state);
+  const VecX seed = state.groupPositions(g);
+  IkTarget near;  // 1 cm from where the seed puts the tip: within 0.05 beyond tolerance
+  near.link = g.tips.front();
+  near.pose = state.linkPose(near.link) * makePose(Vec3(0.01, 0, 0), Quat::Identity());
+  IkOptions o;
+  o.check_collisions = false;
+  o.timeout = 1e9;
+  o.max_attempts = 20;
+  o.max_iterations = 1;  // an attempt ends where it starts: never within tolerance
+  o.approximate_distance = 0.05;
+  Rng rng(5);
+  const IkResult best = solveIk(*model, g, state, {near}, nullptr, rng, o);
+  EXPECT_EQ(best.status, IkStatus::Approximate);
+  EXPECT_EQ(best.attempts, 20);  // searched every attempt for a solution within tolerance
+  state.setGroupPositions(g, seed.data());
+  o.first_acceptable = true;
+  const IkResult first = solveIk(*model, g, state, {near}, nullptr, rng, o);
+  EXPECT_EQ(first.status, IkStatus::Approximate);
+  EXPECT_EQ(first.attempts, 1);  // the seed's attempt ended within 0.05: taken
+  EXPECT_TRUE(first.q.isApprox(seed));
+  EXPECT_NEAR(first.position_error, 0.01, 1e-3);
+}
+
 TEST(Ik, CollisionAwareSolutionsAreFree) {
   MBM_REQUIRE_SHARED();
   auto model = loadShared("packages/motion_bench_maker/configs/robots/panda.yaml");
