@@ -7,6 +7,7 @@
 #include <mbm/render.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <exception>
 
 int main(int argc, char** argv) {
@@ -56,6 +57,14 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const mbm::RenderError& e) {
     std::fprintf(stderr, "mbm: error: cannot draw: %s\n", e.what());
+    return 2;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // The environment, not mbm: a folder that cannot be made, a file that cannot be moved
+    // (read-only, full, missing). Named, exit 2, like bad input.
+    std::string what = e.what();
+    if (what.rfind("filesystem error: ", 0) == 0) what = what.substr(18);
+    if (const auto bracket = what.find(" ["); bracket != std::string::npos) what = what.substr(0, bracket);
+    std::fprintf(stderr, "mbm: error: %s: %s\n", e.path1().string().c_str(), what.c_str());
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "mbm: internal error: %s\n", e.what());

@@ -14,9 +14,11 @@ packages=(
   libmeshoptimizer-dev zlib1g-dev libqhull-dev
   libimgui-dev libglfw3-dev libgl1-mesa-dri xvfb xauth xdotool
   gnuplot-nox chromium
+  clang-14 clang libclang-rt-14-dev
 )
 # gnuplot-nox: mbm report draws its plots with gnuplot (PNG through cairo, SVG); chromium: the
-# report's test opens the page in headless Chromium and takes a screenshot.
+# report's test opens the page in headless Chromium and takes a screenshot; clang and its
+# runtime (libFuzzer, the sanitizers): the sanitizer and fuzz stage (scripts/sanitize.sh).
 
 missing=()
 for p in "${packages[@]}"; do

@@ -2,7 +2,8 @@
 # The quick start's second command (and what CI runs): installs what mbm needs, builds it
 # with warnings as errors, runs every test, then installs mbm to a temporary prefix and builds
 # and runs examples/ against the installed package. Tests that need ../shared (the real robots
-# and the original's problems) skip with a message when it is absent.
+# and the original's problems) skip with a message when it is absent. Then the sanitizer and
+# fuzz stage (scripts/sanitize.sh).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${MBM_BUILD_DIR:-$root/build}"
@@ -34,3 +35,10 @@ else
 fi
 test -s "$tmp/out/results.db" && test -s "$tmp/out/summary.csv"
 echo "test.sh: tests passed; examples/ built and ran against the installed package"
+
+# The sanitizer and fuzz stage: a clang build under ASan + UBSan with the libFuzzer harnesses,
+# the unit tests and the bad-input, fuzz-regression and threaded benchmark tests
+# under it, then 30 s per harness (MBM_SKIP_SANITIZE=1 skips it on a developer's machine).
+if [ "${MBM_SKIP_SANITIZE:-0}" != 1 ]; then
+  MBM_SANITIZE_BUILD_DIR="${MBM_SANITIZE_BUILD_DIR:-$build-asan}" "$root/scripts/sanitize.sh"
+fi

@@ -17,7 +17,12 @@ function(mbm_test name dir)
     MBM_CLI_PATH="$<TARGET_FILE:mbm>"
     MBM_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-pictures")
   mbm_target_options(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  if(MBM_SANITIZE OR MBM_SANITIZE_THREAD)
+    # Tests that give work a time budget scale it by test::kSlowdown (fixture.h).
+    target_compile_definitions(${name} PRIVATE MBM_SANITIZED=1)
+  endif()
+  # Labelled by program: scripts/sanitize.sh picks programs with ctest -L.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ${name})
 endfunction()
 
 mbm_test(test_core unit/core mbm_core)
@@ -46,6 +51,6 @@ target_link_libraries(test_report PRIVATE SQLite::SQLite3 nlohmann_json::nlohman
 target_include_directories(test_collision PRIVATE ${PROJECT_SOURCE_DIR}/engine/collision)
 target_link_libraries(test_collision PRIVATE PkgConfig::BULLET)
 if(TARGET test_integration)
-  target_link_libraries(test_integration PRIVATE mbm_image mbm_generate mbm_sensing octomap)
+  target_link_libraries(test_integration PRIVATE mbm_image mbm_generate mbm_sensing mbm_report octomap SQLite::SQLite3)
   add_dependencies(test_integration mbm)
 endif()

@@ -13,6 +13,15 @@
 
 namespace mbm::test {
 
+/// How much slower code runs in this build: 1, or 10 under the sanitizers (MBM_SANITIZE,
+/// MBM_SANITIZE_THREAD). Tests that give work a time budget (a planner's timeout, a wait)
+/// scale it by this; nothing asserts a speed.
+#ifdef MBM_SANITIZED
+inline constexpr double kSlowdown = 10.0;
+#else
+inline constexpr double kSlowdown = 1.0;
+#endif
+
 /// tests/data in the source tree.
 inline std::filesystem::path dataDir() { return MBM_TEST_DATA_DIR; }
 

@@ -13,6 +13,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <cstdlib>
 #include <functional>
 #include <limits>
 #include <unordered_map>
@@ -540,9 +542,11 @@ std::vector<ResultsDatabase::PlannerTally> ResultsDatabase::plannerTallies() con
     ++t.runs;
     t.solved += solved ? 1 : 0;
     const std::string time = s.columnText(1);
-    if (time.empty()) continue;
-    times[it->second].push_back(std::stod(time));
-    if (solved) solved_times[it->second].push_back(std::stod(time));
+    char* end = nullptr;
+    const double seconds = std::strtod(time.c_str(), &end);
+    if (time.empty() || end != time.c_str() + time.size() || !std::isfinite(seconds)) continue;  // no time recorded
+    times[it->second].push_back(seconds);
+    if (solved) solved_times[it->second].push_back(seconds);
   }
   auto median = [](std::vector<double>& v) {
     if (v.empty()) return std::numeric_limits<double>::quiet_NaN();

@@ -90,7 +90,7 @@ std::vector<ProblemFiles> listProblems(const fs::path& dir, bool sensed) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec))
     throw InputError(dir.string(), "", "not a folder (expected a dataset folder with sceneNNNN.yaml files)");
-  static const std::regex scene_re(R"(scene(\d+)\.yaml)");
+  static const std::regex scene_re(R"(scene(\d{1,9})\.yaml)");  // more digits: not a problem number
   std::vector<ProblemFiles> out;
   for (const auto& e : fs::directory_iterator(dir)) {
     std::smatch m;

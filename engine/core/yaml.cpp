@@ -4,6 +4,7 @@
 #include <mbm/yaml.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <sstream>
 
@@ -50,12 +51,12 @@ void Yaml::failExpected(const std::string& expected) const {
 Yaml Yaml::operator[](const std::string& key) const {
   const std::string f = childField(field_, key);
   if (!defined()) return Yaml(YAML::Node(YAML::NodeType::Undefined), file_, f);
-  if (!node_.IsMap()) failExpected("a map with key '" + key + "'");
+  if (!isMap()) failExpected("a map with key '" + key + "'");
   return Yaml(node_[key], file_, f);
 }
 
 Yaml Yaml::operator[](std::size_t i) const {
-  if (!node_.IsSequence()) failExpected("a list");
+  if (!isSequence()) failExpected("a list");
   if (i >= node_.size())
     fail("expected at least " + std::to_string(i + 1) + " elements, got " +
          std::to_string(node_.size()));
@@ -69,25 +70,30 @@ Yaml Yaml::required(const std::string& key, const std::string& expected) const {
 }
 
 bool Yaml::has(const std::string& key) const {
-  return node_.IsMap() && node_[key].IsDefined();
+  return isMap() && node_[key].IsDefined();
 }
 
 std::size_t Yaml::size() const {
   if (!defined()) return 0;
-  if (!node_.IsSequence()) failExpected("a list");
+  if (!isSequence()) failExpected("a list");
   return node_.size();
 }
 
 std::vector<std::string> Yaml::keys() const {
   std::vector<std::string> out;
   if (!defined()) return out;
-  if (!node_.IsMap()) failExpected("a map");
-  for (const auto& kv : node_) out.push_back(kv.first.Scalar());
+  if (!isMap()) failExpected("a map");
+  for (const auto& kv : node_) {
+    // Keys are names: a list, a map or nothing as a key (`: value`) is not one.
+    if (!kv.first.IsScalar() || kv.first.Scalar().empty())
+      fail("expected names as keys, got " + Yaml(kv.first, file_, field_).describe() + " as a key");
+    out.push_back(kv.first.Scalar());
+  }
   return out;
 }
 
 double Yaml::asDouble() const {
-  if (!node_.IsScalar()) failExpected("a number");
+  if (!isScalar()) failExpected("a number");
   const std::string& s = node_.Scalar();
   // yaml-cpp accepts .inf/.nan; also accept plain numbers. Reject trailing garbage.
   try {
@@ -109,19 +115,19 @@ int Yaml::asInt() const {
 
 bool Yaml::asBool() const {
   bool b;
-  if (node_.IsScalar() && YAML::convert<bool>::decode(node_, b)) return b;
-  if (node_.IsScalar() && (node_.Scalar() == "0" || node_.Scalar() == "1"))
+  if (isScalar() && YAML::convert<bool>::decode(node_, b)) return b;
+  if (isScalar() && (node_.Scalar() == "0" || node_.Scalar() == "1"))
     return node_.Scalar() == "1";
   failExpected("true or false");
 }
 
 std::string Yaml::asString() const {
-  if (!node_.IsScalar()) failExpected("a string");
+  if (!isScalar()) failExpected("a string");
   return node_.Scalar();
 }
 
 std::vector<double> Yaml::asDoubles(int n) const {
-  if (!node_.IsSequence()) failExpected(n >= 0 ? "a list of " + std::to_string(n) + " numbers"
+  if (!isSequence()) failExpected(n >= 0 ? "a list of " + std::to_string(n) + " numbers"
                                                : "a list of numbers");
   if (n >= 0 && static_cast<int>(node_.size()) != n)
     fail("expected " + std::to_string(n) + " numbers, got " + std::to_string(node_.size()));
@@ -132,15 +138,25 @@ std::vector<double> Yaml::asDoubles(int n) const {
 }
 
 std::vector<std::string> Yaml::asStrings() const {
-  if (!node_.IsSequence()) failExpected("a list of strings");
+  if (!isSequence()) failExpected("a list of strings");
   std::vector<std::string> out;
   for (std::size_t i = 0; i < node_.size(); ++i) out.push_back((*this)[i].asString());
   return out;
 }
 
+std::uint64_t Yaml::asUInt64() const {
+  if (!isScalar()) failExpected("a whole number >= 0");
+  const std::string& s = node_.Scalar();
+  std::uint64_t v = 0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (s.empty() || ec != std::errc() || end != s.data() + s.size()) failExpected("a whole number from 0 to 2^64 - 1");
+  return v;
+}
+
 void Yaml::warnUnknownKeys(std::initializer_list<const char*> known) const {
-  if (!node_.IsMap()) return;
+  if (!isMap()) return;
   for (const auto& kv : node_) {
+    if (!kv.first.IsScalar()) fail("expected names as keys, got " + Yaml(kv.first, file_, field_).describe() + " as a key");
     const std::string& k = kv.first.Scalar();
     if (std::none_of(known.begin(), known.end(), [&](const char* s) { return k == s; }))
       warnOnce(file_ + "#" + childField(field_, k),

@@ -86,7 +86,8 @@ Vec3 searchDirection(const std::vector<Vec3>& points, const ConvexHull& hull,
                    [](const auto& a, const auto& b) { return a.first < b.first; });
   constexpr std::size_t kRefined = 4;
   std::vector<Vec3> starts;
-  for (const auto& [f, d] : scored) {
+  for (const auto& scored_direction : scored) {
+    const Vec3& d = scored_direction.second;  // not a structured binding: lambdas capture it (clang 14)
     if (starts.size() == kRefined) break;
     const bool near = std::any_of(starts.begin(), starts.end(), [&](const Vec3& s) {
       return std::abs(s.dot(d)) > std::cos(5.0 * std::numbers::pi / 180.0);

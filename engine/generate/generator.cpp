@@ -446,14 +446,25 @@ GeneratedProblem ProblemGenerator::generate(int index, std::uint64_t seed, const
 
 void saveGeneratedProblem(const GeneratedProblem& p, const ProblemGenerator& generator, const std::filesystem::path& dir) {
   MBM_ASSERT(p.ok);
-  savePlanningScene(p.scene, dir / numbered("scene", p.index, ".yaml"));
-  if (p.sensed) {
-    savePlanningScene(p.sensed->scene, dir / numbered("scene_sensed", p.index, ".yaml"));
-    if (p.sensed->write_extra) p.sensed->write_extra(dir, p.index);
+  const auto scene = dir / numbered("scene", p.index, ".yaml");
+  const auto sensed = dir / numbered("scene_sensed", p.index, ".yaml");
+  const auto path = dir / numbered("path", p.index, ".yaml");
+  try {
+    savePlanningScene(p.scene, scene);
+    if (p.sensed) {
+      savePlanningScene(p.sensed->scene, sensed);
+      if (p.sensed->write_extra) p.sensed->write_extra(dir, p.index);
+    }
+    if (!p.path.empty()) saveTrajectory(groupJointNames(*generator.model(), generator.group()), p.path, path);
+    saveMotionPlanRequest(p.request, dir / numbered("request", p.index, ".yaml"));  // last: marks it done
+  } catch (...) {
+    // A problem is all its files or none (a full disk, a folder gone read-only): a scene left
+    // without its request would stop `mbm benchmark DIR`. Its sensed extras are rewritten on
+    // resume.
+    std::error_code ec;
+    for (const auto& f : {scene, sensed, path}) std::filesystem::remove(f, ec);
+    throw;
   }
-  if (!p.path.empty())
-    saveTrajectory(groupJointNames(*generator.model(), generator.group()), p.path, dir / numbered("path", p.index, ".yaml"));
-  saveMotionPlanRequest(p.request, dir / numbered("request", p.index, ".yaml"));  // last: marks it done
 }
 
 namespace {

@@ -154,7 +154,7 @@ ProblemConfig loadProblemConfig(const std::filesystem::path& file, const Resourc
     r.source_config = m["source_config"].asString("");
     r.robot = m["robot"].asString("");
     r.robot_name = m["robot_name"].asString("");
-    r.seed = static_cast<std::uint64_t>(std::stoull(m.required("seed", "the generation seed").asString()));
+    r.seed = m.required("seed", "the generation seed").asUInt64();
     r.samples = m["samples"].asInt(0);
     r.verify = m["verify"].asBool(true);
     r.planner = m["planner"].asString("");

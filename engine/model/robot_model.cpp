@@ -76,7 +76,21 @@ class RobotModelBuilder {
   std::shared_ptr<RobotModel> build(const std::string& urdf_text, const std::string& srdf_text,
                                     const std::string& srdf_name) {
     model_.reset(new RobotModel());
-    buildTree(*parseUrdfText(urdf_text, urdf_name_));
+    const urdf::ModelInterfaceSharedPtr urdf = parseUrdfText(urdf_text, urdf_name_);
+    // urdfdom's links own their children and parent joints through shared pointers: a URDF
+    // whose links form a loop makes a cycle of them that outlives the model. Cut them when done.
+    struct Unlink {
+      urdf::ModelInterface& m;
+      ~Unlink() {
+        for (auto& [name, link] : m.links_) {
+          if (!link) continue;
+          link->child_links.clear();
+          link->child_joints.clear();
+          link->parent_joint.reset();
+        }
+      }
+    } unlink{*urdf};
+    buildTree(*urdf);
     if (!srdf_text.empty()) parseSrdf(srdf_text, srdf_name);
     computeDefaults();
     return model_;
@@ -266,7 +280,10 @@ void RobotModelBuilder::buildTree(const urdf::ModelInterface& urdf) {
   // Mimic sources, once all joints are known.
   for (const auto& [name, j] : urdf.joints_) {
     if (!j->mimic) continue;
-    auto& jm = m.joints_[static_cast<std::size_t>(m.joint_index_.at(name))];
+    const auto found = m.joint_index_.find(name);
+    if (found == m.joint_index_.end())
+      throw InputError(urdf_name_, "joint '" + name + "'", "not in the robot's tree (expected a joint between links reached from the root)");
+    auto& jm = m.joints_[static_cast<std::size_t>(found->second)];
     const int src = m.jointIndex(j->mimic->joint_name);
     if (src < 0 || m.joint(src).variable < 0)
       throw InputError(urdf_name_, "joint '" + name + "'.mimic",

@@ -193,7 +193,9 @@ TEST_F(CliGenerate, InterruptStopsAProblemThatCannotBeMade) {
                                   quote(dir / "out") + " --samples 2 -j 1 & pid=$!; sleep 1; kill -TERM $pid; "
                                   "start=$(date +%s); wait $pid; status=$?; echo status=$status waited=$(( $(date +%s) - start )))");
   EXPECT_THAT(r.out, HasSubstr("status=130")) << r.out << r.err;
-  EXPECT_THAT(r.out, ::testing::ContainsRegex("waited=[0-3]$|waited=[0-3]\n")) << r.out;
+  const auto at = r.out.find("waited=");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  EXPECT_LE(std::stod(r.out.substr(at + 7)), 3 * test::kSlowdown) << r.out;  // it stopped, it did not finish
   EXPECT_FALSE(fs::exists(dir / "out" / "request0001.yaml"));
 }
 

@@ -10,6 +10,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <initializer_list>
 #include <string>
@@ -38,10 +39,12 @@ class Yaml {
   /// Child by key; throws InputError "FILE: FIELD.key: missing (expected ...)" when absent.
   Yaml required(const std::string& key, const std::string& expected = "a value") const;
 
+  // (An absent key of a const yaml-cpp map is an invalid node whose Is*() throw: IsDefined()
+  // first, always.)
   bool defined() const { return node_.IsDefined() && !node_.IsNull(); }
-  bool isMap() const { return node_.IsMap(); }
-  bool isSequence() const { return node_.IsSequence(); }
-  bool isScalar() const { return node_.IsScalar(); }
+  bool isMap() const { return node_.IsDefined() && node_.IsMap(); }
+  bool isSequence() const { return node_.IsDefined() && node_.IsSequence(); }
+  bool isScalar() const { return node_.IsDefined() && node_.IsScalar(); }
   bool has(const std::string& key) const;
   /// Number of elements of a sequence (0 when undefined). Throws if not a sequence.
   std::size_t size() const;
@@ -55,6 +58,8 @@ class Yaml {
   /// A sequence of numbers; when `n` is given it must have exactly n elements.
   std::vector<double> asDoubles(int n = -1) const;
   std::vector<std::string> asStrings() const;
+  /// A whole number >= 0 that fits 64 bits (seeds).
+  std::uint64_t asUInt64() const;
 
   double asDouble(double fallback) const { return defined() ? asDouble() : fallback; }
   int asInt(int fallback) const { return defined() ? asInt() : fallback; }

@@ -90,7 +90,7 @@ TEST(Planning, MbmRRTConnectSolvesEveryOriginalProblem) {
                                       : "mbm::RRTConnect:range=1.0,direct=0,balanced=0,halton=0",
                                baxter ? "mbm::RRTConnect:range=0.5,dynamic_domain=4" : "mbm::RRTConnect:range=1.0,dynamic_domain=4"}) {
         PlanningOptions options;
-        options.timeout = 10.0;
+        options.timeout = 10.0 * test::kSlowdown;
         options.seed = 7;
         options.seeded_simplify = true;  // OMPL's simplifier draws from its process-wide seeds
         const PlannerConfig config = PlannerRegistry().resolve(spec);

@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# The sanitizer stage of the tests (scripts/test.sh runs it after the main suite): mbm and its
+# tests built with clang under AddressSanitizer + UndefinedBehaviorSanitizer (every report is an
+# error), the libFuzzer harnesses with them; then the whole test suite under the sanitizers,
+# then every fuzz harness for MBM_FUZZ_SECONDS (default 30). Usage:
+#   scripts/sanitize.sh            # build-asan/ beside build/
+# Environment: MBM_SANITIZE_BUILD_DIR, MBM_FUZZ_SECONDS (0: no fuzzing), MBM_JOBS.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${MBM_SANITIZE_BUILD_DIR:-$root/build-asan}"
+launcher=()
+command -v ccache >/dev/null 2>&1 && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+export CCACHE_BASEDIR="$root"  # cache hits from any clone (the debug info names relative paths)
+CC=clang CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DMBM_BUILD_TESTS=ON -DMBM_BUILD_BENCH=OFF -DMBM_SANITIZE=ON -DMBM_FUZZ=ON "${launcher[@]}" >/dev/null
+cmake --build "$build"
+
+# Leaks count (LeakSanitizer); the suppressions, all in third-party code, are documented in
+# the file. UBSan: a stack trace, and the test fails.
+export ASAN_OPTIONS="detect_leaks=1:strict_string_checks=1:check_initialization_order=1:detect_stack_use_after_return=1"
+export LSAN_OPTIONS="suppressions=$root/scripts/lsan.supp:print_suppressions=0"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+# What runs under the sanitizers. Default (CI): every unit-test program but the fit and
+# collision brute-force checks and the per-config generation and solve-rate sweeps (each
+# minutes under ASan; they run in the main suite), and the
+# integration tests that read bad input, replay fuzz findings and run benchmarks on threads. MBM_SANITIZE_TESTS=all runs the whole suite (about an hour here).
+heavy='RobotFit\.RealPandaBecomesPrimitives|Spheres\.RandomLinksAreHeld|MeshBvh\.MeshVsMeshEqualsAllTrianglePairs|Spheres\.HoldTheRealUr5Meshes|FreeLink\.MeshVsMeshEqualsBruteForce|PrimitiveFit\.RandomCloudsAreEnclosedExactly|FreeLink\.ConvexVsMeshEqualsBruteForce|Spheres\.ConesAndFlatMeshesAreHeld|RobotFit\.JointHousingBecomesACylinder|MeshBvh\.ClearanceEqualsAllTrianglePairDistances|PrimitiveFit\.SampledCapsuleIsRecovered|BuiltinSpheres\.HoldEveryPointOfEveryLink|Configs/|CommittedDatasets\.|BuiltinRobotTables\.NeverClearAPairInCollision|SolveRate\.|EveryOriginalProblem'
+cd "$build"
+if [ "${MBM_SANITIZE_TESTS:-ci}" = all ]; then
+  ctest --output-on-failure -j "${MBM_JOBS:-2}" --timeout 1800
+else
+  ctest --output-on-failure -j "${MBM_JOBS:-2}" --timeout 1800 -E "$heavy" \
+    -L '^test_(core|model|scene|ik|planning|benchmark|generate|report|image|editor|collision)$'
+  ctest --output-on-failure -j "${MBM_JOBS:-2}" --timeout 1800 \
+    -R '^(CliErrors|InputDefects|FuzzRegressions|CliBenchmark)\.'
+fi
+cd "$root"
+
+seconds="${MBM_FUZZ_SECONDS:-30}"
+if [ "$seconds" != 0 ]; then
+  "$root/scripts/fuzz.sh" "$seconds" "$build"
+fi
+echo "sanitize.sh: the suite passed under ASan + UBSan; fuzz harnesses ran ${seconds} s each"

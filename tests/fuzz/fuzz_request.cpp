@@ -1,0 +1,4 @@
+// libFuzzer harness: MoveIt MotionPlanRequest YAML.
+#include "fuzz_targets.h"
+
+MBM_FUZZ_HARNESS(request)
