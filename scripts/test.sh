@@ -40,5 +40,6 @@ echo "test.sh: tests passed; examples/ built and ran against the installed packa
 # the unit tests and the bad-input, fuzz-regression and threaded benchmark tests
 # under it, then 30 s per harness (MBM_SKIP_SANITIZE=1 skips it on a developer's machine).
 if [ "${MBM_SKIP_SANITIZE:-0}" != 1 ]; then
-  MBM_SANITIZE_BUILD_DIR="${MBM_SANITIZE_BUILD_DIR:-$build-asan}" "$root/scripts/sanitize.sh"
+  # (without the installed package's MBM_DATA_DIR of the example above: the tests use the source tree's data)
+  env -u MBM_DATA_DIR MBM_SANITIZE_BUILD_DIR="${MBM_SANITIZE_BUILD_DIR:-$build-asan}" "$root/scripts/sanitize.sh"
 fi
