@@ -42,6 +42,16 @@ class CollectingHandler : public console_bridge::OutputHandler {
 std::mutex g_urdf_mutex;  // console_bridge's handler is global
 
 urdf::ModelInterfaceSharedPtr parseUrdfText(const std::string& text, const std::string& name) {
+  // urdfdom parses with the old TinyXML 2.6, which reads past the end of some malformed input
+  // (a fuzz finding, tests/data/fuzz/urdf): only XML that tinyxml2 reads, with no NUL inside,
+  // is handed to it.
+  {
+    tinyxml2::XMLDocument check;
+    if (text.find('\0') != std::string::npos)
+      throw InputError(name, "", "malformed URDF: a NUL byte in the text");
+    if (check.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS)
+      throw InputError(name, "", std::string("malformed URDF: ") + (check.ErrorStr() ? check.ErrorStr() : "not XML"));
+  }
   std::lock_guard<std::mutex> lock(g_urdf_mutex);
   CollectingHandler handler;
   console_bridge::useOutputHandler(&handler);
