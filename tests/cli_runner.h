@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <string>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -69,6 +70,14 @@ inline void expectCliError(const CliRun& r, std::initializer_list<const char*> p
   const std::string last = r.err.substr(r.err.rfind("mbm: error:"));
   EXPECT_EQ(last.find('\n'), last.size() - 1) << "one line: " << last;
   for (const char* p : parts) EXPECT_THAT(last, ::testing::HasSubstr(p));
+}
+
+/// Every regular file of a folder (and its subfolders) by relative path, with its bytes.
+inline std::map<std::string, std::string> folderBytes(const std::filesystem::path& dir) {
+  std::map<std::string, std::string> out;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) out[std::filesystem::relative(e.path(), dir).string()] = readFile(e.path());
+  return out;
 }
 
 /// The real robot description of a ../shared/problems dataset, by the robot in its name.

@@ -17,15 +17,9 @@ namespace mbm {
 namespace {
 
 namespace fs = std::filesystem;
+using test::folderBytes;
 using test::mbmRun;
 using test::quote;
-
-std::map<std::string, std::string> folderBytes(const fs::path& dir) {
-  std::map<std::string, std::string> out;
-  for (const auto& e : fs::directory_iterator(dir))
-    if (e.is_regular_file()) out[e.path().filename().string()] = test::readFile(e.path());
-  return out;
-}
 
 class DiskFull : public ::testing::Test {
  protected:

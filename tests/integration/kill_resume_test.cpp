@@ -23,6 +23,7 @@ namespace mbm {
 namespace {
 
 namespace fs = std::filesystem;
+using test::folderBytes;
 
 // Runs mbm with `args`; kills it with SIGKILL after `kill_after` seconds unless it ends first.
 // Returns true when it ran to the end (exit status 0) before the kill.
@@ -74,13 +75,6 @@ int killUntilDone(const std::vector<std::string>& args, std::uint64_t seed, doub
   }
   ADD_FAILURE() << "never finished";
   return kills;
-}
-
-std::map<std::string, std::string> folderBytes(const fs::path& dir) {
-  std::map<std::string, std::string> out;
-  for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.is_regular_file()) out[fs::relative(e.path(), dir).string()] = test::readFile(e.path());
-  return out;
 }
 
 std::vector<std::string> temporaries(const fs::path& dir) {
