@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <map>
 #include <mutex>
 #include <sstream>
 
@@ -51,6 +52,31 @@ urdf::ModelInterfaceSharedPtr parseUrdfText(const std::string& text, const std::
       throw InputError(name, "", "malformed URDF: a NUL byte in the text");
     if (check.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS)
       throw InputError(name, "", std::string("malformed URDF: ") + (check.ErrorStr() ? check.ErrorStr() : "not XML"));
+    // urdfdom links a child to its parent before it checks the tree, and leaks the links when a
+    // joint loop makes it give up (a fuzz finding): loops are refused here first.
+    std::map<std::string, std::string> parent_of;  // child link -> parent link
+    const tinyxml2::XMLElement* robot = check.FirstChildElement("robot");
+    for (const tinyxml2::XMLElement* j = robot ? robot->FirstChildElement("joint") : nullptr; j;
+         j = j->NextSiblingElement("joint")) {
+      const tinyxml2::XMLElement* pe = j->FirstChildElement("parent");
+      const tinyxml2::XMLElement* ce = j->FirstChildElement("child");
+      const char* pl = pe ? pe->Attribute("link") : nullptr;
+      const char* cl = ce ? ce->Attribute("link") : nullptr;
+      if (!pl || !cl) continue;  // urdfdom names what is missing
+      const std::string jn = j->Attribute("name") ? j->Attribute("name") : "";
+      if (std::string(pl) == cl)
+        throw InputError(name, "joint '" + jn + "'", "a joint whose parent and child are one link ('" + std::string(cl) + "')");
+      if (!parent_of.emplace(cl, pl).second)
+        throw InputError(name, "joint '" + jn + "'", "link '" + std::string(cl) + "' is the child of two joints (a URDF is a tree)");
+    }
+    for (const auto& entry : parent_of) {
+      std::string l = entry.first;
+      for (std::size_t steps = 0; parent_of.count(l); ++steps) {
+        l = parent_of.at(l);
+        if (steps > parent_of.size())
+          throw InputError(name, "link '" + entry.first + "'", "the joints form a loop through this link (a URDF is a tree)");
+      }
+    }
   }
   std::lock_guard<std::mutex> lock(g_urdf_mutex);
   CollectingHandler handler;

@@ -52,10 +52,15 @@ TEST(FuzzRegressions, TheFindingsGiveClearErrors) {
   EXPECT_NE(errorOf("ompl_planning", "null_key.yaml").find("planner_configs: expected names as keys"), std::string::npos);
   // mbm.seed not a number: std::invalid_argument escaped from std::stoull.
   EXPECT_NE(errorOf("problem_config", "seed_not_a_number.yaml").find("mbm.seed: expected a whole number"), std::string::npos);
-  // A mimic joint whose links the tree does not reach: std::out_of_range escaped from a map
-  // lookup (and urdfdom's links, left in a cycle, leaked).
-  EXPECT_NE(errorOf("urdf", "mimic_joint_outside_the_tree.bin").find("not in the robot's tree"), std::string::npos)
+  // A mimic joint whose links the tree does not reach, because a joint made its link its own
+  // parent: std::out_of_range escaped from a map lookup, and urdfdom's links, left in a cycle,
+  // leaked. Joint loops are now refused before urdfdom sees them.
+  EXPECT_NE(errorOf("urdf", "mimic_joint_outside_the_tree.bin").find("a joint whose parent and child are one link"),
+            std::string::npos)
       << errorOf("urdf", "mimic_joint_outside_the_tree.bin");
+  // The same loop with a second root: urdfdom gave up after linking, and leaked the cycle (CI).
+  EXPECT_EQ(errorOf("urdf", "joint_whose_parent_is_its_child_leaks.bin"),
+            "fuzz.urdf: joint 'kuka_arm_2_joint': a joint whose parent and child are one link ('kuka_arm_2_link')");
 }
 
 }  // namespace

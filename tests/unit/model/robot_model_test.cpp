@@ -311,6 +311,25 @@ TEST(RobotModelErrors, MalformedUrdf) {
                      "malformed URDF");
 }
 
+TEST(RobotModelErrors, JointLoopsAreRefusedNamingTheJointOrLink) {
+  ResourceResolver r;
+  auto urdf = [](const std::string& joints) {
+    return "<robot name='l'><link name='a'/><link name='b'/><link name='c'/>" + joints + "</robot>";
+  };
+  auto joint = [](const std::string& n, const std::string& p, const std::string& c) {
+    return "<joint name='" + n + "' type='fixed'><parent link='" + p + "'/><child link='" + c + "'/></joint>";
+  };
+  EXPECT_INPUT_ERROR(RobotModel::fromStrings(urdf(joint("j", "a", "a")), "", r, "l.urdf"), "l.urdf", "joint 'j'",
+                     "parent and child are one link ('a')");
+  EXPECT_INPUT_ERROR(RobotModel::fromStrings(urdf(joint("j1", "a", "c") + joint("j2", "b", "c")), "", r, "l.urdf"),
+                     "joint 'j2'", "link 'c' is the child of two joints");
+  EXPECT_INPUT_ERROR(
+      RobotModel::fromStrings(urdf(joint("j1", "a", "b") + joint("j2", "b", "c") + joint("j3", "c", "a")), "", r, "l.urdf"),
+      "l.urdf", "the joints form a loop");
+  // A tree still loads.
+  EXPECT_EQ(RobotModel::fromStrings(urdf(joint("j1", "a", "b") + joint("j2", "b", "c")), "", r, "l.urdf")->links().at(0).name, "a");
+}
+
 TEST(RobotModelErrors, MissingCollisionMeshIsAnError) {
   ResourceResolver r;
   const std::string urdf = R"(<robot name="m"><link name="a"><collision><geometry>
