@@ -3,6 +3,7 @@
 
 #include <mbm/collision.h>
 #include <mbm/error.h>
+#include <mbm/limits.h>
 #include <mbm/kinematics.h>
 #include <mbm/paths.h>
 #include <mbm/problem_check.h>
@@ -59,12 +60,14 @@ int runProblems(const CheckOptions& o, const ResourceResolver& resolver) {
     files.push_back({"", o.scene, o.request});
   }
   CollisionOptions copts;
+  limits::checkLengthFlag("--padding", o.padding);
   copts.padding = o.padding;
   std::size_t start_valid = 0, goal_valid = 0, goal_checked = 0;
   nlohmann::json invalid = nlohmann::json::array();
   nlohmann::json problems = nlohmann::json::array();
   for (const auto& f : files) {
     const PlanningScene scene = loadPlanningScene(f.scene, resolver);
+    validateSceneState(*model, scene, f.scene.string());
     const MotionPlanRequest request = loadMotionPlanRequest(f.request, resolver);
     ProblemCheck pc = checkProblem(model, scene, request, copts, f.request.string());
     start_valid += pc.start.valid ? 1 : 0;
@@ -113,10 +116,12 @@ int runProblems(const CheckOptions& o, const ResourceResolver& resolver) {
 int runRandom(const CheckOptions& o, const ResourceResolver& resolver) {
   const RobotModelPtr model = loadRobot(o.robot, resolver, /*visual_meshes=*/false);
   const PlanningScene scene = loadPlanningScene(o.scene, resolver);
+  validateSceneState(*model, scene, o.scene);
   if (model->groups().empty())
     throw InputError("--robot", "", "robot '" + model->name() + "' has no planning groups (no SRDF)");
   const GroupModel& group = o.group.empty() ? model->groups().front() : model->group(o.group);
   CollisionOptions copts;
+  limits::checkLengthFlag("--padding", o.padding);
   copts.padding = o.padding;
   auto world = CollisionWorld::create(model, scene, copts);
   KinematicState state(model);

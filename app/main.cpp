@@ -6,6 +6,7 @@
 #include <mbm/error.h>
 #include <mbm/render.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <exception>
@@ -45,8 +46,12 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
+    // --help prints and succeeds; a bad flag is bad input, one line like the others.
+    if (e.get_exit_code() == 0) return app.exit(e);
+    std::string what = e.what();
+    std::replace(what.begin(), what.end(), '\n', ' ');
+    std::fprintf(stderr, "mbm: error: %s (see mbm --help)\n", what.c_str());
+    return 2;
   }
   if (no_spheres) mbm::setSphereLayerDefault(false);
   try {

@@ -2,8 +2,10 @@
 #include "commands.h"
 
 #include <mbm/error.h>
+#include <mbm/limits.h>
 #include <mbm/log.h>
 #include <mbm/planning.h>
+#include <mbm/problem_check.h>
 #include <mbm/problem_config.h>
 #include <mbm/request.h>
 #include <mbm/scene.h>
@@ -57,6 +59,7 @@ CommandRun addPlanCommand(CLI::App& app, const GlobalOptions& global) {
     const ResourceResolver resolver = makeResolver(global);
     const RobotModelPtr model = loadRobot(o->robot, resolver, false);
     const PlanningScene scene = loadPlanningScene(o->scene, resolver);
+    validateSceneState(*model, scene, o->scene);
     const MotionPlanRequest request = loadMotionPlanRequest(o->request, resolver);
     // Without --config, a request in a generated dataset's folder resolves its planner_id by
     // the dataset's ompl_config, as mbm benchmark does.
@@ -83,6 +86,7 @@ CommandRun addPlanCommand(CLI::App& app, const GlobalOptions& global) {
     const PlannerConfig config = registry.resolve(spec);
     auto problem = PlanningProblem::create(model, scene, request, {}, o->request);
     PlanningOptions opts;
+    limits::checkSecondsFlag("--timeout", o->timeout);
     opts.timeout = o->timeout;
     opts.segment_fraction = o->segment_fraction;
     opts.seed = o->seed;

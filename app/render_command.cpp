@@ -4,6 +4,7 @@
 
 #include <mbm/error.h>
 #include <mbm/pictures.h>
+#include <mbm/problem_check.h>
 #include <mbm/planning.h>
 #include <mbm/problem_config.h>
 #include <mbm/request.h>
@@ -219,8 +220,10 @@ int run(const RenderOptions& o, const ResourceResolver& resolver) {
       p.model = model;
       p.look = look;
       p.scene = loadPlanningScene(o.scene, resolver);
+      validateSceneState(*model, p.scene, o.scene);
       if (!o.request.empty()) p.request = loadMotionPlanRequest(o.request, resolver);
       if (!o.path.empty()) std::tie(p.path_joints, p.path) = loadTrajectory(o.path);
+      p.path_file = o.path;
       p.label = fs::path(o.scene).stem().string();
       if (p.scene.octomap) p.sensed = makeSensedLook(model, p.scene);  // a sensed scene given as a file
       if (!o.path.empty() && o.state == "both" && o.frames == 0) popts.state = PictureState::Path;

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <map>
 #include <string>
+#include <vector>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -62,14 +63,18 @@ inline std::string readFile(const std::filesystem::path& file) {
 
 /// Exactly one line on stderr starting "mbm: error:" (warnings may come first), containing
 /// every part, and exit status 2.
-inline void expectCliError(const CliRun& r, std::initializer_list<const char*> parts) {
+inline void expectCliError(const CliRun& r, const std::vector<std::string>& parts) {
   EXPECT_EQ(r.status, 2) << r.err;
   std::size_t errors = 0, pos = 0;
   while ((pos = r.err.find("mbm: error:", pos)) != std::string::npos) ++errors, ++pos;
   ASSERT_EQ(errors, 1u) << r.err;
   const std::string last = r.err.substr(r.err.rfind("mbm: error:"));
   EXPECT_EQ(last.find('\n'), last.size() - 1) << "one line: " << last;
-  for (const char* p : parts) EXPECT_THAT(last, ::testing::HasSubstr(p));
+  for (const std::string& p : parts) EXPECT_THAT(last, ::testing::HasSubstr(p));
+}
+
+inline void expectCliError(const CliRun& r, std::initializer_list<const char*> parts) {
+  expectCliError(r, std::vector<std::string>(parts.begin(), parts.end()));
 }
 
 /// Every regular file of a folder (and its subfolders) by relative path, with its bytes.

@@ -1,5 +1,6 @@
 #include <mbm/benchmark.h>
 #include <mbm/error.h>
+#include <mbm/limits.h>
 #include <mbm/log.h>
 #include <mbm/planning_context.h>
 #include <mbm/problem_check.h>
@@ -284,6 +285,7 @@ BenchmarkSummary runBenchmark(const std::vector<BenchmarkProblem>& problems, con
   if (problems.empty()) throw InputError("benchmark", "", "no problems to benchmark");
   if (o.runs < 1) throw InputError("--runs", "", "expected at least 1 run");
   if (!(o.timeout > 0)) throw InputError("--timeout", "", "expected a positive number of seconds");
+  limits::checkBenchmarkFlags(o.runs, o.threads, o.timeout);
   initOmpl(o.seed);
 
   BenchmarkSummary summary;

@@ -500,7 +500,7 @@ std::vector<PlannerRecord> ResultsDatabase::loadRuns(int experiment_id) const {
   std::vector<PlannerRecord> out;
   Impl::Statement s(*impl_, "SELECT record FROM mbm_runs WHERE experimentid = ? ORDER BY runid");
   s.integer(experiment_id);
-  while (s.step()) {
+  while (s.step()) try {
     const nlohmann::json j = nlohmann::json::parse(s.columnText(0));
     const std::string name = j.at("planner").get<std::string>();
     auto it = std::find_if(out.begin(), out.end(), [&](const PlannerRecord& p) { return p.name == name; });
@@ -519,6 +519,8 @@ std::vector<PlannerRecord> ResultsDatabase::loadRuns(int experiment_id) const {
       r.properties.push_back({p.at(0).get<std::string>(), p.at(1).get<std::string>(), p.at(2).get<std::string>()});
     r.progress = j.at("progress").get<std::vector<std::vector<std::string>>>();
     it->runs.push_back(std::move(r));
+  } catch (const nlohmann::json::exception& e) {  // a corrupt database: bad input, not a bug
+    throw InputError(impl_->file.string(), "mbm_runs.record", std::string("expected a run record (JSON): ") + e.what());
   }
   return out;
 }

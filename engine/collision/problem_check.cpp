@@ -40,6 +40,14 @@ void validateRequest(const RobotModel& model, const MotionPlanRequest& request, 
   }
 }
 
+void validateSceneState(const RobotModel& model, const PlanningScene& scene, const std::string& source) {
+  const auto& names = scene.robot_state.joint_names;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (model.jointIndex(names[i]) < 0)
+      throw InputError(source, "robot_state.joint_state.name[" + std::to_string(i) + "]",
+                       "unknown joint '" + names[i] + "' for robot '" + model.name() + "'");
+}
+
 void applyStartState(const PlanningScene& scene, const MotionPlanRequest& request,
                      KinematicState& state, const std::string& source) {
   state.setToDefault();

@@ -1,11 +1,14 @@
 #include <mbm/error.h>
 #include <mbm/geometry.h>
+#include <mbm/limits.h>
 
 #include <assimp/Importer.hpp>
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <cstring>
+#include <fstream>
 #include <map>
 #include <mutex>
 #include <tuple>
@@ -69,6 +72,31 @@ void weldVertices(Mesh& mesh) {
   mesh.triangles = std::move(triangles);
 }
 
+// Refuses a mesh file too big for assimp before assimp reads it: by its size, and a binary
+// STL by the triangle count of its header (assimp allocates what the header claims).
+void checkMeshFileSize(const std::filesystem::path& file) {
+  std::error_code ec;
+  const auto bytes = std::filesystem::file_size(file, ec);
+  if (ec) return;  // assimp says why it cannot read it
+  limits::checkAtMost(file.string(), "", bytes, limits::kMaxMeshFileBytes, "bytes", "MBM_MAX_MESH_FILE_BYTES");
+  std::ifstream in(file, std::ios::binary);
+  char header[84] = {};
+  if (!in.read(header, sizeof header) || std::strncmp(header, "solid", 5) == 0) return;  // not binary STL
+  std::uint32_t triangles = 0;
+  std::memcpy(&triangles, header + 80, 4);
+  const std::string ext = file.extension().string();
+  if (ext == ".stl" || ext == ".STL")
+    limits::checkAtMost(file.string(), "", triangles, limits::kMaxMeshTriangles, "triangles", "MBM_MAX_MESH_TRIANGLES");
+}
+
+// The faces collect() would copy: each mesh as often as the nodes place it.
+std::uint64_t countTriangles(const aiScene* scene, const aiNode* node) {
+  std::uint64_t n = 0;
+  for (unsigned m = 0; m < node->mNumMeshes; ++m) n += scene->mMeshes[node->mMeshes[m]]->mNumFaces;
+  for (unsigned c = 0; c < node->mNumChildren; ++c) n += countTriangles(scene, node->mChildren[c]);
+  return n;
+}
+
 }  // namespace
 
 std::shared_ptr<const Mesh> loadMeshFile(const std::filesystem::path& file, const Vec3& scale) {
@@ -80,6 +108,7 @@ std::shared_ptr<const Mesh> loadMeshFile(const std::filesystem::path& file, cons
     std::lock_guard<std::mutex> lock(mutex);
     if (auto it = cache.find(key); it != cache.end()) return it->second;
   }
+  checkMeshFileSize(file);
   Assimp::Importer importer;
   // ROS meshes keep their Z-up axes: don't let assimp turn Collada files to Y-up (MoveIt's
   // geometric_shapes undoes that rotation too). Units (<unit meter=...>) are still applied.
@@ -91,6 +120,8 @@ std::shared_ptr<const Mesh> loadMeshFile(const std::filesystem::path& file, cons
   if (!scene || !scene->mRootNode)
     throw InputError(file.string(), "", std::string("cannot load mesh: ") +
                                             importer.GetErrorString());
+  limits::checkAtMost(file.string(), "", countTriangles(scene, scene->mRootNode), limits::kMaxMeshTriangles, "triangles",
+                      "MBM_MAX_MESH_TRIANGLES");
   auto mesh = std::make_shared<Mesh>();
   aiMatrix4x4 root;  // identity; Collada unit and up-axis live in the root node's transform
   collect(scene, scene->mRootNode, root, *mesh);

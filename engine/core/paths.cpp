@@ -1,4 +1,5 @@
 #include <mbm/error.h>
+#include <mbm/limits.h>
 #include <mbm/paths.h>
 
 #include <unistd.h>
@@ -110,6 +111,11 @@ fs::path ResourceResolver::resolve(const std::string& uri, const fs::path& refer
 }
 
 std::string readTextFile(const fs::path& file) {
+  // A folder opens as a stream that reads nothing, and a huge file would be read whole.
+  std::error_code ec;
+  if (fs::is_directory(file, ec)) throw InputError(file.string(), "", "is a folder, expected a file");
+  if (const auto bytes = fs::file_size(file, ec); !ec)
+    limits::checkAtMost(file.string(), "", bytes, limits::kMaxFileBytes, "bytes", "MBM_MAX_FILE_BYTES");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file.string(), "", "cannot read the file (missing or unreadable)");
   std::ostringstream ss;

@@ -3,6 +3,8 @@
 #include <mbm/paths.h>
 #include <mbm/yaml.h>
 
+#include <yaml-cpp/depthguard.h>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -20,9 +22,35 @@ std::string childField(const std::string& parent, const std::string& key) {
 }
 }  // namespace
 
+namespace {
+// The first byte that is not UTF-8 (or a NUL), as "LINE:COL: what"; "" when all are.
+// yaml-cpp reads such bytes as U+FFFD or cuts a scalar at a NUL, without a word.
+std::string badByte(const std::string& text) {
+  std::size_t line = 1, col = 1;
+  for (std::size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    std::size_t n = c < 0x80 ? 1 : (c >> 5) == 6 ? 2 : (c >> 4) == 14 ? 3 : (c >> 3) == 30 ? 4 : 0;
+    for (std::size_t k = 1; k < n; ++k)
+      if (i + k >= text.size() || (static_cast<unsigned char>(text[i + k]) >> 6) != 2) n = 0;
+    const std::string at = std::to_string(line) + ":" + std::to_string(col) + ": ";
+    if (n == 0) return at + "a byte that is not UTF-8 (0x" + "0123456789abcdef"[c >> 4] + "0123456789abcdef"[c & 15] + ")";
+    if (c == 0) return at + "a NUL byte";
+    if (c == '\n') ++line, col = 0;
+    i += n;
+    ++col;
+  }
+  return "";
+}
+}  // namespace
+
 Yaml Yaml::loadString(const std::string& text, const std::string& name) {
+  if (const std::string bad = badByte(text); !bad.empty())
+    throw InputError(name + ":" + bad + ": expected UTF-8 text");
   try {
     return Yaml(YAML::Load(text), name, "");
+  } catch (const YAML::DeepRecursion& e) {
+    throw InputError(name + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+                     ": malformed YAML: nested more than " + std::to_string(e.depth() - 1) + " levels deep");
   } catch (const YAML::Exception& e) {
     std::ostringstream ss;
     ss << name << ":" << e.mark.line + 1 << ":" << e.mark.column + 1 << ": malformed YAML: "
@@ -133,7 +161,13 @@ std::vector<double> Yaml::asDoubles(int n) const {
     fail("expected " + std::to_string(n) + " numbers, got " + std::to_string(node_.size()));
   std::vector<double> out;
   out.reserve(node_.size());
-  for (std::size_t i = 0; i < node_.size(); ++i) out.push_back((*this)[i].asDouble());
+  for (std::size_t i = 0; i < node_.size(); ++i) {
+    // Lists of numbers are positions, orientations and sizes: NaN or infinity is never one.
+    const Yaml item = (*this)[i];
+    const double v = item.asDouble();
+    if (!std::isfinite(v)) item.failExpected("a finite number");
+    out.push_back(v);
+  }
   return out;
 }
 

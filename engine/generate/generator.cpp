@@ -1,5 +1,6 @@
 #include <mbm/error.h>
 #include <mbm/generator.h>
+#include <mbm/limits.h>
 #include <mbm/log.h>
 #include <mbm/paths.h>
 #include <mbm/problem_check.h>
@@ -503,6 +504,7 @@ GenerationSummary generateDataset(const ProblemGenerator& generator, const Gener
   GenerationSummary summary;
   const int samples = options.samples > 0 ? options.samples : generator.config().samples;
   if (samples <= 0) throw InputError("--samples", "", "expected a positive number of problems");
+  limits::checkGenerateFlags(options.samples > 0 ? "--samples" : generator.config().file.string() + ": samples", samples, options.threads);
   const std::filesystem::path& dir = options.out_dir;
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);

@@ -324,6 +324,7 @@ void RobotModelBuilder::buildTree(const urdf::ModelInterface& urdf) {
     if (src < 0 || m.joint(src).variable < 0)
       throw InputError(urdf_name_, "joint '" + name + "'.mimic",
                        "mimics unknown or fixed joint '" + j->mimic->joint_name + "'");
+    if (src == found->second) throw InputError(urdf_name_, "joint '" + name + "'.mimic", "mimics itself");
     if (m.joint(src).mimic_source >= 0)
       throw InputError(urdf_name_, "joint '" + name + "'.mimic", "mimics a mimic joint");
     jm.mimic_source = src;

@@ -100,14 +100,20 @@ std::set<std::string> collidingBodies(CollisionContext& ctx, const KinematicStat
 // Joint-space interpolation along a stored path, by distance (continuous joints the short way).
 class PathSampler {
  public:
-  PathSampler(const RobotModel& model, const ProblemData& p) : names_(p.path_joints), points_(p.path) {
+  PathSampler(const RobotModel& model, const ProblemData& p)
+      : names_(p.path_joints), points_(p.path),
+        source_(!p.path_file.empty() ? p.path_file.string() : p.label.empty() ? "path" : p.label) {
     for (const auto& n : names_) {
       const int j = model.jointIndex(n);
       if (j < 0 || model.variableIndex(n) < 0)
-        throw InputError(p.label.empty() ? "path" : p.label, "joint_trajectory.joint_names",
-                         "the robot has no joint '" + n + "'");
+        throw InputError(source_, "joint_trajectory.joint_names", "the robot has no joint '" + n + "'");
       wraps_.push_back(model.joint(j).wraps());
     }
+    for (std::size_t i = 0; i < points_.size(); ++i)
+      for (Eigen::Index k = 0; k < points_[i].size(); ++k)
+        if (!std::isfinite(points_[i][k]))
+          throw InputError(source_, "joint_trajectory.points[" + std::to_string(i) + "].positions[" + std::to_string(k) + "]",
+                           "expected a finite number");
     cumulative_.push_back(0.0);
     for (std::size_t i = 1; i < points_.size(); ++i)
       cumulative_.push_back(cumulative_.back() + delta(points_[i - 1], points_[i]).norm());
@@ -124,7 +130,7 @@ class PathSampler {
     return points_[i - 1] + t * delta(points_[i - 1], points_[i]);
   }
   void apply(KinematicState& state, const VecX& values) const {
-    state.setNamedPositions(names_, std::vector<double>(values.data(), values.data() + values.size()), "path");
+    state.setNamedPositions(names_, std::vector<double>(values.data(), values.data() + values.size()), source_);
   }
 
  private:
@@ -136,6 +142,7 @@ class PathSampler {
   }
   std::vector<std::string> names_;
   std::vector<VecX> points_;
+  std::string source_;  // the path file, for messages
   std::vector<bool> wraps_;
   std::vector<double> cumulative_;
 };
@@ -737,7 +744,10 @@ ProblemData loadDatasetProblem(const fs::path& dir, int index, const ResourceRes
     }
     p.request = loadMotionPlanRequest(f.request, resolver);
     const fs::path path_file = dir / ("path" + f.name + ".yaml");
-    if (fs::exists(path_file)) std::tie(p.path_joints, p.path) = loadTrajectory(path_file);
+    if (fs::exists(path_file)) {
+      std::tie(p.path_joints, p.path) = loadTrajectory(path_file);
+      p.path_file = path_file;
+    }
     std::string name = fs::absolute(dir).lexically_normal().filename().string();
     if (name.empty()) name = fs::absolute(dir).lexically_normal().parent_path().filename().string();
     p.label = name + ", problem " + std::to_string(index) + (sensed ? ", sensed scene" : "");

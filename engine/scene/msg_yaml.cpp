@@ -1,6 +1,7 @@
 #include "msg_yaml.h"
 
 #include <mbm/error.h>
+#include <mbm/limits.h>
 #include <mbm/log.h>
 #include <mbm/paths.h>
 
@@ -154,6 +155,9 @@ Shape readPrimitive(const Yaml& node) {
     const double v = dims[i].asDouble();
     if (!(std::isfinite(v) && v > 0))
       dims[i].fail(to_string(s.type) + " " + what[i] + " must be positive, got " + formatDouble(v));
+    if (v > limits::kMaxLength)
+      dims[i].fail(to_string(s.type) + " " + what[i] + " of " + formatDouble(v) + " m: expected at most " +
+                   formatDouble(limits::kMaxLength) + " m (MBM_MAX_LENGTH)");
     s.dimensions.push_back(v);
   }
   return s;
@@ -191,6 +195,8 @@ Shape readMesh(const Yaml& node, const ReadContext& ctx) {
   }
   const Yaml vertices = node.required("vertices", "a list of [x, y, z] points (or a resource)");
   const Yaml triangles = node.required("triangles", "a list of [a, b, c] vertex indices");
+  limits::checkAtMost(triangles.file(), triangles.field(), triangles.size(), limits::kMaxMeshTriangles, "triangles",
+                      "MBM_MAX_MESH_TRIANGLES");
   auto mesh = std::make_shared<Mesh>();
   for (std::size_t i = 0; i < vertices.size(); ++i) mesh->vertices.push_back(readVec3(vertices[i]));
   const auto count = mesh->vertices.size();
@@ -270,13 +276,24 @@ Vec3 readVec3(const Yaml& node) {
   node.failExpected("a list of 3 numbers");
 }
 
+namespace {
+// A position (m) within MBM_MAX_LENGTH of the origin: beyond, Bullet's sums lose all precision.
+Vec3 readPosition(const Yaml& node) {
+  const Vec3 v = readVec3(node);
+  if (v.cwiseAbs().maxCoeff() > limits::kMaxLength)
+    node.fail("expected coordinates within " + formatDouble(limits::kMaxLength) + " m (MBM_MAX_LENGTH), got " +
+              formatDouble(v.cwiseAbs().maxCoeff()));
+  return v;
+}
+}  // namespace
+
 Quat readQuat(const Yaml& node) { return stableQuat(readXyzw(node)); }
 
 Pose readPose(const Yaml& node) {
   if (!node.isMap()) node.failExpected("a pose {position, orientation}");
   node.warnUnknownKeys({"position", "orientation"});
   const Yaml p = node["position"], o = node["orientation"];
-  return makeTransform(p.defined() ? readVec3(p) : Vec3::Zero(),
+  return makeTransform(p.defined() ? readPosition(p) : Vec3::Zero(),
                        o.defined() ? stableRotation(readXyzw(o)) : Mat3::Identity());
 }
 
@@ -284,7 +301,7 @@ Pose readTransform(const Yaml& node) {
   if (!node.isMap()) node.failExpected("a transform {translation, rotation}");
   node.warnUnknownKeys({"translation", "rotation"});
   const Yaml t = node["translation"], r = node["rotation"];
-  return makeTransform(t.defined() ? readVec3(t) : Vec3::Zero(),
+  return makeTransform(t.defined() ? readPosition(t) : Vec3::Zero(),
                        r.defined() ? stableRotation(readXyzw(r)) : Mat3::Identity());
 }
 

@@ -7,6 +7,7 @@
 #include "msg_yaml.h"
 
 #include <mbm/error.h>
+#include <mbm/limits.h>
 #include <mbm/octomap_msg.h>
 #include <mbm/paths.h>
 
@@ -100,6 +101,11 @@ std::string inflateData(const std::string& bytes, const Yaml& node) {
   // There is always room for output, so Z_BUF_ERROR means the input ran out first.
   while (rc == Z_OK) {
     const std::size_t have = out.size();
+    if (have > limits::kMaxOctomapBytes) {
+      inflateEnd(&z);
+      node.fail("the tree inflates to more than " + std::to_string(limits::kMaxOctomapBytes) +
+                " bytes: expected at most that (MBM_MAX_OCTOMAP_BYTES)");
+    }
     out.resize(have + std::max({have, 4 * bytes.size(), std::size_t{1} << 16}));
     z.next_out = reinterpret_cast<Bytef*>(out.data() + have);
     z.avail_out = static_cast<uInt>(out.size() - have);
@@ -169,6 +175,7 @@ class StreamCheck {
         fail("a node at depth " + std::to_string(kTreeDepth) +
              " has children (an OcTree has 16 levels)");
     }
+    countNodes(8);
     for (int i = 0; i < 8; ++i)
       if (inner[i]) binaryNode(depth + 1);
   }
@@ -184,6 +191,7 @@ class StreamCheck {
       fail("a node at depth " + std::to_string(depth) + " has log-odds that are not a number");
     const auto children = static_cast<unsigned char>(bytes_[pos_ + 4]);
     pos_ += 5;
+    countNodes(1);
     if (children != 0 && depth >= kTreeDepth)
       fail("a node at depth " + std::to_string(kTreeDepth) +
            " has children (an OcTree has 16 levels)");
@@ -200,6 +208,14 @@ class StreamCheck {
   [[noreturn]] void fail(const std::string& what) const {
     node_.fail("not an OcTree stream: " + what);
   }
+  // octomap allocates every node the stream describes (a binary inner node: up to 8 children).
+  void countNodes(std::uint64_t n) {
+    nodes_ += n;
+    if (nodes_ > limits::kMaxOctomapNodes)
+      node_.fail("more than " + std::to_string(limits::kMaxOctomapNodes) +
+                 " nodes in the tree: expected at most that (MBM_MAX_OCTOMAP_NODES)");
+  }
+  std::uint64_t nodes_ = 0;
   const std::string& bytes_;
   const Yaml& node_;
   std::size_t pos_ = 0;
@@ -433,6 +449,10 @@ std::optional<OctomapWithPose> readOctomapWithPose(const Yaml& node) {
     id.fail("expected OcTree (the tree class MoveIt reads), got '" + map.id + "'");
   if (!(std::isfinite(map.resolution) && map.resolution > 0))
     res.fail("expected a positive number of metres, got " + formatDouble(map.resolution));
+  if (map.resolution < limits::kMinOctomapResolution || map.resolution > limits::kMaxOctomapResolution)
+    res.fail("expected a cell of " + formatDouble(limits::kMinOctomapResolution) + " to " +
+             formatDouble(limits::kMaxOctomapResolution) + " m (MBM_MIN_OCTOMAP_RESOLUTION), got " +
+             formatDouble(map.resolution));
   auto tree = decodeOctomapData(data, map.resolution, map.binary);
   if (tree->size() == 0) return std::nullopt;
   map.tree = std::move(tree);

@@ -28,6 +28,8 @@ JointConstraint readJointConstraint(const Yaml& node) {
   // A missing tolerance is 0, the message default; MoveIt then checks with machine epsilon.
   c.tolerance_above = readOptional(node["tolerance_above"]);
   c.tolerance_below = readOptional(node["tolerance_below"]);
+  for (const char* key : {"tolerance_above", "tolerance_below"})
+    if (readOptional(node[key]) < 0) node[key].failExpected("a tolerance >= 0");
   c.weight = readWeight(node["weight"]);
   return c;
 }

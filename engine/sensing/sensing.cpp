@@ -1,5 +1,6 @@
 // Simulated depth cameras → point cloud → OctoMap (mbm/sensing.h).
 #include <mbm/error.h>
+#include <mbm/limits.h>
 #include <mbm/octomap_msg.h>
 #include <mbm/paths.h>
 #include <mbm/scene_sampler.h>
@@ -40,8 +41,9 @@ SensorsConfig loadSensorsConfig(const fs::path& file, const ResourceResolver& re
     throw InputError(cf, "focal_length_x/focal_length_y", "expected focal lengths > 0 (pixels)");
   if (s.camera.width < 1 || s.camera.height < 1 || s.camera.width > kMaxPictureSide || s.camera.height > kMaxPictureSide)
     throw InputError(cf, "width/height", "expected 1 to " + std::to_string(kMaxPictureSide) + " pixels");
-  if (!(s.camera.z_near > 0) || !(s.camera.z_far > s.camera.z_near))
-    throw InputError(cf, "z_near/z_far", "expected 0 < z_near < z_far (m)");
+  if (!(s.camera.z_near > 0) || !(s.camera.z_far > s.camera.z_near) || !std::isfinite(s.camera.z_far) ||
+      !std::isfinite(s.camera.focal_length_x) || !std::isfinite(s.camera.focal_length_y))
+    throw InputError(cf, "z_near/z_far", "expected finite numbers with 0 < z_near < z_far (m)");
 
   const Yaml looks = doc.required("look_objects", "a list of {name, position}");
   if (!looks.isSequence() || looks.size() == 0)
@@ -52,6 +54,8 @@ SensorsConfig loadSensorsConfig(const fs::path& file, const ResourceResolver& re
     const Yaml p = looks[i]["position"];
     if (p.defined()) {
       const auto v = p.asDoubles(3);
+      for (int k = 0; k < 3; ++k)
+        if (!std::isfinite(v[k])) p[k].failExpected("a finite number");
       l.position = Vec3(v[0], v[1], v[2]);
     }
     s.look_objects.push_back(std::move(l));
@@ -61,10 +65,16 @@ SensorsConfig loadSensorsConfig(const fs::path& file, const ResourceResolver& re
     throw InputError(file.string(), "cam_points", "expected a non-empty list of [x, y, z]");
   for (std::size_t i = 0; i < points.size(); ++i) {
     const auto v = points[i].asDoubles(3);
+    for (int k = 0; k < 3; ++k)
+      if (!std::isfinite(v[k])) points[i][k].failExpected("a finite number");
     s.cam_points.emplace_back(v[0], v[1], v[2]);
   }
   s.resolution = doc.required("resolution", "the OctoMap resolution (m)").asDouble();
-  if (!(s.resolution > 0)) throw InputError(file.string(), "resolution", "expected a resolution > 0 (m)");
+  if (!(s.resolution >= limits::kMinOctomapResolution && s.resolution <= limits::kMaxOctomapResolution))
+    throw InputError(file.string(), "resolution",
+                     "expected a resolution of " + limits::number(limits::kMinOctomapResolution) + " to " +
+                         limits::number(limits::kMaxOctomapResolution) + " m (MBM_MIN_OCTOMAP_RESOLUTION), got " +
+                         limits::number(s.resolution));
   return s;
 }
 

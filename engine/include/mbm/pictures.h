@@ -84,6 +84,7 @@ struct ProblemData {
   std::optional<MotionPlanRequest> request;  // none: the scene's robot state only
   std::vector<std::string> path_joints;      // a stored path (pathNNNN.yaml), if any
   std::vector<VecX> path;
+  std::filesystem::path path_file;  // the stored path's file (named in messages)
   std::string label;  // e.g. "box_panda 0001", the picture's title
   /// A sensed scene's voxels and points, drawn with the scene (loadDatasetProblem with
   /// `sensed`, or makeSensedLook); null: none drawn, even when the scene holds an OctoMap.

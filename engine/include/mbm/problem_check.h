@@ -19,6 +19,10 @@ namespace mbm {
 /// naming `source` (the request's file), the field and what was expected.
 void validateRequest(const RobotModel& model, const MotionPlanRequest& request, const std::string& source);
 
+/// Checks that the joints a scene's robot_state names are the robot's. Throws InputError naming
+/// `source` (the scene's file) and the field.
+void validateSceneState(const RobotModel& model, const PlanningScene& scene, const std::string& source);
+
 /// The robot state a request starts from: the scene's robot state, then the request's start
 /// state over it (as MoveIt does). Throws InputError for unknown joints.
 void applyStartState(const PlanningScene& scene, const MotionPlanRequest& request,

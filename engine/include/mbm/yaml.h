@@ -55,7 +55,8 @@ class Yaml {
   int asInt() const;
   bool asBool() const;
   std::string asString() const;
-  /// A sequence of numbers; when `n` is given it must have exactly n elements.
+  /// A sequence of finite numbers (NaN and infinity are refused); when `n` is given it must
+  /// have exactly n elements.
   std::vector<double> asDoubles(int n = -1) const;
   std::vector<std::string> asStrings() const;
   /// A whole number >= 0 that fits 64 bits (seeds).

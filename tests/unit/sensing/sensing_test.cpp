@@ -267,7 +267,7 @@ TEST(Sensing, BadSensorsFilesNameTheFileAndField) {
   EXPECT_INPUT_ERROR(loadSensorsConfig(write("r.yaml", "camera_config: " + camera +
                                                            "\nlook_objects: [{name: can}]\ncam_points: [[0, 0, 1]]\nresolution: 0\n"),
                                        f.resolver),
-                     "r.yaml", "resolution", "> 0");
+                     "r.yaml", "resolution", "0.001 to 10 m", "MBM_MIN_OCTOMAP_RESOLUTION");
   write("cam.yaml", "focal_length_x: 500\nwidth: 64\nheight: 48\nz_near: 0.01\nz_far: 5\n");
   EXPECT_INPUT_ERROR(loadSensorsConfig(write("c.yaml", "camera_config: cam.yaml\nlook_objects: [{name: can}]\n"
                                                        "cam_points: [[0, 0, 1]]\nresolution: 0.02\n"),

@@ -1,0 +1,3 @@
+planner_configs:
+  RRTConnectkConfigDefault:
+    range: 0.5

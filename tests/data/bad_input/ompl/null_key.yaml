@@ -1,0 +1,2 @@
+planner_configs:
+  : {type: geometric::RRTConnect}

@@ -1,0 +1,3 @@
+planner_configs:
+  RRTConnectkConfigDefault:
+    type: geometric::Teleport

@@ -1,0 +1,1 @@
+UPDATE mbm_runs SET record = '{not json';
