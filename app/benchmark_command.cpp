@@ -29,6 +29,7 @@ struct BenchmarkCli {
   double segment_fraction = 0.005;
   bool resume = false;
   bool no_simplify = false;
+  bool no_certify = false;
   bool sensed = false;
 };
 
@@ -59,6 +60,10 @@ CommandRun addBenchmarkCommand(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("--seed", o->seed, "Seed; each run's seed derives from it and the run's index")->capture_default_str();
   cmd->add_option("--segment-fraction", o->segment_fraction, "Motion checking resolution")->capture_default_str();
   cmd->add_flag("--no-simplify", o->no_simplify, "Skip path simplification");
+  cmd->add_flag("--no-certify", o->no_certify,
+                "Skip the continuous-time certificate of solutions (then an exact solution valid at the "
+                "validation resolution counts as solved, and the results have no \"solution certified\" "
+                "or \"solution min clearance\")");
   cmd->add_flag("--sensed", o->sensed,
                 "Plan in the problems' sensed scenes (scene_sensedNNNN.yaml: OctoMaps, from mbm sense or "
                 "mbm generate --sensed) instead of sceneNNNN.yaml; experiments are named DATASET/NNNN sensed");
@@ -102,6 +107,7 @@ CommandRun addBenchmarkCommand(CLI::App& app, const GlobalOptions& global) {
     opts.seed = o->seed;
     opts.segment_fraction = o->segment_fraction;
     opts.simplify = !o->no_simplify;
+    opts.certify = !o->no_certify;
     opts.out_dir = out;
     opts.resume = o->resume;
     opts.robot_name = model->name();

@@ -26,6 +26,7 @@ struct GenerateCli {
   std::uint64_t seed = 1;
   unsigned jobs = 0;
   bool no_verify = false;
+  bool no_certify = false;
   double timeout = 10.0;
   int max_tries = 500;
   double ik_approximate = 0.05;
@@ -63,6 +64,9 @@ CommandRun addGenerateCommand(CLI::App& app, const GlobalOptions& global) {
                   "Robot description YAML, URDF or built-in robot name, instead of the config's robot_description "
                   "(e.g. a flattened URDF where the original names a .xacro)");
   cmd->add_flag("--no-verify", o->no_verify, "Do not check that a planner solves each problem");
+  cmd->add_flag("--no-certify", o->no_certify,
+                "Do not certify verified paths in continuous time (faster on robots of concave meshes; "
+                "path files then carry no min_clearance)");
   cmd->add_option("--planner", o->planner,
                   "Verification planner: an OMPL type or a config of the ompl_config (default: its "
                   "RRTConnectkConfigDefault if there is one, else RRTConnect)");
@@ -91,6 +95,7 @@ CommandRun addGenerateCommand(CLI::App& app, const GlobalOptions& global) {
     const ProblemConfig config = loadProblemConfig(o->config, resolver, o->robot);
     GeneratorOptions gopts;
     gopts.verify = !o->no_verify;
+    gopts.certify = !o->no_certify;
     gopts.planner = o->planner;
     if (!o->compat.empty()) gopts.compat = o->compat;
     const bool original = o->compat.empty() ? config.compat == "original" : o->compat == "original";

@@ -14,6 +14,7 @@
 
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <memory>
 
 namespace mbm::app {
@@ -26,6 +27,7 @@ struct PlanOptionsCli {
   double segment_fraction = 0.005;
   std::uint64_t seed = 1;
   bool no_simplify = false;
+  bool certify = false;
   unsigned interpolate = 0;
   bool json = false;
 };
@@ -52,6 +54,9 @@ CommandRun addPlanCommand(CLI::App& app, const GlobalOptions& global) {
       ->capture_default_str();
   cmd->add_option("--seed", o->seed, "Seed for the planner's samplers")->capture_default_str();
   cmd->add_flag("--no-simplify", o->no_simplify, "Keep the planner's raw path");
+  cmd->add_flag("--certify", o->certify,
+                "Certify the path free in continuous time (conservative advancement; a path that is not is "
+                "planned again at a finer resolution); prints its smallest clearance");
   cmd->add_option("--interpolate", o->interpolate, "Interpolate the path to at least N states");
   cmd->add_option("--out", o->out, "Write the path as a trajectory YAML (pathNNNN.yaml format)");
   cmd->add_flag("--json", o->json, "Print one JSON object");
@@ -92,21 +97,25 @@ CommandRun addPlanCommand(CLI::App& app, const GlobalOptions& global) {
     opts.seed = o->seed;
     opts.simplify = !o->no_simplify;
     opts.interpolate_states = o->interpolate;
+    opts.certify = o->certify;
     const PlanResult r = plan(*problem, config, opts);
     if (r.solved() && !o->out.empty())
-      saveTrajectory(groupJointNames(*model, problem->group()), r.path, o->out);
+      saveTrajectory(groupJointNames(*model, problem->group()), r.path, o->out,
+                     r.certified ? r.min_clearance : std::numeric_limits<double>::quiet_NaN());
     if (o->json) {
       nlohmann::json j = {{"planner", config.name},      {"type", config.type},
                           {"status", to_string(r.status)}, {"solved", r.solved()},
                           {"time", r.plan_time},           {"simplify_time", r.simplify_time},
                           {"length", r.length},            {"states", r.path.size()},
                           {"collision_checks", r.collision_checks}};
+      if (r.certified) j["min_clearance"] = r.min_clearance;
       if (!r.message.empty()) j["message"] = r.message;
       std::cout << j.dump(2) << std::endl;
     } else {
       std::printf("%s: %s in %.4f s", config.name.c_str(), to_string(r.status).c_str(), r.plan_time);
       if (r.solved()) std::printf(", length %.4f, %zu states", r.length, r.path.size());
       std::printf(" (%zu collision checks)\n", r.collision_checks);
+      if (r.certified) std::printf("  certified free in continuous time, smallest clearance %.6f m\n", r.min_clearance);
       if (!r.message.empty()) std::printf("  %s\n", r.message.c_str());
       if (r.solved() && !o->out.empty()) std::printf("  path written to %s\n", o->out.c_str());
     }

@@ -9,10 +9,27 @@
 #include <cstdlib>
 #include <new>
 
+#if defined(__SANITIZE_THREAD__)
+#define MBM_THREAD_SANITIZER 1
+#elif defined(__has_feature)
+#if __has_feature(thread_sanitizer)
+#define MBM_THREAD_SANITIZER 1
+#endif
+#endif
+
 namespace mbm::test {
 inline std::atomic<long> g_allocations{0};
 inline long allocationCount() { return g_allocations.load(); }
+/// False under ThreadSanitizer, whose runtime defines operator new itself (tests skip their
+/// allocation counts then).
+#ifdef MBM_THREAD_SANITIZER
+inline constexpr bool kCountsAllocations = false;
+#else
+inline constexpr bool kCountsAllocations = true;
+#endif
 }  // namespace mbm::test
+
+#ifndef MBM_THREAD_SANITIZER
 
 void* operator new(std::size_t n) {
   ++mbm::test::g_allocations;
@@ -40,3 +57,4 @@ void* operator new[](std::size_t n, const std::nothrow_t&) noexcept {
 }
 void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
 void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
+#endif  // MBM_THREAD_SANITIZER

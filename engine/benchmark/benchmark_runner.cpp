@@ -225,6 +225,7 @@ RunRecord runOnce(const PlanningProblem& problem, const PlannerConfig& config, c
   og::SimpleSetup& ss = ctx.simpleSetup();
   const ob::PlannerPtr& planner = ctx.planner();
   const bool exact = ss.haveExactSolutionPath();
+  bool certified = true;  // unless certification (o.certify) says otherwise
   add(rec, "time", "REAL", num(time));
   add(rec, "setup time", "REAL", num(setup_time));
   add(rec, "memory", "REAL", num(residentMb()));
@@ -249,6 +250,15 @@ RunRecord runOnce(const PlanningProblem& problem, const PlannerConfig& config, c
     add(rec, "solution segments", "INTEGER", std::to_string(path.getStateCount() - 1));
     add(rec, "correct solution", "BOOLEAN", path.check() ? "1" : "0");
     add(rec, "correct solution strict", "BOOLEAN", strictCheck() ? "1" : "0");
+    // Free in continuous time (exact solutions: an approximate one ends elsewhere).
+    auto certifyInto = [&](const std::string& prefix) {
+      if (!o.certify || !exact) return true;
+      const PathCertificate c = certifyPath(problem, ctx.states(path));
+      add(rec, prefix + "solution certified", "BOOLEAN", c.certified ? "1" : "0");
+      if (c.certified) add(rec, prefix + "solution min clearance", "REAL", num(c.min_clearance));
+      return c.certified;
+    };
+    certified = certifyInto("");
     if (o.simplify) {
       const auto s0 = clock::now();
       ss.getPathSimplifier()->simplify(path, 1.0);
@@ -259,10 +269,12 @@ RunRecord runOnce(const PlanningProblem& problem, const PlannerConfig& config, c
       add(rec, "simplified solution segments", "INTEGER", std::to_string(path.getStateCount() - 1));
       add(rec, "simplified correct solution", "BOOLEAN", path.check() ? "1" : "0");
       add(rec, "simplified correct solution strict", "BOOLEAN", strictCheck() ? "1" : "0");
+      certifyInto("simplified ");
     }
   }
-  // "solved" counts only exact solutions that are also valid at the finer resolution.
-  solved_out = exact && revalidated;
+  // "solved" counts only exact solutions that are also valid at the finer resolution, and
+  // (unless turned off) free in continuous time.
+  solved_out = exact && revalidated && certified;
   add(rec, "solved", "BOOLEAN", solved_out ? "1" : "0");
   add(rec, "solution revalidated", "BOOLEAN", revalidated ? "1" : "0");
   ob::PlannerData pd(ctx.spaceInformation());

@@ -641,6 +641,45 @@ std::size_t CollisionContext::contacts(const KinematicState& state, std::vector<
   return found.size();
 }
 
+namespace detail {
+
+double octomapBodyDistance(const CollisionWorldImpl& w, std::size_t body, const KinematicState& st, double best) {
+  // Voxels near each geometry, searched in growing boxes until one is found or the box
+  // holds the whole map; within it, exact distances where a voxel may beat the best so far.
+  const detail::VoxelMap& vm = *w.octomap;
+  const double half_diag = std::sqrt(3.0) * vm.half();
+  const double span = (vm.hi() - vm.lo()).norm();
+  const RobotBody& rb = w.robot_bodies[body];
+  for (int ga = rb.first; ga < rb.last; ++ga) {
+    const Geom& g = *w.robot_geoms[static_cast<std::size_t>(ga)].geom;
+    const Pose pose = st.linkPose(rb.link) * g.local;
+    const btTransform ta = detail::toBt(pose);
+    const Vec3 c = vm.toMap(pose * g.aabb_center);
+    const double gr = g.aabb_half.norm();
+    const Vec3 out = (vm.lo() - c).cwiseMax(c - vm.hi()).cwiseMax(0.0);
+    const double far = out.norm() + span + gr;  // a box this wide holds every voxel
+    // Every voxel nearer than `best` has its box within best + gr of c (0 + gr when
+    // penetrating: a deeper voxel overlaps the geometry).
+    auto reach = [&] { return std::max(best, 0.0) + gr; };
+    for (double search = std::isfinite(best) ? reach() : std::max(4 * vm.resolution(), out.norm() + gr);;
+         search = std::min(2 * search, far)) {
+      const double limit = std::isfinite(best) ? std::min(search, reach()) : search;
+      const Vec3 h = Vec3::Constant(limit + vm.half());
+      vm.forEachIn(c - h, c + h, [&](const Vec3& v) {
+        if ((v - c).norm() - gr - half_diag >= best) return false;
+        const double cap = std::isfinite(best) ? best : 1e3;
+        best = std::min(best, detail::pairDistance(g, ta, *w.voxel_geom, detail::toBt(vm.voxelPose(v)), cap));
+        return false;
+      });
+      // Done once the box held every voxel nearer than the best (or the whole map).
+      if ((std::isfinite(best) && reach() <= limit) || search >= far) break;
+    }
+  }
+  return best;
+}
+
+}  // namespace detail
+
 double CollisionContext::worldDistance(const KinematicState& state) {
   const CollisionWorldImpl& w = world_->impl();
   double best = std::numeric_limits<double>::infinity();
@@ -659,42 +698,9 @@ double CollisionContext::worldDistance(const KinematicState& state) {
       }
     }
   }
-  if (w.octomap) {
-    // Voxels near each geometry, searched in growing boxes until one is found or the box
-    // holds the whole map; within it, exact distances where a voxel may beat the best so far.
-    const detail::VoxelMap& vm = *w.octomap;
-    const double half_diag = std::sqrt(3.0) * vm.half();
-    const double span = (vm.hi() - vm.lo()).norm();
-    for (std::size_t body = 0; body < w.robot_bodies.size(); ++body) {
-      if (!w.octomap_checked[body]) continue;
-      const RobotBody& rb = w.robot_bodies[body];
-      for (int ga = rb.first; ga < rb.last; ++ga) {
-        const Geom& g = *w.robot_geoms[static_cast<std::size_t>(ga)].geom;
-        const Pose pose = st.linkPose(rb.link) * g.local;
-        const btTransform ta = detail::toBt(pose);
-        const Vec3 c = vm.toMap(pose * g.aabb_center);
-        const double gr = g.aabb_half.norm();
-        const Vec3 out = (vm.lo() - c).cwiseMax(c - vm.hi()).cwiseMax(0.0);
-        const double far = out.norm() + span + gr;  // a box this wide holds every voxel
-        // Every voxel nearer than `best` has its box within best + gr of c (0 + gr when
-        // penetrating: a deeper voxel overlaps the geometry).
-        auto reach = [&] { return std::max(best, 0.0) + gr; };
-        for (double search = std::isfinite(best) ? reach() : std::max(4 * vm.resolution(), out.norm() + gr);;
-             search = std::min(2 * search, far)) {
-          const double limit = std::isfinite(best) ? std::min(search, reach()) : search;
-          const Vec3 h = Vec3::Constant(limit + vm.half());
-          vm.forEachIn(c - h, c + h, [&](const Vec3& v) {
-            if ((v - c).norm() - gr - half_diag >= best) return false;
-            const double cap = std::isfinite(best) ? best : 1e3;
-            best = std::min(best, detail::pairDistance(g, ta, *w.voxel_geom, detail::toBt(vm.voxelPose(v)), cap));
-            return false;
-          });
-          // Done once the box held every voxel nearer than the best (or the whole map).
-          if ((std::isfinite(best) && reach() <= limit) || search >= far) break;
-        }
-      }
-    }
-  }
+  if (w.octomap)
+    for (std::size_t body = 0; body < w.robot_bodies.size(); ++body)
+      if (w.octomap_checked[body]) best = detail::octomapBodyDistance(w, body, st, best);
   return best;
 }
 

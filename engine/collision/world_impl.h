@@ -83,4 +83,10 @@ class CollisionWorldImpl {
   std::unique_ptr<const detail::SphereLayer> sphere_layer;
 };
 
+namespace detail {
+/// Distance (m) between robot body `body` (forward kinematics done in `st`) and the world's
+/// octomap, searched up to `best`: returns min(best, distance). Needs w.octomap.
+double octomapBodyDistance(const CollisionWorldImpl& w, std::size_t body, const KinematicState& st, double best);
+}  // namespace detail
+
 }  // namespace mbm

@@ -313,6 +313,7 @@ GeneratedProblem ProblemGenerator::generate(int index, std::uint64_t seed, const
 
     MotionPlanRequest request;
     std::vector<VecX> path;
+    double path_clearance = std::numeric_limits<double>::quiet_NaN();
     // The queries (and the verification) in one scene; false when IK or the planner fails.
     auto solveIn = [&](const PlanningScene& check_scene, bool verify) -> bool {
       CollisionWorldPtr world = CollisionWorld::create(model_, check_scene);
@@ -404,6 +405,7 @@ GeneratedProblem ProblemGenerator::generate(int index, std::uint64_t seed, const
         po.timeout = options_.planner_timeout;
         po.seed = rng.next();
         po.seeded_simplify = true;
+        po.certify = options_.certify;
         PlanResult r = plan(*problem, planner_, po);
         // The original asks for two planning attempts (num_planning_attempts: 2).
         if (original && !r.solved()) {
@@ -416,6 +418,7 @@ GeneratedProblem ProblemGenerator::generate(int index, std::uint64_t seed, const
           return false;
         }
         path = r.path;
+        path_clearance = r.min_clearance;
       }
       return true;
     };
@@ -435,6 +438,7 @@ GeneratedProblem ProblemGenerator::generate(int index, std::uint64_t seed, const
       continue;
     }
     out.path = std::move(path);
+    out.path_clearance = path_clearance;
     out.ok = true;
     out.sensed = std::move(sensed);
     out.scene = std::move(scene);
@@ -456,7 +460,8 @@ void saveGeneratedProblem(const GeneratedProblem& p, const ProblemGenerator& gen
       savePlanningScene(p.sensed->scene, sensed);
       if (p.sensed->write_extra) p.sensed->write_extra(dir, p.index);
     }
-    if (!p.path.empty()) saveTrajectory(groupJointNames(*generator.model(), generator.group()), p.path, path);
+    if (!p.path.empty())
+      saveTrajectory(groupJointNames(*generator.model(), generator.group()), p.path, path, p.path_clearance);
     saveMotionPlanRequest(p.request, dir / numbered("request", p.index, ".yaml"));  // last: marks it done
   } catch (...) {
     // A problem is all its files or none (a full disk, a folder gone read-only): a scene left

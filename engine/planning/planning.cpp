@@ -245,6 +245,14 @@ std::vector<char> wrappingDimensions(const ob::StateSpace& space) {
 
 namespace {
 
+// OMPL 1.5's planners, samplers and simplifiers take their RNGs' seeds from one global
+// sequence as they are constructed, so with runs on several threads a run's seeds would depend
+// on which thread constructed first. A context is built under this lock right after the
+// sequence is reset from the run's seed, and samplers (which planners also allocate while they
+// solve) are made under it too: nothing draws from the sequence while a run is built, and a
+// run's random choices depend on its seed only. Recursive: setup() allocates samplers.
+std::recursive_mutex g_ompl_rng_mutex;
+
 class SeededSampler : public ob::RealVectorStateSampler {
  public:
   SeededSampler(const ob::StateSpace* space, std::uint32_t seed) : ob::RealVectorStateSampler(space) {
@@ -441,10 +449,22 @@ VecX fromState(const ob::State* s, std::size_t n) {
 
 std::once_flag g_ompl_setup;
 
+// OMPL's messages on stderr as before, less the error OMPL prints each time PlanningContext
+// resets the seed sequence (on purpose: see g_ompl_rng_mutex).
+class OmplOutput : public ompl::msg::OutputHandlerSTD {
+ public:
+  void log(const std::string& text, ompl::msg::LogLevel level, const char* filename, int line) override {
+    if (text.find("Random number generation already started") != std::string::npos) return;
+    ompl::msg::OutputHandlerSTD::log(text, level, filename, line);
+  }
+};
+
 }  // namespace
 
 void initOmpl(std::uint64_t seed) {
   std::call_once(g_ompl_setup, [&] {
+    static OmplOutput output;
+    ompl::msg::useOutputHandler(&output);
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
     ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed == 0 ? 1 : seed));
   });
@@ -454,6 +474,11 @@ PlanningContext::PlanningContext(const PlanningProblem& problem, const PlannerCo
                                  double segment_fraction, std::uint64_t seed)
     : problem_(problem) {
   MBM_ASSERT(problem.hasGoalState());
+  initOmpl(seed);
+  std::lock_guard<std::recursive_mutex> lock(g_ompl_rng_mutex);
+  // The sequence's generator takes any seed from 1; OMPL reports "random number generation
+  // already started" on every reset, which the output handler (initOmpl) drops.
+  ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(deriveSeed(seed, 0x726e67ULL) % 4000000000ULL) + 1);
   auto space = std::make_shared<GroupStateSpace>(*problem.model(), problem.group());
   ss_ = std::make_unique<og::SimpleSetup>(space);
   const ob::SpaceInformationPtr si = ss_->getSpaceInformation();
@@ -463,6 +488,7 @@ PlanningContext::PlanningContext(const PlanningProblem& problem, const PlannerCo
   space->setLongestValidSegmentFraction(segment_fraction);
   auto counter = std::make_shared<std::atomic<std::uint64_t>>(0);
   space->setStateSamplerAllocator([counter, seed](const ob::StateSpace* s) -> ob::StateSamplerPtr {
+    std::lock_guard<std::recursive_mutex> lock(g_ompl_rng_mutex);
     return std::make_shared<SeededSampler>(s, static_cast<std::uint32_t>(deriveSeed(seed, (*counter)++)));
   });
   start_ = std::make_unique<ob::ScopedState<>>(space);
@@ -563,10 +589,20 @@ PlanResult planOnce(const PlanningProblem& problem, const PlannerConfig& config,
         result.status = PlanStatus::InvalidPath;
         result.message = "the path collides between its states at the validation resolution";
       } else {
-        if (options.interpolate_states > 0) path.interpolate(options.interpolate_states);
-        result.status = PlanStatus::Solved;
-        result.length = path.length();
-        result.path = ctx.states(path);
+        PathCertificate cert;
+        if (options.certify) cert = certifyPath(problem, ctx.states(path));
+        if (options.certify && !cert.certified) {
+          result.status = PlanStatus::InvalidPath;
+          result.message = "the path is not free in continuous time (segment " + std::to_string(cert.segment) +
+                           "): " + cert.message;
+        } else {
+          if (options.interpolate_states > 0) path.interpolate(options.interpolate_states);
+          result.status = PlanStatus::Solved;
+          result.length = path.length();
+          result.path = ctx.states(path);
+          result.certified = cert.certified;
+          if (options.certify) result.min_clearance = cert.min_clearance;
+        }
       }
     }
   } catch (const InputError&) {
@@ -740,10 +776,17 @@ bool pathValid(const PlanningProblem& problem, const std::vector<VecX>& path, do
   return true;
 }
 
+PathCertificate certifyPath(const PlanningProblem& problem, const std::vector<VecX>& path,
+                            const CertifyOptions& options) {
+  KinematicState state(problem.model());
+  state.setPositions(problem.startState());
+  return certifyPath(*problem.world(), problem.group(), state, path, options);
+}
+
 // ---- Trajectory files -----------------------------------------------------------------------
 
 std::string trajectoryToYaml(const std::vector<std::string>& joint_names, const std::vector<VecX>& path,
-                             double seconds_per_point) {
+                             double seconds_per_point, double min_clearance) {
   YAML::Emitter out;
   out.SetDoublePrecision(17);
   out << YAML::BeginMap << YAML::Key << "joint_trajectory" << YAML::Value << YAML::BeginMap;
@@ -758,13 +801,18 @@ std::string trajectoryToYaml(const std::vector<std::string>& joint_names, const 
     out << YAML::Key << "time_from_start" << YAML::Value << seconds_per_point * static_cast<double>(i);
     out << YAML::EndMap;
   }
-  out << YAML::EndSeq << YAML::EndMap << YAML::EndMap;
+  out << YAML::EndSeq << YAML::EndMap;
+  if (std::isfinite(min_clearance)) {
+    out << YAML::Key << "mbm" << YAML::Value << YAML::BeginMap << YAML::Key << "certified" << YAML::Value << true
+        << YAML::Key << "min_clearance" << YAML::Value << min_clearance << YAML::EndMap;
+  }
+  out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }
 
 void saveTrajectory(const std::vector<std::string>& joint_names, const std::vector<VecX>& path,
-                    const std::filesystem::path& file) {
-  writeFileAtomic(file, trajectoryToYaml(joint_names, path));
+                    const std::filesystem::path& file, double min_clearance) {
+  writeFileAtomic(file, trajectoryToYaml(joint_names, path, 0.0, min_clearance));
 }
 
 std::pair<std::vector<std::string>, std::vector<VecX>> loadTrajectory(const std::filesystem::path& file) {

@@ -51,6 +51,10 @@ struct BenchmarkOptions {
   double segment_fraction = 0.005;      // motion checking resolution (fraction of the extent)
   double validation_fraction = 0.0005;  // a solution counts as solved only if valid at this
   bool simplify = true;                 // simplify solutions (OMPL's "simplified ..." properties)
+  /// Certify each exact solution (and its simplification) in continuous time
+  /// (path_certificate.h): "solution certified" and "solution min clearance" in the results; a
+  /// solution counts as solved only when certified. Off: those properties are left out.
+  bool certify = true;
   double progress_interval = 0.05;      // seconds between progress samples of optimizing planners
   std::filesystem::path out_dir;        // results.db, logs/, summary.csv
   bool resume = false;                  // skip runs already in out_dir/results.db

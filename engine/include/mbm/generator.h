@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -73,6 +74,9 @@ struct GenerationStats {
 
 struct GeneratorOptions {
   bool verify = true;
+  /// Certify each verified path in continuous time (PlanningOptions::certify): a path that is
+  /// not certified is planned again; a saved path records its clearance.
+  bool certify = true;
   /// A spec for the config's PlannerRegistry; empty: its RRTConnectkConfigDefault if it has
   /// one (the original's choice), else RRTConnect with OMPL's defaults.
   std::string planner;
@@ -110,6 +114,9 @@ struct GeneratedProblem {
   PlanningScene scene;
   MotionPlanRequest request;
   std::vector<VecX> path;  // verified path, group values (empty without verification)
+  /// The verified path's smallest clearance to the scene (m), from its continuous-time
+  /// certificate (PlanResult::min_clearance); NaN without one.
+  double path_clearance = std::numeric_limits<double>::quiet_NaN();
   std::optional<SensedVersion> sensed;  // with a SceneSensor
   GenerationStats stats;
 };

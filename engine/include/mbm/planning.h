@@ -6,6 +6,7 @@
 #pragma once
 
 #include <mbm/collision.h>
+#include <mbm/path_certificate.h>
 #include <mbm/request.h>
 #include <mbm/rng.h>
 #include <mbm/scene.h>
@@ -13,6 +14,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <map>
 #include <memory>
 #include <string>
@@ -152,6 +154,11 @@ struct PlanningOptions {
   /// Interpolate the final path to at least this many states (0: leave as is).
   unsigned interpolate_states = 0;
   std::uint64_t seed = 1;
+  /// Certify the final path in continuous time (path_certificate.h): a path that is not
+  /// certified fails like one that fails re-validation (and is planned again). Off by
+  /// default here (seconds per path on robots of concave meshes); generation and benchmarks
+  /// turn it on.
+  bool certify = false;
   /// When a path fails re-validation, plan again (within the timeout) with the motion
   /// resolution halved, up to this many attempts in all. 1: a single run (benchmarks).
   unsigned max_attempts = 4;
@@ -164,7 +171,7 @@ enum class PlanStatus {
   InvalidStart,    // the start state collides or is outside the bounds
   InvalidGoal,     // the goal state collides or is outside the bounds
   NoIkSolution,    // a pose goal for which IK found no collision-free state
-  InvalidPath,     // the planner's path fails re-validation at the finer resolution
+  InvalidPath,     // the planner's path fails re-validation at the finer resolution, or certification
   Crash,           // the planner threw
 };
 std::string to_string(PlanStatus status);
@@ -178,6 +185,10 @@ struct PlanResult {
   std::size_t collision_checks = 0;
   unsigned attempts = 1;   // planner runs made (see PlanningOptions::max_attempts)
   std::vector<VecX> path;  // group values, start to goal (empty unless solved)
+  /// The path's certificate (PlanningOptions::certify): whether it is free in continuous time,
+  /// its smallest clearance to the scene (m) at the certificate's states.
+  bool certified = false;
+  double min_clearance = std::numeric_limits<double>::quiet_NaN();
   bool solved() const { return status == PlanStatus::Solved; }
 };
 
@@ -190,6 +201,12 @@ PlanResult plan(const PlanningProblem& problem, const PlannerConfig& config,
 /// `fraction` of the space's extent, must be collision-free and within bounds.
 bool pathValid(const PlanningProblem& problem, const std::vector<VecX>& path, double fraction);
 
+/// Certifies a path (group values) of a problem in continuous time by conservative
+/// advancement (path_certificate.h): in the problem's scene, the joints outside the group at
+/// the start state's values.
+PathCertificate certifyPath(const PlanningProblem& problem, const std::vector<VecX>& path,
+                            const CertifyOptions& options = {});
+
 /// Shortens a valid path (group values): drops states a straight motion can skip, then
 /// `rounds` random shortcuts between points along the path drawn from `rng`, each kept when
 /// valid at `fraction` of the space's extent and shorter. Deterministic for an rng state.
@@ -198,10 +215,14 @@ std::vector<VecX> shortcutPath(const PlanningProblem& problem, const std::vector
 
 /// A joint-space path as moveit_msgs/RobotTrajectory YAML (the original's pathNNNN.yaml):
 /// joint_trajectory with joint_names and points (positions, time_from_start in seconds).
+/// With a finite `min_clearance` (a certified path's, m), also `mbm: {certified: true,
+/// min_clearance: ...}`, a key MoveIt's and the original's readers pass over.
 std::string trajectoryToYaml(const std::vector<std::string>& joint_names, const std::vector<VecX>& path,
-                             double seconds_per_point = 0.0);
+                             double seconds_per_point = 0.0,
+                             double min_clearance = std::numeric_limits<double>::quiet_NaN());
 void saveTrajectory(const std::vector<std::string>& joint_names, const std::vector<VecX>& path,
-                    const std::filesystem::path& file);
+                    const std::filesystem::path& file,
+                    double min_clearance = std::numeric_limits<double>::quiet_NaN());
 /// Reads a trajectory back: joint names and positions. Throws InputError.
 std::pair<std::vector<std::string>, std::vector<VecX>> loadTrajectory(const std::filesystem::path& file);
 

@@ -341,7 +341,10 @@ void expectChecksAllocateNothingAndThreadsAgree(const RobotModelPtr& model, cons
     return test::allocationCount() - before;
   };
   std::vector<char> single, t1, t2;
-  EXPECT_EQ(run(single), 0) << "collision checks allocated";
+  const long allocations = run(single);
+  if (test::kCountsAllocations) {
+    EXPECT_EQ(allocations, 0) << "collision checks allocated";
+  }
   std::thread a([&] { run(t1); }), b([&] { run(t2); });
   a.join();
   b.join();

@@ -221,6 +221,7 @@ TEST(Jacobian, MatchesFiniteDifferencesOnEveryRealRobot) {
 
 TEST(ForwardKinematics, PerformsNoHeapAllocation) {
   MBM_REQUIRE_SHARED();
+  if (!test::kCountsAllocations) GTEST_SKIP() << "ThreadSanitizer's runtime owns operator new";
   auto m = loadShared("packages/motion_bench_maker/configs/robots/panda.yaml");
   KinematicState state(m);
   Eigen::Matrix<double, 6, Eigen::Dynamic> J(6, 7);

@@ -48,7 +48,9 @@ PlannerRegistry configFor(const std::string& dataset) {
 TEST(Planning, RRTConnectSolvesEveryOriginalProblem) {
   MBM_REQUIRE_SHARED();
   PlanningOptions options;
-  options.timeout = 10.0;
+  // Generous: the Baxter's runs take up to 5 s here with some seeds, and a loaded machine
+  // (the suite runs two at a time) must not turn them into timeouts.
+  options.timeout = 30.0 * test::kSlowdown;
   int problems = 0;
   for (const auto& e : fs::directory_iterator(test::sharedDir() / "problems")) {
     const std::string dataset = e.path().filename().string();
