@@ -23,7 +23,8 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 # What runs under the sanitizers. Default (CI): every unit-test program but the fit and
 # collision brute-force checks and the per-config generation and solve-rate sweeps (each
 # minutes under ASan; they run in the main suite), and the
-# integration tests that read bad input, replay fuzz findings and run benchmarks on threads. MBM_SANITIZE_TESTS=all runs the whole suite (about an hour here).
+# integration tests that read bad input (and the bad-input corpus), replay fuzz findings, run
+# benchmarks on threads and check that runs do not depend on the thread count. MBM_SANITIZE_TESTS=all runs the whole suite (about an hour here).
 heavy='RobotFit\.RealPandaBecomesPrimitives|Spheres\.RandomLinksAreHeld|MeshBvh\.MeshVsMeshEqualsAllTrianglePairs|Spheres\.HoldTheRealUr5Meshes|FreeLink\.MeshVsMeshEqualsBruteForce|PrimitiveFit\.RandomCloudsAreEnclosedExactly|FreeLink\.ConvexVsMeshEqualsBruteForce|Spheres\.ConesAndFlatMeshesAreHeld|RobotFit\.JointHousingBecomesACylinder|MeshBvh\.ClearanceEqualsAllTrianglePairDistances|PrimitiveFit\.SampledCapsuleIsRecovered|BuiltinSpheres\.HoldEveryPointOfEveryLink|Configs/|CommittedDatasets\.|BuiltinRobotTables\.NeverClearAPairInCollision|SolveRate\.|EveryOriginalProblem'
 cd "$build"
 if [ "${MBM_SANITIZE_TESTS:-ci}" = all ]; then
@@ -32,7 +33,7 @@ else
   ctest --output-on-failure -j "${MBM_JOBS:-2}" --timeout 1800 -E "$heavy" \
     -L '^test_(core|model|scene|ik|planning|benchmark|generate|report|image|editor|collision)$'
   ctest --output-on-failure -j "${MBM_JOBS:-2}" --timeout 1800 \
-    -R '^(CliErrors|InputDefects|FuzzRegressions|CliBenchmark)\.'
+    -R '^(CliErrors|InputDefects|FuzzRegressions|CliBenchmark|BadInputCorpus|ReproducibleRuns)\.'
 fi
 cd "$root"
 
