@@ -203,7 +203,10 @@ TEST_F(CliGenerate, UrFiveWithAFlattenedDescription) {
   MBM_REQUIRE_SHARED();
   const CliRun r = mbmRun("generate " + quote(problems() / "box_ur5.yaml") + " --robot " +
                           quote(test::sharedDir() / "robots/ur5.yaml") + " --out " + quote(tmp_ / "u") +
-                          " --samples 3 --json");
+                          // The real UR5's concave meshes make continuous-time certification take
+                          // tens of seconds per path (RELIABILITY.md); this test is about its
+                          // flattened description.
+                          " --samples 3 --json --no-certify");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(parse(r)["problems"], 3);
   const CliRun c = mbmRun("check --robot " + quote(test::sharedDir() / "robots/ur5.yaml") + " --dataset " +
