@@ -643,6 +643,32 @@ std::size_t CollisionContext::contacts(const KinematicState& state, std::vector<
 
 namespace detail {
 
+double bodyObjectsDistance(const CollisionWorldImpl& w, std::size_t body, const KinematicState& st, double cap,
+                           int* nearest) {
+  const RobotBody& rb = w.robot_bodies[body];
+  const Pose& link = st.linkPose(rb.link);
+  const Vec3 c = link * rb.sphere_center;
+  double best = cap;
+  for (int pi = w.world_pairs_begin[body]; pi < w.world_pairs_begin[body + 1]; ++pi) {
+    const WorldBody& wb = w.world_bodies[static_cast<std::size_t>(w.world_pairs[static_cast<std::size_t>(pi)].b)];
+    // The body's bounding sphere against the object's bounds (infinite for planes).
+    if ((wb.lo - c).cwiseMax(c - wb.hi).cwiseMax(0.0).norm() - rb.sphere_radius >= best) continue;
+    for (int ga = rb.first; ga < rb.last; ++ga) {
+      const Geom& g = *w.robot_geoms[static_cast<std::size_t>(ga)].geom;
+      const btTransform ta = detail::toBt(link * g.local);
+      for (int gb = wb.first; gb < wb.last; ++gb) {
+        const double d = detail::pairDistance(g, ta, *w.world_geoms[static_cast<std::size_t>(gb)].geom,
+                                              w.world_transforms[static_cast<std::size_t>(gb)], best);
+        if (d < best) {
+          best = d;
+          if (nearest) *nearest = wb.body;
+        }
+      }
+    }
+  }
+  return best;
+}
+
 double octomapBodyDistance(const CollisionWorldImpl& w, std::size_t body, const KinematicState& st, double best) {
   // Voxels near each geometry, searched in growing boxes until one is found or the box
   // holds the whole map; within it, exact distances where a voxel may beat the best so far.
@@ -683,24 +709,14 @@ double octomapBodyDistance(const CollisionWorldImpl& w, std::size_t body, const 
 double CollisionContext::worldDistance(const KinematicState& state) {
   const CollisionWorldImpl& w = world_->impl();
   double best = std::numeric_limits<double>::infinity();
-  // Every world pair, without culling: a distance query needs them all.
-  KinematicState const& st = state;
-  for (const BodyPair& p : w.world_pairs) {
-    const RobotBody& rb = w.robot_bodies[static_cast<std::size_t>(p.a)];
-    const WorldBody& wb = w.world_bodies[static_cast<std::size_t>(p.b)];
-    for (int ga = rb.first; ga < rb.last; ++ga) {
-      const Geom& g = *w.robot_geoms[static_cast<std::size_t>(ga)].geom;
-      const btTransform ta = detail::toBt(st.linkPose(rb.link) * g.local);
-      for (int gb = wb.first; gb < wb.last; ++gb) {
-        const double limit = std::isfinite(best) ? best : 1e3;
-        best = std::min(best, detail::pairDistance(g, ta, *w.world_geoms[static_cast<std::size_t>(gb)].geom,
-                                                   w.world_transforms[static_cast<std::size_t>(gb)], limit));
-      }
-    }
-  }
+  // Every body against every object it is tested with (pairs skipped only where bounds prove
+  // they cannot beat the nearest so far).
+  for (std::size_t body = 0; body < w.robot_bodies.size(); ++body)
+    if (w.world_pairs_begin[body] < w.world_pairs_begin[body + 1])
+      best = std::min(best, detail::bodyObjectsDistance(w, body, state, std::isfinite(best) ? best : 1e3, nullptr));
   if (w.octomap)
     for (std::size_t body = 0; body < w.robot_bodies.size(); ++body)
-      if (w.octomap_checked[body]) best = detail::octomapBodyDistance(w, body, st, best);
+      if (w.octomap_checked[body]) best = detail::octomapBodyDistance(w, body, state, best);
   return best;
 }
 

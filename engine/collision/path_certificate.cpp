@@ -1,6 +1,7 @@
 #include <mbm/path_certificate.h>
 #include <mbm/robot_model.h>
 
+#include "self_table.h"
 #include "world_impl.h"
 
 #include <algorithm>
@@ -86,16 +87,7 @@ double speedOf(const BodyReach& r, const VecX& delta) {
   return m;
 }
 
-double wrapAngle(double a) {
-  a = std::fmod(a + M_PI, 2.0 * M_PI);
-  if (a < 0) a += 2.0 * M_PI;
-  return a - M_PI;
-}
 
-// Distance from a point to a box (0 inside).
-double pointBoxDistance(const Vec3& p, const Vec3& lo, const Vec3& hi) {
-  return (lo - p).cwiseMax(p - hi).cwiseMax(0.0).norm();
-}
 
 class Certifier {
  public:
@@ -141,7 +133,7 @@ class Certifier {
     state_.setGroupPositions(group_, b.data());
     delta_ = state_.positions() - pa;
     for (Eigen::Index v = 0; v < delta_.size(); ++v)
-      if (wraps_[static_cast<std::size_t>(v)]) delta_[v] = wrapAngle(delta_[v]);
+      if (wraps_[static_cast<std::size_t>(v)]) delta_[v] = detail::SelfTable::wrapAngle(delta_[v]);
     for (std::size_t i = 0; i < reach_.size(); ++i) speed_[i] = speedOf(reach_[i], delta_);
     for (std::size_t i = 0; i < pair_reach_.size(); ++i) pair_speed_[i] = speedOf(pair_reach_[i], delta_);
     const double inf = std::numeric_limits<double>::infinity();
@@ -236,27 +228,8 @@ class Certifier {
 
   // Distance (m) from robot body i to the world (its tested pairs and the octomap), up to cap.
   double bodyWorldDistance(std::size_t i, double cap) {
-    const RobotBody& rb = w_.robot_bodies[i];
-    const Pose& link = state_.linkPose(rb.link);
-    const Vec3 c = link * rb.sphere_center;
-    double best = cap;
     world_hit_[i] = -1;
-    for (int pi = w_.world_pairs_begin[i]; pi < w_.world_pairs_begin[i + 1]; ++pi) {
-      const WorldBody& wb = w_.world_bodies[static_cast<std::size_t>(w_.world_pairs[static_cast<std::size_t>(pi)].b)];
-      if (pointBoxDistance(c, wb.lo, wb.hi) - rb.sphere_radius >= best) continue;
-      for (int ga = rb.first; ga < rb.last; ++ga) {
-        const detail::Geom& g = *w_.robot_geoms[static_cast<std::size_t>(ga)].geom;
-        const btTransform ta = detail::toBt(link * g.local);
-        for (int gb = wb.first; gb < wb.last; ++gb) {
-          const double d = detail::pairDistance(g, ta, *w_.world_geoms[static_cast<std::size_t>(gb)].geom,
-                                                w_.world_transforms[static_cast<std::size_t>(gb)], best);
-          if (d < best) {
-            best = d;
-            world_hit_[i] = wb.body;
-          }
-        }
-      }
-    }
+    double best = detail::bodyObjectsDistance(w_, i, state_, cap, &world_hit_[i]);
     if (w_.octomap && w_.octomap_checked[i]) {
       const double d = detail::octomapBodyDistance(w_, i, state_, best);
       if (d < best) {

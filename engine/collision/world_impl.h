@@ -84,6 +84,11 @@ class CollisionWorldImpl {
 };
 
 namespace detail {
+/// Distance (m) between robot body `body` (forward kinematics done in `st`) and the world
+/// objects it is tested against, searched up to `cap`: returns min(cap, distance), and sets
+/// `nearest` (if given) to the nearest object's index in `bodies` when one is within cap.
+double bodyObjectsDistance(const CollisionWorldImpl& w, std::size_t body, const KinematicState& st, double cap,
+                           int* nearest);
 /// Distance (m) between robot body `body` (forward kinematics done in `st`) and the world's
 /// octomap, searched up to `best`: returns min(best, distance). Needs w.octomap.
 double octomapBodyDistance(const CollisionWorldImpl& w, std::size_t body, const KinematicState& st, double best);
