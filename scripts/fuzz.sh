@@ -36,11 +36,31 @@ seeds() {
     ompl_planning) ls "$root"/configs/ompl/*.yaml ;;
     trajectory) ls "$root"/datasets/*/path0001.yaml ;;
     results) echo "db" ;;
+    octomap) echo "octomap" ;;
+    pcd) echo "pcd" ;;
   esac
 }
 
 out="$build/fuzz"
 mkdir -p "$out"
+
+# A sensed scene of the built-in box (mbm sense): its tree (as the octomap harness takes it: a
+# flag byte, then the zlib-compressed binary stream) and its point cloud, into corpus $1.
+sensed_seed() {
+  local tmp hex
+  tmp="$(mktemp -d)"
+  mkdir "$tmp/d"
+  cp "$root"/datasets/box_panda/{config.yaml,scene0001.yaml,request0001.yaml} "$tmp/d/"
+  if "$build/app/mbm" sense "$tmp/d" --pointcloud >/dev/null 2>&1; then
+    case "$(basename "$1")" in
+      octomap)
+        hex="$(sed -n 's/^ *data: *\([0-9A-Fa-f]*\)$/\1/p' "$tmp/d/scene_sensed0001.yaml" | head -1)"
+        { printf '\003'; printf '%s' "$hex" | perl -ne 'print pack("H*", $_)'; } > "$1/seed_sensed_box" ;;
+      pcd) cp "$tmp/d/scene_pcd0001.pcd" "$1/seed_sensed_box" ;;
+    esac
+  fi
+  rm -rf "$tmp"
+}
 
 # One harness: seed its corpus (first time), fuzz, write $out/$h.summary; non-zero on a finding.
 run_one() {
@@ -65,6 +85,17 @@ run_one() {
           cp "$tmp/b/results.db" "$corpus/seed$i"
           if [ -f "$root/../shared/reference/reference.db" ]; then cp "$root/../shared/reference/reference.db" "$corpus/seed_ompl"; fi
           rm -rf "$tmp" ;;
+        octomap) # hand-made streams (flag byte, then the stream as a byte list), and a sensed
+          # scene's tree (flag byte 3: binary, zlib hex)
+          printf '\001\125\125' > "$corpus/seed_binary_leaves"           # root: 8 occupied leaves
+          printf '\001\003\000\125\252' > "$corpus/seed_binary_nested" # child 0 inner: 4 occupied, 4 free
+          printf '\000\000\000\200\077\000' > "$corpus/seed_full_leaf"  # log-odds 1.0, no children
+          printf '\000\000\000\200\077\001\000\000\000\300\000' > "$corpus/seed_full_child"
+          sensed_seed "$corpus" ;;
+        pcd)
+          printf '# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 3\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 3\nDATA ascii\n0 0 0\n1 2 3\n-0.5 0.25 1e-3\n' > "$corpus/seed_ascii"
+          printf 'VERSION 0.7\nFIELDS x y z rgb\nSIZE 4 4 4 4\nTYPE F F F U\nCOUNT 1 1 1 1\nWIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA binary\n\000\000\200\077\000\000\000\100\000\000\100\100\377\000\000\000' > "$corpus/seed_binary"
+          sensed_seed "$corpus" ;;
         *) cp "$s" "$corpus/seed$i" ;;
       esac
     done < <(seeds "$h")

@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # The sanitizer stage of the tests (scripts/test.sh runs it after the main suite): mbm and its
 # tests built with clang under AddressSanitizer + UndefinedBehaviorSanitizer (every report is an
-# error), the libFuzzer harnesses with them; then the whole test suite under the sanitizers,
-# then every fuzz harness for MBM_FUZZ_SECONDS (default 30). Usage:
-#   scripts/sanitize.sh            # build-asan/ beside build/
-# Environment: MBM_SANITIZE_BUILD_DIR, MBM_FUZZ_SECONDS (0: no fuzzing), MBM_JOBS.
+# error), the libFuzzer harnesses with them; then the test suite under those sanitizers; then
+# the threaded tests built under ThreadSanitizer; then every fuzz harness for MBM_FUZZ_SECONDS
+# (default 30). Usage:
+#   scripts/sanitize.sh            # build-asan/ and build-tsan/ beside build/
+# Environment: MBM_SANITIZE_BUILD_DIR, MBM_TSAN_BUILD_DIR, MBM_TSAN (0: no TSan stage),
+# MBM_FUZZ_SECONDS (0: no fuzzing), MBM_JOBS.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${MBM_SANITIZE_BUILD_DIR:-$root/build-asan}"
@@ -37,8 +39,28 @@ else
 fi
 cd "$root"
 
+# ThreadSanitizer: a second clang build (TSan excludes ASan) of mbm and the threaded tests:
+# the collision contexts, the benchmark runner, the editor's workers, generation on threads,
+# and the CLI runs on worker threads (benchmark, generate, suite, kill and resume, sensing,
+# the editor's window). Every report ends the test (halt_on_error); the suppressions, all in
+# third-party code built without TSan (OMPL, Mesa's llvmpipe, LLVM), are documented in
+# scripts/tsan.supp. MBM_TSAN=0 skips it.
+if [ "${MBM_TSAN:-1}" != 0 ]; then
+  tsan="${MBM_TSAN_BUILD_DIR:-$root/build-tsan}"
+  CC=clang CXX=clang++ cmake -S "$root" -B "$tsan" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DMBM_BUILD_TESTS=ON -DMBM_BUILD_BENCH=OFF -DMBM_SANITIZE_THREAD=ON "${launcher[@]}" >/dev/null
+  cmake --build "$tsan" --target mbm test_collision test_benchmark test_editor test_generate test_integration
+  export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$root/scripts/tsan.supp"
+  cd "$tsan"
+  ctest --output-on-failure -j "${MBM_JOBS:-2}" --timeout 1800 -E "$heavy" \
+    -L '^test_(collision|benchmark|editor)$'
+  ctest --output-on-failure -j "${MBM_JOBS:-2}" --timeout 1800 \
+    -R '^(Generator\.DatasetIsTheSameWhateverTheThreadsAndResumes|CompatOriginal\.SameBytesWhateverTheThreads|(CliBenchmark|ReproducibleRuns|CliGenerate|CliSuite|KillResume|CliSense|EditorWindow)\..*)$'
+  cd "$root"
+fi
+
 seconds="${MBM_FUZZ_SECONDS:-30}"
 if [ "$seconds" != 0 ]; then
   "$root/scripts/fuzz.sh" "$seconds" "$build"
 fi
-echo "sanitize.sh: the suite passed under ASan + UBSan; fuzz harnesses ran ${seconds} s each"
+echo "sanitize.sh: the suite passed under ASan + UBSan and its threaded tests under TSan; fuzz harnesses ran ${seconds} s each"

@@ -5,6 +5,7 @@
 #include "fuzz_common.h"
 
 #include <mbm/generator.h>
+#include <mbm/octomap_msg.h>
 #include <mbm/planning.h>
 #include <mbm/problem_config.h>
 #include <mbm/report.h>
@@ -13,6 +14,7 @@
 #include <mbm/scene.h>
 #include <mbm/scene_sampler.h>
 #include <mbm/sensing.h>
+#include <mbm/yaml.h>
 
 #include <functional>
 #include <map>
@@ -20,6 +22,31 @@
 namespace mbm::fuzz {
 
 using Target = std::function<void(const std::uint8_t*, std::size_t)>;
+
+/// The OctoMap message's data field (world.octomap.octomap.data), as a sensed scene holds it.
+/// The first byte chooses the form: bit 0 set, octomap's binary stream (else the full one with
+/// log-odds); bit 1 set, the rest is the zlib-compressed stream, given as its hex (the form mbm
+/// and robowflex write), else the rest is the stream itself, given as a list of bytes (a ROS
+/// message dump).
+inline void decodeOctomapMessage(const std::uint8_t* d, std::size_t n) {
+  if (n == 0) return;
+  const bool binary = d[0] & 1u, hex = d[0] & 2u;
+  YAML::Node data;
+  if (hex) {
+    static const char* digits = "0123456789abcdef";
+    std::string text;
+    text.reserve(2 * (n - 1));
+    for (std::size_t i = 1; i < n; ++i) {
+      text += digits[d[i] >> 4];
+      text += digits[d[i] & 15u];
+    }
+    data = YAML::Node(text);
+  } else {
+    data = YAML::Node(YAML::NodeType::Sequence);
+    for (std::size_t i = 1; i < n; ++i) data.push_back(static_cast<int>(static_cast<std::int8_t>(d[i])));
+  }
+  decodeOctomapData(Yaml(data, "fuzz_scene.yaml", "world.octomap.octomap.data"), 0.05, binary);
+}
 
 /// Every harness's parser; each may throw InputError for bad input and nothing else.
 inline const std::map<std::string, Target>& targets() {
@@ -43,6 +70,8 @@ inline const std::map<std::string, Target>& targets() {
       {"ompl_planning", [](const std::uint8_t* d, std::size_t n) { PlannerRegistry::fromYaml(asFile(d, n, ".yaml")); }},
       {"trajectory", [](const std::uint8_t* d, std::size_t n) { loadTrajectory(asFile(d, n, ".yaml")); }},
       {"results", [](const std::uint8_t* d, std::size_t n) { readResults(asFile(d, n, ".db")); }},
+      {"octomap", decodeOctomapMessage},
+      {"pcd", [](const std::uint8_t* d, std::size_t n) { readPcd(asFile(d, n, ".pcd")); }},
   };
   return t;
 }

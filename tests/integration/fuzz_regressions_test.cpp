@@ -6,8 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include <octomap/OcTree.h>
+
 #include <fstream>
 #include <iterator>
+#include <sstream>
 
 namespace mbm {
 namespace {
@@ -61,6 +64,36 @@ TEST(FuzzRegressions, TheFindingsGiveClearErrors) {
   // The same loop with a second root: urdfdom gave up after linking, and leaked the cycle (CI).
   EXPECT_EQ(errorOf("urdf", "joint_whose_parent_is_its_child_leaks.bin"),
             "fuzz.urdf: joint 'kuka_arm_2_joint': a joint whose parent and child are one link ('kuka_arm_2_link')");
+}
+
+// The octomap harness reaches octomap's readers: a real tree in each of its four forms decodes
+// (so the fuzzer starts from inputs that pass mbm's stream check), and the same tree cut short
+// is refused before octomap reads it.
+TEST(FuzzRegressions, OctomapHarnessDecodesEveryFormOfARealTree) {
+  octomap::OcTree tree(0.05);
+  for (int i = 0; i < 50; ++i) tree.updateNode(octomap::point3d(0.02f * i, 0.3f, 0.01f * (i % 7)), i % 3 != 0);
+  tree.toMaxLikelihood();
+  tree.prune();
+  auto run = [](std::uint8_t flags, const std::string& rest) {
+    std::string in(1, static_cast<char>(flags));
+    in += rest;
+    fuzz::targets().at("octomap")(reinterpret_cast<const std::uint8_t*>(in.data()), in.size());
+  };
+  for (const bool binary : {true, false}) {
+    std::ostringstream s(std::ios::binary);
+    if (binary) tree.writeBinaryData(s);
+    else tree.writeData(s);
+    const std::string stream = s.str();
+    ASSERT_GT(stream.size(), 10u);
+    const std::string hex = encodeOctomapData(tree, binary);
+    std::string compressed;
+    for (std::size_t i = 0; i + 1 < hex.size(); i += 2) compressed += static_cast<char>(std::stoi(hex.substr(i, 2), nullptr, 16));
+    const std::uint8_t b = binary ? 1 : 0;
+    EXPECT_NO_THROW(run(b, stream)) << "list form, binary " << binary;
+    EXPECT_NO_THROW(run(b | 2, compressed)) << "hex form, binary " << binary;
+    EXPECT_THROW(run(b, stream.substr(0, stream.size() - 1)), InputError);
+    EXPECT_THROW(run(b | 2, compressed.substr(0, compressed.size() - 1)), InputError);
+  }
 }
 
 }  // namespace
