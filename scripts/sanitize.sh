@@ -30,13 +30,17 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 heavy='RobotFit\.RealPandaBecomesPrimitives|Spheres\.RandomLinksAreHeld|MeshBvh\.MeshVsMeshEqualsAllTrianglePairs|Spheres\.HoldTheRealUr5Meshes|FreeLink\.MeshVsMeshEqualsBruteForce|PrimitiveFit\.RandomCloudsAreEnclosedExactly|FreeLink\.ConvexVsMeshEqualsBruteForce|Spheres\.ConesAndFlatMeshesAreHeld|RobotFit\.JointHousingBecomesACylinder|MeshBvh\.ClearanceEqualsAllTrianglePairDistances|PrimitiveFit\.SampledCapsuleIsRecovered|BuiltinSpheres\.HoldEveryPointOfEveryLink|Configs/|CommittedDatasets\.|BuiltinRobotTables\.NeverClearAPairInCollision|SolveRate\.|EveryOriginalProblem'
 cd "$build"
 if [ "${MBM_SANITIZE_TESTS:-ci}" = all ]; then
-  ctest --output-on-failure -j "${MBM_JOBS:-2}" --timeout 1800
+  ctest --output-on-failure -j "${MBM_JOBS:-2}" --timeout 1800 -E '^EditorWindow\.'
 else
   ctest --output-on-failure -j "${MBM_JOBS:-2}" --timeout 1800 -E "$heavy" \
     -L '^test_(core|model|scene|ik|planning|benchmark|generate|report|image|editor|collision)$'
   ctest --output-on-failure -j "${MBM_JOBS:-2}" --timeout 1800 \
     -R '^(CliErrors|InputDefects|FuzzRegressions|CliBenchmark|BadInputCorpus|ReproducibleRuns)\.'
 fi
+# The editor's real window: GLX unloads Mesa's driver before exit, so its blocks would be
+# leaks of an "unknown module"; tests/sanitizer/keep_loaded.cpp keeps it mapped.
+LD_PRELOAD="$build/tests/libmbm_keep_loaded.so" ctest --output-on-failure -j "${MBM_JOBS:-2}" --timeout 1800 -R '^EditorWindow\.'
+
 cd "$root"
 
 # ThreadSanitizer: a second clang build (TSan excludes ASan) of mbm and the threaded tests:

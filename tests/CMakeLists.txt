@@ -54,3 +54,9 @@ if(TARGET test_integration)
   target_link_libraries(test_integration PRIVATE mbm_image mbm_generate mbm_sensing mbm_report octomap SQLite::SQLite3)
   add_dependencies(test_integration mbm)
 endif()
+
+if(MBM_SANITIZE)
+  # LD_PRELOADed by scripts/sanitize.sh into the editor's window tests (see the file). Built
+  # without the sanitizers: it only replaces dlclose.
+  add_library(mbm_keep_loaded SHARED sanitizer/keep_loaded.cpp)
+endif()
