@@ -37,9 +37,11 @@ test -s "$tmp/out/results.db" && test -s "$tmp/out/summary.csv"
 echo "test.sh: tests passed; examples/ built and ran against the installed package"
 
 # The sanitizer and fuzz stage: a clang build under ASan + UBSan with the libFuzzer harnesses,
-# the unit tests and the bad-input, fuzz-regression and threaded benchmark tests
-# under it, then 30 s per harness (MBM_SKIP_SANITIZE=1 skips it on a developer's machine).
+# the unit tests and the bad-input, fuzz-regression, threaded benchmark and editor window
+# tests under it; a clang TSan build and the threaded tests under it; then 30 s per harness
+# (MBM_SKIP_SANITIZE=1 skips it on a developer's machine).
 if [ "${MBM_SKIP_SANITIZE:-0}" != 1 ]; then
   # (without the installed package's MBM_DATA_DIR of the example above: the tests use the source tree's data)
-  env -u MBM_DATA_DIR MBM_SANITIZE_BUILD_DIR="${MBM_SANITIZE_BUILD_DIR:-$build-asan}" "$root/scripts/sanitize.sh"
+  env -u MBM_DATA_DIR MBM_SANITIZE_BUILD_DIR="${MBM_SANITIZE_BUILD_DIR:-$build-asan}" \
+    MBM_TSAN_BUILD_DIR="${MBM_TSAN_BUILD_DIR:-$build-tsan}" "$root/scripts/sanitize.sh"
 fi
