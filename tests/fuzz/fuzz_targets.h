@@ -4,6 +4,7 @@
 
 #include "fuzz_common.h"
 
+#include <mbm/benchmark_results.h>
 #include <mbm/generator.h>
 #include <mbm/octomap_msg.h>
 #include <mbm/planning.h>
@@ -22,6 +23,27 @@
 namespace mbm::fuzz {
 
 using Target = std::function<void(const std::uint8_t*, std::size_t)>;
+
+/// A results database, read as `mbm report` reads it, then as `mbm benchmark --resume` does:
+/// the experiment of the seed's benchmark (`d/0001`, a one-problem dataset folder `d`) found
+/// or added, its runs looked up and loaded, the per-planner tallies the CLI prints.
+inline void readResultsAsReportsAndResumeDo(const std::uint8_t* d, std::size_t n) {
+  const auto file = asFile(d, n, ".db");
+  try {
+    readResults(file);
+  } catch (const InputError&) {
+  }
+  ResultsDatabase db(file);
+  ExperimentRecord e;
+  e.name = "d/0001";
+  e.run_count = 2;
+  e.time_limit = 1.0;
+  const int id = db.addExperiment(e);
+  for (int k = 0; k < 2; ++k) db.hasRun(id, "RRTConnect", k);
+  db.loadRuns(id);
+  db.plannerTallies();
+  db.runCount();
+}
 
 /// The OctoMap message's data field (world.octomap.octomap.data), as a sensed scene holds it.
 /// The first byte chooses the form: bit 0 set, octomap's binary stream (else the full one with
@@ -69,7 +91,7 @@ inline const std::map<std::string, Target>& targets() {
       {"sensors", [](const std::uint8_t* d, std::size_t n) { loadSensorsConfig(asFile(d, n, ".yaml"), resolver()); }},
       {"ompl_planning", [](const std::uint8_t* d, std::size_t n) { PlannerRegistry::fromYaml(asFile(d, n, ".yaml")); }},
       {"trajectory", [](const std::uint8_t* d, std::size_t n) { loadTrajectory(asFile(d, n, ".yaml")); }},
-      {"results", [](const std::uint8_t* d, std::size_t n) { readResults(asFile(d, n, ".db")); }},
+      {"results", readResultsAsReportsAndResumeDo},
       {"octomap", decodeOctomapMessage},
       {"pcd", [](const std::uint8_t* d, std::size_t n) { readPcd(asFile(d, n, ".pcd")); }},
   };
