@@ -357,18 +357,36 @@ std::vector<Eigen::Vector3f> readPcd(const fs::path& file) {
       counts.size() != fields.size())
     fail("FIELDS, SIZE, TYPE and COUNT must name the same number of fields");
   if (width < 0) fail("WIDTH: missing");
+  if (data != "binary" && data != "ascii") fail("DATA " + data + ": only ascii and binary are read");
+  // The data after the header bounds every count (a point takes at least one byte per value),
+  // so nothing below is sized by a header's word alone, and WIDTH x HEIGHT cannot overflow.
+  const std::size_t available = text.size() - std::min(pos, text.size());
+  auto holds = [&](long long count, const char* key, std::size_t bound) {
+    if (static_cast<unsigned long long>(count) > bound)
+      fail(std::string(key) + " " + std::to_string(count) + ": more points than the file's " +
+           std::to_string(available) + " bytes of data can hold");
+  };
+  holds(width, "WIDTH", available + 1);  // (+1: a HEIGHT of 1 with no points)
+  holds(height, "HEIGHT", available + 1);
   const long long n = width * height;
+  holds(n, "WIDTH x HEIGHT", available);
   if (declared >= 0 && declared != n)
     fail("POINTS " + std::to_string(declared) + " is not WIDTH x HEIGHT (" + std::to_string(n) + ")");
 
   // Where x, y, z are among the values of a point (in values and in bytes).
   int xyz_value[3] = {-1, -1, -1};
   std::size_t xyz_byte[3] = {0, 0, 0}, values = 0, stride = 0;
+  auto whole = [](const std::string& word, int& v) {
+    const auto res = std::from_chars(word.data(), word.data() + word.size(), v);
+    return res.ec == std::errc() && res.ptr == word.data() + word.size();
+  };
   for (std::size_t f = 0; f < fields.size(); ++f) {
     int size = 0, count = 0;
-    std::from_chars(sizes[f].data(), sizes[f].data() + sizes[f].size(), size);
-    std::from_chars(counts[f].data(), counts[f].data() + counts[f].size(), count);
-    if (size <= 0 || count <= 0) fail("field " + fields[f] + ": bad SIZE or COUNT");
+    if (!whole(sizes[f], size) || (size != 1 && size != 2 && size != 4 && size != 8))
+      fail("field " + fields[f] + ": SIZE: expected 1, 2, 4 or 8 bytes, got '" + sizes[f] + "'");
+    if (!whole(counts[f], count) || count <= 0 || static_cast<std::size_t>(count) > available + 1)
+      fail("field " + fields[f] + ": COUNT: expected a count of values the file can hold, got '" +
+           counts[f] + "'");
     for (int k = 0; k < 3; ++k)
       if (fields[f] == std::string(1, static_cast<char>('x' + k))) {
         if (types[f] != "F" || size != 4 || count != 1)
@@ -379,16 +397,19 @@ std::vector<Eigen::Vector3f> readPcd(const fs::path& file) {
     values += static_cast<std::size_t>(count);
     stride += static_cast<std::size_t>(size) * static_cast<std::size_t>(count);
   }
+  if (n > 0 && values > available)
+    fail("FIELDS: " + std::to_string(values) + " values per point, more than the file's " +
+         std::to_string(available) + " bytes of data can hold");
   for (int k = 0; k < 3; ++k)
     if (xyz_value[k] < 0) fail("no field " + std::string(1, static_cast<char>('x' + k)));
 
   std::vector<Eigen::Vector3f> points;
-  points.reserve(static_cast<std::size_t>(n));
   if (data == "binary") {
-    const std::size_t need = static_cast<std::size_t>(n) * stride;
-    if (text.size() - std::min(pos, text.size()) < need)
+    const std::size_t need = static_cast<std::size_t>(n) * stride;  // both bounded by the file
+    if (available < need)
       fail("DATA binary: expected " + std::to_string(need) + " bytes of points, got " +
-           std::to_string(text.size() - std::min(pos, text.size())));
+           std::to_string(available));
+    points.reserve(static_cast<std::size_t>(n));
     for (long long i = 0; i < n; ++i) {
       const char* p = text.data() + pos + static_cast<std::size_t>(i) * stride;
       points.emplace_back(readFloatLE(p + xyz_byte[0]), readFloatLE(p + xyz_byte[1]),
@@ -397,6 +418,8 @@ std::vector<Eigen::Vector3f> readPcd(const fs::path& file) {
   } else if (data == "ascii") {
     std::istringstream in(text.substr(std::min(pos, text.size())));
     std::vector<std::string> row(values);
+    // A point takes at least two characters per value ("0 "): reserve no more than fit.
+    points.reserve(std::min(static_cast<std::size_t>(n), available / (2 * values - 1) + 1));
     for (long long i = 0; i < n; ++i) {
       for (auto& v : row)
         if (!(in >> v)) fail("DATA ascii: expected " + std::to_string(n) + " points, the file ends early");

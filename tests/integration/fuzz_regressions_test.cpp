@@ -64,6 +64,11 @@ TEST(FuzzRegressions, TheFindingsGiveClearErrors) {
   // The same loop with a second root: urdfdom gave up after linking, and leaked the cycle (CI).
   EXPECT_EQ(errorOf("urdf", "joint_whose_parent_is_its_child_leaks.bin"),
             "fuzz.urdf: joint 'kuka_arm_2_joint': a joint whose parent and child are one link ('kuka_arm_2_link')");
+  // A PCD header's WIDTH of 10^15: the reader reserved that many points (ASan:
+  // allocation-size-too-big). Counts are now bounded by the data after the header.
+  EXPECT_NE(errorOf("pcd", "width_of_a_petabyte.pcd").find("WIDTH 999999999999999: more points than the file's"),
+            std::string::npos)
+      << errorOf("pcd", "width_of_a_petabyte.pcd");
 }
 
 // The octomap harness reaches octomap's readers: a real tree in each of its four forms decodes

@@ -454,6 +454,30 @@ TEST(Pcd, ReadsAsciiWithOtherFields) {
   fs::remove_all(dir);
 }
 
+// Counts in the header are bounded by the data that follows it (a fuzzed WIDTH of 10^15 made
+// the reader reserve petabytes; WIDTH x HEIGHT could overflow), and sizes are PCD's.
+TEST(Pcd, HeaderCountsMustFitTheData) {
+  const fs::path dir = tempDir("pcd_counts");
+  const std::string head = "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n";
+  auto refused = [&](const std::string& name, const std::string& text, const std::string& what) {
+    mbm::writeFileAtomic(dir / name, text);
+    EXPECT_INPUT_ERROR(mbm::readPcd(dir / name), name.c_str(), what.c_str());
+  };
+  refused("wide.pcd", head + "WIDTH 999999999999999\nHEIGHT 1\nDATA ascii\n0 0 0\n",
+          "WIDTH 999999999999999: more points than the file's 6 bytes of data can hold");
+  refused("overflow.pcd", head + "WIDTH 4294967296\nHEIGHT 4294967296\nDATA binary\n",
+          "WIDTH 4294967296: more points");
+  refused("many.pcd", head + "WIDTH 7\nHEIGHT 1\nDATA ascii\n0 0 0\n",
+          "WIDTH x HEIGHT 7: more points than the file's 6 bytes");
+  refused("size3.pcd", "FIELDS x y z\nSIZE 3 4 4\nTYPE F F F\nWIDTH 0\nDATA ascii\n",
+          "field x: SIZE: expected 1, 2, 4 or 8 bytes, got '3'");
+  refused("count.pcd", "FIELDS x y z rgb\nSIZE 4 4 4 4\nTYPE F F F U\nCOUNT 1 1 1 2000000000\nWIDTH 1\nDATA ascii\n0 0 0 0\n",
+          "field rgb: COUNT: expected a count of values the file can hold, got '2000000000'");
+  refused("countword.pcd", "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1x\nWIDTH 0\nDATA ascii\n",
+          "field z: COUNT: expected a count");
+  fs::remove_all(dir);
+}
+
 TEST(OctomapBt, OctomapReadsIt) {
   const fs::path dir = tempDir("bt");
   const auto tree = randomTree(9);
