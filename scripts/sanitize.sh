@@ -28,6 +28,13 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 # integration tests that read bad input (and the bad-input corpus), replay fuzz findings, run
 # benchmarks on threads and check that runs do not depend on the thread count. MBM_SANITIZE_TESTS=all runs the whole suite (about an hour here).
 heavy='RobotFit\.RealPandaBecomesPrimitives|Spheres\.RandomLinksAreHeld|MeshBvh\.MeshVsMeshEqualsAllTrianglePairs|Spheres\.HoldTheRealUr5Meshes|FreeLink\.MeshVsMeshEqualsBruteForce|PrimitiveFit\.RandomCloudsAreEnclosedExactly|FreeLink\.ConvexVsMeshEqualsBruteForce|Spheres\.ConesAndFlatMeshesAreHeld|RobotFit\.JointHousingBecomesACylinder|MeshBvh\.ClearanceEqualsAllTrianglePairDistances|PrimitiveFit\.SampledCapsuleIsRecovered|BuiltinSpheres\.HoldEveryPointOfEveryLink|Configs/|CommittedDatasets\.|BuiltinRobotTables\.NeverClearAPairInCollision|SolveRate\.|EveryOriginalProblem'
+# A test that runs past 300 s gets its stacks printed (scripts/hang_watch.sh), so a hang in
+# CI says where it stopped (TSan's slower threads once hung QueryProbe's destructor there: a
+# lost wakeup, fixed).
+tsan="${MBM_TSAN_BUILD_DIR:-$root/build-tsan}"
+"$root/scripts/hang_watch.sh" 300 "$build/" "$tsan/" &
+watch=$!
+trap 'kill "$watch" 2>/dev/null || true' EXIT
 cd "$build"
 if [ "${MBM_SANITIZE_TESTS:-ci}" = all ]; then
   ctest --output-on-failure -j "${MBM_JOBS:-2}" --timeout 1800 -E '^EditorWindow\.'
@@ -50,7 +57,6 @@ cd "$root"
 # third-party code built without TSan (OMPL, Mesa's llvmpipe, LLVM), are documented in
 # scripts/tsan.supp. MBM_TSAN=0 skips it.
 if [ "${MBM_TSAN:-1}" != 0 ]; then
-  tsan="${MBM_TSAN_BUILD_DIR:-$root/build-tsan}"
   CC=clang CXX=clang++ cmake -S "$root" -B "$tsan" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DMBM_BUILD_TESTS=ON -DMBM_BUILD_BENCH=OFF -DMBM_SANITIZE_THREAD=ON "${launcher[@]}" >/dev/null
   cmake --build "$tsan" --target mbm test_collision test_benchmark test_editor test_generate test_integration

@@ -21,8 +21,14 @@ function(mbm_test name dir)
     # Tests that give work a time budget scale it by test::kSlowdown (fixture.h).
     target_compile_definitions(${name} PRIVATE MBM_SANITIZED=1)
   endif()
-  # Labelled by program: scripts/sanitize.sh picks programs with ctest -L.
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ${name})
+  # Labelled by program: scripts/sanitize.sh picks programs with ctest -L. Under the
+  # sanitizers the longest tests (kill and resume of a whole generation) run several times
+  # slower, past 600 s under ASan (MBM_SANITIZE_TESTS=all runs them).
+  set(timeout 600)
+  if(MBM_SANITIZE)
+    set(timeout 1800)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${timeout} LABELS ${name})
 endfunction()
 
 mbm_test(test_core unit/core mbm_core)

@@ -479,7 +479,12 @@ QueryProbe::QueryProbe() : impl_(std::make_unique<Impl>()) {
 }
 
 QueryProbe::~QueryProbe() {
-  impl_->quit = true;
+  {
+    // Under the mutex: set between the worker's test of its wait predicate and its sleep,
+    // the notification would be lost and the join would wait for ever.
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    impl_->quit = true;
+  }
   impl_->cv.notify_all();
   impl_->thread.join();
 }

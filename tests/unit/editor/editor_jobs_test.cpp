@@ -238,6 +238,16 @@ TEST(QueryProbe, BadQueriesGiveTheInputErrorText) {
   EXPECT_TRUE(other.ok) << other.reason;
 }
 
+// The destructor's stop request used to be set outside the mutex: landing between the
+// worker's test of its wait predicate and its sleep, it was lost, and the join hung (TSan's
+// slower threads showed it in about 1 test run of 100).
+TEST(QueryProbe, DestroyedAtOnceNeverHangs) {
+  for (int i = 0; i < 3000; ++i) {
+    QueryProbe probe;
+    if (i % 2) std::this_thread::yield();
+  }
+}
+
 TEST(QueryProbe, NewestRequestWins) {
   const EditorProblem p = boxProblem();
   EditorProblem far = p;
