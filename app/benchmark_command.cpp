@@ -31,6 +31,7 @@ struct BenchmarkCli {
   bool no_simplify = false;
   bool no_certify = false;
   bool sensed = false;
+  std::string shard;
 };
 
 }  // namespace
@@ -68,8 +69,13 @@ CommandRun addBenchmarkCommand(CLI::App& app, const GlobalOptions& global) {
                 "Plan in the problems' sensed scenes (scene_sensedNNNN.yaml: OctoMaps, from mbm sense or "
                 "mbm generate --sensed) instead of sceneNNNN.yaml; experiments are named DATASET/NNNN sensed");
   cmd->add_flag("--resume", o->resume, "Continue the benchmark in --out, skipping finished runs");
+  cmd->add_option("--shard", o->shard,
+                  "i/N: run only every N-th (problem, planner, run) task, starting with task i (a cluster task's "
+                  "share; each run keeps its seed). `mbm merge OUT SHARD_DIR...` joins the shards' outputs; "
+                  "`mbm slurm benchmark` runs them as a Slurm job array");
   cmd->add_option("--out", o->out, "Output folder (default: DATASET/benchmark-N, the first N not taken)");
   return [o, &global]() {
+    const Shard shard = o->shard.empty() ? Shard{} : parseShard(o->shard);
     const ResourceResolver resolver = makeResolver(global);
     std::error_code ec;
     if (!std::filesystem::is_directory(o->dataset, ec))
@@ -110,6 +116,7 @@ CommandRun addBenchmarkCommand(CLI::App& app, const GlobalOptions& global) {
     opts.certify = !o->no_certify;
     opts.out_dir = out;
     opts.resume = o->resume;
+    opts.shard = shard;
     opts.robot_name = model->name();
     const auto problems = loadBenchmarkProblems(model, o->dataset, resolver, {}, o->sensed);
     ProgressLine line("runs");
@@ -121,9 +128,10 @@ CommandRun addBenchmarkCommand(CLI::App& app, const GlobalOptions& global) {
     opts.stop = guard->flag();
     const BenchmarkSummary s = runBenchmark(problems, opts);
     guard.reset();
-    std::printf("%zu %s problems x %zu planners x %d runs: %zu runs done (%zu solved), %zu already recorded\n",
-                problems.size(), o->sensed ? "sensed" : "geometric", opts.planners.size(), opts.runs, s.progress.done, s.progress.solved,
-                s.progress.skipped);
+    std::printf("%zu %s problems x %zu planners x %d runs%s: %zu runs done (%zu solved), %zu already recorded\n",
+                problems.size(), o->sensed ? "sensed" : "geometric", opts.planners.size(), opts.runs,
+                shard.whole() ? "" : (", shard " + shard.text() + " (every " + std::to_string(shard.count) + "th run)").c_str(),
+                s.progress.done, s.progress.solved, s.progress.skipped);
     // Per planner, over every run recorded (earlier ones too, after --resume).
     const auto tallies = ResultsDatabase(s.database).plannerTallies();
     std::size_t width = 7;

@@ -35,6 +35,7 @@ struct GenerateCli {
   bool render = false;
   bool sensed = false, pointcloud = false;
   std::string compat;
+  std::string shard;
 };
 
 std::string failuresText(const std::map<std::string, std::size_t>& m) {
@@ -90,7 +91,12 @@ CommandRun addGenerateCommand(CLI::App& app, const GlobalOptions& global) {
                 "Sensed problems too: each sampled scene is sensed (the config's sensors file) and the queries and "
                 "verification avoid its objects and its OctoMap; scene_sensedNNNN.yaml beside each problem");
   cmd->add_flag("--pointcloud", o->pointcloud, "With --sensed: also scene_pcdNNNN.pcd, the depth cameras' cloud");
+  cmd->add_option("--shard", o->shard,
+                  "i/N: make only problems i, i+N, i+2N, ... (a cluster task's share; problem k still depends on "
+                  "the seed and k only). `mbm merge OUT SHARD_DIR...` joins the shards into the dataset one machine "
+                  "makes; `mbm slurm generate` runs them as a Slurm job array");
   return [o, &global, max_tries, timeout]() {
+    const Shard shard = o->shard.empty() ? Shard{} : parseShard(o->shard);
     const ResourceResolver resolver = makeResolver(global);
     const ProblemConfig config = loadProblemConfig(o->config, resolver, o->robot);
     GeneratorOptions gopts;
@@ -118,6 +124,7 @@ CommandRun addGenerateCommand(CLI::App& app, const GlobalOptions& global) {
     opts.seed = o->seed;
     opts.threads = o->jobs;
     opts.out_dir = o->out;
+    opts.shard = shard;
     if (o->sensed) {
       // The original's generate with `sensed`: every sampled scene is sensed first, and IK and
       // verification see its objects and its OctoMap, so both versions are valid problems.

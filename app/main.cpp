@@ -42,6 +42,8 @@ int main(int argc, char** argv) {
   add(mbm::app::addSenseCommand);
   add(mbm::app::addReportCommand);
   add(mbm::app::addProfileCommand);
+  add(mbm::app::addMergeCommand);
+  add(mbm::app::addSlurmCommand);
 
   try {
     app.parse(argc, argv);

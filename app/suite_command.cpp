@@ -37,7 +37,7 @@ std::string stateOf(int present, int samples) {
 
 struct SuiteCli {
   std::string out = "datasets";
-  std::string robots, scenes, configs;
+  std::string robots, scenes, configs, shard;
   int samples = 0;
   std::uint64_t seed = 1;
   unsigned jobs = 0;
@@ -74,6 +74,9 @@ CommandRun addSuiteCommand(CLI::App& app, const GlobalOptions& global) {
   gen->add_option("-j,--jobs", o->jobs, "Worker threads (default: one per core)");
   gen->add_option("--timeout", o->timeout, "Seconds per verification")->capture_default_str();
   gen->add_option("--max-tries", o->max_tries, "Attempts per problem before giving up on it")->capture_default_str();
+  gen->add_option("--shard", o->shard,
+                  "i/N: make only problems i, i+N, ... of every dataset (a cluster task's share); `mbm merge OUT "
+                  "SHARD_DIR...` joins the shards, `mbm slurm suite` runs them as a Slurm job array");
   gen->add_flag("--render", o->render, "Write sceneNNNN.png beside each problem (complete datasets too, where missing)");
   return [o, &global, list]() {
     const ResourceResolver resolver = makeResolver(global);
@@ -88,13 +91,15 @@ CommandRun addSuiteCommand(CLI::App& app, const GlobalOptions& global) {
       return 0;
     }
     if (o->samples < 0) throw InputError("--samples", "", "expected a positive number of problems");
+    const Shard shard = o->shard.empty() ? Shard{} : parseShard(o->shard);
     std::optional<InterruptGuard> guard(std::in_place);
     int failed = 0;
     for (std::size_t i = 0; i < entries.size(); ++i) {
       const SuiteEntry& e = entries[i];
       const int samples = o->samples > 0 ? o->samples : e.samples;
       const fs::path dir = fs::path(o->out) / e.name;
-      if (datasetProblems(dir) >= samples && fs::exists(dir / "config.yaml")) {
+      // (A shard's folder holds only its share: generateDataset skips what it has.)
+      if (shard.whole() && datasetProblems(dir) >= samples && fs::exists(dir / "config.yaml")) {
         std::printf("[%zu/%zu] %s: complete, skipped\n", i + 1, entries.size(), e.name.c_str());
         if (o->render) {
           const ProblemConfig config = loadProblemConfig(e.config, resolver);
@@ -118,6 +123,7 @@ CommandRun addSuiteCommand(CLI::App& app, const GlobalOptions& global) {
       opts.robot = config.robot_file.string();
       opts.version = versionString();
       opts.stop = guard->flag();
+      opts.shard = shard;
       ProgressLine line("problems");
       opts.on_progress = [&](const GenerateProgress& p) { line.update(p.done, p.total, p.elapsed, ""); };
       const GenerationSummary s = generateDataset(*generator, opts, resolver);

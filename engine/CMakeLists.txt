@@ -88,6 +88,9 @@ target_compile_definitions(mbm_benchmark PRIVATE MBM_VERSION="${PROJECT_VERSION}
 mbm_component(generate DEPS mbm_planning PRIVATE_DEPS yaml-cpp)
 target_include_directories(mbm_generate PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/scene)
 
+# Past one machine: shard outputs merged (mbm merge) and Slurm job arrays of shards (mbm slurm).
+mbm_component(cluster DEPS mbm_generate mbm_benchmark PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json)
+
 # Pictures without OpenGL: RGBA images, PNG (libpng), animated GIF (giflib), text (stb_truetype
 # from Debian's libstb, with the DejaVu Sans of fonts-dejavu-core), image comparison.
 find_package(PNG REQUIRED)

@@ -15,10 +15,13 @@ packages=(
   libimgui-dev libglfw3-dev libgl1-mesa-dri xvfb xauth xdotool
   gnuplot-nox chromium
   clang-14 clang libclang-rt-14-dev
+  slurm-wlm munge
 )
 # gnuplot-nox: mbm report draws its plots with gnuplot (PNG through cairo, SVG); chromium: the
 # report's test opens the page in headless Chromium and takes a screenshot; clang and its
-# runtime (libFuzzer, the sanitizers): the sanitizer and fuzz stage (scripts/sanitize.sh).
+# runtime (libFuzzer, the sanitizers): the sanitizer and fuzz stage (scripts/sanitize.sh);
+# slurm-wlm and munge: the cluster test runs `mbm slurm` on a one-node Slurm of this machine
+# (scripts/slurm-cluster.sh; nothing is started at install).
 
 missing=()
 for p in "${packages[@]}"; do

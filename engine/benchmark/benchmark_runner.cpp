@@ -2,10 +2,12 @@
 #include <mbm/error.h>
 #include <mbm/limits.h>
 #include <mbm/log.h>
+#include <mbm/paths.h>
 #include <mbm/planning_context.h>
 #include <mbm/problem_check.h>
 #include <mbm/rng.h>
 
+#include <nlohmann/json.hpp>
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/config.h>
@@ -60,6 +62,66 @@ std::vector<BenchmarkProblem> loadBenchmarkProblems(const RobotModelPtr& model, 
     out.push_back(std::move(p));
   }
   return out;
+}
+
+std::string BenchmarkManifest::json(bool with_shard, bool with_version) const {
+  nlohmann::ordered_json j;
+  if (with_version) j["mbm_version"] = version;
+  j["robot"] = robot;
+  j["problems"] = problems;
+  j["planners"] = planners;
+  j["runs"] = runs;
+  j["timeout"] = timeout;
+  j["seed"] = seed;
+  j["segment_fraction"] = segment_fraction;
+  j["validation_fraction"] = validation_fraction;
+  j["simplify"] = simplify;
+  j["certify"] = certify;
+  if (with_shard && !shard.whole()) j["shard"] = shard.text();
+  return j.dump(2) + "\n";
+}
+
+std::optional<BenchmarkManifest> loadBenchmarkManifest(const fs::path& dir) {
+  const fs::path file = dir / "benchmark.json";
+  std::error_code ec;
+  if (!fs::exists(file, ec)) return std::nullopt;
+  const std::string text = readTextFile(file);
+  BenchmarkManifest m;
+  std::string field;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(text);
+    auto get = [&](const char* name) -> const nlohmann::json& {
+      field = name;
+      return j.at(name);
+    };
+    m.version = get("mbm_version").get<std::string>();
+    m.robot = get("robot").get<std::string>();
+    m.problems = get("problems").get<std::vector<std::string>>();
+    m.planners = get("planners").get<std::vector<std::string>>();
+    m.runs = get("runs").get<int>();
+    m.timeout = get("timeout").get<double>();
+    m.seed = get("seed").get<std::uint64_t>();
+    m.segment_fraction = get("segment_fraction").get<double>();
+    m.validation_fraction = get("validation_fraction").get<double>();
+    m.simplify = get("simplify").get<bool>();
+    m.certify = get("certify").get<bool>();
+    field.clear();
+    if (j.contains("shard")) {
+      field = "shard";
+      m.shard = parseShard(j.at("shard").get<std::string>(), file.string() + ": shard");
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(file.string(), field, std::string("expected mbm's benchmark manifest (JSON): ") + e.what());
+  }
+  if (m.runs < 1) throw InputError(file.string(), "runs", "expected at least 1");
+  return m;
+}
+
+std::string logFileName(const std::string& experiment) {
+  std::string file = experiment;
+  for (char& c : file)
+    if (c == '/' || c == ' ') c = '_';
+  return file + ".log";
 }
 
 namespace {
@@ -335,8 +397,36 @@ BenchmarkSummary runBenchmark(const std::vector<BenchmarkProblem>& problems, con
       planner_records[i].push_back(describePlanner(*problems[i].problem, o.planners[j], o, j == 0 ? &e.setup_info : nullptr));
     }
   }
+  // The settings, for --resume and mbm merge: a folder continues only the benchmark it holds.
+  BenchmarkManifest manifest;
+  manifest.version = version;
+  manifest.robot = o.robot_name;
+  for (const BenchmarkProblem& p : problems) manifest.problems.push_back(p.name);
+  for (const PlannerRecord& p : planner_records.front()) manifest.planners.push_back(p.name);
+  manifest.runs = o.runs;
+  manifest.timeout = o.timeout;
+  manifest.seed = o.seed;
+  manifest.segment_fraction = o.segment_fraction;
+  manifest.validation_fraction = o.validation_fraction;
+  manifest.simplify = o.simplify;
+  manifest.certify = o.certify;
+  manifest.shard = o.shard;
+  if (const auto old = loadBenchmarkManifest(o.out_dir)) {
+    if (old->json(false, false) != manifest.json(false, false))
+      throw InputError((o.out_dir / "benchmark.json").string(), "",
+                       "the folder holds a benchmark with other settings (problems, planners, runs, timeout, seed or "
+                       "checking): choose another --out folder");
+    if (!(old->shard == o.shard))
+      throw InputError((o.out_dir / "benchmark.json").string(), "shard",
+                       "the folder holds " + (old->shard.whole() ? std::string("a whole benchmark") : "shard " + old->shard.text()) +
+                           ", not " + (o.shard.whole() ? std::string("the whole benchmark") : "shard " + o.shard.text()));
+  } else if (fs::exists(summary.database, ec) && !o.shard.whole()) {
+    throw InputError(summary.database.string(), "", "holds a benchmark that is not shard " + o.shard.text() +
+                                                        ": choose another --out folder");
+  }
   fs::create_directories(summary.logs_dir, ec);
   if (ec) throw InputError(o.out_dir.string(), "", "cannot create the folder: " + ec.message());
+  writeFileAtomic(o.out_dir / "benchmark.json", manifest.json());
   ResultsDatabase db(summary.database);
   for (std::size_t i = 0; i < problems.size(); ++i) experiment_ids[i] = db.addExperiment(experiments[i]);
 
@@ -346,6 +436,7 @@ BenchmarkSummary runBenchmark(const std::vector<BenchmarkProblem>& problems, con
     for (std::size_t j = 0; j < o.planners.size(); ++j)
       for (int k = 0; k < o.runs; ++k) {
         const std::uint64_t index = (i * o.planners.size() + j) * static_cast<std::uint64_t>(o.runs) + static_cast<std::uint64_t>(k);
+        if (!o.shard.owns(index)) continue;  // another shard's
         if (db.hasRun(experiment_ids[i], planner_records[i][j].name, k)) {
           ++progress.skipped;
           continue;
@@ -397,10 +488,7 @@ BenchmarkSummary runBenchmark(const std::vector<BenchmarkProblem>& problems, con
     e.total_time = total;
     db.finishExperiment(experiment_ids[i], total, o.runs);
     e.planners = db.loadRuns(experiment_ids[i]);
-    std::string file = e.name;
-    for (char& c : file)
-      if (c == '/' || c == ' ') c = '_';
-    writeOmplLog(e, summary.logs_dir / (file + ".log"));
+    writeOmplLog(e, summary.logs_dir / logFileName(e.name));
   }
   writeRunsCsv(experiments, summary.csv);
   summary.progress = progress;

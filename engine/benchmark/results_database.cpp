@@ -51,7 +51,10 @@ constexpr const char* kSchema = R"(CREATE TABLE IF NOT EXISTS experiments
 constexpr const char* kMbmSchema = R"(CREATE TABLE IF NOT EXISTS mbm_runs
         (runid INTEGER PRIMARY KEY, experimentid INTEGER NOT NULL, planner TEXT NOT NULL,
         run_index INTEGER NOT NULL, record TEXT, UNIQUE (experimentid, planner, run_index),
-        FOREIGN KEY (runid) REFERENCES runs(id) ON DELETE CASCADE))";
+        FOREIGN KEY (runid) REFERENCES runs(id) ON DELETE CASCADE);
+        CREATE TABLE IF NOT EXISTS mbm_experiments
+        (experimentid INTEGER PRIMARY KEY, record TEXT NOT NULL,
+        FOREIGN KEY (experimentid) REFERENCES experiments(id) ON DELETE CASCADE))";
 
 // The views of ompl_benchmark_statistics' computeViews (non-MoveIt logs).
 std::string plannerRunsQuery(bool has_simplification_time) {
@@ -340,6 +343,23 @@ struct ResultsDatabase::Impl {
 
 namespace {
 // A run as mbm recorded it (the runs table keeps OMPL's columns only), for loadRuns().
+// An experiment as added (without its planners), for mbm merge.
+std::string experimentJson(const ExperimentRecord& e) {
+  nlohmann::json j;
+  j["name"] = e.name;
+  j["parameters"] = nlohmann::json::array();
+  for (const Property& p : e.parameters) j["parameters"].push_back({p.name, p.type, p.value});
+  j["version"] = e.version;
+  j["host"] = e.host;
+  j["cpu_info"] = e.cpu_info;
+  j["start_date"] = e.start_date;
+  j["seed"] = e.seed;
+  j["time_limit"] = e.time_limit;
+  j["memory_limit"] = e.memory_limit;
+  j["setup_info"] = e.setup_info;
+  return j.dump();
+}
+
 std::string recordJson(const PlannerRecord& planner, const RunRecord& run) {
   nlohmann::json j;
   j["planner"] = planner.name;
@@ -413,6 +433,7 @@ int ResultsDatabase::addExperiment(const ExperimentRecord& e) {
     }
     insert.step();
     id = sqlite3_last_insert_rowid(d.db);
+    Statement(d, "INSERT INTO mbm_experiments (experimentid, record) VALUES (?,?)").integer(id).text(experimentJson(e)).step();
   });
   return static_cast<int>(id);
 }
@@ -521,6 +542,38 @@ std::vector<PlannerRecord> ResultsDatabase::loadRuns(int experiment_id) const {
     it->runs.push_back(std::move(r));
   } catch (const nlohmann::json::exception& e) {  // a corrupt database: bad input, not a bug
     throw InputError(impl_->file.string(), "mbm_runs.record", std::string("expected a run record (JSON): ") + e.what());
+  }
+  return out;
+}
+
+std::vector<std::pair<int, ExperimentRecord>> ResultsDatabase::experiments() const {
+  std::vector<std::pair<int, ExperimentRecord>> out;
+  Impl::Statement s(*impl_,
+                    "SELECT experiments.id, mbm_experiments.record, experiments.totaltime, experiments.runcount FROM "
+                    "experiments JOIN mbm_experiments ON mbm_experiments.experimentid = experiments.id ORDER BY "
+                    "experiments.id");
+  while (s.step()) try {
+    const nlohmann::json j = nlohmann::json::parse(s.columnText(1));
+    ExperimentRecord e;
+    e.name = j.at("name").get<std::string>();
+    for (const auto& p : j.at("parameters"))
+      e.parameters.push_back({p.at(0).get<std::string>(), p.at(1).get<std::string>(), p.at(2).get<std::string>()});
+    e.version = j.at("version").get<std::string>();
+    e.host = j.at("host").get<std::string>();
+    e.cpu_info = j.at("cpu_info").get<std::string>();
+    e.start_date = j.at("start_date").get<std::string>();
+    e.seed = j.at("seed").get<std::uint64_t>();
+    e.time_limit = j.at("time_limit").get<double>();
+    e.memory_limit = j.at("memory_limit").get<double>();
+    e.setup_info = j.at("setup_info").get<std::string>();
+    char* end = nullptr;
+    const std::string total = s.columnText(2);
+    e.total_time = std::strtod(total.c_str(), &end);
+    e.run_count = static_cast<int>(s.columnInt(3));
+    out.emplace_back(static_cast<int>(s.columnInt(0)), std::move(e));
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(impl_->file.string(), "mbm_experiments.record",
+                     std::string("expected an experiment record (JSON): ") + e.what());
   }
   return out;
 }

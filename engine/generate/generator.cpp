@@ -5,6 +5,8 @@
 #include <mbm/paths.h>
 #include <mbm/problem_check.h>
 
+#include <yaml-cpp/yaml.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -74,14 +76,13 @@ std::vector<Query> makeQueries(const std::vector<ObjectQuery>& object_queries, s
   return out;
 }
 
+}  // namespace
 
 std::string numbered(const char* stem, int index, const char* ext) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%s%04d%s", stem, index, ext);
   return buf;
 }
-
-}  // namespace
 
 RobotStateMsg stateMessage(const RobotModel& model, const VecX& positions) {
   RobotStateMsg m;
@@ -503,6 +504,20 @@ std::string settingsKey(ProblemConfig c, GenerationRecord r) {
 
 }  // namespace
 
+Shard datasetShard(const std::filesystem::path& dir) {
+  const std::filesystem::path file = dir / "shard.yaml";
+  if (!std::filesystem::exists(file)) return {};
+  YAML::Node node;
+  try {
+    node = YAML::LoadFile(file.string());
+  } catch (const YAML::Exception& e) {
+    throw InputError(file.string(), "", std::string("expected YAML with shard: i/N (") + e.what() + ")");
+  }
+  if (!node.IsMap() || !node["shard"] || !node["shard"].IsScalar())
+    throw InputError(file.string(), "shard", "expected shard: i/N");
+  return parseShard(node["shard"].as<std::string>(), file.string() + ": shard");
+}
+
 GenerationSummary generateDataset(const ProblemGenerator& generator, const GenerateOptions& options,
                                   const ResourceResolver& resolver) {
   const auto t_start = Clock::now();
@@ -526,11 +541,28 @@ GenerationSummary generateDataset(const ProblemGenerator& generator, const Gener
                        "the folder holds a dataset generated with other settings (config, robot, seed or "
                        "verification); choose another --out or remove the folder");
   }
+  // A shard's folder says which shard it holds; problems of one shard are never mixed with
+  // another's, nor with a whole dataset's.
+  const std::filesystem::path shard_file = dir / "shard.yaml";
+  const bool had_manifest = std::filesystem::exists(manifest);
+  if (std::filesystem::exists(shard_file)) {
+    const Shard held = datasetShard(dir);
+    if (!(held == options.shard))
+      throw InputError(shard_file.string(), "shard",
+                       "the folder holds shard " + held.text() + " of a dataset, not " +
+                           (options.shard.whole() ? std::string("the whole dataset") : "shard " + options.shard.text()) +
+                           ": give --shard " + held.text() + ", or join the shards with mbm merge");
+  } else if (!options.shard.whole() && had_manifest) {
+    throw InputError(dir.string(), "",
+                     "the folder holds a whole dataset, not shard " + options.shard.text() + ": choose another --out");
+  }
   writeFileAtomic(manifest, problemConfigToYaml(manifest_config, record));
+  if (!options.shard.whole()) writeFileAtomic(shard_file, "shard: " + options.shard.text() + "\n");
   summary.manifest = manifest;
 
   std::vector<int> todo;
   for (int i = 1; i <= samples; ++i) {
+    if (!options.shard.owns(static_cast<std::uint64_t>(i - 1))) continue;
     const bool done = std::filesystem::exists(dir / numbered("request", i, ".yaml")) &&
                       std::filesystem::exists(dir / numbered("scene", i, ".yaml")) &&
                       (!generator.options().verify || std::filesystem::exists(dir / numbered("path", i, ".yaml"))) &&

@@ -208,16 +208,6 @@ PlanningScene sensedPlanningScene(const PlanningScene& geometric, const SensedSc
   return out;
 }
 
-namespace {
-
-std::string numbered(const std::string& prefix, int index, const std::string& extension) {
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "%04d", index);
-  return prefix + buf + extension;
-}
-
-}  // namespace
-
 int senseDataset(Renderer& renderer, const fs::path& dir, const SensorsConfig& sensors, const ResourceResolver& resolver,
                  const SenseDatasetOptions& options) {
   std::vector<int> indices;

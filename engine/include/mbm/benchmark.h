@@ -8,11 +8,13 @@
 
 #include <mbm/benchmark_results.h>
 #include <mbm/planning.h>
+#include <mbm/shard.h>
 
 #include <atomic>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -65,7 +67,34 @@ struct BenchmarkOptions {
   /// When set and it becomes true (e.g. from a SIGINT handler), runs in flight stop and are
   /// not recorded, no new runs start, and the outputs are written for the runs finished.
   const std::atomic<bool>* stop = nullptr;
+  /// Only the tasks t (0-based, in problem, planner, run order) with t mod N = i - 1 of shard
+  /// i/N (mbm benchmark --shard); each keeps its seed. `mbm merge` joins the shards' outputs.
+  Shard shard;
 };
+
+/// The settings a benchmark's outputs were made with, out_dir/benchmark.json: what --resume and
+/// `mbm merge` compare (everything but mbm's version and the shard).
+struct BenchmarkManifest {
+  std::string version;
+  std::string robot;
+  std::vector<std::string> problems;  // experiment names, in task order
+  std::vector<std::string> planners;  // planner names as recorded, in task order
+  int runs = 0;
+  double timeout = 0.0;
+  std::uint64_t seed = 0;
+  double segment_fraction = 0.0, validation_fraction = 0.0;
+  bool simplify = true, certify = true;
+  Shard shard;
+  /// The JSON text (without the shard when `with_shard` is false, without the version when
+  /// `with_version` is false).
+  std::string json(bool with_shard = true, bool with_version = true) const;
+  /// Total tasks (problems x planners x runs) of the whole benchmark.
+  std::uint64_t tasks() const { return problems.size() * planners.size() * static_cast<std::uint64_t>(runs); }
+};
+/// Reads DIR/benchmark.json; nullopt when the folder has none. Throws InputError when malformed.
+std::optional<BenchmarkManifest> loadBenchmarkManifest(const std::filesystem::path& dir);
+/// The file name of an experiment's OMPL log in logs/ ("box_panda/0003" -> "box_panda_0003.log").
+std::string logFileName(const std::string& experiment);
 
 struct BenchmarkSummary {
   BenchmarkProgress progress;

@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace mbm {
@@ -83,7 +84,8 @@ void writeOmplLog(const ExperimentRecord& experiment, const std::filesystem::pat
 /// What it stores is what ompl_benchmark_statistics stores when it reads writeOmplLog's
 /// output (same columns, column order, values and NULLs), except that values keep the
 /// separators the log has to replace, and nan/inf of any sign and case are NULL.
-/// Resume bookkeeping is the extra table mbm_runs(runid, experimentid, planner, run_index).
+/// Resume and merge bookkeeping are the extra tables mbm_runs(runid, experimentid, planner,
+/// run_index, record) and mbm_experiments(experimentid, record).
 class ResultsDatabase {
  public:
   /// Opens or creates. Throws InputError naming the file on failure.
@@ -119,6 +121,9 @@ class ResultsDatabase {
   /// Every run recorded for an experiment, grouped by planner (in the order first recorded),
   /// as they were added: for writing logs and CSV after a resumed benchmark.
   std::vector<PlannerRecord> loadRuns(int experiment_id) const;
+  /// Every experiment (id, record without planners; total time and run count as finished) in
+  /// the order added. Experiments added by an mbm older than this reader are left out.
+  std::vector<std::pair<int, ExperimentRecord>> experiments() const;
 
  private:
   struct Impl;

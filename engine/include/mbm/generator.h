@@ -11,6 +11,7 @@
 #include <mbm/planning.h>
 #include <mbm/problem_config.h>
 #include <mbm/scene_sampler.h>
+#include <mbm/shard.h>
 
 #include <atomic>
 #include <cstdint>
@@ -197,7 +198,14 @@ struct GenerateOptions {
   /// When set: sensed problems (see ProblemGenerator::generate), scene_sensedNNNN.yaml
   /// written beside each problem's scene, and the manifest records `sensed: true`.
   SceneSensor sensor;
+  /// Only problems i, i+N, ... of shard i/N (mbm generate --shard): the folder gets the whole
+  /// dataset's manifest and a shard.yaml naming the shard; `mbm merge` joins the shards.
+  Shard shard;
 };
+
+/// The shard a dataset folder holds (its shard.yaml), or the whole dataset (1/1) when it has
+/// none. Throws InputError for a malformed shard.yaml.
+Shard datasetShard(const std::filesystem::path& dir);
 
 struct GenerationSummary {
   GenerateProgress progress;
@@ -212,10 +220,13 @@ struct GenerationSummary {
 /// pathNNNN.yaml per problem, each file written atomically, the request last; config.yaml
 /// (the manifest) first. Problems already in the folder are kept and skipped when the
 /// manifest there matches (same config, robot, seed and verification); a folder generated
-/// with other settings is an InputError.
+/// with other settings, or another shard, is an InputError.
 /// `resolver` reads an existing manifest.
 GenerationSummary generateDataset(const ProblemGenerator& generator, const GenerateOptions& options,
                                   const ResourceResolver& resolver);
+
+/// A problem's file name in a dataset folder: numbered("scene", 3, ".yaml") = "scene0003.yaml".
+std::string numbered(const char* stem, int index, const char* ext);
 
 /// A robot state message of every model variable at `positions` (model order), the virtual
 /// joint at identity: how generated problems write their states.
