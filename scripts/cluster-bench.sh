@@ -4,6 +4,8 @@
 # (scripts/slurm-cluster.sh, root), a generation in an array of 4 shards, from submission to the
 # merge job's end, against one local `mbm generate -j 2` of the same problems. Usage:
 #   scripts/cluster-bench.sh [BUILD_DIR]      (default build/)
+# Environment: MBM_BENCH_SLURM_CONFIG (default the built-in cage_panda), MBM_BENCH_SLURM_SAMPLES
+# (default 40).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 mbm="$(cd "${1:-$root/build}" && pwd)/app/mbm"
@@ -31,15 +33,17 @@ t1=$(now)
 echo "  merge again (idempotent): $(awk "BEGIN { printf \"%.2f\", $t1 - $t0 }") s"
 
 if [ "$(id -u)" = 0 ] && command -v slurmctld >/dev/null 2>&1; then
-  echo "== Slurm: 20 box_panda problems, an array of 4 shards (1 core each) + merge, against a local -j 2 run"
+  sconfig="${MBM_BENCH_SLURM_CONFIG:-$root/configs/problems/cage_panda.yaml}"
+  samples="${MBM_BENCH_SLURM_SAMPLES:-40}"
+  echo "== Slurm: $samples problems of $(basename "$sconfig"), an array of 4 shards (1 core each) + merge, against a local -j 2 run"
   "$root/scripts/slurm-cluster.sh" start "$tmp/cluster" >/dev/null
   export SLURM_CONF="$tmp/cluster/slurm.conf"
   t0=$(now)
-  "$mbm" generate "$config" --samples 20 --seed 2 --out "$tmp/local" -j 2 >/dev/null 2>&1
+  "$mbm" generate "$sconfig" --samples "$samples" --seed 2 --out "$tmp/local" -j 2 >/dev/null 2>&1
   t1=$(now)
   local_s=$(awk "BEGIN { printf \"%.2f\", $t1 - $t0 }")
   t0=$(now)
-  "$mbm" slurm generate "$config" --samples 20 --seed 2 --out "$tmp/array" --array 4 --submit >/dev/null
+  "$mbm" slurm generate "$sconfig" --samples "$samples" --seed 2 --out "$tmp/array" --array 4 --submit >/dev/null
   until "$mbm" slurm status "$tmp/array" >/dev/null 2>&1; do sleep 0.2; done
   t1=$(now)
   array_s=$(awk "BEGIN { printf \"%.2f\", $t1 - $t0 }")

@@ -45,7 +45,7 @@ for program in munged mungekey slurmctld slurmd sinfo; do
 done
 stop  # a cluster left running in DIR
 port="${MBM_SLURM_PORT:-16817}"
-host="$(hostname -s)"
+host="$(hostname -s)"  # the daemons talk over 127.0.0.1: no name resolution needed
 cpus="$(nproc)"
 memory="$(awk '/MemTotal/ { printf "%d", $2 / 1024 * 0.8 }' /proc/meminfo)"
 user="$(id -un)"
@@ -58,7 +58,7 @@ munged --key-file="$dir/munge/munge.key" --socket="$dir/munge/munge.socket" --pi
 cat >"$dir/slurm.conf" <<EOF
 # One node, this machine: written by mbm's scripts/slurm-cluster.sh.
 ClusterName=mbm
-SlurmctldHost=$host
+SlurmctldHost=$host(127.0.0.1)
 SlurmUser=$user
 SlurmdUser=$user
 AuthType=auth/munge
@@ -83,7 +83,7 @@ ReturnToService=2
 SchedulerType=sched/backfill
 SlurmctldTimeout=30
 SlurmdTimeout=30
-NodeName=$host CPUs=$cpus RealMemory=$memory State=UNKNOWN
+NodeName=$host NodeAddr=127.0.0.1 NodeHostname=$host CPUs=$cpus RealMemory=$memory State=UNKNOWN
 PartitionName=mbm Nodes=ALL Default=YES MaxTime=INFINITE State=UP
 EOF
 export SLURM_CONF="$dir/slurm.conf"

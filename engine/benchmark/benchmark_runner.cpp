@@ -411,10 +411,11 @@ BenchmarkSummary runBenchmark(const std::vector<BenchmarkProblem>& problems, con
   manifest.simplify = o.simplify;
   manifest.certify = o.certify;
   manifest.shard = o.shard;
-  if (const auto old = loadBenchmarkManifest(o.out_dir)) {
+  if (auto old = loadBenchmarkManifest(o.out_dir)) {
+    old->runs = manifest.runs;  // --resume may add runs per problem and planner
     if (old->json(false, false) != manifest.json(false, false))
       throw InputError((o.out_dir / "benchmark.json").string(), "",
-                       "the folder holds a benchmark with other settings (problems, planners, runs, timeout, seed or "
+                       "the folder holds a benchmark with other settings (problems, planners, timeout, seed or "
                        "checking): choose another --out folder");
     if (!(old->shard == o.shard))
       throw InputError((o.out_dir / "benchmark.json").string(), "shard",

@@ -194,7 +194,7 @@ TEST(CliMerge, BenchmarkShardsMergeIntoTheRunsOfOneMachine) {
   test::expectCliError(test::mbmRun("merge " + q("m") + " " + q("b1") + " " + q("d")), {"is a dataset shard"});
   test::expectCliError(test::mbmRun(benchmarkArgs(tmp / "d") + " --shard 2/4 --resume --out " + q("b1")),
                        {"b1/benchmark.json", "holds shard 1/4, not shard 2/4"});
-  test::expectCliError(test::mbmRun("benchmark " + test::quote(tmp / "d") + " --planners RRTConnect --runs 2 --resume --out " + q("whole")),
+  test::expectCliError(test::mbmRun("benchmark " + test::quote(tmp / "d") + " --planners RRTConnect --runs 3 --resume --out " + q("whole")),
                        {"whole/benchmark.json", "other settings"});
   fs::remove_all(tmp);
 }

@@ -73,7 +73,8 @@ struct BenchmarkOptions {
 };
 
 /// The settings a benchmark's outputs were made with, out_dir/benchmark.json: what --resume and
-/// `mbm merge` compare (everything but mbm's version and the shard).
+/// `mbm merge` compare (everything but mbm's version and the shard; --resume may change the
+/// number of runs, to add runs).
 struct BenchmarkManifest {
   std::string version;
   std::string robot;
