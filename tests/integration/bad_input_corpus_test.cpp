@@ -194,6 +194,7 @@ TEST_F(BadInputCorpus, Mesh) { runFormat("mesh", 3); }
 TEST_F(BadInputCorpus, Manifest) { runFormat("manifest", 4); }
 TEST_F(BadInputCorpus, Results) { runFormat("results", 4); }
 TEST_F(BadInputCorpus, Flags) { runFormat("flags", 12); }
+TEST_F(BadInputCorpus, Cluster) { runFormat("cluster", 8); }
 
 // ---- made at run time ---------------------------------------------------------------------
 
