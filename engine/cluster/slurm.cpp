@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <tuple>
@@ -88,7 +89,8 @@ SlurmJob writeSlurmJob(const SlurmSpec& spec) {
   for (const std::string& a : spec.args) command += " " + shellQuote(a);
   command += " --out \"$shard\" --shard \"$SLURM_ARRAY_TASK_ID/" + std::to_string(spec.count) + "\"";
   command += " -j \"${SLURM_CPUS_PER_TASK:-1}\"";
-  if (spec.command == "benchmark") command += " --resume";
+  if (spec.command == "benchmark" && std::find(spec.args.begin(), spec.args.end(), "--resume") == spec.args.end())
+    command += " --resume";
 
   SlurmJob job;
   job.array_script = work / "array.sbatch";
