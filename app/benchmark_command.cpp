@@ -32,6 +32,7 @@ struct BenchmarkCli {
   bool no_certify = false;
   bool sensed = false;
   std::string shard;
+  std::string problems;
 };
 
 }  // namespace
@@ -69,6 +70,9 @@ CommandRun addBenchmarkCommand(CLI::App& app, const GlobalOptions& global) {
                 "Plan in the problems' sensed scenes (scene_sensedNNNN.yaml: OctoMaps, from mbm sense or "
                 "mbm generate --sensed) instead of sceneNNNN.yaml; experiments are named DATASET/NNNN sensed");
   cmd->add_flag("--resume", o->resume, "Continue the benchmark in --out, skipping finished runs");
+  cmd->add_option("--problems", o->problems,
+                  "Only these problems: numbers and ranges (1-50, 51-100, 1-10,15), or a split the dataset's "
+                  "config.yaml records (train, test: mbm generate --split)");
   cmd->add_option("--shard", o->shard,
                   "i/N: run only every N-th (problem, planner, run) task, starting with task i (a cluster task's "
                   "share; each run keeps its seed). `mbm merge OUT SHARD_DIR...` joins the shards' outputs; "
@@ -118,7 +122,9 @@ CommandRun addBenchmarkCommand(CLI::App& app, const GlobalOptions& global) {
     opts.resume = o->resume;
     opts.shard = shard;
     opts.robot_name = model->name();
-    const auto problems = loadBenchmarkProblems(model, o->dataset, resolver, {}, o->sensed);
+    auto problems = loadBenchmarkProblems(model, o->dataset, resolver, {}, o->sensed);
+    if (!o->problems.empty()) problems = selectProblems(std::move(problems), o->problems, manifest ? manifest->split : Splits{},
+                                                        manifest ? manifest->samples : 0, o->dataset);
     ProgressLine line("runs");
     opts.on_progress = [&](const BenchmarkProgress& p) {
       line.update(p.done, p.total, p.elapsed, std::to_string(p.solved) + " solved");

@@ -36,6 +36,7 @@ struct GenerateCli {
   bool sensed = false, pointcloud = false;
   std::string compat;
   std::string shard;
+  std::string split;
 };
 
 std::string failuresText(const std::map<std::string, std::size_t>& m) {
@@ -91,12 +92,16 @@ CommandRun addGenerateCommand(CLI::App& app, const GlobalOptions& global) {
                 "Sensed problems too: each sampled scene is sensed (the config's sensors file) and the queries and "
                 "verification avoid its objects and its OctoMap; scene_sensedNNNN.yaml beside each problem");
   cmd->add_flag("--pointcloud", o->pointcloud, "With --sensed: also scene_pcdNNNN.pcd, the depth cameras' cloud");
+  cmd->add_option("--split", o->split,
+                  "Named splits of the problems, in order, by percent: train=80,test=20 makes problems 1-80 the "
+                  "training set of 100 (recorded in config.yaml; mbm benchmark --problems train selects them)");
   cmd->add_option("--shard", o->shard,
                   "i/N: make only problems i, i+N, i+2N, ... (a cluster task's share; problem k still depends on "
                   "the seed and k only). `mbm merge OUT SHARD_DIR...` joins the shards into the dataset one machine "
                   "makes; `mbm slurm generate` runs them as a Slurm job array");
   return [o, &global, max_tries, timeout]() {
     const Shard shard = o->shard.empty() ? Shard{} : parseShard(o->shard);
+    const std::string split = o->split.empty() ? std::string() : splitsText(parseSplits(o->split, "--split"));
     const ResourceResolver resolver = makeResolver(global);
     const ProblemConfig config = loadProblemConfig(o->config, resolver, o->robot);
     GeneratorOptions gopts;
@@ -125,6 +130,7 @@ CommandRun addGenerateCommand(CLI::App& app, const GlobalOptions& global) {
     opts.threads = o->jobs;
     opts.out_dir = o->out;
     opts.shard = shard;
+    opts.split = split;
     if (o->sensed) {
       // The original's generate with `sensed`: every sampled scene is sensed first, and IK and
       // verification see its objects and its OctoMap, so both versions are valid problems.

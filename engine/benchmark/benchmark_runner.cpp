@@ -16,7 +16,9 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -122,6 +124,43 @@ std::string logFileName(const std::string& experiment) {
   for (char& c : file)
     if (c == '/' || c == ' ') c = '_';
   return file + ".log";
+}
+
+std::vector<BenchmarkProblem> selectProblems(std::vector<BenchmarkProblem> problems, const std::string& spec,
+                                             const Splits& splits, int samples, const fs::path& dataset) {
+  auto indexOf = [](const BenchmarkProblem& p) {
+    for (const Property& q : p.parameters)
+      if (q.name == "problem index") return std::stoi(q.value);
+    return 0;
+  };
+  int last = samples;
+  for (const BenchmarkProblem& p : problems) last = std::max(last, indexOf(p));
+  std::vector<int> wanted;
+  const bool named = !spec.empty() && std::isalpha(static_cast<unsigned char>(spec[0]));
+  if (named) {
+    const auto it = std::find_if(splits.begin(), splits.end(), [&](const auto& s) { return s.first == spec; });
+    if (it == splits.end()) {
+      std::string known;
+      for (const auto& [name, share] : splits) known += (known.empty() ? "" : ", ") + name;
+      throw InputError("--problems", "",
+                       "'" + spec + "': " + (splits.empty() ? dataset.string() + " records no splits (mbm generate --split)"
+                                                            : "no such split of " + dataset.string() + " (it has: " + known + ")"));
+    }
+    wanted = splitRanges(splits, samples)[static_cast<std::size_t>(it - splits.begin())];
+  } else {
+    wanted = parseIndexRanges(spec, "--problems", last);
+  }
+  std::vector<BenchmarkProblem> out;
+  std::vector<int> absent;
+  for (int k : wanted) {
+    const auto it = std::find_if(problems.begin(), problems.end(), [&](const BenchmarkProblem& p) { return indexOf(p) == k; });
+    if (it == problems.end()) absent.push_back(k);
+    else out.push_back(std::move(*it));
+  }
+  if (!absent.empty())
+    throw InputError("--problems", "", "'" + spec + "': " + dataset.string() + " has no problem(s) " + indexRangesText(absent));
+  if (out.empty()) throw InputError("--problems", "", "'" + spec + "': selects no problems");
+  return out;
 }
 
 namespace {

@@ -490,6 +490,7 @@ GenerationRecord makeRecord(const ProblemGenerator& g, const GenerateOptions& o,
   r.planner_timeout = g.options().verify ? g.options().planner_timeout : 0.0;
   r.max_tries = g.options().max_tries;
   r.sensed = static_cast<bool>(o.sensor);
+  r.split = o.split;
   return r;
 }
 
@@ -538,8 +539,8 @@ GenerationSummary generateDataset(const ProblemGenerator& generator, const Gener
     const ProblemConfig old = loadProblemConfig(manifest, resolver);
     if (!old.generation.present || settingsKey(old, old.generation) != settingsKey(manifest_config, record))
       throw InputError(manifest.string(), "",
-                       "the folder holds a dataset generated with other settings (config, robot, seed or "
-                       "verification); choose another --out or remove the folder");
+                       "the folder holds a dataset generated with other settings (config, robot, seed, "
+                       "verification or split); choose another --out or remove the folder");
   }
   // A shard's folder says which shard it holds; problems of one shard are never mixed with
   // another's, nor with a whole dataset's.

@@ -147,7 +147,7 @@ ProblemConfig loadProblemConfig(const std::filesystem::path& file, const Resourc
   const Yaml m = doc["mbm"];
   if (m.defined()) {
     m.warnUnknownKeys({"version", "source_config", "robot", "robot_name", "seed", "samples", "verify", "planner",
-                       "planner_timeout", "max_tries", "sensed"});
+                       "planner_timeout", "max_tries", "sensed", "split"});
     GenerationRecord& r = c.generation;
     r.present = true;
     r.version = m["version"].asString("");
@@ -161,6 +161,7 @@ ProblemConfig loadProblemConfig(const std::filesystem::path& file, const Resourc
     r.planner_timeout = m["planner_timeout"].asDouble(0.0);
     r.max_tries = m["max_tries"].asInt(0);
     r.sensed = m["sensed"].asBool(false);
+    if (m["split"].defined()) r.split = splitsText(parseSplits(m["split"].asString(), file.string() + ": mbm.split"));
   }
   return c;
 }
@@ -225,6 +226,10 @@ std::string problemConfigToYaml(const ProblemConfig& c, const GenerationRecord& 
   msg::emitDouble(out, r.planner_timeout);
   out << YAML::Key << "max_tries" << YAML::Value << r.max_tries;
   if (r.sensed) out << YAML::Key << "sensed" << YAML::Value << true;
+  if (!r.split.empty()) {
+    out << YAML::Key << "split" << YAML::Value;
+    msg::emitString(out, r.split);
+  }
   out << YAML::EndMap;
   out << YAML::EndMap;
   return msg::finish(out);
@@ -251,7 +256,12 @@ std::optional<DatasetManifest> loadDatasetManifest(const std::filesystem::path& 
       warn(file.string() + ": ompl_config: cannot find '" + doc["ompl_config"].asString() +
            "'; planner configs of the dataset are not available");
   }
-  if (doc["mbm"].defined()) m.planner = doc["mbm"]["planner"].asString("");
+  if (doc["mbm"].defined()) {
+    m.planner = doc["mbm"]["planner"].asString("");
+    m.samples = doc["mbm"]["samples"].asInt(0);
+    if (doc["mbm"]["split"].defined())
+      m.split = parseSplits(doc["mbm"]["split"].asString(), file.string() + ": mbm.split");
+  }
   return m;
 }
 

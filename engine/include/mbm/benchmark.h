@@ -7,6 +7,7 @@
 #pragma once
 
 #include <mbm/benchmark_results.h>
+#include <mbm/index_set.h>
 #include <mbm/planning.h>
 #include <mbm/shard.h>
 
@@ -34,6 +35,13 @@ struct BenchmarkProblem {
 std::vector<BenchmarkProblem> loadBenchmarkProblems(const RobotModelPtr& model, const std::filesystem::path& dir,
                                                     const ResourceResolver& resolver,
                                                     const CollisionOptions& collision = {}, bool sensed = false);
+
+/// The problems `spec` names: numbers and ranges ("1-50", "1-10,15") of their problem index, or
+/// the name of one of `splits` (of a dataset of `samples` problems). Throws InputError naming
+/// --problems for a spec that is malformed, names numbers past the last problem or problems the
+/// folder lacks, or an unknown split (listing the dataset's).
+std::vector<BenchmarkProblem> selectProblems(std::vector<BenchmarkProblem> problems, const std::string& spec,
+                                             const Splits& splits, int samples, const std::filesystem::path& dataset);
 
 /// Progress of a running benchmark, for a progress bar.
 struct BenchmarkProgress {

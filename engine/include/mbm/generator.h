@@ -198,6 +198,9 @@ struct GenerateOptions {
   /// When set: sensed problems (see ProblemGenerator::generate), scene_sensedNNNN.yaml
   /// written beside each problem's scene, and the manifest records `sensed: true`.
   SceneSensor sensor;
+  /// Named splits recorded in the manifest (mbm generate --split train=80,test=20), as
+  /// splitsText() writes them; empty: none. `mbm benchmark --problems train` selects by them.
+  std::string split;
   /// Only problems i, i+N, ... of shard i/N (mbm generate --shard): the folder gets the whole
   /// dataset's manifest and a shard.yaml naming the shard; `mbm merge` joins the shards.
   Shard shard;

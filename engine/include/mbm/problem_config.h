@@ -5,6 +5,7 @@
 //   c.scene_file, c.queries_file, ...   // resolved files
 #pragma once
 
+#include <mbm/index_set.h>
 #include <mbm/math.h>
 
 #include <cstdint>
@@ -39,6 +40,8 @@ struct GenerationRecord {
   /// Generated with sensing (mbm generate --sensed): queries and verification in the scene
   /// and its OctoMap together, so the sensed problems are valid too. Written when true.
   bool sensed = false;
+  /// Named splits of the problems (mbm generate --split), "train=80,test=20"; empty: none.
+  std::string split;
 };
 
 struct ProblemConfig {
@@ -103,6 +106,8 @@ struct DatasetManifest {
   std::string robot;                 // a robot file or built-in name, for loadRobot()
   std::filesystem::path ompl_file;   // empty when the manifest's ompl_config is not found
   std::string planner;               // the verification planner, if any
+  int samples = 0;                   // mbm.samples (0: not a generated dataset's manifest)
+  Splits split;                      // mbm.split, empty when the dataset has none
 };
 /// Reads DIR/config.yaml, if there is one. Only robot_description (or mbm.robot) must
 /// resolve; an ompl_config that does not is a warning. Throws InputError.
