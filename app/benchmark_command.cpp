@@ -32,7 +32,7 @@ struct BenchmarkCli {
   bool no_certify = false;
   bool sensed = false;
   std::string shard;
-  std::string problems;
+  std::string problems, train, experience;
 };
 
 }  // namespace
@@ -73,6 +73,12 @@ CommandRun addBenchmarkCommand(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("--problems", o->problems,
                   "Only these problems: numbers and ranges (1-50, 51-100, 1-10,15), or a split the dataset's "
                   "config.yaml records (train, test: mbm generate --split)");
+  cmd->add_option("--train", o->train,
+                  "Experience planners (configs with experience: thunder or lightning, e.g. the original's "
+                  "ThunderConfig): plan these problems first (numbers, ranges or a split, as --problems) to build "
+                  "each one's database, OUT/experience/PLANNER.db; the runs then use it");
+  cmd->add_option("--experience", o->experience,
+                  "Experience planners: start from this database (OUT/experience/PLANNER.db of an earlier benchmark)");
   cmd->add_option("--shard", o->shard,
                   "i/N: run only every N-th (problem, planner, run) task, starting with task i (a cluster task's "
                   "share; each run keeps its seed). `mbm merge OUT SHARD_DIR...` joins the shards' outputs; "
@@ -122,9 +128,17 @@ CommandRun addBenchmarkCommand(CLI::App& app, const GlobalOptions& global) {
     opts.resume = o->resume;
     opts.shard = shard;
     opts.robot_name = model->name();
-    auto problems = loadBenchmarkProblems(model, o->dataset, resolver, {}, o->sensed);
-    if (!o->problems.empty()) problems = selectProblems(std::move(problems), o->problems, manifest ? manifest->split : Splits{},
-                                                        manifest ? manifest->samples : 0, o->dataset);
+    const auto all = loadBenchmarkProblems(model, o->dataset, resolver, {}, o->sensed);
+    const Splits splits = manifest ? manifest->split : Splits{};
+    const int samples = manifest ? manifest->samples : 0;
+    const auto problems = o->problems.empty() ? all : selectProblems(all, o->problems, splits, samples, o->dataset);
+    if (!o->train.empty()) {
+      opts.train = selectProblems(all, o->train, splits, samples, o->dataset);
+      if (std::none_of(opts.planners.begin(), opts.planners.end(), [](const PlannerConfig& p) { return !experienceOf(p).empty(); }))
+        throw InputError("--train", "", "trains experience planners, and none of --planners is one (a config with "
+                                        "experience: thunder or lightning, or PLANNER:experience=thunder)");
+    }
+    opts.experience = o->experience;
     ProgressLine line("runs");
     opts.on_progress = [&](const BenchmarkProgress& p) {
       line.update(p.done, p.total, p.elapsed, std::to_string(p.solved) + " solved");

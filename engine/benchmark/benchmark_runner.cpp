@@ -72,6 +72,7 @@ std::string BenchmarkManifest::json(bool with_shard, bool with_version) const {
   j["robot"] = robot;
   j["problems"] = problems;
   j["planners"] = planners;
+  if (!train.empty()) j["train"] = train;
   j["runs"] = runs;
   j["timeout"] = timeout;
   j["seed"] = seed;
@@ -100,6 +101,7 @@ std::optional<BenchmarkManifest> loadBenchmarkManifest(const fs::path& dir) {
     m.robot = get("robot").get<std::string>();
     m.problems = get("problems").get<std::vector<std::string>>();
     m.planners = get("planners").get<std::vector<std::string>>();
+    if (j.contains("train")) m.train = get("train").get<std::vector<std::string>>();
     m.runs = get("runs").get<int>();
     m.timeout = get("timeout").get<double>();
     m.seed = get("seed").get<std::uint64_t>();
@@ -223,6 +225,10 @@ PlannerRecord describePlanner(const PlanningProblem& problem, const PlannerConfi
   std::map<std::string, std::string> params;
   ctx.planner()->params().getParams(params);
   ctx.spaceInformation()->params().getParams(params);
+  if (const std::string e = experienceOf(config); !e.empty()) {
+    params["experience"] = e;
+    params["experience training problems"] = std::to_string(o.train.size());
+  }
   for (const auto& kv : params) rec.settings.push_back(kv);
   const auto& progress = ctx.planner()->getPlannerProgressProperties();
   if (!progress.empty()) {
@@ -247,7 +253,7 @@ void add(RunRecord& r, const std::string& name, const std::string& type, const s
 
 // One run, as OMPL's Benchmark records it, plus mbm's re-validation and collision counts.
 RunRecord runOnce(const PlanningProblem& problem, const PlannerConfig& config, const BenchmarkOptions& o,
-                  const Task& task, bool& solved_out) {
+                  const Task& task, const fs::path& experience_file, bool& solved_out) {
   RunRecord rec;
   rec.run_index = task.run;
   solved_out = false;
@@ -287,15 +293,20 @@ RunRecord runOnce(const PlanningProblem& problem, const PlannerConfig& config, c
   double fraction = o.segment_fraction;
   std::size_t earlier_checks = 0;
   unsigned attempts = 0;
+  std::size_t experience_paths = 0;
   bool revalidated = false;
   for (;;) {
     if (ctx_ptr) earlier_checks += ctx_ptr->collisionChecks();
     ctx_ptr = std::make_unique<PlanningContext>(problem, config, fraction,
-                                                attempts == 0 ? task.seed : deriveSeed(task.seed, attempts));
+                                                attempts == 0 ? task.seed : deriveSeed(task.seed, attempts), experience_file);
     ++attempts;
     PlanningContext& c = *ctx_ptr;
-    progress_fns = &c.planner()->getPlannerProgressProperties();
+    // An experience planner plans on several threads at once, each evaluating the termination
+    // condition: no progress samples there.
+    static const ob::Planner::PlannerProgressProperties none;
+    progress_fns = c.experience() ? &none : &c.planner()->getPlannerProgressProperties();
     if (attempts == 1) {
+      experience_paths = c.experiences();  // before this run's solve adds to it (Lightning)
       t0 = clock::now();
       setup_time = std::chrono::duration<double>(t0 - setup0).count();
     }
@@ -334,6 +345,7 @@ RunRecord runOnce(const PlanningProblem& problem, const PlannerConfig& config, c
   add(rec, "valid segment fraction", "REAL",
       num(ctx.spaceInformation()->getMotionValidator()->getValidMotionFraction()));
   add(rec, "planning attempts", "INTEGER", std::to_string(attempts));
+  if (ctx.experience()) add(rec, "experience paths", "INTEGER", std::to_string(experience_paths));
   if (ss.haveSolutionPath()) {
     og::PathGeometric& path = ss.getSolutionPath();
     auto strictCheck = [&] {
@@ -389,6 +401,52 @@ RunRecord runOnce(const PlanningProblem& problem, const PlannerConfig& config, c
   }
   add(rec, "collision checks", "INTEGER", std::to_string(earlier_checks + ctx.collisionChecks()));
   return rec;
+}
+
+// The experience database of planner `config` in o.out_dir/experience/, trained on o.train
+// (once: a finished training is recorded beside it and not repeated on --resume).
+fs::path trainExperience(const PlannerConfig& config, const BenchmarkOptions& o) {
+  std::string name = logFileName(config.name);
+  name = name.substr(0, name.size() - 4);
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-' && c != '.') c = '_';
+  const fs::path dir = o.out_dir / "experience";
+  const fs::path file = dir / (name + ".db"), marker = dir / (name + ".trained");
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw InputError(dir.string(), "", "cannot create the folder: " + ec.message());
+  std::string trained;
+  for (const BenchmarkProblem& p : o.train) trained += p.name + "\n";
+  trained += o.experience.empty() ? "" : "from " + o.experience.string() + "\n";
+  if (fs::exists(marker, ec) && readTextFile(marker) == trained && (o.train.empty() || fs::exists(file, ec)))
+    return file;  // trained before (--resume)
+  fs::remove(file, ec);  // a training cut short starts again
+  if (!o.experience.empty()) {
+    if (!fs::exists(o.experience, ec))
+      throw InputError(o.experience.string(), "", "no such experience database (expected a file a benchmark with "
+                                                  "--train wrote, OUT/experience/PLANNER.db)");
+    fs::copy_file(o.experience, file, fs::copy_options::overwrite_existing, ec);
+    if (ec) throw InputError(file.string(), "", "cannot copy the experience database: " + ec.message());
+  }
+  for (std::size_t k = 0; k < o.train.size(); ++k) {
+    if (o.stop && o.stop->load()) throw InputError(file.string(), "", "training interrupted");
+    const PlanningProblem& problem = *o.train[k].problem;
+    if (!problem.hasGoalState()) continue;
+    PlanningContext ctx(problem, config, o.segment_fraction, deriveSeed(o.seed, 0x747261696e000000ULL + k), file);
+    if (!ctx.startValid() || !ctx.goalValid()) continue;
+    const auto t0 = std::chrono::steady_clock::now();
+    ob::PlannerTerminationCondition ptc([&] {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() >= o.timeout ||
+             (o.stop && o.stop->load());
+    });
+    ctx.simpleSetup().solve(ptc);
+    og::SimpleSetup& ss = ctx.simpleSetup();
+    if (ss.haveExactSolutionPath() && pathValid(problem, ctx.states(ss.getSolutionPath()), o.validation_fraction) &&
+        !ctx.recordExperience())
+      throw InputError(file.string(), "", "cannot write the experience database");
+  }
+  writeFileAtomic(marker, trained);
+  return file;
 }
 
 }  // namespace
@@ -450,6 +508,7 @@ BenchmarkSummary runBenchmark(const std::vector<BenchmarkProblem>& problems, con
   manifest.simplify = o.simplify;
   manifest.certify = o.certify;
   manifest.shard = o.shard;
+  for (const BenchmarkProblem& p : o.train) manifest.train.push_back(p.name);
   if (auto old = loadBenchmarkManifest(o.out_dir)) {
     old->runs = manifest.runs;  // --resume may add runs per problem and planner
     if (old->json(false, false) != manifest.json(false, false))
@@ -469,6 +528,11 @@ BenchmarkSummary runBenchmark(const std::vector<BenchmarkProblem>& problems, con
   writeFileAtomic(o.out_dir / "benchmark.json", manifest.json());
   ResultsDatabase db(summary.database);
   for (std::size_t i = 0; i < problems.size(); ++i) experiment_ids[i] = db.addExperiment(experiments[i]);
+
+  // Experience planners: a database each, trained on o.train before the runs.
+  std::vector<fs::path> experience_files(o.planners.size());
+  for (std::size_t j = 0; j < o.planners.size(); ++j)
+    if (!experienceOf(o.planners[j]).empty()) experience_files[j] = trainExperience(o.planners[j], o);
 
   std::vector<Task> tasks;
   BenchmarkProgress progress;
@@ -498,7 +562,8 @@ BenchmarkSummary runBenchmark(const std::vector<BenchmarkProblem>& problems, con
       if (o.stop && o.stop->load()) return;
       try {
         bool solved = false;
-        RunRecord rec = runOnce(*problems[task.problem].problem, o.planners[task.planner], o, task, solved);
+        RunRecord rec =
+            runOnce(*problems[task.problem].problem, o.planners[task.planner], o, task, experience_files[task.planner], solved);
         if (o.stop && o.stop->load()) return;  // cut short: not a real run, not recorded
         std::lock_guard<std::mutex> lock(sink);
         db.addRun(experiment_ids[task.problem], planner_records[task.problem][task.planner], rec);

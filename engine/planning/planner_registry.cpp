@@ -114,7 +114,7 @@ bool isMoveItKey(const std::string& key) {
   return key == "type" || key == "longest_valid_segment_fraction" || key == "projection_evaluator" ||
          key == "enforce_joint_model_state_space" || key == "optimization_objective" ||
          key == "termination_condition" || key == "multi_query_planning_enabled" ||
-         key == "interpolate" || key == "simplify_solutions" || key == "hybridize";
+         key == "interpolate" || key == "simplify_solutions" || key == "hybridize" || key == "experience";
 }
 
 }  // namespace
@@ -205,7 +205,23 @@ PlannerConfig PlannerRegistry::resolve(const std::string& spec) const {
     throw InputError(pc.source, "planner_configs." + pc.name + ".type",
                      "planner type '" + pc.type + "' is not one of OMPL 1.5's geometric planners or mbm's (known: " +
                          joinNames(plannerTypes()) + ")");
+  experienceOf(pc);  // InputError for a bad value
   return pc;
+}
+
+std::string experienceOf(const PlannerConfig& config) {
+  const auto it = config.params.find("experience");
+  if (it == config.params.end() || it->second.empty()) return "";
+  const std::string v = lower(it->second);
+  const bool from_file = config.source != "command line" && !config.source.empty();
+  if (v != "thunder" && v != "lightning")
+    throw InputError(from_file ? config.source : "planner '" + config.name + "'",
+                     from_file ? "planner_configs." + config.name + ".experience" : "experience",
+                     "expected thunder or lightning (OMPL's experience planners), got '" + it->second + "'");
+  if (PlannerRegistry::canonicalType(config.type).rfind("mbm::", 0) == 0)
+    throw InputError(from_file ? config.source : "planner '" + config.name + "'", "experience",
+                     "OMPL's experience planners wrap OMPL's planners, not " + config.type);
+  return v;
 }
 
 std::vector<std::string> PlannerRegistry::splitSpecs(const std::string& list) {

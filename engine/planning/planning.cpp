@@ -16,8 +16,12 @@
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
+#include <ompl/tools/lightning/Lightning.h>
+#include <ompl/tools/thunder/Thunder.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
+
+#include <iostream>
 #include <ompl/util/Time.h>
 
 #include <yaml-cpp/yaml.h>
@@ -450,11 +454,18 @@ VecX fromState(const ob::State* s, std::size_t n) {
 std::once_flag g_ompl_setup;
 
 // OMPL's messages on stderr as before, less the error OMPL prints each time PlanningContext
-// resets the seed sequence (on purpose: see g_ompl_rng_mutex).
+// resets the seed sequence (on purpose: see g_ompl_rng_mutex), and the experience planners'
+// recall, which logs as errors what is its normal course (a stored path that no longer fits:
+// SPARSdb "Unable to find path from start to goal", the repair planners' attempts).
 class OmplOutput : public ompl::msg::OutputHandlerSTD {
  public:
   void log(const std::string& text, ompl::msg::LogLevel level, const char* filename, int line) override {
     if (text.find("Random number generation already started") != std::string::npos) return;
+    const std::string file = filename ? filename : "";
+    if (file.find("SPARSdb.cpp") != std::string::npos || file.find("RetrieveRepair.cpp") != std::string::npos) return;
+    // An experience planner without a database file (mbm plan; a benchmark's planner description)
+    // plans with an empty one in memory, as meant.
+    if (text.find("No file path has been specified") != std::string::npos) return;
     ompl::msg::OutputHandlerSTD::log(text, level, filename, line);
   }
 };
@@ -471,7 +482,7 @@ void initOmpl(std::uint64_t seed) {
 }
 
 PlanningContext::PlanningContext(const PlanningProblem& problem, const PlannerConfig& config,
-                                 double segment_fraction, std::uint64_t seed)
+                                 double segment_fraction, std::uint64_t seed, const std::filesystem::path& experience_file)
     : problem_(problem) {
   MBM_ASSERT(problem.hasGoalState());
   initOmpl(seed);
@@ -480,7 +491,18 @@ PlanningContext::PlanningContext(const PlanningProblem& problem, const PlannerCo
   // already started" on every reset, which the output handler (initOmpl) drops.
   ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(deriveSeed(seed, 0x726e67ULL) % 4000000000ULL) + 1);
   auto space = std::make_shared<GroupStateSpace>(*problem.model(), problem.group());
-  ss_ = std::make_unique<og::SimpleSetup>(space);
+  const std::string experience = experienceOf(config);
+  if (experience == "thunder") {
+    auto t = std::make_unique<ompl::tools::Thunder>(space);
+    experience_ = t.get();
+    ss_ = std::move(t);
+  } else if (experience == "lightning") {
+    auto l = std::make_unique<ompl::tools::Lightning>(space);
+    experience_ = l.get();
+    ss_ = std::move(l);
+  } else {
+    ss_ = std::make_unique<og::SimpleSetup>(space);
+  }
   const ob::SpaceInformationPtr si = ss_->getSpaceInformation();
   checker_ = std::make_shared<GroupValidityChecker>(si, problem);
   ss_->setStateValidityChecker(checker_);
@@ -513,7 +535,38 @@ PlanningContext::PlanningContext(const PlanningProblem& problem, const PlannerCo
   }
   planner_ = allocatePlanner(config, si);  // InputError for bad configs
   ss_->setPlanner(planner_);
+  if (experience_) {
+    // Thunder plans from scratch on a second thread too: the same planner config.
+    auto allocate = [config](const ob::SpaceInformationPtr& s) { return allocatePlanner(config, s); };
+    if (auto* t = dynamic_cast<ompl::tools::Thunder*>(experience_)) t->setPlannerAllocator(allocate);
+    if (auto* l = dynamic_cast<ompl::tools::Lightning*>(experience_)) l->setPlannerAllocator(allocate);
+    // An empty path keeps the database in memory only; a missing file starts an empty one.
+    if (!experience_file.empty()) experience_->setFilePath(experience_file.string());
+    // OMPL 1.5's SPARSdb prints its settings to std::cout while it sets up: not mbm's output.
+    // (Under g_ompl_rng_mutex, held here; mbm writes to std::cout only from the main thread
+    // after planning.)
+    struct NullBuffer : std::streambuf {
+      int overflow(int c) override { return c; }
+    } null;
+    std::streambuf* const out = std::cout.rdbuf(&null);
+    try {
+      ss_->setup();
+    } catch (...) {
+      std::cout.rdbuf(out);
+      throw;
+    }
+    std::cout.rdbuf(out);
+    return;
+  }
   ss_->setup();
+}
+
+std::size_t PlanningContext::experiences() const { return experience_ ? experience_->getExperiencesCount() : 0; }
+
+bool PlanningContext::recordExperience() {
+  if (!experience_) return false;
+  experience_->doPostProcessing();
+  return experience_->getFilePath().empty() ? true : experience_->save();
 }
 
 PlanningContext::~PlanningContext() = default;

@@ -75,6 +75,13 @@ struct BenchmarkOptions {
   /// When set and it becomes true (e.g. from a SIGINT handler), runs in flight stop and are
   /// not recorded, no new runs start, and the outputs are written for the runs finished.
   const std::atomic<bool>* stop = nullptr;
+  /// Experience planners (configs with `experience: thunder|lightning`): each trains a database,
+  /// out_dir/experience/PLANNER.db, by planning these problems once each in order (paths found
+  /// are added), before the runs; every run then plans with that database, read only. Empty:
+  /// no training (the database is `experience`'s copy, or starts empty).
+  std::vector<BenchmarkProblem> train;
+  /// A database to start from (copied to out_dir/experience/PLANNER.db when that is missing).
+  std::filesystem::path experience;
   /// Only the tasks t (0-based, in problem, planner, run order) with t mod N = i - 1 of shard
   /// i/N (mbm benchmark --shard); each keeps its seed. `mbm merge` joins the shards' outputs.
   Shard shard;
@@ -88,6 +95,7 @@ struct BenchmarkManifest {
   std::string robot;
   std::vector<std::string> problems;  // experiment names, in task order
   std::vector<std::string> planners;  // planner names as recorded, in task order
+  std::vector<std::string> train;     // problems experience planners trained on (names), in order
   int runs = 0;
   double timeout = 0.0;
   std::uint64_t seed = 0;

@@ -34,6 +34,11 @@ struct PlannerConfig {
   std::map<std::string, std::string> params;  // OMPL parameter name -> value
   std::string source;  // where it was defined (a file, or "command line"), for messages
 };
+/// A config's experience planner (its `experience` key, as the original's ompl_planning files
+/// write it): "thunder" or "lightning" (OMPL's ompl::tools::Thunder / Lightning around the
+/// config's planner), "" for none. Throws InputError for another value or an mbm planner.
+std::string experienceOf(const PlannerConfig& config);
+
 
 /// Settings of a planning group in a MoveIt ompl_planning.yaml.
 struct GroupPlanningSettings {

@@ -7,8 +7,13 @@
 
 #include <ompl/geometric/SimpleSetup.h>
 
+#include <filesystem>
 #include <memory>
 #include <vector>
+
+namespace ompl::tools {
+class ExperienceSetup;
+}
 
 namespace mbm {
 
@@ -18,9 +23,19 @@ class PlanningContext {
  public:
   /// Sets everything up (ss.setup() included). Throws InputError for a bad planner config;
   /// the problem must have a goal state (PlanningProblem::hasGoalState()).
+  /// A config with an `experience` key (experienceOf) plans through OMPL's Thunder or Lightning,
+  /// with the experience database `experience_file` (loaded when it exists; empty: none).
   PlanningContext(const PlanningProblem& problem, const PlannerConfig& config, double segment_fraction,
-                  std::uint64_t seed);
+                  std::uint64_t seed, const std::filesystem::path& experience_file = {});
   ~PlanningContext();
+
+  /// The experience planner (Thunder or Lightning), or nullptr.
+  ompl::tools::ExperienceSetup* experience() const { return experience_; }
+  /// Paths in the experience database (0 without one).
+  std::size_t experiences() const;
+  /// After a solve: adds its path to the experience database and writes the database to the
+  /// experience file (training). False when there is no experience planner or the write failed.
+  bool recordExperience();
 
   ompl::geometric::SimpleSetup& simpleSetup() { return *ss_; }
   const ompl::base::PlannerPtr& planner() const { return planner_; }
@@ -40,6 +55,7 @@ class PlanningContext {
   std::shared_ptr<GroupValidityChecker> checker_;
   ompl::base::PlannerPtr planner_;
   std::unique_ptr<ompl::base::ScopedState<>> start_, goal_;
+  ompl::tools::ExperienceSetup* experience_ = nullptr;  // ss_ when it is one
 };
 
 /// Sets OMPL's console output to errors only and its global seed, once per process (the
