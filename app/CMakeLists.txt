@@ -1,6 +1,6 @@
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(mbm ${sources})
-target_link_libraries(mbm PRIVATE mbm_benchmark mbm_cluster mbm_report mbm_generate mbm_fit mbm_pictures mbm_sensing CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(mbm PRIVATE mbm_benchmark mbm_cluster mbm_export mbm_report mbm_generate mbm_fit mbm_pictures mbm_sensing CLI11::CLI11 nlohmann_json::nlohmann_json)
 mbm_target_options(mbm)
 if(MBM_BUILD_GUI)
   target_link_libraries(mbm PRIVATE mbm_ui)

@@ -45,6 +45,7 @@ CommandRun addReportCommand(CLI::App& app, const GlobalOptions& global);
 CommandRun addProfileCommand(CLI::App& app, const GlobalOptions& global);
 CommandRun addMergeCommand(CLI::App& app, const GlobalOptions& global);
 CommandRun addSlurmCommand(CLI::App& app, const GlobalOptions& global);
+CommandRun addExportCommand(CLI::App& app, const GlobalOptions& global);
 
 /// The profile of a dataset folder's problems (mbm profile): its robot from `robot` or the
 /// dataset's config.yaml. Throws InputError.

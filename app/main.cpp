@@ -44,6 +44,7 @@ int main(int argc, char** argv) {
   add(mbm::app::addProfileCommand);
   add(mbm::app::addMergeCommand);
   add(mbm::app::addSlurmCommand);
+  add(mbm::app::addExportCommand);
 
   try {
     app.parse(argc, argv);

@@ -91,6 +91,14 @@ target_include_directories(mbm_generate PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/scen
 # Past one machine: shard outputs merged (mbm merge) and Slurm job arrays of shards (mbm slurm).
 mbm_component(cluster DEPS mbm_generate mbm_benchmark PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json)
 
+# Datasets as arrays for learning (mbm export): NPZ through libzip (libzip-dev; NumPy's .npy
+# format is written here, a header and the bytes), HDF5 through libhdf5 (libhdf5-dev, its C API).
+# Both through pkg-config: Debian's CMake config of libzip 1.7 also wants its zipcmp tool, and
+# FindHDF5 wants the C language enabled.
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
+mbm_component(export DEPS mbm_generate PRIVATE_DEPS PkgConfig::LIBZIP PkgConfig::HDF5)
+
 # Pictures without OpenGL: RGBA images, PNG (libpng), animated GIF (giflib), text (stb_truetype
 # from Debian's libstb, with the DejaVu Sans of fonts-dejavu-core), image comparison.
 find_package(PNG REQUIRED)

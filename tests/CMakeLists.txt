@@ -57,7 +57,7 @@ target_link_libraries(test_report PRIVATE SQLite::SQLite3 nlohmann_json::nlohman
 target_include_directories(test_collision PRIVATE ${PROJECT_SOURCE_DIR}/engine/collision)
 target_link_libraries(test_collision PRIVATE PkgConfig::BULLET)
 if(TARGET test_integration)
-  target_link_libraries(test_integration PRIVATE mbm_image mbm_generate mbm_sensing mbm_report mbm_benchmark octomap SQLite::SQLite3)
+  target_link_libraries(test_integration PRIVATE mbm_image mbm_generate mbm_sensing mbm_report mbm_benchmark octomap SQLite::SQLite3 nlohmann_json::nlohmann_json)
   add_dependencies(test_integration mbm)
 endif()
 
