@@ -125,6 +125,25 @@ std::vector<Obstacle> obstaclesOf(const PlanningScene& scene) {
   return out;
 }
 
+// Per problem a list of float vectors of C components, as NAME (n x most x C, NaN-padded) and
+// NAME_count (n).
+template <int C>
+void padded(std::vector<ExportArray>& out, const std::string& name,
+            const std::vector<std::vector<Eigen::Matrix<float, C, 1>>>& lists) {
+  const std::size_t n = lists.size();
+  std::size_t most = 1;
+  for (const auto& l : lists) most = std::max(most, l.size());
+  std::vector<float> values(n * most * C, std::numeric_limits<float>::quiet_NaN());
+  std::vector<std::int32_t> count(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    count[i] = static_cast<std::int32_t>(lists[i].size());
+    for (std::size_t k = 0; k < lists[i].size(); ++k)
+      for (int c = 0; c < C; ++c) values[(i * most + k) * C + static_cast<std::size_t>(c)] = lists[i][k][c];
+  }
+  out.push_back(numeric(name, "<f4", {n, most, static_cast<std::size_t>(C)}, values));
+  out.push_back(numeric(name + "_count", "<i4", {n}, count));
+}
+
 }  // namespace
 
 std::vector<ExportArray> datasetArrays(const RobotModelPtr& model, const fs::path& dir, const ExportOptions& options,
@@ -251,31 +270,9 @@ std::vector<ExportArray> datasetArrays(const RobotModelPtr& model, const fs::pat
   out.push_back(strings("split_names", {split_names.size()}, split_names));
   out.push_back(numeric("split", "|i1", {n}, split));
 
-  if (any_cloud) {
-    std::size_t p = 1;
-    for (const auto& c : clouds) p = std::max(p, c.size());
-    std::vector<float> cloud(n * p * 3, std::numeric_limits<float>::quiet_NaN());
-    std::vector<std::int32_t> cloud_count(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      cloud_count[i] = static_cast<std::int32_t>(clouds[i].size());
-      for (std::size_t k = 0; k < clouds[i].size(); ++k)
-        for (int c = 0; c < 3; ++c) cloud[(i * p + k) * 3 + static_cast<std::size_t>(c)] = clouds[i][k][c];
-    }
-    out.push_back(numeric("cloud", "<f4", {n, p, 3}, cloud));
-    out.push_back(numeric("cloud_count", "<i4", {n}, cloud_count));
-  }
+  if (any_cloud) padded(out, "cloud", clouds);
   if (any_voxels) {
-    std::size_t v = 1;
-    for (const auto& x : voxels) v = std::max(v, x.size());
-    std::vector<float> occupied(n * v * 4, std::numeric_limits<float>::quiet_NaN());
-    std::vector<std::int32_t> occupied_count(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      occupied_count[i] = static_cast<std::int32_t>(voxels[i].size());
-      for (std::size_t k = 0; k < voxels[i].size(); ++k)
-        for (int c = 0; c < 4; ++c) occupied[(i * v + k) * 4 + static_cast<std::size_t>(c)] = voxels[i][k][c];
-    }
-    out.push_back(numeric("occupied", "<f4", {n, v, 4}, occupied));
-    out.push_back(numeric("occupied_count", "<i4", {n}, occupied_count));
+    padded(out, "occupied", voxels);
     out.push_back(numeric("occupied_resolution", "<f8", {n}, resolution));
   }
   return out;
