@@ -8,3 +8,9 @@ if(MBM_BUILD_GUI)
 endif()
 install(TARGETS mbm RUNTIME DESTINATION bin)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/assets ${PROJECT_SOURCE_DIR}/configs DESTINATION share/mbm)
+
+# Python bindings (docs/PYTHON.md).
+option(MBM_BUILD_PYTHON "Build the Python module mbm (needs pybind11-dev, python3-dev)" ON)
+if(MBM_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()

@@ -17,13 +17,15 @@ packages=(
   clang-14 clang libclang-rt-14-dev
   slurm-wlm munge
   libzip-dev libhdf5-dev python3-numpy python3-h5py
+  pybind11-dev python3-dev python3-pytest
 )
 # gnuplot-nox: mbm report draws its plots with gnuplot (PNG through cairo, SVG); chromium: the
 # report's test opens the page in headless Chromium and takes a screenshot; clang and its
 # runtime (libFuzzer, the sanitizers): the sanitizer and fuzz stage (scripts/sanitize.sh);
 # slurm-wlm and munge: the cluster test runs `mbm slurm` on a one-node Slurm of this machine
 # (scripts/slurm-cluster.sh; nothing is started at install); libzip-dev and libhdf5-dev: mbm export
-# writes NPZ and HDF5; python3-numpy and python3-h5py: its test reads them back.
+# writes NPZ and HDF5; python3-numpy and python3-h5py: its test reads them back; pybind11-dev,
+# python3-dev, python3-pytest: the Python module `mbm` and its tests (tests/python).
 
 missing=()
 for p in "${packages[@]}"; do

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The quick start's second command (and what CI runs): installs what mbm needs, builds it
-# with warnings as errors, runs every test, then installs mbm to a temporary prefix and builds
+# with warnings as errors, runs every test (ctest, then the Python module's pytest), then installs mbm to a temporary prefix and builds
 # and runs examples/ against the installed package. Tests that need ../shared (the real robots
 # and the original's problems) skip with a message when it is absent. Then the sanitizer and
 # fuzz stage (scripts/sanitize.sh).
@@ -10,6 +10,11 @@ build="${MBM_BUILD_DIR:-$root/build}"
 "$root/scripts/install-deps.sh"
 "$root/scripts/build.sh" -DMBM_WERROR=ON -DMBM_BUILD_TESTS=ON
 (cd "$build" && ctest --output-on-failure -j "${MBM_JOBS:-2}" --timeout 900)
+
+# The Python module (app/python) under pytest, with Debian's python3 (numpy, h5py) and the build's
+# module and CLI; nothing written into the source tree.
+PYTHONPATH="$build/python" MBM_CLI="$build/app/mbm" PYTHONDONTWRITEBYTECODE=1 \
+  /usr/bin/python3 -m pytest -q -p no:cacheprovider "$root/tests/python"
 
 # The C++ API: `find_package(mbm)` from an installed prefix, the example built and run on a
 # small dataset (the original's box_panda when ../shared is there, else the built-in scene).
