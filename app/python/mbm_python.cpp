@@ -108,7 +108,8 @@ py::array_t<double> toArray(const std::vector<VecX>& rows, std::size_t dof) {
 
 // Collision verdicts of group states (rows of `states`), the other joints at the start's values:
 // 1 free, 0 colliding. The GIL is released while the engine checks.
-py::array_t<bool> check(const Problem& p, py::array_t<double, py::array::c_style | py::array::forcecast> states) {
+py::array_t<bool> check(const Problem& p, py::array_t<double, py::array::c_style | py::array::forcecast> states,
+                        bool one_at_a_time) {
   const std::size_t dof = p.joints.size();
   const bool one = states.ndim() == 1;
   if ((one && static_cast<std::size_t>(states.shape(0)) != dof) ||
@@ -130,7 +131,14 @@ py::array_t<bool> check(const Problem& p, py::array_t<double, py::array::c_style
       s.setGroupPositions(p.problem->group(), in + i * dof);
       std::copy(s.positions().data(), s.positions().data() + vars, rows.begin() + static_cast<std::ptrdiff_t>(i * vars));
     }
-    e->ctx.validStates(e->scratch, rows.data(), n, vars, valid.data());
+    if (one_at_a_time) {  // as `mbm check` checks a state: isValid, no sphere batches
+      for (std::size_t i = 0; i < n; ++i) {
+        e->scratch.setPositions(Eigen::Map<const VecX>(rows.data() + i * vars, static_cast<Eigen::Index>(vars)));
+        valid[i] = e->ctx.isValid(e->scratch) ? 1 : 0;
+      }
+    } else {
+      e->ctx.validStates(e->scratch, rows.data(), n, vars, valid.data());
+    }
     p.pool->give(std::move(e));
   }
   py::array_t<bool> out(static_cast<py::ssize_t>(n));
@@ -257,7 +265,8 @@ py::dict generate(const fs::path& config_file, const fs::path& out, int samples,
 
 py::dict benchmark(const fs::path& dataset, const std::string& planners, int runs, double timeout, const fs::path& out,
                    unsigned jobs, std::uint64_t seed, const std::optional<Robot>& robot, const std::string& config,
-                   const std::string& problems, const std::vector<std::string>& packages) {
+                   const std::string& problems, const std::string& train, const std::string& experience,
+                   const std::vector<std::string>& packages) {
   const ResourceResolver resolver = resolverFor(packages);
   const auto manifest = loadDatasetManifest(dataset, resolver);
   const RobotModelPtr model = robot ? robot->model : loadRobot(robotFromManifest(dataset, resolver), resolver, false);
@@ -273,10 +282,12 @@ py::dict benchmark(const fs::path& dataset, const std::string& planners, int run
   o.seed = seed;
   o.out_dir = out;
   o.robot_name = model->name();
-  auto all = loadBenchmarkProblems(model, dataset, resolver);
-  if (!problems.empty())
-    all = selectProblems(std::move(all), problems, manifest ? manifest->split : Splits{}, manifest ? manifest->samples : 0,
-                         dataset);
+  const auto every = loadBenchmarkProblems(model, dataset, resolver);
+  const Splits splits = manifest ? manifest->split : Splits{};
+  const int samples = manifest ? manifest->samples : 0;
+  const auto all = problems.empty() ? every : selectProblems(every, problems, splits, samples, dataset);
+  if (!train.empty()) o.train = selectProblems(every, train, splits, samples, dataset);
+  o.experience = experience;  // (a string: pathlib turns an empty path into ".")
   BenchmarkSummary s;
   {
     py::gil_scoped_release release;
@@ -357,9 +368,10 @@ PYBIND11_MODULE(mbm, m) {
       .def_property_readonly("start", [](const Problem& p) { return toArray(p.problem->start()); })
       .def_property_readonly("goal", [](const Problem& p) { return toArray(p.problem->goal()); })
       .def_property_readonly("group", [](const Problem& p) { return p.problem->group().name; })
-      .def("check", &check, py::arg("states"),
+      .def("check", &check, py::arg("states"), py::arg("one_at_a_time") = false,
            "Collision verdicts of group states: an array (dof,) or (n, dof) -> bool array (n,), True when free. "
-           "The other joints keep the start's values. Releases the GIL.")
+           "The other joints keep the start's values. Releases the GIL. one_at_a_time: each state as `mbm check` "
+           "checks one (the same verdicts, slower).")
       .def("_time_checks", &timeChecks, py::arg("states"), py::arg("repeats"),
            "Seconds the engine takes for `repeats` batch checks of these states, without Python (a benchmark's "
            "baseline).")
@@ -386,9 +398,10 @@ PYBIND11_MODULE(mbm, m) {
         "(from worker threads, with the GIL). Returns the counts.");
   m.def("benchmark", &benchmark, py::arg("dataset"), py::arg("planners") = "RRTConnect", py::arg("runs") = 10,
         py::arg("timeout") = 10.0, py::arg("out"), py::arg("jobs") = 0, py::arg("seed") = 1,
-        py::arg("robot") = std::nullopt, py::arg("config") = "", py::arg("problems") = "",
-        py::arg("packages") = std::vector<std::string>{},
-        "mbm benchmark: every problem x planner x run on worker threads (the GIL released). Returns the outputs' paths.");
+        py::arg("robot") = std::nullopt, py::arg("config") = "", py::arg("problems") = "", py::arg("train") = "",
+        py::arg("experience") = "", py::arg("packages") = std::vector<std::string>{},
+        "mbm benchmark: every problem x planner x run on worker threads (the GIL released); problems and train as "
+        "--problems and --train (experience planners). Returns the outputs' paths.");
   m.def("read_results", &readResults, py::arg("database"),
         "Every run of a results.db as a dict: experiment, planner, run and each property by name.");
   m.def("export", [](const fs::path& dataset, const fs::path& out, int waypoints, const std::optional<Robot>& robot,

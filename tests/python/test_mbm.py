@@ -40,6 +40,8 @@ def test_batch_checks_equal_one_state_checks():
     states = random_states(p, 10000)
     batch = p.check(states)
     assert batch.dtype == np.bool_ and batch.shape == (10000,)
+    # The CLI's way (isValid, one state at a time) on all 10 000, and one call per state.
+    assert np.array_equal(batch, p.check(states, one_at_a_time=True))
     one = np.array([p.check(s)[0] for s in states[:2000]])
     assert np.array_equal(batch[:2000], one)
     assert 0 < batch.sum() < len(batch), "some states free, some colliding"
@@ -112,6 +114,17 @@ def test_generate_with_progress_benchmark_and_results(tmp_path):
     assert {r["planner"] for r in runs} == {"RRTConnect", "BiEST"}
     assert all(r["solved"] is True for r in runs)
     assert all(isinstance(r["time"], float) for r in runs)
+
+
+def test_thunder_trained_on_half_a_dataset(tmp_path):
+    out = tmp_path / "d"
+    mbm.generate(CONFIG, str(out), samples=6, seed=4, jobs=2)
+    b = mbm.benchmark(str(out), planners="RRTConnect:experience=thunder", runs=1, timeout=10, out=str(tmp_path / "b"),
+                      train="1-3", problems="4-6", jobs=2)
+    runs = mbm.read_results(b["database"])
+    assert sorted(r["experiment"] for r in runs) == ["d/0004", "d/0005", "d/0006"]
+    assert all(r["solved"] and r["experience paths"] > 0 for r in runs)
+    assert (tmp_path / "b" / "experience" / "RRTConnect_experience_thunder.trained").read_text() == "d/0001\nd/0002\nd/0003\n"
 
 
 def test_export(tmp_path):
