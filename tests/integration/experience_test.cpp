@@ -38,6 +38,7 @@ TEST(Experience, ThunderAndLightningTrainOnHalfAndSolveTheRest) {
   EXPECT_THAT(test::readFile(tmp / "b/benchmark.json"), ::testing::HasSubstr("\"train\""));
   // Every run of the test problems solved, the experience planners with a non-empty database.
   std::size_t runs = 0;
+  std::string lightning_paths;  // the trained database's size as Lightning counts it
   const ResultsDatabase db(tmp / "b/results.db");
   for (const auto& [id, e] : db.experiments()) {
     EXPECT_TRUE(e.name == "d/0005" || e.name == "d/0006" || e.name == "d/0007" || e.name == "d/0008") << e.name;
@@ -54,6 +55,12 @@ TEST(Experience, ThunderAndLightningTrainOnHalfAndSolveTheRest) {
         if (experience) {
           EXPECT_GT(std::stoi(property(run, "experience paths")), 0) << p.name;
         }
+        if (p.name.find("lightning") != std::string::npos) {
+          // The same database in every run: read only. (How many of the 4 training paths it
+          // holds depends on whether recall or planning from scratch won each training run.)
+          if (lightning_paths.empty()) lightning_paths = property(run, "experience paths");
+          EXPECT_EQ(property(run, "experience paths"), lightning_paths);
+        }
       }
     }
   }
@@ -68,7 +75,7 @@ TEST(Experience, ThunderAndLightningTrainOnHalfAndSolveTheRest) {
   for (const auto& [id, e] : again.experiments())
     for (const PlannerRecord& p : again.loadRuns(id))
       for (const RunRecord& run : p.runs) {
-        EXPECT_EQ(property(run, "experience paths"), "4");
+        EXPECT_EQ(property(run, "experience paths"), lightning_paths);
       }
 
   // Bad input.
