@@ -67,21 +67,15 @@ void checkShardSet(const std::vector<Shard>& shards, const std::vector<fs::path>
                                           " shard folders of the run");
 }
 
-// Writes `content` to `file` unless it holds those bytes already; a file holding other bytes
-// was checked for before (checkWritable).
-bool writeIfChanged(const fs::path& file, const std::string& content) {
+// Whether `file` must get `from`'s bytes: false when it holds them already. An output file
+// holding other bytes is refused (before anything is written).
+bool needsCopy(const fs::path& from, const fs::path& file) {
   std::error_code ec;
-  if (fs::exists(file, ec) && readTextFile(file) == content) return false;
-  writeFileAtomic(file, content);
-  return true;
-}
-
-void checkWritable(const fs::path& file, const std::string& content, const fs::path& from) {
-  std::error_code ec;
-  if (fs::exists(file, ec) && readTextFile(file) != content)
-    throw InputError(file.string(), "",
-                     "already exists with other content than " + from.string() +
-                         ": the folder holds another dataset or benchmark; choose another output folder");
+  if (!fs::exists(file, ec)) return true;
+  if (fs::file_size(file, ec) == fs::file_size(from, ec) && readTextFile(file) == readTextFile(from)) return false;
+  throw InputError(file.string(), "",
+                   "already exists with other content than " + from.string() +
+                       ": the folder holds another dataset or benchmark; choose another output folder");
 }
 
 // ---- datasets ---------------------------------------------------------------------------
@@ -96,9 +90,16 @@ std::optional<int> problemIndexOf(const std::string& name) {
   return std::stoi(stem.substr(d));
 }
 
-MergeSummary mergeDatasets(const fs::path& out, const std::vector<fs::path>& dirs) {
-  MergeSummary summary;
-  summary.kind = ShardKind::Dataset;
+// A dataset's merge, checked whole: the files to copy (each problem's request last), nothing
+// written yet.
+struct DatasetPlan {
+  fs::path out;
+  std::vector<std::pair<fs::path, fs::path>> copies;  // from, to; config.yaml first
+  std::size_t problems = 0;
+  int shards = 0;
+};
+
+DatasetPlan planDataset(const fs::path& out, const std::vector<fs::path>& dirs) {
   std::vector<Shard> shards;
   std::vector<std::string> manifests;
   for (const fs::path& d : dirs) {
@@ -157,18 +158,34 @@ MergeSummary mergeDatasets(const fs::path& out, const std::vector<fs::path>& dir
 
   // Refused before anything is written: an output holding something else.
   if (fs::exists(out / "shard.yaml")) throw InputError(out.string(), "", "is a shard folder: choose another output folder");
-  checkWritable(out / "config.yaml", manifests.front(), dirs.front() / "config.yaml");
+  DatasetPlan plan;
+  plan.out = out;
+  if (needsCopy(dirs.front() / "config.yaml", out / "config.yaml"))
+    plan.copies.emplace_back(dirs.front() / "config.yaml", out / "config.yaml");
   for (const auto& [k, list] : files)
-    for (const fs::path& f : list) checkWritable(out / f.filename(), readTextFile(f), f);
+    for (const fs::path& f : list)
+      if (needsCopy(f, out / f.filename())) plan.copies.emplace_back(f, out / f.filename());
+  plan.problems = files.size();
+  plan.shards = static_cast<int>(dirs.size());
+  return plan;
+}
 
+// Writes the planned copies (each atomically, in order); the files written.
+std::size_t apply(const DatasetPlan& plan) {
   std::error_code ec;
-  fs::create_directories(out, ec);
-  if (ec) throw InputError(out.string(), "", "cannot create the folder: " + ec.message());
-  summary.written += writeIfChanged(out / "config.yaml", manifests.front());
-  for (const auto& [k, list] : files)
-    for (const fs::path& f : list) summary.written += writeIfChanged(out / f.filename(), readTextFile(f));
-  summary.items = files.size();
-  summary.shards = static_cast<int>(dirs.size());
+  fs::create_directories(plan.out, ec);
+  if (ec) throw InputError(plan.out.string(), "", "cannot create the folder: " + ec.message());
+  for (const auto& [from, to] : plan.copies) writeFileAtomic(to, readTextFile(from));
+  return plan.copies.size();
+}
+
+MergeSummary mergeDatasets(const fs::path& out, const std::vector<fs::path>& dirs) {
+  const DatasetPlan plan = planDataset(out, dirs);
+  MergeSummary summary;
+  summary.kind = ShardKind::Dataset;
+  summary.written = apply(plan);
+  summary.items = plan.problems;
+  summary.shards = plan.shards;
   return summary;
 }
 
@@ -303,7 +320,9 @@ MergeSummary mergeBenchmarks(const fs::path& out, const std::vector<fs::path>& d
     ++summary.written;
   }
   writeRunsCsv(records, out / "summary.csv");
-  summary.written += 1 + writeIfChanged(out / "benchmark.json", manifest_text);
+  const bool same_manifest = fs::exists(out / "benchmark.json", ec) && readTextFile(out / "benchmark.json") == manifest_text;
+  if (!same_manifest) writeFileAtomic(out / "benchmark.json", manifest_text);
+  summary.written += 1 + (same_manifest ? 0 : 1);
   summary.items = found.size();
   summary.shards = static_cast<int>(dirs.size());
   return summary;
@@ -328,23 +347,19 @@ MergeSummary mergeSuites(const fs::path& out, const std::vector<fs::path>& dirs)
                          "missing: the shard has not started dataset " + name + " (continue it with the same mbm suite "
                          "generate command)");
   // Every dataset checked before any is written.
+  std::vector<DatasetPlan> plans;
+  for (const std::string& name : names) {
+    std::vector<fs::path> parts;
+    for (const fs::path& d : dirs) parts.push_back(d / name);
+    plans.push_back(planDataset(out / name, parts));
+  }
   MergeSummary summary;
   summary.kind = ShardKind::Suite;
-  for (const bool write : {false, true}) {
-    for (const std::string& name : names) {
-      std::vector<fs::path> parts;
-      for (const fs::path& d : dirs) parts.push_back(d / name);
-      if (!write) {
-        const fs::path probe = out / name;
-        if (fs::exists(probe / "shard.yaml")) throw InputError(probe.string(), "", "is a shard folder: choose another output folder");
-        continue;
-      }
-      const MergeSummary m = mergeDatasets(out / name, parts);
-      summary.items += m.items;
-      summary.written += m.written;
-      summary.shards = m.shards;
-      ++summary.datasets;
-    }
+  for (const DatasetPlan& plan : plans) {
+    summary.written += apply(plan);
+    summary.items += plan.problems;
+    summary.shards = plan.shards;
+    ++summary.datasets;
   }
   return summary;
 }
