@@ -42,12 +42,7 @@ CommandRun addExportCommand(CLI::App& app, const GlobalOptions& global) {
     std::error_code ec;
     if (!std::filesystem::is_directory(o->dataset, ec))
       throw InputError(o->dataset, "", "no such folder (expected a dataset folder)");
-    std::string robot = o->robot;
-    if (robot.empty()) {
-      const auto manifest = loadDatasetManifest(o->dataset, resolver);
-      if (!manifest) throw InputError("--robot", "", "required: " + o->dataset + " has no config.yaml naming its robot");
-      robot = manifest->robot;
-    }
+    const std::string robot = datasetRobot(o->dataset, o->robot, resolver);
     ExportOptions opts;
     opts.format = format;
     opts.waypoints = o->waypoints;

@@ -194,17 +194,16 @@ py::dict planProblem(const Problem& p, const std::string& planner, double timeou
   return d;
 }
 
-std::string robotFromManifest(const fs::path& dir, const ResourceResolver& resolver) {
-  const auto m = loadDatasetManifest(dir, resolver);
-  if (!m) throw InputError("robot", "", "required: " + dir.string() + " has no config.yaml naming its robot");
-  return m->robot;
+// The robot given, else the dataset's.
+RobotModelPtr modelFor(const fs::path& dir, const std::optional<Robot>& robot, const ResourceResolver& resolver) {
+  return robot ? robot->model : loadRobot(datasetRobot(dir, "", resolver, "robot"), resolver, false);
 }
 
 std::vector<Problem> loadDataset(const fs::path& dir, const std::optional<Robot>& robot,
                                  const std::vector<std::string>& packages, bool sensed) {
   const ResourceResolver resolver = resolverFor(packages);
   if (!fs::is_directory(dir)) throw InputError(dir.string(), "", "no such folder (expected a dataset folder)");
-  const RobotModelPtr model = robot ? robot->model : loadRobot(robotFromManifest(dir, resolver), resolver, false);
+  const RobotModelPtr model = modelFor(dir, robot, resolver);
   std::vector<Problem> out;
   for (BenchmarkProblem& b : loadBenchmarkProblems(model, dir, resolver, {}, sensed)) {
     Problem p;
@@ -269,7 +268,7 @@ py::dict benchmark(const fs::path& dataset, const std::string& planners, int run
                    const std::vector<std::string>& packages) {
   const ResourceResolver resolver = resolverFor(packages);
   const auto manifest = loadDatasetManifest(dataset, resolver);
-  const RobotModelPtr model = robot ? robot->model : loadRobot(robotFromManifest(dataset, resolver), resolver, false);
+  const RobotModelPtr model = modelFor(dataset, robot, resolver);
   fs::path ompl = config.empty() ? fs::path() : resolver.resolve(config);
   if (ompl.empty() && manifest) ompl = manifest->ompl_file;
   const PlannerRegistry registry = ompl.empty() ? PlannerRegistry() : PlannerRegistry::fromYaml(ompl);
@@ -407,7 +406,7 @@ PYBIND11_MODULE(mbm, m) {
   m.def("export", [](const fs::path& dataset, const fs::path& out, int waypoints, const std::optional<Robot>& robot,
                      const std::vector<std::string>& packages) {
           const ResourceResolver resolver = resolverFor(packages);
-          const RobotModelPtr model = robot ? robot->model : loadRobot(robotFromManifest(dataset, resolver), resolver, false);
+          const RobotModelPtr model = modelFor(dataset, robot, resolver);
           ExportOptions o;
           o.format = out.extension() == ".npz" ? "npz" : "hdf5";
           o.waypoints = waypoints;

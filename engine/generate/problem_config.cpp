@@ -235,6 +235,14 @@ std::string problemConfigToYaml(const ProblemConfig& c, const GenerationRecord& 
   return msg::finish(out);
 }
 
+std::string datasetRobot(const std::filesystem::path& dir, const std::string& given, const ResourceResolver& resolver,
+                         const std::string& field) {
+  if (!given.empty()) return given;
+  const auto m = loadDatasetManifest(dir, resolver);
+  if (!m) throw InputError(field, "", "required: " + dir.string() + " has no config.yaml naming its robot");
+  return m->robot;
+}
+
 std::optional<DatasetManifest> loadDatasetManifest(const std::filesystem::path& dir, const ResourceResolver& resolver) {
   const std::filesystem::path file = dir / "config.yaml";
   if (!std::filesystem::exists(file)) return std::nullopt;

@@ -113,5 +113,9 @@ struct DatasetManifest {
 /// resolve; an ompl_config that does not is a warning. Throws InputError.
 std::optional<DatasetManifest> loadDatasetManifest(const std::filesystem::path& dir,
                                                    const ResourceResolver& resolver);
+/// The robot a dataset's problems are for: `given` when not empty, else its manifest's. Throws
+/// InputError naming `field` ("--robot") when it has no manifest.
+std::string datasetRobot(const std::filesystem::path& dir, const std::string& given, const ResourceResolver& resolver,
+                         const std::string& field = "--robot");
 
 }  // namespace mbm
