@@ -135,8 +135,9 @@ std::vector<BenchmarkProblem> selectProblems(std::vector<BenchmarkProblem> probl
       if (q.name == "problem index") return std::stoi(q.value);
     return 0;
   };
-  int last = samples;
-  for (const BenchmarkProblem& p : problems) last = std::max(last, indexOf(p));
+  std::map<int, std::size_t> by_index;  // problem index -> position
+  for (std::size_t i = 0; i < problems.size(); ++i) by_index[indexOf(problems[i])] = i;
+  const int last = std::max(samples, by_index.empty() ? 0 : by_index.rbegin()->first);
   std::vector<int> wanted;
   const bool named = !spec.empty() && std::isalpha(static_cast<unsigned char>(spec[0]));
   if (named) {
@@ -155,9 +156,9 @@ std::vector<BenchmarkProblem> selectProblems(std::vector<BenchmarkProblem> probl
   std::vector<BenchmarkProblem> out;
   std::vector<int> absent;
   for (int k : wanted) {
-    const auto it = std::find_if(problems.begin(), problems.end(), [&](const BenchmarkProblem& p) { return indexOf(p) == k; });
-    if (it == problems.end()) absent.push_back(k);
-    else out.push_back(std::move(*it));
+    const auto it = by_index.find(k);
+    if (it == by_index.end()) absent.push_back(k);
+    else out.push_back(std::move(problems[it->second]));
   }
   if (!absent.empty())
     throw InputError("--problems", "", "'" + spec + "': " + dataset.string() + " has no problem(s) " + indexRangesText(absent));
