@@ -542,22 +542,20 @@ PlanningContext::PlanningContext(const PlanningProblem& problem, const PlannerCo
     if (auto* l = dynamic_cast<ompl::tools::Lightning*>(experience_)) l->setPlannerAllocator(allocate);
     // An empty path keeps the database in memory only; a missing file starts an empty one.
     if (!experience_file.empty()) experience_->setFilePath(experience_file.string());
-    // OMPL 1.5's SPARSdb prints its settings to std::cout while it sets up: not mbm's output.
-    // (Under g_ompl_rng_mutex, held here; mbm writes to std::cout only from the main thread
-    // after planning.)
-    struct NullBuffer : std::streambuf {
+  }
+  // OMPL 1.5's SPARSdb (Thunder) prints its settings to std::cout while it sets up: not mbm's
+  // output. (Under g_ompl_rng_mutex, held here; mbm writes to std::cout only from the main thread
+  // after planning.)
+  struct Silence {
+    struct Null : std::streambuf {
       int overflow(int c) override { return c; }
     } null;
-    std::streambuf* const out = std::cout.rdbuf(&null);
-    try {
-      ss_->setup();
-    } catch (...) {
-      std::cout.rdbuf(out);
-      throw;
+    std::streambuf* out = nullptr;
+    explicit Silence(bool on) : out(on ? std::cout.rdbuf(&null) : nullptr) {}
+    ~Silence() {
+      if (out) std::cout.rdbuf(out);
     }
-    std::cout.rdbuf(out);
-    return;
-  }
+  } silence(experience_ != nullptr);
   ss_->setup();
 }
 
