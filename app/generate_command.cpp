@@ -76,9 +76,11 @@ CommandRun addGenerateCommand(CLI::App& app, const GlobalOptions& global) {
       cmd->add_option("--timeout", o->timeout, "Seconds per verification (default 10; 60 with --compat original)")
           ->capture_default_str();
   cmd->add_option("--compat", o->compat,
-                  "original: generate as the original does where its choices shape the datasets (its swapped "
-                  "variation types, IK not seeded from the start, approximate IK within 0.05, two 60 s "
-                  "verification runs; docs/FIDELITY.md); mbm: mbm's own (default: the config's compat key, else mbm)");
+                  "original: generate as the original's published datasets were made where its choices shape "
+                  "them (IK not seeded from the start, aimed at poses sampled in the query regions, the first "
+                  "acceptable within 0.05, two 60 s verification runs; docs/FIDELITY.md); original-code: the same "
+                  "and the variation types swapped, as the original's code does as shipped; mbm: mbm's own "
+                  "(default: the config's compat key, else mbm)");
   CLI::Option* max_tries = cmd->add_option("--max-tries", o->max_tries,
                                            "Attempts per problem before giving up on it (default 500; 2000 with --sensed, "
                                            "whose OctoMaps reject more scenes)");
@@ -109,7 +111,8 @@ CommandRun addGenerateCommand(CLI::App& app, const GlobalOptions& global) {
     gopts.certify = !o->no_certify;
     gopts.planner = o->planner;
     if (!o->compat.empty()) gopts.compat = o->compat;
-    const bool original = o->compat.empty() ? config.compat == "original" : o->compat == "original";
+    const std::string compat = o->compat.empty() ? config.compat : o->compat;
+    const bool original = compat == "original" || compat == "original-code";
     if (original && timeout->count() == 0) o->timeout = 60.0;  // the original's allowed_planning_time
     gopts.planner_timeout = o->timeout;
     if (o->sensed && max_tries->count() == 0) o->max_tries = 2000;

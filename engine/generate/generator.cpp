@@ -131,9 +131,9 @@ std::shared_ptr<const ProblemGenerator> ProblemGenerator::create(const ProblemCo
   if (approximate != kDefaultApproximate) g->config_.ik_approximate = approximate;
   if (options.planner_timeout <= 0) throw InputError("--timeout", "", "expected a positive number of seconds");
   if (options.compat) {
-    if (*options.compat != "original" && *options.compat != "mbm")
-      throw InputError("--compat", "", "expected original or mbm, got '" + *options.compat + "'");
-    g->config_.compat = *options.compat == "original" ? "original" : "";
+    if (*options.compat != "original" && *options.compat != "original-code" && *options.compat != "mbm")
+      throw InputError("--compat", "", "expected original, original-code or mbm, got '" + *options.compat + "'");
+    g->config_.compat = *options.compat == "mbm" ? "" : *options.compat;
   }
   g->options_.compat = g->config_.compat.empty() ? "mbm" : g->config_.compat;
   g->model_ = loadRobot(config.robot_file.empty() ? config.robot_description : config.robot_file.string(), resolver,
@@ -224,7 +224,7 @@ std::shared_ptr<const ProblemGenerator> ProblemGenerator::create(const ProblemCo
   state.setToDefault();
   g->default_state_ = state.positions();
   g->acm_ = srdfMatrix(model);
-  if (g->options_.compat == "original" && !g->sampler_->articulated()) {
+  if (g->options_.compat->rfind("original", 0) == 0 && !g->sampler_->articulated()) {
     // The original's goals start their IK from its last solution, a goal of the previous
     // problem: near where the query is solved in scenes like this one. Seed each goal query's
     // IK from its solution in the nominal scene (a fixed stream: the same for every problem).
@@ -237,6 +237,7 @@ std::shared_ptr<const ProblemGenerator> ProblemGenerator::create(const ProblemCo
     ik.max_attempts = options.ik_attempts;
     ik.approximate_distance = g->tips_.size() > 1 ? *g->options_.multi_tip_approximate : 0.05;
     ik.first_acceptable = true;
+    ik.sample_targets = true;
     Rng rng(deriveSeed(0x6d626d, 17));
     for (const Query& q : g->goal_queries_) {
       KinematicState s(g->model_);
@@ -275,13 +276,15 @@ GeneratedProblem ProblemGenerator::generate(int index, std::uint64_t seed, const
   IkOptions ik;
   ik.timeout = 1e9;  // attempts only: a time budget would make results depend on the machine
   ik.max_attempts = options_.ik_attempts;
-  const bool original = options_.compat == "original";
+  const bool original = options_.compat->rfind("original", 0) == 0;  // original, original-code
   if (tips_.size() > 1) ik.approximate_distance = *options_.multi_tip_approximate;
   // The original accepts any IK state within 0.05 of the tolerances (validate, valid_distance).
   else if (original) ik.approximate_distance = 0.05;
   // ... and takes the first attempt that ends within it, collision-free (KDL returns its first
   // collision-free result, robowflex validates its distance), not the first exact one.
   ik.first_acceptable = original;
+  // ... and aims each attempt at a pose sampled in the query's region (robowflex's IKQuery).
+  ik.sample_targets = original;
   for (int attempt = 0; attempt < options_.max_tries; ++attempt) {
     if (stop && *stop) {
       out.interrupted = true;

@@ -141,7 +141,8 @@ ProblemConfig loadProblemConfig(const std::filesystem::path& file, const Resourc
   if (const Yaml a = doc["compat"]; a.defined()) {
     c.compat = a.asString();
     if (c.compat == "mbm") c.compat.clear();
-    else if (c.compat != "original") a.fail("expected \"original\" or \"mbm\", got '" + c.compat + "'");
+    else if (c.compat != "original" && c.compat != "original-code")
+      a.fail("expected \"original\", \"original-code\" or \"mbm\", got '" + c.compat + "'");
   }
 
   const Yaml m = doc["mbm"];

@@ -235,7 +235,7 @@ SceneSampler SceneSampler::load(const ProblemConfig& config, const ResourceResol
   if (config.scene_is_urdf) {
     SceneSampler sampler(ArticulatedScene::load(config.scene_file, resolver), config.base_offset, std::move(vars),
                          config.variation_file.string());
-    sampler.setOriginalSampling(config.compat == "original");
+    sampler.setOriginalSampling(config.compat == "original-code");
     return sampler;
   }
   PlanningScene nominal = loadPlanningScene(config.scene_file, resolver);
@@ -245,7 +245,7 @@ SceneSampler SceneSampler::load(const ProblemConfig& config, const ResourceResol
   forwardKinematics(*robot, state);
   resolveObjectFrames(nominal, *robot, state);
   SceneSampler sampler(std::move(nominal), config.base_offset, std::move(vars), config.variation_file.string());
-  sampler.setOriginalSampling(config.compat == "original");
+  sampler.setOriginalSampling(config.compat == "original-code");
   return sampler;
 }
 

@@ -65,6 +65,35 @@ void targetError(const Pose& tip, const IkTarget& t, Eigen::Ref<Eigen::Matrix<do
   rot_err = w_beyond.norm();
 }
 
+// A pose inside the tolerances of `t` (IkOptions::sample_targets), as an exact target: the
+// position uniform in the tolerance box, the orientation turned by x-y-z Euler angles uniform
+// within the orientation tolerances; free axes stay free, tolerances tight elsewhere.
+IkTarget sampledTarget(const IkTarget& t, Rng& rng) {
+  constexpr double kTight = 1e-5;  // KDL's epsilon in MoveIt's KDL plugin
+  IkTarget s = t;
+  const Mat3 P = t.position_axes ? *t.position_axes : Mat3(t.pose.linear());
+  Vec3 u = Vec3::Zero();
+  for (int k = 0; k < 3; ++k) {
+    if (t.position_tolerance[k] < 0) continue;
+    u[k] = rng.uniform(-t.position_tolerance[k], t.position_tolerance[k]);
+    s.position_tolerance[k] = kTight;
+  }
+  s.pose.translation() = t.pose.translation() + P * u;
+  if (!t.position_only) {
+    double a[3] = {0, 0, 0};
+    for (int k = 0; k < 3; ++k) {
+      if (t.orientation_tolerance[k] < 0) continue;
+      a[k] = rng.uniform(-t.orientation_tolerance[k], t.orientation_tolerance[k]);
+      s.orientation_tolerance[k] = kTight;
+    }
+    s.pose.linear() = t.pose.linear() * (Eigen::AngleAxisd(a[0], Vec3::UnitX()) *
+                                         Eigen::AngleAxisd(a[1], Vec3::UnitY()) *
+                                         Eigen::AngleAxisd(a[2], Vec3::UnitZ()))
+                                            .toRotationMatrix();
+  }
+  return s;
+}
+
 }  // namespace
 
 bool withinTolerance(const Pose& tip, const IkTarget& target) {
@@ -107,6 +136,13 @@ IkResult solveIk(const RobotModel& model, const GroupModel& group, KinematicStat
     }
     bool met = false;
     double attempt_best = std::numeric_limits<double>::infinity();  // closest iterate (approximations)
+    // What this attempt aims at: the tolerance regions, or a pose sampled in each.
+    std::vector<IkTarget> sampled;
+    if (options.sample_targets) {
+      sampled.reserve(targets.size());
+      for (const IkTarget& t : targets) sampled.push_back(sampledTarget(t, rng));
+    }
+    const std::vector<IkTarget>& aim = options.sample_targets ? sampled : targets;
     for (int it = 0; it < options.max_iterations; ++it) {
       ++result.iterations;
       state.setGroupPositions(group, q.data());
@@ -114,7 +150,7 @@ IkResult solveIk(const RobotModel& model, const GroupModel& group, KinematicStat
       double worst_p = 0.0, worst_r = 0.0, worst_sum = 0.0;
       for (std::size_t k = 0; k < targets.size(); ++k) {
         double p, r;
-        targetError(tipPose(state, targets[k]), targets[k], e.segment<6>(static_cast<Eigen::Index>(6 * k)), p, r, 0.5);
+        targetError(tipPose(state, aim[k]), aim[k], e.segment<6>(static_cast<Eigen::Index>(6 * k)), p, r, 0.5);
         worst_p = std::max(worst_p, p);
         worst_r = std::max(worst_r, r);
         worst_sum = std::max(worst_sum, p + r);
@@ -126,6 +162,17 @@ IkResult solveIk(const RobotModel& model, const GroupModel& group, KinematicStat
       if (worst_p + worst_r < result.position_error + result.orientation_error) {
         result.position_error = worst_p;
         result.orientation_error = worst_r;
+      }
+      if (worst_p == 0.0 && worst_r == 0.0 && options.sample_targets &&
+          !std::all_of(targets.begin(), targets.end(),
+                       [&](const IkTarget& t) { return withinTolerance(tipPose(state, t), t); })) {
+        // The sampled pose is reached but lies beyond a tolerance (Euler angles against
+        // rotation-vector components): an approximation of the region, judged below.
+        if (options.approximate_distance > 0) {
+          attempt_best = 0.0;
+          attempt_best_q = q;
+        }
+        break;
       }
       if (worst_p == 0.0 && worst_r == 0.0) {
         const bool check = options.check_collisions && collision;
@@ -141,10 +188,10 @@ IkResult solveIk(const RobotModel& model, const GroupModel& group, KinematicStat
         break;  // a colliding solution: restart elsewhere
       }
       for (std::size_t k = 0; k < targets.size(); ++k) {
-        const Vec3 point = targets[k].offset.translation();
-        jacobian(model, state, group, targets[k].link, point, Jt);
+        const Vec3 point = aim[k].offset.translation();
+        jacobian(model, state, group, aim[k].link, point, Jt);
         J.block(static_cast<Eigen::Index>(6 * k), 0, 6, n) = Jt;
-        if (targets[k].position_only) J.block(static_cast<Eigen::Index>(6 * k) + 3, 0, 3, n).setZero();
+        if (aim[k].position_only) J.block(static_cast<Eigen::Index>(6 * k) + 3, 0, 3, n).setZero();
       }
       // Damped least squares: dq = J^T (J J^T + lambda^2 I)^-1 e.
       JJt.noalias() = J * J.transpose();

@@ -292,7 +292,7 @@ TEST(CliCompat, OriginalIsRecordedAndChecked) {
   test::expectCliError(mbmBuiltin("generate " + config + out + " --samples 3 --timeout 5"),
                        {"config.yaml", "other settings"});
   test::expectCliError(mbmBuiltin("generate " + config + " --out " + test::quote(tmp / "e") + " --compat ros"),
-                       {"--compat", "original or mbm", "ros"});
+                       {"--compat", "original, original-code or mbm", "ros"});
   fs::remove_all(tmp);
 }
 

@@ -89,12 +89,14 @@ struct GeneratorOptions {
   /// them all, as the original does (0.05). 0: exact only. Single end-effectors: always exact.
   /// Unset: the config's ik_approximate, else 0.05 (ProblemGenerator::options() has it set).
   std::optional<double> multi_tip_approximate;
-  /// "original": generate as the original does where its choices shape the datasets
-  /// (docs/FIDELITY.md): its swapped variation types; IK seeded as the original's, which starts
-  /// from the last solution it found (the previous problem's goal): here from the goal query's
-  /// solution in the nominal scene, so that problem i still depends on the seed and i only;
-  /// IK solutions within 0.05 of the tolerances accepted for every end-effector; two
-  /// verification runs. "mbm" or unset: the config's `compat`, else mbm's own behaviour.
+  /// "original": generate as the original's published datasets were made, where its choices
+  /// shape them (docs/FIDELITY.md): IK seeded as the original's, which starts from the last
+  /// solution it found (the previous problem's goal): here from the goal query's solution in the
+  /// nominal scene, so that problem i still depends on the seed and i only; each IK attempt aimed
+  /// at a pose sampled in the query's region, the first acceptable one taken, within 0.05 of
+  /// the tolerances for every end-effector; two verification runs. "original-code": the same
+  /// and the variation types swapped, as the original's code does as shipped (its published
+  /// datasets do not show the swap). "mbm" or unset: the config's `compat`, else mbm's own.
   std::optional<std::string> compat;
 };
 

@@ -50,6 +50,13 @@ struct IkOptions {
   /// original's IK does (KDL returns its first collision-free result, robowflex validates it
   /// against valid_distance), instead of searching every attempt for an exact solution first.
   bool first_acceptable = false;
+  /// Each attempt aims at a pose sampled inside the tolerances instead of at the region: the
+  /// position uniformly in the tolerance box, the orientation turned by x-y-z Euler angles each
+  /// uniform within its tolerance, as the original's robowflex IKQuery samples its regions
+  /// (Geometry::sample, TF::sampleOrientation) and then asks KDL for that exact pose. An
+  /// attempt that reaches its sampled pose is then judged against the tolerances (met:
+  /// solved; else an approximation, see approximate_distance). Free axes stay free.
+  bool sample_targets = false;
 };
 
 enum class IkStatus {

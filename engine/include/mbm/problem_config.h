@@ -77,9 +77,9 @@ struct ProblemConfig {
   /// within D of the tolerances when none meets them all (GeneratorOptions::multi_tip_approximate;
   /// a command line's --ik-approximate wins). Unset: 0.05, the original's.
   std::optional<double> ik_approximate;
-  /// mbm's extension (`compat: original`): generate as the original does where its choices shape
-  /// the datasets (ProblemGenerator, docs/FIDELITY.md); empty: mbm's own behaviour. A command
-  /// line's --compat wins.
+  /// mbm's extension (`compat: original` or `original-code`): generate as the original does where
+  /// its choices shape the datasets (ProblemGenerator, docs/FIDELITY.md); empty: mbm's own
+  /// behaviour. A command line's --compat wins.
   std::string compat;
 
   GenerationRecord generation;  // the manifest's mbm: section, if any

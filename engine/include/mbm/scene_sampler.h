@@ -102,6 +102,7 @@ class SceneSampler {
   bool articulated() const { return articulated_ != nullptr; }
   /// Variations drawn as the original draws them (sampleVariation's `original`).
   void setOriginalSampling(bool on) { original_sampling_ = on; }
+  bool originalSampling() const { return original_sampling_; }
 
  private:
   void validate(const PlanningScene& scene, const std::string& source) const;

@@ -697,7 +697,30 @@ TEST(CompatOriginal, RecordedDeterministicAndGoalsSeededFromTheNominalSolutions)
 
   // Bad values are one clear error.
   o.compat = "ros";
-  EXPECT_INPUT_ERROR(ProblemGenerator::create(config, r, o), "--compat", "original or mbm", "ros");
+  EXPECT_INPUT_ERROR(ProblemGenerator::create(config, r, o), "--compat", "original, original-code or mbm", "ros");
+  setWarningsEnabled(true);
+}
+
+// The original's published datasets show no swap of the variation types (docs/FIDELITY.md:
+// their "uniform" World offsets stay within the bounds), so `original` samples what the file
+// says; `original-code` swaps them as the original's code does as shipped. Both seed the IK
+// as the original does.
+TEST(CompatOriginal, OnlyOriginalCodeSwapsTheVariationTypes) {
+  setWarningsEnabled(false);
+  const ResourceResolver r;
+  const ProblemConfig config = loadProblemConfig(test::sourceDir() / "configs/problems/box_panda.yaml", r);
+  GeneratorOptions o;
+  o.verify = false;
+  for (const std::string mode : {"mbm", "original", "original-code"}) {
+    o.compat = mode;
+    const auto g = ProblemGenerator::create(config, r, o);
+    EXPECT_EQ(g->options().compat, mode);
+    EXPECT_EQ(g->sampler().originalSampling(), mode == "original-code") << mode;
+    EXPECT_EQ(g->nominalGoalSeeds().empty(), mode == "mbm") << mode;
+    if (mode != "mbm") {
+      EXPECT_NE(problemConfigToYaml(g->config(), {}).find("compat: " + mode), std::string::npos) << mode;
+    }
+  }
   setWarningsEnabled(true);
 }
 

@@ -130,6 +130,62 @@ TEST(Ik, FirstAcceptableTakesTheFirstApproximationAsTheOriginalDoes) {
   EXPECT_NEAR(first.position_error, 0.01, 1e-3);
 }
 
+// With sample_targets each attempt aims at a pose drawn inside the region (robowflex's
+// IKQuery), so the tips of solutions from one seed spread over the whole tolerance box; aimed
+// at the region itself, the solver stops where it first enters it (the side facing the seed).
+TEST(Ik, SampledTargetsSpreadOverTheRegionAsTheOriginalDoes) {
+  MBM_REQUIRE_SHARED();
+  auto model = loadShared("packages/motion_bench_maker/configs/robots/panda.yaml");
+  const GroupModel& g = model->group("panda_arm");
+  KinematicState state(model);
+  forwardKinematics(*model, state);
+  const VecX seed = state.groupPositions(g);
+  IkTarget region;  // a 10 cm box 20 cm ahead of the tip (half extents 5 cm), orientation +-0.2 about z
+  region.link = g.tips.front();
+  region.pose = state.linkPose(region.link) * makePose(Vec3(0.2, 0, 0), Quat::Identity());
+  region.position_tolerance = Vec3::Constant(0.05);
+  region.position_axes = Mat3::Identity();
+  region.orientation_tolerance = Vec3(1e-3, 1e-3, 0.2);
+  auto offsets = [&](bool sample) {
+    std::vector<double> along;  // the tip's offset from the region's centre along the approach
+    const Vec3 approach = (region.pose.translation() - state.linkPose(region.link).translation()).normalized();
+    Rng rng(21);
+    for (int i = 0; i < 60; ++i) {
+      state.setGroupPositions(g, seed.data());
+      forwardKinematics(*model, state);
+      IkOptions o;
+      o.check_collisions = false;
+      o.timeout = 1e9;
+      o.sample_targets = sample;
+      o.approximate_distance = sample ? 0.05 : 0.0;
+      const IkResult r = solveIk(*model, g, state, {region}, nullptr, rng, o);
+      EXPECT_TRUE(r.usable()) << i;
+      if (!r.usable()) continue;
+      EXPECT_LE(r.position_error + r.orientation_error, 0.05) << i;
+      along.push_back((tipPose(state, region).translation() - region.pose.translation()).dot(approach));
+    }
+    return along;
+  };
+  const std::vector<double> plain = offsets(false), sampled = offsets(true);
+  auto spread = [](const std::vector<double>& v) {
+    double m = 0, s = 0;
+    for (double x : v) m += x / v.size();
+    for (double x : v) s += (x - m) * (x - m) / v.size();
+    return std::sqrt(s);
+  };
+  auto mean = [](const std::vector<double>& v) {
+    double m = 0;
+    for (double x : v) m += x / v.size();
+    return m;
+  };
+  // From one seed, aimed at the region: always the same near face (offset about -2.5 cm, the
+  // half-shrunk box), no spread. Sampled: centred, spread like a uniform of +-5 cm (2.9 cm).
+  EXPECT_LT(spread(plain), 0.002);
+  EXPECT_LT(mean(plain), -0.02);
+  EXPECT_GT(spread(sampled), 0.02);
+  EXPECT_NEAR(mean(sampled), 0.0, 0.012);
+}
+
 TEST(Ik, CollisionAwareSolutionsAreFree) {
   MBM_REQUIRE_SHARED();
   auto model = loadShared("packages/motion_bench_maker/configs/robots/panda.yaml");
