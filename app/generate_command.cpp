@@ -111,8 +111,7 @@ CommandRun addGenerateCommand(CLI::App& app, const GlobalOptions& global) {
     gopts.certify = !o->no_certify;
     gopts.planner = o->planner;
     if (!o->compat.empty()) gopts.compat = o->compat;
-    const std::string compat = o->compat.empty() ? config.compat : o->compat;
-    const bool original = compat == "original" || compat == "original-code";
+    const bool original = ProblemConfig::originalCompat(o->compat.empty() ? config.compat : o->compat);
     if (original && timeout->count() == 0) o->timeout = 60.0;  // the original's allowed_planning_time
     gopts.planner_timeout = o->timeout;
     if (o->sensed && max_tries->count() == 0) o->max_tries = 2000;

@@ -224,7 +224,7 @@ std::shared_ptr<const ProblemGenerator> ProblemGenerator::create(const ProblemCo
   state.setToDefault();
   g->default_state_ = state.positions();
   g->acm_ = srdfMatrix(model);
-  if (g->options_.compat->rfind("original", 0) == 0 && !g->sampler_->articulated()) {
+  if (ProblemConfig::originalCompat(*g->options_.compat) && !g->sampler_->articulated()) {
     // The original's goals start their IK from its last solution, a goal of the previous
     // problem: near where the query is solved in scenes like this one. Seed each goal query's
     // IK from its solution in the nominal scene (a fixed stream: the same for every problem).
@@ -276,7 +276,7 @@ GeneratedProblem ProblemGenerator::generate(int index, std::uint64_t seed, const
   IkOptions ik;
   ik.timeout = 1e9;  // attempts only: a time budget would make results depend on the machine
   ik.max_attempts = options_.ik_attempts;
-  const bool original = options_.compat->rfind("original", 0) == 0;  // original, original-code
+  const bool original = ProblemConfig::originalCompat(*options_.compat);
   if (tips_.size() > 1) ik.approximate_distance = *options_.multi_tip_approximate;
   // The original accepts any IK state within 0.05 of the tolerances (validate, valid_distance).
   else if (original) ik.approximate_distance = 0.05;

@@ -122,6 +122,8 @@ IkResult solveIk(const RobotModel& model, const GroupModel& group, KinematicStat
   double best_approx_error = std::numeric_limits<double>::infinity();
   double best_approx_p = 0.0, best_approx_r = 0.0;
   auto elapsed = [&] { return std::chrono::duration<double>(clock::now() - t0).count(); };
+  std::vector<IkTarget> sampled(options.sample_targets ? targets.size() : 0);  // per attempt
+  const std::vector<IkTarget>& aim = options.sample_targets ? sampled : targets;
 
   for (int attempt = 0; attempt < options.max_attempts; ++attempt) {
     if (attempt > 0 && elapsed() > options.timeout) break;
@@ -137,12 +139,8 @@ IkResult solveIk(const RobotModel& model, const GroupModel& group, KinematicStat
     bool met = false;
     double attempt_best = std::numeric_limits<double>::infinity();  // closest iterate (approximations)
     // What this attempt aims at: the tolerance regions, or a pose sampled in each.
-    std::vector<IkTarget> sampled;
-    if (options.sample_targets) {
-      sampled.reserve(targets.size());
-      for (const IkTarget& t : targets) sampled.push_back(sampledTarget(t, rng));
-    }
-    const std::vector<IkTarget>& aim = options.sample_targets ? sampled : targets;
+    if (options.sample_targets)
+      for (std::size_t k = 0; k < targets.size(); ++k) sampled[k] = sampledTarget(targets[k], rng);
     for (int it = 0; it < options.max_iterations; ++it) {
       ++result.iterations;
       state.setGroupPositions(group, q.data());

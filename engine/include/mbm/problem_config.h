@@ -81,6 +81,11 @@ struct ProblemConfig {
   /// its choices shape the datasets (ProblemGenerator, docs/FIDELITY.md); empty: mbm's own
   /// behaviour. A command line's --compat wins.
   std::string compat;
+  /// Whether `compat` (a config's key or --compat) generates as the original does: "original"
+  /// or "original-code".
+  static bool originalCompat(const std::string& compat) {
+    return compat == "original" || compat == "original-code";
+  }
 
   GenerationRecord generation;  // the manifest's mbm: section, if any
 };
