@@ -1,4 +1,5 @@
 #include <mbm/benchmark.h>
+#include <mbm/worker_thread.h>
 #include <mbm/error.h>
 #include <mbm/limits.h>
 #include <mbm/log.h>
@@ -582,7 +583,7 @@ BenchmarkSummary runBenchmark(const std::vector<BenchmarkProblem>& problems, con
   };
   unsigned threads = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
   threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(1, tasks.size())));
-  std::vector<std::thread> pool;
+  std::vector<WorkerThread> pool;  // deep stacks: OMPL's planners recurse
   for (unsigned w = 0; w < threads; ++w) pool.emplace_back(worker);
   for (auto& th : pool) th.join();
   if (failure) std::rethrow_exception(failure);

@@ -1,6 +1,7 @@
 // The editor's background jobs (editor_jobs.h): one worker thread each, atomics for progress,
 // a mutex around the values handed back.
 #include <mbm/editor_jobs.h>
+#include <mbm/worker_thread.h>
 
 #include <mbm/collision.h>
 #include <mbm/error.h>
@@ -530,7 +531,7 @@ class Worker {
       std::lock_guard<std::mutex> lock(mutex_);
       running_ = true;
     }
-    thread_ = std::thread([this, body = std::move(body)] {
+    thread_ = WorkerThread([this, body = std::move(body)] {
       body();
       {
         std::lock_guard<std::mutex> lock(mutex_);
@@ -552,7 +553,7 @@ class Worker {
   bool cancelled() const { return cancel_.load(); }
 
  private:
-  std::thread thread_;
+  WorkerThread thread_;  // deep stack: jobs run OMPL's planners, which recurse
   std::atomic<bool> cancel_{false};
   mutable std::mutex mutex_;
   mutable std::condition_variable cv_;

@@ -1,4 +1,5 @@
 #include <mbm/error.h>
+#include <mbm/worker_thread.h>
 #include <mbm/generator.h>
 #include <mbm/limits.h>
 #include <mbm/log.h>
@@ -36,6 +37,9 @@ void GenerationStats::add(const GenerationStats& o) {
 }
 
 namespace {
+
+/// Iterations of the IK per attempt in --compat original: KDL's in MoveIt's KDL plugin (500).
+constexpr int kOriginalIkIterations = 500;
 
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
@@ -235,9 +239,13 @@ std::shared_ptr<const ProblemGenerator> ProblemGenerator::create(const ProblemCo
     IkOptions ik;
     ik.timeout = 1e9;
     ik.max_attempts = options.ik_attempts;
+    // A seed need only be near: approximations count here for one tip too.
     ik.approximate_distance = g->tips_.size() > 1 ? *g->options_.multi_tip_approximate : 0.05;
     ik.first_acceptable = true;
     ik.sample_targets = true;
+    ik.original_validation = true;
+    ik.kdl_steps = true;
+    ik.max_iterations = kOriginalIkIterations;
     Rng rng(deriveSeed(0x6d626d, 17));
     for (const Query& q : g->goal_queries_) {
       KinematicState s(g->model_);
@@ -277,14 +285,23 @@ GeneratedProblem ProblemGenerator::generate(int index, std::uint64_t seed, const
   ik.timeout = 1e9;  // attempts only: a time budget would make results depend on the machine
   ik.max_attempts = options_.ik_attempts;
   const bool original = ProblemConfig::originalCompat(*options_.compat);
+  // Several tips at once: the closest state within multi_tip_approximate of the tolerances
+  // (the original's multi-target BioIK returns only approximate solutions).
   if (tips_.size() > 1) ik.approximate_distance = *options_.multi_tip_approximate;
-  // The original accepts any IK state within 0.05 of the tolerances (validate, valid_distance).
-  else if (original) ik.approximate_distance = 0.05;
-  // ... and takes the first attempt that ends within it, collision-free (KDL returns its first
-  // collision-free result, robowflex validates its distance), not the first exact one.
+  // --compat original, as robowflex's IKQuery with MoveIt's KDL plugin: each attempt aims at a
+  // pose sampled in the query's region, steps as KDL does for up to its 500 iterations, and
+  // is judged as robowflex validates it (no collision, distance from the region's centre at
+  // most valid_distance 0.05); the first collision-free state that passes is taken. KDL's
+  // "approximate solutions" need no part here for one tip: an attempt that has not converged
+  // in 500 iterations has stalled far from the pose, and the original's published goals lie
+  // within their tolerances (docs/FIDELITY.md); mbm's damped steps, by contrast, ended near
+  // the pose when they stalled at a joint limit, and accepting those put hands against the
+  // objects they reach for.
   ik.first_acceptable = original;
-  // ... and aims each attempt at a pose sampled in the query's region (robowflex's IKQuery).
   ik.sample_targets = original;
+  ik.original_validation = original;
+  ik.kdl_steps = original;
+  if (original) ik.max_iterations = kOriginalIkIterations;
   for (int attempt = 0; attempt < options_.max_tries; ++attempt) {
     if (stop && *stop) {
       out.interrupted = true;
@@ -613,9 +630,8 @@ GenerationSummary generateDataset(const ProblemGenerator& generator, const Gener
       }
     }
   };
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
+  std::vector<WorkerThread> pool;  // deep stacks: verification runs OMPL's planners, which recurse
+  for (unsigned t = 0; t < threads; ++t) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
   if (error) std::rethrow_exception(error);
   std::sort(summary.failed.begin(), summary.failed.end());

@@ -68,6 +68,11 @@ void targetError(const Pose& tip, const IkTarget& t, Eigen::Ref<Eigen::Matrix<do
 // A pose inside the tolerances of `t` (IkOptions::sample_targets), as an exact target: the
 // position uniform in the tolerance box, the orientation turned by x-y-z Euler angles uniform
 // within the orientation tolerances; free axes stay free, tolerances tight elsewhere.
+// IkOptions::kdl_steps: the damping standing in for KDL's truncated SVD. (Not Eigen's
+// JacobiSVD: its instantiation here was measured to interpose on libompl's own, after which
+// OMPL's random projections broke: LBKPIECE1 no longer solved the built-in box and crashed.)
+constexpr double kKdlDamping = 1e-5;
+
 IkTarget sampledTarget(const IkTarget& t, Rng& rng) {
   constexpr double kTight = 1e-5;  // KDL's epsilon in MoveIt's KDL plugin
   IkTarget s = t;
@@ -103,6 +108,25 @@ bool withinTolerance(const Pose& tip, const IkTarget& target) {
   return p == 0.0 && r == 0.0;
 }
 
+double originalQueryDistance(const KinematicState& state, const std::vector<IkTarget>& targets) {
+  if (targets.empty()) return 0.0;
+  const double w = 1.0 / static_cast<double>(targets.size());
+  double d = 0.0;
+  for (const IkTarget& t : targets) {
+    const Pose tip = tipPose(state, t);
+    d += w * (tip.translation() - t.pose.translation()).norm();
+    if (t.position_only) continue;
+    // MoveIt's OrientationConstraint: x-y-z Euler angles of the rotation from the target, each
+    // folded to its distance from 0 or pi.
+    const Vec3 a = (t.pose.linear().transpose() * tip.linear()).eulerAngles(0, 1, 2);
+    for (int k = 0; k < 3; ++k) {
+      if (t.orientation_tolerance[k] < 0) continue;  // a free axis (mbm's): no constraint
+      d += 0.5 * w * std::min(std::abs(a[k]), M_PI - std::abs(a[k]));
+    }
+  }
+  return d;
+}
+
 IkResult solveIk(const RobotModel& model, const GroupModel& group, KinematicState& state,
                  const std::vector<IkTarget>& targets, CollisionContext* collision, Rng& rng,
                  const IkOptions& options) {
@@ -113,7 +137,7 @@ IkResult solveIk(const RobotModel& model, const GroupModel& group, KinematicStat
   const auto m = static_cast<Eigen::Index>(6 * targets.size());
   Eigen::Matrix<double, 6, Eigen::Dynamic> Jt(6, n);
   MatX J(m, n);
-  VecX e(m), dq(n), q(n);
+  VecX e(m), dq(n), q(n), weight = VecX::Ones(n), q_backup(n);
   MatX JJt(m, m);
   const VecX seed = state.groupPositions(group);
   result.position_error = result.orientation_error = std::numeric_limits<double>::infinity();
@@ -137,6 +161,8 @@ IkResult solveIk(const RobotModel& model, const GroupModel& group, KinematicStat
       }
     }
     bool met = false;
+    weight.setOnes();
+    double kdl_last = std::numeric_limits<double>::infinity(), kdl_step = 1.0;
     double attempt_best = std::numeric_limits<double>::infinity();  // closest iterate (approximations)
     // What this attempt aims at: the tolerance regions, or a pose sampled in each.
     if (options.sample_targets)
@@ -173,6 +199,10 @@ IkResult solveIk(const RobotModel& model, const GroupModel& group, KinematicStat
         break;
       }
       if (worst_p == 0.0 && worst_r == 0.0) {
+        if (options.original_validation && originalQueryDistance(state, targets) > options.valid_distance) {
+          met = true;  // within the region but too far from its centre: the original rejects it
+          break;
+        }
         const bool check = options.check_collisions && collision;
         if (!check || collision->isValid(state)) {  // isValid: through the sphere layer
           result.status = IkStatus::Solved;
@@ -185,12 +215,68 @@ IkResult solveIk(const RobotModel& model, const GroupModel& group, KinematicStat
         met = true;
         break;  // a colliding solution: restart elsewhere
       }
-      for (std::size_t k = 0; k < targets.size(); ++k) {
-        const Vec3 point = aim[k].offset.translation();
-        jacobian(model, state, group, aim[k].link, point, Jt);
-        J.block(static_cast<Eigen::Index>(6 * k), 0, 6, n) = Jt;
-        if (aim[k].position_only) J.block(static_cast<Eigen::Index>(6 * k) + 3, 0, 3, n).setZero();
+      auto fillJacobian = [&] {
+        for (std::size_t k = 0; k < targets.size(); ++k) {
+          const Vec3 point = aim[k].offset.translation();
+          jacobian(model, state, group, aim[k].link, point, Jt);
+          J.block(static_cast<Eigen::Index>(6 * k), 0, 6, n) = Jt;
+          if (aim[k].position_only) J.block(static_cast<Eigen::Index>(6 * k) + 3, 0, 3, n).setZero();
+        }
+      };
+      if (options.kdl_steps) {
+        // MoveIt's KDL plugin (CartToJnt): a full weighted pseudo-inverse step while the error
+        // shrinks; when it grows, back to the last good state with a smaller step; joints a
+        // step stops at a limit weigh 0.01 in the next; a stalled search is wiggled.
+        double err = 0.0;  // KDL's: the larger of the position and rotation error norms
+        for (std::size_t k = 0; k < targets.size(); ++k) {
+          const auto ek = e.segment<6>(static_cast<Eigen::Index>(6 * k));
+          err = std::max({err, ek.head<3>().norm(), ek.tail<3>().norm()});
+        }
+        if (err >= kdl_last) {
+          const double old = kdl_step;
+          kdl_step *= std::min(0.2, kdl_last / err);
+          dq *= kdl_step / old;
+          q = q_backup;
+        } else {
+          q_backup = q;
+          kdl_step = 1.0;
+          kdl_last = err;
+          fillJacobian();
+          // The weighted pseudo-inverse as a least-squares step with a vanishing damping (KDL's
+          // SVD drops singular values below 1e-5 of the largest; the damping stands in for it
+          // near singularities).
+          J = J * weight.asDiagonal();
+          JJt.noalias() = J * J.transpose();
+          JJt.diagonal().array() += kKdlDamping * kKdlDamping;
+          dq.noalias() = J.transpose() * JJt.ldlt().solve(e);
+          dq = dq.cwiseProduct(weight);
+        }
+        auto clip = [&] {
+          weight.setOnes();
+          for (Eigen::Index i = 0; i < n; ++i) {
+            const JointModel& j = model.joint(group.active_joints[static_cast<std::size_t>(i)]);
+            if (j.wraps()) continue;
+            const double hi = j.upper - q[i], lo = j.lower - q[i];
+            if (dq[i] > hi) dq[i] = hi;
+            else if (dq[i] < lo) dq[i] = lo;
+            else continue;
+            weight[i] = 0.01;
+          }
+        };
+        clip();
+        if (dq.lpNorm<1>() < 1e-5) {  // stuck in a singularity
+          if (kdl_step < 1e-5) break;  // cannot reach the target
+          kdl_last = std::numeric_limits<double>::infinity();
+          for (Eigen::Index i = 0; i < n; ++i) dq[i] = rng.uniform(-1.0, 1.0) * std::min(0.1, err);
+          clip();
+          weight.setOnes();
+        }
+        q += dq;
+        for (Eigen::Index i = 0; i < n; ++i)
+          if (model.joint(group.active_joints[static_cast<std::size_t>(i)]).wraps()) q[i] = std::remainder(q[i], 2 * M_PI);
+        continue;
       }
+      fillJacobian();
       // Damped least squares: dq = J^T (J J^T + lambda^2 I)^-1 e.
       JJt.noalias() = J * J.transpose();
       JJt.diagonal().array() += options.damping * options.damping;
@@ -209,8 +295,9 @@ IkResult solveIk(const RobotModel& model, const GroupModel& group, KinematicStat
       }
     }
     // The attempt's end state, if it is the closest acceptable approximation so far.
-    if (!met && options.approximate_distance > 0 && attempt_best <= options.approximate_distance &&
-        attempt_best < best_approx_error) {
+    if (!met && options.approximate_distance > 0 &&
+        (options.original_validation ? std::isfinite(attempt_best)
+                                     : attempt_best <= options.approximate_distance && attempt_best < best_approx_error)) {
       state.setGroupPositions(group, attempt_best_q.data());
       forwardKinematics(model, state);
       double worst = 0.0, wp = 0.0, wr = 0.0;
@@ -222,6 +309,7 @@ IkResult solveIk(const RobotModel& model, const GroupModel& group, KinematicStat
         wp = std::max(wp, p);
         wr = std::max(wr, r);
       }
+      if (options.original_validation) worst = originalQueryDistance(state, targets);
       const bool check = options.check_collisions && collision;
       if (worst <= options.approximate_distance && worst < best_approx_error) {
         if (!check || collision->isValid(state)) {  // isValid: through the sphere layer

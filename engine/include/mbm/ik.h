@@ -57,7 +57,28 @@ struct IkOptions {
   /// attempt that reaches its sampled pose is then judged against the tolerances (met:
   /// solved; else an approximation, see approximate_distance). Free axes stay free.
   bool sample_targets = false;
+  /// Judge each attempt's end state as the original's robowflex validates an IK result
+  /// (IKQuery::validate with valid_distance = approximate_distance): accepted when it is
+  /// collision-free and its distance to the query is at most approximate_distance, the
+  /// distance being MoveIt's KinematicConstraintSet::decide sum over the n tips of
+  /// (1/n) * |tip position - centre of its region| + (1/2n) * (sum of the absolute x-y-z Euler
+  /// angles of its rotation from the target). A state within the tolerances but farther than
+  /// that (a large region's corner) is rejected; one outside them but near the centre (an
+  /// attempt that did not converge) is accepted as an approximation.
+  bool original_validation = false;
+  /// The distance original_validation accepts a state within its tolerances at.
+  double valid_distance = 0.05;
+  /// Steps as MoveIt's KDL plugin takes them (the original's IK, CartToJnt): a full
+  /// pseudo-inverse step while the error shrinks, back to the last good state with a smaller
+  /// step when it grows, a joint stopped at a limit weighing 0.01 in the next step, a wiggle
+  /// when the search stalls. Converges from far more random starts than the damped steps (the
+  /// original's goals lie within their tolerances); damping and max_step are then unused.
+  bool kdl_steps = false;
 };
+
+/// The original's validation distance of the tips at `state` to `targets`
+/// (IkOptions::original_validation).
+double originalQueryDistance(const KinematicState& state, const std::vector<IkTarget>& targets);
 
 enum class IkStatus {
   Solved,        // within tolerance and, when checked, collision-free

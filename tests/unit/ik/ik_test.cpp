@@ -4,6 +4,8 @@
 #include <mbm/ik.h>
 #include <mbm/log.h>
 
+#include <cstdio>
+
 namespace mbm {
 namespace {
 
@@ -24,15 +26,18 @@ VecX randomGroupState(const RobotModel& m, const GroupModel& g, Rng& rng) {
   return q;
 }
 
+// The real arms of ../shared and their IK groups.
+struct ArmCase {
+  const char* file;
+  const char* group;
+};
+const ArmCase kRealArms[] = {{"packages/motion_bench_maker/configs/robots/panda.yaml", "panda_arm"},
+                             {"robots/ur5.yaml", "manipulator"},
+                             {"packages/motion_bench_maker/configs/robots/fetch.yaml", "arm_with_torso"}};
+
 TEST(Ik, ReachesRandomReachablePosesOfEveryRealArm) {
   MBM_REQUIRE_SHARED();
-  struct Case {
-    const char* file;
-    const char* group;
-  };
-  for (const Case c : {Case{"packages/motion_bench_maker/configs/robots/panda.yaml", "panda_arm"},
-                       Case{"robots/ur5.yaml", "manipulator"},
-                       Case{"packages/motion_bench_maker/configs/robots/fetch.yaml", "arm_with_torso"}}) {
+  for (const ArmCase& c : kRealArms) {
     auto model = loadShared(c.file);
     const GroupModel& g = model->group(c.group);
     KinematicState state(model);
@@ -66,6 +71,102 @@ TEST(Ik, ReachesRandomReachablePosesOfEveryRealArm) {
       EXPECT_TRUE(withinBounds(*model, g, state.positions()));
     }
     EXPECT_GE(solved, trials * 95 / 100) << c.file << " solved " << solved << " of " << trials;
+  }
+}
+
+// kdl_steps (--compat original: MoveIt's KDL plugin's steps) reaches random reachable poses of
+// every real arm too, to KDL's 1e-5, within joint limits; the result is a function of the seed.
+TEST(Ik, KdlStepsReachRandomReachablePosesOfEveryRealArm) {
+  MBM_REQUIRE_SHARED();
+  for (const ArmCase& c : kRealArms) {
+    auto model = loadShared(c.file);
+    const GroupModel& g = model->group(c.group);
+    KinematicState state(model);
+    Rng rng(23);
+    int solved = 0, iterations = 0;
+    const int trials = 60;
+    for (int t = 0; t < trials; ++t) {
+      const VecX truth = randomGroupState(*model, g, rng);
+      state.setGroupPositions(g, truth.data());
+      forwardKinematics(*model, state);
+      IkTarget target;
+      target.link = g.tips.front();
+      target.pose = tipPose(state, target);
+      target.position_tolerance = Vec3::Constant(1e-5);
+      target.orientation_tolerance = Vec3::Constant(1e-5);
+      const VecX start = randomGroupState(*model, g, rng);
+      IkOptions o;
+      o.check_collisions = false;
+      o.timeout = 1e9;
+      o.max_attempts = 50;
+      o.max_iterations = 500;
+      o.kdl_steps = true;
+      auto run = [&](std::uint64_t seed) {
+        state.setGroupPositions(g, start.data());
+        Rng r(seed);
+        return solveIk(*model, g, state, {target}, nullptr, r, o);
+      };
+      const IkResult r = run(static_cast<std::uint64_t>(t));
+      if (!r.solved()) continue;
+      ++solved;
+      iterations += r.iterations;
+      forwardKinematics(*model, state);
+      const Pose tip = tipPose(state, target);
+      const Vec3 d = target.pose.linear().transpose() * (tip.translation() - target.pose.translation());
+      EXPECT_LE(d.cwiseAbs().maxCoeff(), 1e-5 + 1e-12) << c.file;  // per axis of the target frame
+      EXPECT_TRUE(withinBounds(*model, g, state.positions())) << c.file;
+      const IkResult again = run(static_cast<std::uint64_t>(t));
+      EXPECT_EQ(again.q, r.q) << c.file;
+    }
+    std::printf("%s: kdl_steps solved %d of %d, %.0f iterations per solve\n", c.file, solved, trials,
+                solved ? static_cast<double>(iterations) / solved : 0.0);
+    EXPECT_GE(solved, trials * 9 / 10) << c.file << " solved " << solved << " of " << trials;
+  }
+}
+
+// original_validation judges a state as robowflex validates an IK result: MoveIt's constraint
+// distance from the region's centre (position, plus half the Euler angles), not the
+// tolerances. A tip inside a large region but 8 cm from its centre is refused; one near the
+// centre is taken.
+TEST(Ik, OriginalValidationMeasuresFromTheRegionsCentre) {
+  MBM_REQUIRE_SHARED();
+  auto model = loadShared("packages/motion_bench_maker/configs/robots/panda.yaml");
+  const GroupModel& g = model->group("panda_arm");
+  KinematicState state(model);
+  forwardKinematics(*model, state);
+  const VecX seed = state.groupPositions(g);
+  IkTarget t;
+  t.link = g.tips.front();
+  const Pose tip = tipPose(state, t);
+  // The distance itself: 3 cm off and turned 0.04 rad about x gives 0.03 + 0.04 / 2.
+  t.pose = tip * makePose(Vec3(0.03, 0, 0), Quat(Eigen::AngleAxisd(0.04, Vec3::UnitX())));
+  EXPECT_NEAR(originalQueryDistance(state, {t}), 0.05, 1e-9);
+  // Two tips weigh 1/2 each: the same target twice gives the same distance.
+  EXPECT_NEAR(originalQueryDistance(state, {t, t}), 0.05, 1e-9);
+  // A 20 cm box whose centre lies 8 cm from the tip: the seed is within its tolerances.
+  t.pose = tip * makePose(Vec3(0.08, 0, 0), Quat::Identity());
+  t.position_tolerance = Vec3::Constant(0.1);
+  t.position_axes = Mat3::Identity();
+  IkOptions o;
+  o.check_collisions = false;
+  o.timeout = 1e9;
+  o.max_attempts = 200;  // 6.5 % of the box lies within 5 cm of its centre
+  o.max_iterations = 500;
+  o.kdl_steps = true;
+  Rng rng(3);
+  const IkResult plain = solveIk(*model, g, state, {t}, nullptr, rng, o);
+  ASSERT_TRUE(plain.solved());
+  EXPECT_EQ(plain.attempts, 1);
+  EXPECT_TRUE(plain.q.isApprox(seed));  // within the box already: taken as it is
+  o.sample_targets = true;
+  o.original_validation = true;
+  for (int i = 0; i < 10; ++i) {
+    state.setGroupPositions(g, seed.data());
+    forwardKinematics(*model, state);
+    const IkResult r = solveIk(*model, g, state, {t}, nullptr, rng, o);
+    ASSERT_TRUE(r.solved()) << i;
+    EXPECT_LE(originalQueryDistance(state, {t}), 0.05 + 1e-12) << i;
+    EXPECT_FALSE(r.q.isApprox(seed)) << i;
   }
 }
 
