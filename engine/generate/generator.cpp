@@ -38,8 +38,17 @@ void GenerationStats::add(const GenerationStats& o) {
 
 namespace {
 
-/// Iterations of the IK per attempt in --compat original: KDL's in MoveIt's KDL plugin (500).
-constexpr int kOriginalIkIterations = 500;
+/// --compat original's IK, as robowflex's IKQuery with MoveIt's KDL plugin: each attempt aims
+/// at a pose sampled in the query's region, steps as KDL does for up to its 500 iterations, and
+/// is judged as robowflex validates it (no collision, distance from the region's centre at most
+/// valid_distance 0.05); the first collision-free state that passes is taken.
+void useOriginalIk(IkOptions& ik) {
+  ik.first_acceptable = true;
+  ik.sample_targets = true;
+  ik.original_validation = true;
+  ik.kdl_steps = true;
+  ik.max_iterations = 500;  // KDL's in MoveIt's KDL plugin
+}
 
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
@@ -241,11 +250,7 @@ std::shared_ptr<const ProblemGenerator> ProblemGenerator::create(const ProblemCo
     ik.max_attempts = options.ik_attempts;
     // A seed need only be near: approximations count here for one tip too.
     ik.approximate_distance = g->tips_.size() > 1 ? *g->options_.multi_tip_approximate : 0.05;
-    ik.first_acceptable = true;
-    ik.sample_targets = true;
-    ik.original_validation = true;
-    ik.kdl_steps = true;
-    ik.max_iterations = kOriginalIkIterations;
+    useOriginalIk(ik);
     Rng rng(deriveSeed(0x6d626d, 17));
     for (const Query& q : g->goal_queries_) {
       KinematicState s(g->model_);
@@ -288,20 +293,12 @@ GeneratedProblem ProblemGenerator::generate(int index, std::uint64_t seed, const
   // Several tips at once: the closest state within multi_tip_approximate of the tolerances
   // (the original's multi-target BioIK returns only approximate solutions).
   if (tips_.size() > 1) ik.approximate_distance = *options_.multi_tip_approximate;
-  // --compat original, as robowflex's IKQuery with MoveIt's KDL plugin: each attempt aims at a
-  // pose sampled in the query's region, steps as KDL does for up to its 500 iterations, and
-  // is judged as robowflex validates it (no collision, distance from the region's centre at
-  // most valid_distance 0.05); the first collision-free state that passes is taken. KDL's
-  // "approximate solutions" need no part here for one tip: an attempt that has not converged
-  // in 500 iterations has stalled far from the pose, and the original's published goals lie
-  // within their tolerances (docs/FIDELITY.md); mbm's damped steps, by contrast, ended near
-  // the pose when they stalled at a joint limit, and accepting those put hands against the
-  // objects they reach for.
-  ik.first_acceptable = original;
-  ik.sample_targets = original;
-  ik.original_validation = original;
-  ik.kdl_steps = original;
-  if (original) ik.max_iterations = kOriginalIkIterations;
+  // --compat original: useOriginalIk. KDL's "approximate solutions" need no part here for one
+  // tip: an attempt that has not converged in 500 iterations has stalled far from the pose,
+  // and the original's published goals lie within their tolerances (docs/FIDELITY.md); mbm's
+  // damped steps, by contrast, ended near the pose when they stalled at a joint limit, and
+  // accepting those put hands against the objects they reach for.
+  if (original) useOriginalIk(ik);
   for (int attempt = 0; attempt < options_.max_tries; ++attempt) {
     if (stop && *stop) {
       out.interrupted = true;

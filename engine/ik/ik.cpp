@@ -65,14 +65,14 @@ void targetError(const Pose& tip, const IkTarget& t, Eigen::Ref<Eigen::Matrix<do
   rot_err = w_beyond.norm();
 }
 
-// A pose inside the tolerances of `t` (IkOptions::sample_targets), as an exact target: the
-// position uniform in the tolerance box, the orientation turned by x-y-z Euler angles uniform
-// within the orientation tolerances; free axes stay free, tolerances tight elsewhere.
 // IkOptions::kdl_steps: the damping standing in for KDL's truncated SVD. (Not Eigen's
 // JacobiSVD: its instantiation here was measured to interpose on libompl's own, after which
 // OMPL's random projections broke: LBKPIECE1 no longer solved the built-in box and crashed.)
 constexpr double kKdlDamping = 1e-5;
 
+// A pose inside the tolerances of `t` (IkOptions::sample_targets), as an exact target: the
+// position uniform in the tolerance box, the orientation turned by x-y-z Euler angles uniform
+// within the orientation tolerances; free axes stay free, tolerances tight elsewhere.
 IkTarget sampledTarget(const IkTarget& t, Rng& rng) {
   constexpr double kTight = 1e-5;  // KDL's epsilon in MoveIt's KDL plugin
   IkTarget s = t;
@@ -223,6 +223,12 @@ IkResult solveIk(const RobotModel& model, const GroupModel& group, KinematicStat
           if (aim[k].position_only) J.block(static_cast<Eigen::Index>(6 * k) + 3, 0, 3, n).setZero();
         }
       };
+      // Damped least squares: dq = J^T (J J^T + lambda^2 I)^-1 e.
+      auto dampedStep = [&](double lambda) {
+        JJt.noalias() = J * J.transpose();
+        JJt.diagonal().array() += lambda * lambda;
+        dq.noalias() = J.transpose() * JJt.ldlt().solve(e);
+      };
       if (options.kdl_steps) {
         // MoveIt's KDL plugin (CartToJnt): a full weighted pseudo-inverse step while the error
         // shrinks; when it grows, back to the last good state with a smaller step; joints a
@@ -246,9 +252,7 @@ IkResult solveIk(const RobotModel& model, const GroupModel& group, KinematicStat
           // SVD drops singular values below 1e-5 of the largest; the damping stands in for it
           // near singularities).
           J = J * weight.asDiagonal();
-          JJt.noalias() = J * J.transpose();
-          JJt.diagonal().array() += kKdlDamping * kKdlDamping;
-          dq.noalias() = J.transpose() * JJt.ldlt().solve(e);
+          dampedStep(kKdlDamping);
           dq = dq.cwiseProduct(weight);
         }
         auto clip = [&] {
@@ -277,10 +281,7 @@ IkResult solveIk(const RobotModel& model, const GroupModel& group, KinematicStat
         continue;
       }
       fillJacobian();
-      // Damped least squares: dq = J^T (J J^T + lambda^2 I)^-1 e.
-      JJt.noalias() = J * J.transpose();
-      JJt.diagonal().array() += options.damping * options.damping;
-      dq.noalias() = J.transpose() * JJt.ldlt().solve(e);
+      dampedStep(options.damping);
       const double biggest = dq.cwiseAbs().maxCoeff();
       if (biggest > options.max_step) dq *= options.max_step / biggest;
       if (biggest < 1e-12) break;  // stuck
