@@ -33,7 +33,7 @@ struct GenerateCli {
   CLI::Option* ik_approximate_option = nullptr;
   bool json = false;
   bool render = false;
-  bool sensed = false, pointcloud = false;
+  bool sensed = false, pointcloud = false, no_sensed = false;
   std::string compat;
   std::string shard;
   std::string split;
@@ -77,8 +77,9 @@ CommandRun addGenerateCommand(CLI::App& app, const GlobalOptions& global) {
           ->capture_default_str();
   cmd->add_option("--compat", o->compat,
                   "original: generate as the original's published datasets were made where its choices shape "
-                  "them (IK not seeded from the start, aimed at poses sampled in the query regions, the first "
-                  "acceptable within 0.05, two 60 s verification runs; docs/FIDELITY.md); original-code: the same "
+                  "them (every scene sensed as with --sensed, IK started where the last IK left the robot, aimed at "
+                  "poses sampled in the query regions, the first acceptable within 0.05, two 60 s verification "
+                  "runs; docs/FIDELITY.md); original-code: the same "
                   "and the variation types swapped, as the original's code does as shipped; mbm: mbm's own "
                   "(default: the config's compat key, else mbm)");
   CLI::Option* max_tries = cmd->add_option("--max-tries", o->max_tries,
@@ -94,6 +95,10 @@ CommandRun addGenerateCommand(CLI::App& app, const GlobalOptions& global) {
                 "Sensed problems too: each sampled scene is sensed (the config's sensors file) and the queries and "
                 "verification avoid its objects and its OctoMap; scene_sensedNNNN.yaml beside each problem");
   cmd->add_flag("--pointcloud", o->pointcloud, "With --sensed: also scene_pcdNNNN.pcd, the depth cameras' cloud");
+  cmd->add_flag("--no-sensed", o->no_sensed,
+                "With --compat original: do not sense the scenes (the original's published datasets were made "
+                "with sensing, their IK and verification avoiding the OctoMap too; without it they see the objects "
+                "alone)");
   cmd->add_option("--split", o->split,
                   "Named splits of the problems, in order, by percent: train=80,test=20 makes problems 1-80 the "
                   "training set of 100 (recorded in config.yaml; mbm benchmark --problems train selects them)");
@@ -113,6 +118,21 @@ CommandRun addGenerateCommand(CLI::App& app, const GlobalOptions& global) {
     if (!o->compat.empty()) gopts.compat = o->compat;
     const bool original = ProblemConfig::originalCompat(o->compat.empty() ? config.compat : o->compat);
     if (original && timeout->count() == 0) o->timeout = 60.0;  // the original's allowed_planning_time
+    // The original's published datasets were made with `sensed:=true` (its
+    // problems/generate_all_*.sh): every scene sensed, IK and verification avoiding the OctoMap's
+    // voxels (the sensors file's resolution, 2 cm in the original's) as well as the objects, which
+    // keeps goals and starts off the objects' surfaces.
+    if (o->no_sensed && (!original || o->sensed))
+      throw InputError("--no-sensed", "", o->sensed ? "--sensed or --no-sensed, not both"
+                                                    : "only with --compat original (it turns off the sensing that implies)");
+    if (original && !o->no_sensed && !o->sensed) {
+      if (!config.sensors_file.empty())
+        o->sensed = true;
+      else
+        warn(config.file.string() + ": no sensors file, so --compat original cannot sense its scenes as the original "
+             "did (its goals may come nearer the objects than the original's)");
+    }
+
     gopts.planner_timeout = o->timeout;
     if (o->sensed && max_tries->count() == 0) o->max_tries = 2000;
     gopts.max_tries = o->max_tries;

@@ -41,11 +41,22 @@ DatasetProfile profileProblems(const std::string& dataset, const std::vector<Ben
         d2 += d * d;
       }
       row.joint_distance = std::sqrt(d2);
+      for (std::size_t k = 0; k < p.group().active_joints.size(); ++k) {
+        const double v = p.goal()[static_cast<Eigen::Index>(k)];
+        const bool wraps = p.model()->joints()[static_cast<std::size_t>(p.group().active_joints[k])].wraps();
+        row.goal_joints.push_back(wraps ? std::remainder(v, 2.0 * M_PI) : v);
+      }
       row.straight_valid = pathValid(p, {p.start(), p.goal()}, segment_fraction);
     } else {
       row.goal_clearance = kNaN;
       row.joint_distance = kNaN;
     }
+    if (profile.joint_names.empty())
+      for (const int j : p.group().active_joints) {
+        const JointModel& jm = p.model()->joints()[static_cast<std::size_t>(j)];
+        profile.joint_names.push_back(jm.name);
+        profile.joint_units.push_back(jm.type == JointModel::Type::Prismatic ? "m" : "rad");
+      }
     profile.problems.push_back(std::move(row));
   }
   return profile;

@@ -48,6 +48,9 @@ void useOriginalIk(IkOptions& ik) {
   ik.original_validation = true;
   ik.kdl_steps = true;
   ik.max_iterations = 500;  // KDL's in MoveIt's KDL plugin
+  // Not continue_stalled, although KDL and robowflex do so: measured, it keeps cage's and
+  // table_pick's goals nearer the original's but makes 84 of table_under_pick's 100 start-goal
+  // pairs near ones (the original's: 49) and needs 10 times the attempts (docs/FIDELITY.md).
 }
 
 using Clock = std::chrono::steady_clock;
@@ -237,28 +240,6 @@ std::shared_ptr<const ProblemGenerator> ProblemGenerator::create(const ProblemCo
   state.setToDefault();
   g->default_state_ = state.positions();
   g->acm_ = srdfMatrix(model);
-  if (ProblemConfig::originalCompat(*g->options_.compat) && !g->sampler_->articulated()) {
-    // The original's goals start their IK from its last solution, a goal of the previous
-    // problem: near where the query is solved in scenes like this one. Seed each goal query's
-    // IK from its solution in the nominal scene (a fixed stream: the same for every problem).
-    PlanningScene nominal = g->sampler_->nominal();
-    nominal.robot_state = stateMessage(model, g->default_state_);
-    nominal.acm = g->acm_;
-    CollisionContext ctx(CollisionWorld::create(g->model_, nominal));
-    IkOptions ik;
-    ik.timeout = 1e9;
-    ik.max_attempts = options.ik_attempts;
-    // A seed need only be near: approximations count here for one tip too.
-    ik.approximate_distance = g->tips_.size() > 1 ? *g->options_.multi_tip_approximate : 0.05;
-    useOriginalIk(ik);
-    Rng rng(deriveSeed(0x6d626d, 17));
-    for (const Query& q : g->goal_queries_) {
-      KinematicState s(g->model_);
-      s.setPositions(g->default_state_);
-      const IkResult r = solveIk(model, *g->group_, s, g->targets(q, nominal), &ctx, rng, ik);
-      g->nominal_goal_seeds_.push_back(r.usable() ? r.q : VecX());
-    }
-  }
   return g;
 }
 
@@ -299,6 +280,14 @@ GeneratedProblem ProblemGenerator::generate(int index, std::uint64_t seed, const
   // damped steps, by contrast, ended near the pose when they stalled at a joint limit, and
   // accepting those put hands against the objects they reach for.
   if (original) useOriginalIk(ik);
+  // The original's scratch state: where the chain of earlier problems left it, then carried on
+  // by this problem's own attempts (each query's IK starts where the last one ended).
+  VecX scratch;
+  if (original) {
+    const auto t = Clock::now();
+    scratch = originalScratch(index, seed);
+    st.ik_seconds += since(t);
+  }
   for (int attempt = 0; attempt < options_.max_tries; ++attempt) {
     if (stop && *stop) {
       out.interrupted = true;
@@ -314,20 +303,12 @@ GeneratedProblem ProblemGenerator::generate(int index, std::uint64_t seed, const
       st.sample_seconds += since(t0);
       continue;
     }
-    scene.robot_model_name = model.name();
-    scene.robot_state = stateMessage(model, default_state_);
-    scene.acm = acm_;
+    completeScene(scene);
     st.sample_seconds += since(t0);
 
     const Query* start_query = nullptr;
     const Query* goal_query = nullptr;
-    if (!pairs_.empty()) {
-      const auto& [s, g] = pairs_[static_cast<std::size_t>(rng.below(pairs_.size()))];
-      start_query = &start_queries_[s];
-      goal_query = &goal_queries_[g];
-    } else {
-      goal_query = &goal_queries_[static_cast<std::size_t>(rng.below(goal_queries_.size()))];
-    }
+    pickQueries(rng, start_query, goal_query);
 
     MotionPlanRequest request;
     std::vector<VecX> path;
@@ -338,25 +319,18 @@ GeneratedProblem ProblemGenerator::generate(int index, std::uint64_t seed, const
       KinematicState state(model_);
       state.setPositions(default_state_);
       CollisionContext ctx(world);
-      // The original's IK starts from the robot's scratch state, which holds the last solution
-      // it found (the previous problem's, or the previous query's): where a query's IK starts
-      // from anything but the start it plans from, start here from a random state instead.
-      // The goal query's nominal solution (see create()), else a random state.
-      auto originalSeed = [&]() {
-        const std::size_t gi = static_cast<std::size_t>(goal_query - goal_queries_.data());
-        if (gi < nominal_goal_seeds_.size() && nominal_goal_seeds_[gi].size() > 0) {
-          state.setGroupPositions(*group_, nominal_goal_seeds_[gi].data());
-          return;
-        }
-        for (std::size_t k = 0; k < group_->active_joints.size(); ++k) {
-          const JointModel& j = model.joints()[static_cast<std::size_t>(group_->active_joints[k])];
-          state.setPosition(group_->variables[k], rng.uniform(j.lower, j.upper));
-        }
-      };
+      // The original's IK starts from the robot's scratch state, which holds the last IK
+      // result: where a query's IK starts from anything but the start it plans from, start
+      // there.
+      auto originalSeed = [&]() { state.setGroupPositions(*group_, scratch.data()); };
       auto solve = [&](const Query& q, CollisionContext& c, std::map<std::string, std::size_t>& failures) {
         const IkResult r = solveIk(model, *group_, state, targets(q, scene), &c, rng, ik);
         ++st.ik_solves;
         st.ik_seconds += r.seconds;
+        if (original) {  // what the search leaves in the scratch state: its result, else a random state
+          if (r.usable()) scratch = state.groupPositions(*group_);
+          else randomGroupState(rng, scratch);
+        }
         if (r.usable()) {
           ++st.ik_successes;
           if (r.status == IkStatus::Approximate) ++st.ik_approximate;
@@ -465,6 +439,66 @@ GeneratedProblem ProblemGenerator::generate(int index, std::uint64_t seed, const
     return out;
   }
   return out;
+}
+
+void ProblemGenerator::pickQueries(Rng& rng, const Query*& start, const Query*& goal) const {
+  start = nullptr;
+  if (!pairs_.empty()) {
+    const auto& [s, g] = pairs_[static_cast<std::size_t>(rng.below(pairs_.size()))];
+    start = &start_queries_[s];
+    goal = &goal_queries_[g];
+  } else {
+    goal = &goal_queries_[static_cast<std::size_t>(rng.below(goal_queries_.size()))];
+  }
+}
+
+void ProblemGenerator::completeScene(PlanningScene& scene) const {
+  scene.robot_model_name = model_->name();
+  scene.robot_state = stateMessage(*model_, default_state_);
+  scene.acm = acm_;
+}
+
+void ProblemGenerator::randomGroupState(Rng& rng, VecX& q) const {
+  q.resize(static_cast<Eigen::Index>(group_->active_joints.size()));
+  for (std::size_t k = 0; k < group_->active_joints.size(); ++k) {
+    const JointModel& j = model_->joints()[static_cast<std::size_t>(group_->active_joints[k])];
+    q[static_cast<Eigen::Index>(k)] = rng.uniform(j.lower, j.upper);
+  }
+}
+
+VecX ProblemGenerator::originalScratch(int index, std::uint64_t seed) const {
+  const RobotModel& model = *model_;
+  KinematicState state(model_);
+  state.setPositions(default_state_);
+  IkOptions ik;
+  ik.timeout = 1e9;
+  ik.max_attempts = options_.ik_attempts;
+  if (tips_.size() > 1) ik.approximate_distance = *options_.multi_tip_approximate;
+  useOriginalIk(ik);
+  // A stream of its own, apart from the attempt's: the attempt draws what it drew before.
+  Rng rng(deriveSeed(deriveSeed(seed, static_cast<std::uint64_t>(index)), 0x6f72696731ull));
+  // The state a query's IK leaves: its solution, else (a search that failed) a random one.
+  auto solve = [&](const Query& q, const PlanningScene& scene, CollisionContext& ctx) {
+    if (solveIk(model, *group_, state, targets(q, scene), &ctx, rng, ik).usable()) return;
+    VecX random;
+    randomGroupState(rng, random);
+    state.setGroupPositions(*group_, random.data());
+  };
+  for (int m = 0; m < options_.original_chain; ++m) {
+    bool ok = true;
+    PlanningScene scene = sampler_->sample(rng, ok);
+    if (!ok) continue;
+    completeScene(scene);
+    CollisionContext ctx(CollisionWorld::create(model_, scene));
+    const Query* start_query = nullptr;
+    const Query* goal_query = nullptr;
+    pickQueries(rng, start_query, goal_query);
+    // The original tries the goal's IK whether or not the start's succeeded (createRequest).
+    // Objects a start grasps are left out here: the chain carries only the arm's state on.
+    if (start_query) solve(*start_query, scene, ctx);
+    solve(*goal_query, scene, ctx);
+  }
+  return state.groupPositions(*group_);
 }
 
 void saveGeneratedProblem(const GeneratedProblem& p, const ProblemGenerator& generator, const std::filesystem::path& dir) {

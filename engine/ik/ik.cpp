@@ -147,6 +147,8 @@ IkResult solveIk(const RobotModel& model, const GroupModel& group, KinematicStat
   double best_approx_p = 0.0, best_approx_r = 0.0;
   auto elapsed = [&] { return std::chrono::duration<double>(clock::now() - t0).count(); };
   std::vector<IkTarget> sampled(options.sample_targets ? targets.size() : 0);  // per attempt
+  VecX end_q(n);          // continue_stalled: where the last attempt ended
+  bool end_free = false;  // and whether that state is collision-free
   const std::vector<IkTarget>& aim = options.sample_targets ? sampled : targets;
 
   for (int attempt = 0; attempt < options.max_attempts; ++attempt) {
@@ -154,6 +156,8 @@ IkResult solveIk(const RobotModel& model, const GroupModel& group, KinematicStat
     ++result.attempts;
     if (attempt == 0) {
       q = seed;
+    } else if (options.continue_stalled && end_free) {
+      q = end_q;
     } else {
       for (Eigen::Index i = 0; i < n; ++i) {
         const JointModel& j = model.joint(group.active_joints[static_cast<std::size_t>(i)]);
@@ -294,6 +298,12 @@ IkResult solveIk(const RobotModel& model, const GroupModel& group, KinematicStat
           q[i] = std::clamp(q[i], j.lower, j.upper);
         }
       }
+    }
+    if (options.continue_stalled) {
+      end_q = q;
+      state.setGroupPositions(group, q.data());
+      forwardKinematics(model, state);
+      end_free = !(options.check_collisions && collision) || collision->isValid(state);
     }
     // The attempt's end state, if it is the closest acceptable approximation so far.
     if (!met && options.approximate_distance > 0 &&

@@ -293,6 +293,15 @@ TEST(CliCompat, OriginalIsRecordedAndChecked) {
                        {"config.yaml", "other settings"});
   test::expectCliError(mbmBuiltin("generate " + config + " --out " + test::quote(tmp / "e") + " --compat ros"),
                        {"--compat", "original, original-code or mbm", "ros"});
+  // --compat original senses every scene, as the original's published datasets were made;
+  // --no-sensed turns that off and means nothing without it.
+  EXPECT_TRUE(fs::exists(tmp / "d" / "scene_sensed0001.yaml"));
+  test::expectCliError(mbmBuiltin("generate " + config + " --out " + test::quote(tmp / "e") + " --no-sensed"),
+                       {"--no-sensed", "only with --compat original"});
+  r = mbmBuiltin("generate " + config + " --out " + test::quote(tmp / "f") +
+                 " --samples 1 --compat original --no-sensed --timeout 5");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_FALSE(fs::exists(tmp / "f" / "scene_sensed0001.yaml"));
   fs::remove_all(tmp);
 }
 

@@ -158,6 +158,7 @@ TEST_F(CliReport, DatasetProfileAloneAndInAReport) {
   ASSERT_EQ(fixed.status, 0) << fixed.err;
   EXPECT_THAT(fixed.out, HasSubstr("box_panda: 2 problems (against box_panda)"));
   EXPECT_THAT(fixed.out, HasSubstr("time per run"));
+  EXPECT_THAT(fixed.out, HasSubstr("goal panda_joint7"));  // the goals joint by joint
   EXPECT_TRUE(fs::exists(tmp_ / "p4" / "difficulty" / "1-box_panda" / "results.db"));
   const std::string json = readFile(tmp_ / "p4" / "profile.json");
   EXPECT_THAT(json, HasSubstr("\"reference\""));

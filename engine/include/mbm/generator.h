@@ -90,14 +90,20 @@ struct GeneratorOptions {
   /// Unset: the config's ik_approximate, else 0.05 (ProblemGenerator::options() has it set).
   std::optional<double> multi_tip_approximate;
   /// "original": generate as the original's published datasets were made, where its choices
-  /// shape them (docs/FIDELITY.md): IK seeded as the original's, which starts from the last
-  /// solution it found (the previous problem's goal): here from the goal query's solution in the
-  /// nominal scene, so that problem i still depends on the seed and i only; each IK attempt aimed
+  /// shape them (docs/FIDELITY.md): IK seeded as the original's, which starts from whatever its
+  /// robot's scratch state holds, the last IK result of the problems before (see
+  /// original_chain), so that problem i still depends on the seed and i only; each IK attempt aimed
   /// at a pose sampled in the query's region, the first acceptable one taken, within 0.05 of
   /// the tolerances for every end-effector; two verification runs. "original-code": the same
   /// and the variation types swapped, as the original's code does as shipped (its published
   /// datasets do not show the swap). "mbm" or unset: the config's `compat`, else mbm's own.
   std::optional<std::string> compat;
+  /// --compat original: a problem's first IK query starts where a chain of this many earlier
+  /// attempts, sampled for it, leaves the original's scratch state (each of them:
+  /// a sampled scene and queries, its start query's IK and then its goal's, each from the state
+  /// before; a query IK cannot solve leaves a random state, as a failed KDL search leaves
+  /// robowflex's). 0: from the default state.
+  int original_chain = 12;
 };
 
 /// The sensed version of a sampled scene (mbm generate --sensed): the OctoMap-only scene the
@@ -154,15 +160,24 @@ class ProblemGenerator {
   /// Start and goal queries, one ObjectQuery per end-effector each.
   const std::vector<Query>& startQueries() const { return start_queries_; }
   const std::vector<Query>& goalQueries() const { return goal_queries_; }
-  /// --compat original: per goal query, where its goals' IK starts (its solution in the nominal
-  /// scene; empty when it has none there, then a random state). Empty otherwise.
-  const std::vector<VecX>& nominalGoalSeeds() const { return nominal_goal_seeds_; }
+  /// --compat original: the group positions the first IK query of problem `index` starts from
+  /// (GeneratorOptions::original_chain); a pure function of its arguments. Its later attempts
+  /// start where the attempt before left the scratch state, as the original's do.
+  VecX originalScratch(int index, std::uint64_t seed) const;
   /// The IK targets of a query in a scene (tip i at object pose * offset * ee_offset^-1).
   std::vector<IkTarget> targets(const Query& query, const PlanningScene& scene) const;
+  /// A random state of the group's joints, uniform within their limits.
+  void randomGroupState(Rng& rng, VecX& q) const;
   /// The robot state every problem without start queries starts from.
   const VecX& defaultState() const { return default_state_; }
 
  private:
+  /// A sampled start/goal pair of queries (start null without start queries), as the original's
+  /// createRandomRequest draws them.
+  void pickQueries(Rng& rng, const Query*& start, const Query*& goal) const;
+  /// A sampled scene made a problem's: the robot's name, the default state, the SRDF's matrix.
+  void completeScene(PlanningScene& scene) const;
+
   ProblemConfig config_;
   GeneratorOptions options_;
   RobotModelPtr model_;
@@ -171,9 +186,6 @@ class ProblemGenerator {
   std::unique_ptr<SceneSampler> sampler_;
   std::vector<Query> start_queries_, goal_queries_;
   std::vector<std::pair<std::size_t, std::size_t>> pairs_;  // (start, goal) with different names
-  /// --compat original: per goal query, its IK solution in the nominal scene (empty: none), where
-  /// the IK of its goals starts.
-  std::vector<VecX> nominal_goal_seeds_;
   PlannerConfig planner_;
   VecX default_state_;
   AllowedCollisionMatrix acm_;  // the SRDF's disabled pairs, written into every scene

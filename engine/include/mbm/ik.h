@@ -74,6 +74,13 @@ struct IkOptions {
   /// when the search stalls. Converges from far more random starts than the damped steps (the
   /// original's goals lie within their tolerances); damping and max_step are then unused.
   bool kdl_steps = false;
+  /// Attempts after the first start where the attempt before ended, when that end state is
+  /// collision-free; else from a random state. The original's: KDL hands back its last
+  /// iterate when it has not converged and that state is collision-free (MoveIt's
+  /// return_approximate_solution), robowflex rejects it (farther than valid_distance) but
+  /// leaves it in the scratch state the next attempt starts from; only a colliding result makes
+  /// KDL restart from a random state. Off: every later attempt from a random state.
+  bool continue_stalled = false;
 };
 
 /// The original's validation distance of the tips at `state` to `targets`

@@ -60,6 +60,9 @@ struct ProblemProfile {
   double start_clearance = 0.0, goal_clearance = 0.0;  // m, to the nearest world obstacle (< 0: penetrating)
   double joint_distance = 0.0;  // start to goal in the group's state space (rad / m)
   bool straight_valid = false;  // the straight start-goal motion is collision-free
+  /// The goal's value of each of the group's joints (DatasetProfile::joint_names; a continuous
+  /// joint's wrapped into [-pi, pi]); empty without a goal state.
+  std::vector<double> goal_joints;
   // Difficulty, over every planner's runs in the results (addDifficulty).
   std::size_t runs = 0, solved = 0;
   double median_time = 0.0;  // s, over every run (NaN without runs)
@@ -68,6 +71,9 @@ struct ProblemProfile {
 struct DatasetProfile {
   std::string dataset;
   std::vector<ProblemProfile> problems;
+  /// The planning group's joints, and their units ("rad", "m"), that goal_joints follow (empty:
+  /// no per-joint measures).
+  std::vector<std::string> joint_names, joint_units;
   // Difficulty (addDifficulty): every run on these problems, and where they come from.
   std::string difficulty_source;  // e.g. the results file
   std::vector<double> run_times;  // s, every run (unsolved ones with the time they took)
@@ -90,8 +96,10 @@ struct ProfileMeasure {
   double d = 0.0, p = 1.0; // the test (NaN without a reference or without data)
   std::size_t n = 0, ref_n = 0;
 };
-/// The measures: start-goal distance, start and goal clearance, straight motions valid, and with
-/// difficulty the median time per problem, every run's time and the unsolved runs.
+/// The measures: start-goal distance, start and goal clearance, straight motions valid, with
+/// difficulty the median time per problem, every run's time and the unsolved runs, and then the
+/// goals' value of each joint of the group ("goal NAME"; against the reference's joint of that
+/// name).
 std::vector<ProfileMeasure> profileMeasures(const DatasetProfile& profile, const DatasetProfile* reference);
 
 /// The profiles (and the reference's, with the measures against it) as JSON.

@@ -653,7 +653,7 @@ TEST(CompatOriginal, VariationTypesAreSwappedAsTheOriginalDoes) {
   }
 }
 
-TEST(CompatOriginal, RecordedDeterministicAndGoalsSeededFromTheNominalSolutions) {
+TEST(CompatOriginal, RecordedDeterministicAndGoalsSeededFromTheScratchChain) {
   // The built-in box for the built-in Panda: nothing from ../shared.
   setWarningsEnabled(false);
   const ResourceResolver r;
@@ -671,29 +671,65 @@ TEST(CompatOriginal, RecordedDeterministicAndGoalsSeededFromTheNominalSolutions)
   EXPECT_NE(yaml.find("compat: original"), std::string::npos) << yaml;
   EXPECT_EQ(problemConfigToYaml(plain->config(), {}).find("compat:"), std::string::npos);
 
-  // Each goal query has its solution in the nominal scene, where its goals' IK starts; mbm's
-  // start from the start state. So the original's goals lie nearer those solutions than
-  // mbm's do, and farther from the start. Deterministic per (seed, index).
-  const std::vector<VecX>& seeds = original->nominalGoalSeeds();
-  ASSERT_EQ(seeds.size(), original->goalQueries().size());
-  EXPECT_TRUE(plain->nominalGoalSeeds().empty());
-  auto nearestSeed = [&](const VecX& q) {
-    double best = 1e300;
-    for (const VecX& s : seeds)
-      if (s.size() == q.size()) best = std::min(best, (q - s).norm());
-    return best;
+  // The scratch state a problem's goal IK starts from: where a chain of earlier attempts
+  // leaves it, a function of (seed, index, attempt) only; no chain leaves the default state.
+  const VecX s1 = original->originalScratch(1, 3);
+  EXPECT_EQ(s1, original->originalScratch(1, 3));
+  EXPECT_NE(s1, original->originalScratch(2, 3));
+  EXPECT_NE(s1, original->originalScratch(1, 4));
+  GeneratorOptions none = o;
+  none.original_chain = 0;
+  const auto unchained = ProblemGenerator::create(config, r, none);
+  KinematicState def(unchained->model());
+  def.setPositions(unchained->defaultState());
+  EXPECT_EQ(unchained->originalScratch(1, 3), def.groupPositions(unchained->group()));
+  // One link of chain: an IK result of a goal query in a sampled scene (the hand near where the
+  // query puts it in the nominal scene), or a random state when that search failed.
+  GeneratorOptions one = o;
+  one.original_chain = 1;
+  const auto single = ProblemGenerator::create(config, r, one);
+  const PlanningScene nominal = single->sampler().nominal();
+  auto nearAQuery = [&](const VecX& q) {
+    KinematicState st(single->model());
+    st.setPositions(single->defaultState());
+    st.setGroupPositions(single->group(), q.data());
+    forwardKinematics(*single->model(), st);
+    double nearest = 1e300;
+    for (const Query& gq : single->goalQueries())
+      for (const IkTarget& t : single->targets(gq, nominal))
+        nearest = std::min(nearest, (tipPose(st, t).translation() - t.pose.translation()).norm());
+    return nearest < 0.25;
   };
-  double plain_to_seed = 0.0, original_to_seed = 0.0;
-  for (int i = 1; i <= 12; ++i) {
-    const GeneratedProblem a = plain->generate(i, 3), b = original->generate(i, 3);
-    ASSERT_TRUE(a.ok && b.ok) << i;
-    plain_to_seed += nearestSeed(PlanningProblem::create(plain->model(), a.scene, a.request)->goal());
-    original_to_seed += nearestSeed(PlanningProblem::create(original->model(), b.scene, b.request)->goal());
-    EXPECT_EQ(motionPlanRequestToYaml(original->generate(i, 3).request), motionPlanRequestToYaml(b.request));
+  int chain_near = 0, random_near = 0;
+  Rng rng(5);
+  for (int i = 1; i <= 40; ++i) {
+    chain_near += nearAQuery(single->originalScratch(i, 3)) ? 1 : 0;
+    VecX q(static_cast<Eigen::Index>(single->group().variables.size()));
+    for (std::size_t k = 0; k < single->group().active_joints.size(); ++k) {
+      const JointModel& j = single->model()->joint(single->group().active_joints[k]);
+      q[static_cast<Eigen::Index>(k)] = rng.uniform(j.lower, j.upper);
+    }
+    random_near += nearAQuery(q) ? 1 : 0;
   }
-  std::printf("mean distance of the goals to the nearest nominal solution: mbm %.3f, --compat original %.3f\n",
-              plain_to_seed / 12, original_to_seed / 12);
-  EXPECT_LT(original_to_seed, plain_to_seed);
+  std::printf("one-link chains with the hand within 25 cm of a query: %d of 40 (random states: %d)\n", chain_near,
+              random_near);
+  // Some chains end on a solution (the IK of box's queries fails often), random states never
+  // put the hand there.
+  EXPECT_GE(chain_near, 3);
+  EXPECT_LE(random_near, 1);
+  EXPECT_LT(chain_near, 40);  // some searches failed and left a random state
+  // And the problems' IK starts there: the same problems made with the chain and without it
+  // (from the default state) differ, and each is deterministic per (seed, index).
+  int differ = 0;
+  for (int i = 1; i <= 12; ++i) {
+    const GeneratedProblem b = original->generate(i, 3), c = unchained->generate(i, 3);
+    ASSERT_TRUE(b.ok && c.ok) << i;
+    EXPECT_EQ(motionPlanRequestToYaml(original->generate(i, 3).request), motionPlanRequestToYaml(b.request));
+    const VecX gb = PlanningProblem::create(original->model(), b.scene, b.request)->goal();
+    const VecX gc = PlanningProblem::create(unchained->model(), c.scene, c.request)->goal();
+    differ += gb.size() != gc.size() || (gb - gc).norm() > 1e-6 ? 1 : 0;
+  }
+  EXPECT_GE(differ, 6);
 
   // Bad values are one clear error.
   o.compat = "ros";
@@ -716,7 +752,6 @@ TEST(CompatOriginal, OnlyOriginalCodeSwapsTheVariationTypes) {
     const auto g = ProblemGenerator::create(config, r, o);
     EXPECT_EQ(g->options().compat, mode);
     EXPECT_EQ(g->sampler().originalSampling(), mode == "original-code") << mode;
-    EXPECT_EQ(g->nominalGoalSeeds().empty(), mode == "mbm") << mode;
     if (mode != "mbm") {
       EXPECT_NE(problemConfigToYaml(g->config(), {}).find("compat: " + mode), std::string::npos) << mode;
     }

@@ -231,6 +231,55 @@ TEST(Ik, FirstAcceptableTakesTheFirstApproximationAsTheOriginalDoes) {
   EXPECT_NEAR(first.position_error, 0.01, 1e-3);
 }
 
+// continue_stalled (the original's robowflex + KDL): an attempt that ends collision-free without
+// converging hands its last iterate to the next attempt, which goes on from there. With the
+// same deterministic steps, five attempts of 10 iterations then walk exactly the path one
+// attempt of 50 walks; with restarts from random states they do not. A stalled state in
+// collision makes the next attempt start from a random state (KDL's own restart).
+TEST(Ik, ContinueStalledGoesOnWhereTheLastAttemptEnded) {
+  MBM_REQUIRE_SHARED();
+  auto model = loadShared("packages/motion_bench_maker/configs/robots/panda.yaml");
+  const GroupModel& g = model->group("panda_arm");
+  Rng pick(11);
+  int checked = 0;
+  for (int trial = 0; trial < 20 && checked < 3; ++trial) {
+    // A reachable pose far (in joint space) from the default state.
+    KinematicState goal(model);
+    const VecX qg = randomGroupState(*model, g, pick);
+    goal.setGroupPositions(g, qg.data());
+    forwardKinematics(*model, goal);
+    IkTarget t;
+    t.link = g.tips.front();
+    t.pose = goal.linkPose(t.link);
+    IkOptions o;
+    o.check_collisions = false;
+    o.timeout = 1e9;
+    o.max_attempts = 1;
+    o.max_iterations = 50;
+    KinematicState one(model);
+    Rng r1(2);
+    const IkResult single = solveIk(*model, g, one, {t}, nullptr, r1, o);
+    if (!single.solved() || single.iterations <= 12) continue;  // it must need several attempts
+    ++checked;
+    o.max_attempts = 5;
+    o.max_iterations = 10;
+    o.continue_stalled = true;
+    KinematicState five(model);
+    Rng r5(2);
+    const IkResult chained = solveIk(*model, g, five, {t}, nullptr, r5, o);
+    ASSERT_TRUE(chained.solved()) << trial;
+    EXPECT_EQ(chained.q, single.q) << trial;  // the same iterates, bit for bit
+    EXPECT_EQ(chained.iterations, single.iterations) << trial;
+    EXPECT_GT(chained.attempts, 1) << trial;
+    o.continue_stalled = false;  // restarts from random states: another path
+    KinematicState restarted(model);
+    Rng rr(2);
+    const IkResult random = solveIk(*model, g, restarted, {t}, nullptr, rr, o);
+    EXPECT_FALSE(random.solved() && random.q == single.q) << trial;
+  }
+  EXPECT_EQ(checked, 3);
+}
+
 // With sample_targets each attempt aims at a pose drawn inside the region (robowflex's
 // IKQuery), so the tips of solutions from one seed spread over the whole tolerance box; aimed
 // at the region itself, the solver stops where it first enters it (the side facing the seed).

@@ -116,6 +116,48 @@ TEST(ProfileMeasures, AgainstAReference) {
   EXPECT_TRUE(std::isnan(alone[0].p));
 }
 
+// The goals' joint values, joint by joint, matched to the reference's joints by name (its
+// order may differ); a joint the reference lacks has no reference side.
+TEST(ProfileMeasures, GoalJointsJointByJoint) {
+  DatasetProfile a, ref;
+  a.joint_names = {"shoulder", "elbow", "wrist"};
+  a.joint_units = {"rad", "rad", "m"};
+  ref.joint_names = {"elbow", "shoulder"};
+  ref.joint_units = {"rad", "rad"};
+  for (int i = 0; i < 5; ++i) {
+    ProblemProfile p = problem("mine/000" + std::to_string(i + 1), 1.0, 10.0, 10.0, true);
+    p.goal_joints = {0.1 * i, -1.0 - i, 0.5};
+    a.problems.push_back(p);
+  }
+  ProblemProfile no_goal = problem("mine/0006", kNaN, 10.0, kNaN, false);
+  no_goal.has_goal = false;  // no goal state: left out
+  a.problems.push_back(no_goal);
+  for (int i = 0; i < 4; ++i) {
+    ProblemProfile p = problem("original/000" + std::to_string(i + 1), 1.0, 10.0, 10.0, true);
+    p.goal_joints = {-1.0 - i, 2.0 + i};  // elbow as mine, shoulder far from mine
+    ref.problems.push_back(p);
+  }
+  const std::vector<ProfileMeasure> m = profileMeasures(a, &ref);
+  ASSERT_EQ(m.size(), 4u + 3u);
+  EXPECT_EQ(m[4].name, "goal shoulder");
+  EXPECT_EQ(m[4].unit, "rad");
+  EXPECT_EQ(m[4].n, 5u);
+  EXPECT_NEAR(m[4].median, 0.2, 1e-12);
+  EXPECT_DOUBLE_EQ(m[4].ref_median, 3.5);
+  EXPECT_DOUBLE_EQ(m[4].d, 1.0);  // every shoulder value of mine below every reference value
+  EXPECT_EQ(m[5].name, "goal elbow");
+  EXPECT_DOUBLE_EQ(m[5].median, -3.0);
+  EXPECT_DOUBLE_EQ(m[5].ref_median, -2.5);
+  const KsTest elbow = ksTwoSample({-1, -2, -3, -4, -5}, {-1, -2, -3, -4});
+  EXPECT_DOUBLE_EQ(m[5].d, elbow.d);
+  EXPECT_DOUBLE_EQ(m[5].p, elbow.p);
+  EXPECT_EQ(m[6].name, "goal wrist");
+  EXPECT_EQ(m[6].unit, "m");
+  EXPECT_EQ(m[6].ref_n, 0u);
+  EXPECT_TRUE(std::isnan(m[6].ref_median));
+  EXPECT_TRUE(std::isnan(m[6].p));
+}
+
 TEST(ProfileMeasures, DifficultyFromResults) {
   DatasetProfile a;
   a.dataset = "d";
