@@ -10,9 +10,13 @@
 # OUT: where the generated datasets, the profiles and summary.txt go.
 # SEED (default 1), COMPAT (default original; mbm or original-code).
 # Needs MBM_PACKAGE_PATH to resolve the original's configs (package://motion_bench_maker/...),
-# e.g. ../shared/packages; MBM (default build/app/mbm) is the binary; CONFIGS narrows the list.
+# e.g. ../shared/packages; MBM (default build/app/mbm) is the binary; CONFIGS narrows the list;
+# GENERATE_ARGS are passed on to mbm generate (e.g. --no-sensed: the objects alone, without the
+# sensing --compat original does as the original did). A dataset or profile already in OUT is
+# kept (generation continues it, profiling reuses its runs): remove OUT's profile folder to
+# measure again.
 set -euo pipefail
-[ $# -ge 2 ] || { sed -n 2,14p "$0"; exit 2; }
+[ $# -ge 2 ] || { sed -n 2,17p "$0"; exit 2; }
 originals=$1 out=$2 seed=${3:-1} compat=${4:-original}
 here=$(cd "$(dirname "$0")/.." && pwd)
 mbm=${MBM:-$here/build/app/mbm}
@@ -27,7 +31,7 @@ for c in $configs; do
   mkdir -p "$(dirname "$d")"
   echo "== $c: generate (--compat $compat --seed $seed), then profile against the original's"
   "$mbm" generate "$pkg/motion_bench_maker/configs/problems/${c}_panda.yaml" --out "$d" --samples 100 \
-    --seed "$seed" --timeout 10 --compat "$compat" > "$d.log" 2>&1
+    --seed "$seed" --timeout 10 --compat "$compat" ${GENERATE_ARGS:-} > "$d.log" 2>&1
   "$mbm" profile "$d" --reference "$originals/${c}_panda" --reference-robot "$robot" --planner RRTConnect \
     --runs 3 --timeout 10 --out "$out/profile-$compat-s$seed/$c" > "$out/profile-$compat-s$seed/$c.txt" 2>&1
 done
