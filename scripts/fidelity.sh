@@ -1,12 +1,14 @@
 #!/bin/bash
-# The issue-17 comparison (docs/FIDELITY.md): the original MotionBenchMaker's own Panda datasets
-# against datasets mbm generates from the same configs, both profiled by one tool.
+# The issue-17 comparison (docs/FIDELITY.md): the original MotionBenchMaker's own datasets (the
+# Panda's by default) against datasets mbm generates from the same configs, both profiled by one
+# tool.
 #
 #   scripts/fidelity.sh ORIGINALS OUT [SEED] [COMPAT]
 #
-# ORIGINALS: a folder of the original's datasets, ORIGINALS/<config>_panda/{sceneNNNN,requestNNNN}.yaml
-#   (VAMP ships them: resources/panda/problems.tar.bz2 of github.com/KavrakiLab/vamp, 100 problems
-#   each; extract it and pass its problems/ folder).
+# ORIGINALS: a folder of the original's datasets, ORIGINALS/<config>_<robot>/{sceneNNNN,requestNNNN}.yaml
+#   (VAMP ships them: resources/<robot>/problems.tar.bz2 of github.com/KavrakiLab/vamp, 100 problems
+#   each; extract it and pass its problems/ folder). ROBOT (default panda; ur5, fetch) picks the
+#   robot: the original's configs/problems/<config>_<robot>.yaml and configs/robots/<robot>.yaml.
 # OUT: where the generated datasets, the profiles and summary.txt go.
 # SEED (default 1), COMPAT (default original; mbm or original-code).
 # Needs MBM_PACKAGE_PATH to resolve the original's configs (package://motion_bench_maker/...),
@@ -23,19 +25,22 @@ mbm=${MBM:-$here/build/app/mbm}
 : "${MBM_PACKAGE_PATH:?set MBM_PACKAGE_PATH (e.g. ../shared/packages) to resolve the configs of the original}"
 configs=${CONFIGS:-bookshelf_small bookshelf_tall bookshelf_thin box cage table_pick table_under_pick}
 pkg=${MBM_PACKAGE_PATH%%:*}
-robot=$pkg/motion_bench_maker/configs/robots/panda.yaml
-mkdir -p "$out/profile-$compat-s$seed"
+name=${ROBOT:-panda}
+robot=$pkg/motion_bench_maker/configs/robots/$name.yaml
+tag=$compat-s$seed
+[ "$name" = panda ] || tag=$name-$tag  # the Panda's folders keep their names
+mkdir -p "$out/profile-$tag"
 for c in $configs; do
-  [ -d "$originals/${c}_panda" ] || { echo "fidelity.sh: $originals/${c}_panda: no such dataset" >&2; exit 2; }
-  d=$out/$compat-s$seed/${c}_panda
+  [ -d "$originals/${c}_$name" ] || { echo "fidelity.sh: $originals/${c}_$name: no such dataset" >&2; exit 2; }
+  d=$out/$tag/${c}_$name
   mkdir -p "$(dirname "$d")"
   echo "== $c: generate (--compat $compat --seed $seed), then profile against the original's"
-  "$mbm" generate "$pkg/motion_bench_maker/configs/problems/${c}_panda.yaml" --out "$d" --samples 100 \
+  "$mbm" generate "$pkg/motion_bench_maker/configs/problems/${c}_$name.yaml" --out "$d" --samples 100 \
     --seed "$seed" --timeout 10 --compat "$compat" ${GENERATE_ARGS:-} > "$d.log" 2>&1
-  "$mbm" profile "$d" --reference "$originals/${c}_panda" --reference-robot "$robot" --planner RRTConnect \
-    --runs 3 --timeout 10 --out "$out/profile-$compat-s$seed/$c" > "$out/profile-$compat-s$seed/$c.txt" 2>&1
+  "$mbm" profile "$d" --reference "$originals/${c}_$name" --reference-robot "$robot" --planner RRTConnect \
+    --runs 3 --timeout 10 --out "$out/profile-$tag/$c" > "$out/profile-$tag/$c.txt" 2>&1
 done
-/usr/bin/env python3 - "$out/profile-$compat-s$seed" $configs <<'EOF' | tee "$out/summary-$compat-s$seed.txt"
+/usr/bin/env python3 - "$out/profile-$tag" $configs <<'EOF' | tee "$out/summary-$tag.txt"
 import json, os, sqlite3, sys
 root, configs = sys.argv[1], sys.argv[2:]
 print("%-17s %23s %23s %23s %13s" % ("config", "distance mbm/orig", "median time mbm/orig", "mean time mbm/orig", "timeouts"))
