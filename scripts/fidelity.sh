@@ -8,7 +8,9 @@
 # ORIGINALS: a folder of the original's datasets, ORIGINALS/<config>_<robot>/{sceneNNNN,requestNNNN}.yaml
 #   (VAMP ships them: resources/<robot>/problems.tar.bz2 of github.com/KavrakiLab/vamp, 100 problems
 #   each; extract it and pass its problems/ folder). ROBOT (default panda; ur5, fetch) picks the
-#   robot: the original's configs/problems/<config>_<robot>.yaml and configs/robots/<robot>.yaml.
+#   robot: the original's configs/problems/<config>_<robot>.yaml and configs/robots/<robot>.yaml;
+#   ROBOT_FILE names another description for both sides (the UR5's names a xacro: pass
+#   ../shared/robots/ur5.yaml, its flattened files).
 # OUT: where the generated datasets, the profiles and summary.txt go.
 # SEED (default 1), COMPAT (default original; mbm or original-code).
 # Needs MBM_PACKAGE_PATH to resolve the original's configs (package://motion_bench_maker/...),
@@ -18,7 +20,7 @@
 # kept (generation continues it, profiling reuses its runs): remove OUT's profile folder to
 # measure again.
 set -euo pipefail
-[ $# -ge 2 ] || { sed -n 2,17p "$0"; exit 2; }
+[ $# -ge 2 ] || { sed -n 2,20p "$0"; exit 2; }
 originals=$1 out=$2 seed=${3:-1} compat=${4:-original}
 here=$(cd "$(dirname "$0")/.." && pwd)
 mbm=${MBM:-$here/build/app/mbm}
@@ -26,7 +28,9 @@ mbm=${MBM:-$here/build/app/mbm}
 configs=${CONFIGS:-bookshelf_small bookshelf_tall bookshelf_thin box cage table_pick table_under_pick}
 pkg=${MBM_PACKAGE_PATH%%:*}
 name=${ROBOT:-panda}
-robot=$pkg/motion_bench_maker/configs/robots/$name.yaml
+robot=${ROBOT_FILE:-$pkg/motion_bench_maker/configs/robots/$name.yaml}
+robot_arg=()
+[ -z "${ROBOT_FILE:-}" ] || robot_arg=(--robot "$ROBOT_FILE")
 tag=$compat-s$seed
 [ "$name" = panda ] || tag=$name-$tag  # the Panda's folders keep their names
 mkdir -p "$out/profile-$tag"
@@ -36,7 +40,7 @@ for c in $configs; do
   mkdir -p "$(dirname "$d")"
   echo "== $c: generate (--compat $compat --seed $seed), then profile against the original's"
   "$mbm" generate "$pkg/motion_bench_maker/configs/problems/${c}_$name.yaml" --out "$d" --samples 100 \
-    --seed "$seed" --timeout 10 --compat "$compat" ${GENERATE_ARGS:-} > "$d.log" 2>&1
+    --seed "$seed" --timeout 10 --compat "$compat" "${robot_arg[@]}" ${GENERATE_ARGS:-} > "$d.log" 2>&1
   "$mbm" profile "$d" --reference "$originals/${c}_$name" --reference-robot "$robot" --planner RRTConnect \
     --runs 3 --timeout 10 --out "$out/profile-$tag/$c" > "$out/profile-$tag/$c.txt" 2>&1
 done
