@@ -20,7 +20,7 @@
 # kept (generation continues it, profiling reuses its runs): remove OUT's profile folder to
 # measure again.
 set -euo pipefail
-[ $# -ge 2 ] || { sed -n 2,20p "$0"; exit 2; }
+[ $# -ge 2 ] || { sed -n 2,21p "$0"; exit 2; }
 originals=$1 out=$2 seed=${3:-1} compat=${4:-original}
 here=$(cd "$(dirname "$0")/.." && pwd)
 mbm=${MBM:-$here/build/app/mbm}
