@@ -6,6 +6,7 @@
 #include <yaml-cpp/depthguard.h>
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <sstream>
@@ -142,10 +143,28 @@ int Yaml::asInt() const {
 }
 
 bool Yaml::asBool() const {
-  bool b;
-  if (isScalar() && YAML::convert<bool>::decode(node_, b)) return b;
-  if (isScalar() && (node_.Scalar() == "0" || node_.Scalar() == "1"))
-    return node_.Scalar() == "1";
+  // YAML 1.1's booleans as yaml-cpp reads them (y/n, yes/no, true/false, on/off; all lower case,
+  // all upper case or capitalised), here rather than through YAML::convert<bool>: its table is a
+  // function-local static that ThreadSanitizer sees two loader threads race on, its guard being
+  // in the uninstrumented library. And 0 or 1.
+  if (isScalar()) {
+    const std::string& v = node_.Scalar();
+    auto all = [&](std::size_t from, auto pred) {
+      return std::all_of(v.begin() + static_cast<std::ptrdiff_t>(from), v.end(),
+                         [&](char c) { return pred(static_cast<unsigned char>(c)) != 0; });
+    };
+    const bool flexible = v.empty() || all(0, ::islower) ||
+                          (std::isupper(static_cast<unsigned char>(v[0])) && (all(1, ::islower) || all(1, ::isupper)));
+    std::string lower = v;
+    for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (flexible) {
+      for (const char* t : {"y", "yes", "true", "on"})
+        if (lower == t) return true;
+      for (const char* f : {"n", "no", "false", "off"})
+        if (lower == f) return false;
+    }
+    if (v == "0" || v == "1") return v == "1";
+  }
   failExpected("true or false");
 }
 

@@ -33,6 +33,22 @@ TEST(Yaml, ErrorsNameFileFieldExpectedAndFound) {
   EXPECT_INPUT_ERROR(Yaml::loadFile(tempDir() / "absent.yaml"), "absent.yaml", "cannot read");
 }
 
+// Booleans as yaml-cpp reads YAML 1.1's (mbm parses them itself: see Yaml::asBool), and 0 / 1.
+TEST(Yaml, BooleansAsYamlReadsThem) {
+  const Yaml doc = Yaml::loadString(
+      "t: [true, True, TRUE, yes, Yes, on, ON, y, Y, 1]\nf: [false, False, FALSE, no, NO, off, Off, n, N, 0]\n"
+      "bad: [tRUE, truthy, '', 2, nope]\n",
+      "b.yaml");
+  for (int i = 0; i < 10; ++i) {
+    EXPECT_TRUE(doc["t"][i].asBool()) << i;
+    EXPECT_FALSE(doc["f"][i].asBool()) << i;
+  }
+  for (int i = 0; i < 5; ++i) {
+    const std::string field = "b.yaml: bad[" + std::to_string(i) + "]";
+    EXPECT_INPUT_ERROR(doc["bad"][i].asBool(), field.c_str(), "expected true or false");
+  }
+}
+
 TEST(Yaml, UnknownKeysWarnOnce) {
   const Yaml doc = Yaml::loadString("known: 1\nsurprise: 2\n", "w.yaml");
   setWarningsEnabled(false);
