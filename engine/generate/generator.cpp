@@ -267,19 +267,8 @@ GeneratedProblem ProblemGenerator::generate(int index, std::uint64_t seed, const
   GenerationStats& st = out.stats;
   const RobotModel& model = *model_;
   const std::uint64_t problem_seed = deriveSeed(seed, static_cast<std::uint64_t>(index));
-  IkOptions ik;
-  ik.timeout = 1e9;  // attempts only: a time budget would make results depend on the machine
-  ik.max_attempts = options_.ik_attempts;
   const bool original = ProblemConfig::originalCompat(*options_.compat);
-  // Several tips at once: the closest state within multi_tip_approximate of the tolerances
-  // (the original's multi-target BioIK returns only approximate solutions).
-  if (tips_.size() > 1) ik.approximate_distance = *options_.multi_tip_approximate;
-  // --compat original: useOriginalIk. KDL's "approximate solutions" need no part here for one
-  // tip: an attempt that has not converged in 500 iterations has stalled far from the pose,
-  // and the original's published goals lie within their tolerances (docs/FIDELITY.md); mbm's
-  // damped steps, by contrast, ended near the pose when they stalled at a joint limit, and
-  // accepting those put hands against the objects they reach for.
-  if (original) useOriginalIk(ik);
+  const IkOptions ik = queryIk();
   // The original's scratch state: where the chain of earlier problems left it, then carried on
   // by this problem's own attempts (each query's IK starts where the last one ended).
   VecX scratch;
@@ -441,6 +430,22 @@ GeneratedProblem ProblemGenerator::generate(int index, std::uint64_t seed, const
   return out;
 }
 
+IkOptions ProblemGenerator::queryIk() const {
+  IkOptions ik;
+  ik.timeout = 1e9;  // attempts only: a time budget would make results depend on the machine
+  ik.max_attempts = options_.ik_attempts;
+  // Several tips at once: the closest state within multi_tip_approximate of the tolerances
+  // (the original's multi-target BioIK returns only approximate solutions).
+  if (tips_.size() > 1) ik.approximate_distance = *options_.multi_tip_approximate;
+  // --compat original: useOriginalIk. KDL's "approximate solutions" need no part here for one
+  // tip: an attempt that has not converged in 500 iterations has stalled far from the pose,
+  // and the original's published goals lie within their tolerances (docs/FIDELITY.md); mbm's
+  // damped steps, by contrast, ended near the pose when they stalled at a joint limit, and
+  // accepting those put hands against the objects they reach for.
+  if (ProblemConfig::originalCompat(*options_.compat)) useOriginalIk(ik);
+  return ik;
+}
+
 void ProblemGenerator::pickQueries(Rng& rng, const Query*& start, const Query*& goal) const {
   start = nullptr;
   if (!pairs_.empty()) {
@@ -470,11 +475,7 @@ VecX ProblemGenerator::originalScratch(int index, std::uint64_t seed) const {
   const RobotModel& model = *model_;
   KinematicState state(model_);
   state.setPositions(default_state_);
-  IkOptions ik;
-  ik.timeout = 1e9;
-  ik.max_attempts = options_.ik_attempts;
-  if (tips_.size() > 1) ik.approximate_distance = *options_.multi_tip_approximate;
-  useOriginalIk(ik);
+  const IkOptions ik = queryIk();  // --compat original's: this is called only then
   // A stream of its own, apart from the attempt's: the attempt draws what it drew before.
   Rng rng(deriveSeed(deriveSeed(seed, static_cast<std::uint64_t>(index)), 0x6f72696731ull));
   // The state a query's IK leaves: its solution, else (a search that failed) a random one.

@@ -152,13 +152,13 @@ std::vector<ProfileMeasure> profileMeasures(const DatasetProfile& profile, const
   // The goals' joint values, joint by joint (the reference's joint of the same name): two
   // datasets whose goals lie on different branches of the arm's IK solutions differ here even
   // when their start-goal distances agree.
+  auto goalValues = [](const DatasetProfile& p, std::size_t j) {
+    std::vector<double> v;
+    for (const ProblemProfile& q : p.problems)
+      if (q.has_goal && j < q.goal_joints.size()) v.push_back(q.goal_joints[j]);
+    return v;
+  };
   for (std::size_t k = 0; k < profile.joint_names.size(); ++k) {
-    auto goalValues = [](const DatasetProfile& p, std::size_t j) {
-      std::vector<double> v;
-      for (const ProblemProfile& q : p.problems)
-        if (q.has_goal && j < q.goal_joints.size()) v.push_back(q.goal_joints[j]);
-      return v;
-    };
     const auto it = std::find(ref.joint_names.begin(), ref.joint_names.end(), profile.joint_names[k]);
     const std::vector<double> b =
         it == ref.joint_names.end() ? std::vector<double>{}

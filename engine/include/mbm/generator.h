@@ -172,6 +172,8 @@ class ProblemGenerator {
   const VecX& defaultState() const { return default_state_; }
 
  private:
+  /// The IK options every query's IK takes (--compat original's when that is on).
+  IkOptions queryIk() const;
   /// A sampled start/goal pair of queries (start null without start queries), as the original's
   /// createRandomRequest draws them.
   void pickQueries(Rng& rng, const Query*& start, const Query*& goal) const;

@@ -26,6 +26,20 @@ VecX randomGroupState(const RobotModel& m, const GroupModel& g, Rng& rng) {
   return q;
 }
 
+// A pose the arm reaches: the tip (at `offset` on the tip link) of a random state, which
+// `state` is left in.
+IkTarget reachableTarget(const RobotModel& m, const GroupModel& g, KinematicState& state, Rng& rng,
+                         const Pose& offset = Pose::Identity()) {
+  const VecX truth = randomGroupState(m, g, rng);
+  state.setGroupPositions(g, truth.data());
+  forwardKinematics(m, state);
+  IkTarget target;
+  target.link = g.tips.front();
+  target.offset = offset;
+  target.pose = tipPose(state, target);
+  return target;
+}
+
 // The real arms of ../shared and their IK groups.
 struct ArmCase {
   const char* file;
@@ -45,13 +59,7 @@ TEST(Ik, ReachesRandomReachablePosesOfEveryRealArm) {
     int solved = 0;
     const int trials = 100;
     for (int t = 0; t < trials; ++t) {
-      const VecX truth = randomGroupState(*model, g, rng);
-      state.setGroupPositions(g, truth.data());
-      forwardKinematics(*model, state);
-      IkTarget target;
-      target.link = g.tips.front();
-      target.offset = makePose(Vec3(0, 0, 0.1), Quat::Identity());
-      target.pose = tipPose(state, target);
+      const IkTarget target = reachableTarget(*model, g, state, rng, makePose(Vec3(0, 0, 0.1), Quat::Identity()));
       // Start from somewhere else.
       const VecX start = randomGroupState(*model, g, rng);
       state.setGroupPositions(g, start.data());
@@ -86,12 +94,7 @@ TEST(Ik, KdlStepsReachRandomReachablePosesOfEveryRealArm) {
     int solved = 0, iterations = 0;
     const int trials = 60;
     for (int t = 0; t < trials; ++t) {
-      const VecX truth = randomGroupState(*model, g, rng);
-      state.setGroupPositions(g, truth.data());
-      forwardKinematics(*model, state);
-      IkTarget target;
-      target.link = g.tips.front();
-      target.pose = tipPose(state, target);
+      IkTarget target = reachableTarget(*model, g, state, rng);
       target.position_tolerance = Vec3::Constant(1e-5);
       target.orientation_tolerance = Vec3::Constant(1e-5);
       const VecX start = randomGroupState(*model, g, rng);
@@ -245,12 +248,7 @@ TEST(Ik, ContinueStalledGoesOnWhereTheLastAttemptEnded) {
   for (int trial = 0; trial < 20 && checked < 3; ++trial) {
     // A reachable pose far (in joint space) from the default state.
     KinematicState goal(model);
-    const VecX qg = randomGroupState(*model, g, pick);
-    goal.setGroupPositions(g, qg.data());
-    forwardKinematics(*model, goal);
-    IkTarget t;
-    t.link = g.tips.front();
-    t.pose = goal.linkPose(t.link);
+    const IkTarget t = reachableTarget(*model, g, goal, pick);
     IkOptions o;
     o.check_collisions = false;
     o.timeout = 1e9;
