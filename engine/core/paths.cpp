@@ -4,6 +4,8 @@
 
 #include <unistd.h>
 
+#include <cerrno>
+#include <csignal>
 #include <cstdlib>
 #include <fstream>
 #include <random>
@@ -145,6 +147,25 @@ void writeFileAtomic(const fs::path& file, const std::string& content) {
     fs::remove(tmp, ec);
     throw InputError(file.string(), "", "cannot rename the temporary file into place");
   }
+}
+
+std::size_t removeStaleTemporaries(const fs::path& dir) {
+  std::size_t removed = 0;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    const std::size_t at = name.rfind(".tmp");
+    if (at == std::string::npos || !entry.is_regular_file(ec)) continue;
+    const std::string tail = name.substr(at + 4);  // PID_N
+    const std::size_t bar = tail.find('_');
+    if (bar == 0 || bar == std::string::npos || bar + 1 == tail.size() ||
+        tail.find_first_not_of("0123456789_") != std::string::npos || tail.find('_', bar + 1) != std::string::npos)
+      continue;
+    const long pid = std::stol(tail.substr(0, bar));
+    if (pid <= 0 || (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH)) continue;  // its writer may still run
+    if (fs::remove(entry.path(), ec)) ++removed;
+  }
+  return removed;
 }
 
 }  // namespace mbm

@@ -582,6 +582,7 @@ GenerationSummary generateDataset(const ProblemGenerator& generator, const Gener
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw InputError(dir.string(), "", "cannot create the output folder: " + ec.message());
+  removeStaleTemporaries(dir);  // a run killed while writing a file left it half-made beside it
 
   ProblemConfig manifest_config = generator.config();
   manifest_config.samples = samples;

@@ -54,5 +54,9 @@ std::string readTextFile(const std::filesystem::path& file);
 /// Writes `content` to `file` atomically: to a temporary name beside it, then renamed.
 /// Throws InputError when the folder is not writable.
 void writeFileAtomic(const std::filesystem::path& file, const std::string& content);
+/// Removes, in `dir` (not below it), the temporaries writeFileAtomic left when its process was
+/// killed before renaming them ("NAME.tmpPID_N" whose process PID no longer runs); a live
+/// writer's are kept. Returns how many it removed.
+std::size_t removeStaleTemporaries(const std::filesystem::path& dir);
 
 }  // namespace mbm

@@ -3,10 +3,14 @@
 
 #include <mbm/geometry.h>
 #include <mbm/log.h>
+#include <mbm/paths.h>
 #include <mbm/rng.h>
 #include <mbm/yaml.h>
 
 #include <fstream>
+
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace mbm {
 namespace {
@@ -47,6 +51,31 @@ TEST(Yaml, BooleansAsYamlReadsThem) {
     const std::string field = "b.yaml: bad[" + std::to_string(i) + "]";
     EXPECT_INPUT_ERROR(doc["bad"][i].asBool(), field.c_str(), "expected true or false");
   }
+}
+
+// A run killed between writing a temporary and renaming it leaves "NAME.tmpPID_N": removed once
+// PID is gone; a live writer's temporaries and other files stay.
+TEST(Paths, StaleTemporariesOfDeadWritersAreRemoved) {
+  const fs::path dir = tempDir() / "stale";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  ASSERT_GT(child, 0);
+  ::waitpid(child, nullptr, 0);  // its pid no longer runs
+  auto touch = [&](const std::string& name) { std::ofstream(dir / name) << "x"; };
+  const std::string dead = std::to_string(child), alive = std::to_string(::getpid());
+  touch("scene0008.yaml.tmp" + dead + "_175654494");
+  touch("request0008.yaml.tmp" + alive + "_42");
+  touch("scene0001.yaml");
+  touch("notes.tmp");
+  touch("odd.tmp" + dead + "_x");
+  EXPECT_EQ(removeStaleTemporaries(dir), 1u);
+  EXPECT_FALSE(fs::exists(dir / ("scene0008.yaml.tmp" + dead + "_175654494")));
+  for (const std::string& keep : {"request0008.yaml.tmp" + alive + "_42", std::string("scene0001.yaml"),
+                                 std::string("notes.tmp"), "odd.tmp" + dead + "_x"})
+    EXPECT_TRUE(fs::exists(dir / keep)) << keep;
+  fs::remove_all(dir);
 }
 
 TEST(Yaml, UnknownKeysWarnOnce) {
