@@ -303,7 +303,12 @@ GeneratedProblem ProblemGenerator::generate(int index, std::uint64_t seed, const
     std::vector<VecX> path;
     double path_clearance = std::numeric_limits<double>::quiet_NaN();
     // The queries (and the verification) in one scene; false when IK or the planner fails.
-    auto solveIn = [&](const PlanningScene& check_scene, bool verify) -> bool {
+    // `map_reach` > 0: a speculative run in the geometric scene for a scene whose OctoMap is not
+    // made yet (--compat original, below): it stops and sets `needs_map` at the first answer the
+    // map could change (a collision check the queries' IK makes, or a start state within
+    // map_reach of an object), so that a run it finishes is the run in the scene with its map.
+    bool needs_map = false;
+    auto solveIn = [&](const PlanningScene& check_scene, bool verify, double map_reach = 0.0) -> bool {
       CollisionWorldPtr world = CollisionWorld::create(model_, check_scene);
       KinematicState state(model_);
       state.setPositions(default_state_);
@@ -313,7 +318,12 @@ GeneratedProblem ProblemGenerator::generate(int index, std::uint64_t seed, const
       // there.
       auto originalSeed = [&]() { state.setGroupPositions(*group_, scratch.data()); };
       auto solve = [&](const Query& q, CollisionContext& c, std::map<std::string, std::size_t>& failures) {
+        const std::size_t checks = c.checkCount();
         const IkResult r = solveIk(model, *group_, state, targets(q, scene), &c, rng, ik);
+        if (map_reach > 0 && c.checkCount() != checks) {  // its answer could differ with the map
+          needs_map = true;
+          return false;
+        }
         ++st.ik_solves;
         st.ik_seconds += r.seconds;
         if (original) {  // what the search leaves in the scratch state: its result, else a random state
@@ -331,9 +341,20 @@ GeneratedProblem ProblemGenerator::generate(int index, std::uint64_t seed, const
       };
       if (start_query) {
         if (original) originalSeed();  // the previous problem's goal, in the original
-        if (!solve(*start_query, ctx, st.start_ik_failures)) return false;
-      } else if (!ctx.isValid(state)) {
+        if (!solve(*start_query, ctx, st.start_ik_failures)) {
+          // The original tries the goal's IK whether or not the start's succeeded
+          // (createRequest): its search moves the scratch state on all the same.
+          if (original && !needs_map) {
+            originalSeed();
+            solve(*goal_query, ctx, st.goal_ik_failures);
+          }
+          return false;
+        }
+      } else if (!ctx.isValid(state)) {  // colliding with the objects: with their map too
         ++st.start_collisions;
+        return false;
+      } else if (map_reach > 0 && !(ctx.worldDistance(state) > map_reach + world->options().padding)) {
+        needs_map = true;
         return false;
       }
       request = MotionPlanRequest();
@@ -404,17 +425,48 @@ GeneratedProblem ProblemGenerator::generate(int index, std::uint64_t seed, const
       return true;
     };
     // Sensed (the original's generate with `sensed`): the queries and the verification in the
-    // scene with its OctoMap, objects and map together, so that both versions are valid. The
-    // geometric scene first: only scenes whose queries have solutions there are sensed.
+    // scene with its OctoMap, objects and map together, so that both versions are valid. mbm's
+    // own mode solves the queries in the geometric scene first, so that only scenes whose
+    // queries have solutions there are sensed; --compat original senses every scene and solves
+    // once, in the scene with its map, as the original does (a first solve would move the
+    // scratch state and draw from the attempt's stream).
     std::optional<SensedVersion> sensed;
-    if (sensor) {
-      if (!solveIn(scene, false)) continue;
+    // Senses the scene, then solves (and verifies) in it with its map.
+    auto senseAndSolve = [&]() {
       t0 = Clock::now();
       sensed = (*sensor)(scene);
       PlanningScene both = scene;
       both.octomap = sensed->scene.octomap;
       st.sense_seconds += since(t0);
-      if (!solveIn(both, options_.verify)) continue;
+      return solveIn(both, options_.verify);
+    };
+    if (sensor && original && sensor->resolution > 0) {
+      // Sensing a scene costs ~0.4 s and most attempts fail at their IK without a single
+      // collision check (KDL reaches no pose within the tolerances), an answer the map cannot
+      // change. So the attempt runs first without the map; only when it reaches an answer the
+      // map could change is the scene sensed and the attempt run again from the same state
+      // (stream, scratch state, counts): the same bytes as sensing every scene. A start state
+      // farther than this from every object cannot touch an occupied cell: a cell is occupied
+      // only where a camera saw a surface point in it (depth error < 2 mm, Sensing tests), and
+      // the padding.
+      const double map_reach = std::sqrt(3.0) * sensor->resolution + 0.005;
+      const Rng rng_before = rng;
+      const VecX scratch_before = scratch;
+      const GenerationStats st_before = st;
+      needs_map = false;
+      if (!solveIn(scene, false, map_reach) && !needs_map) continue;
+      needs_map = false;
+      rng = rng_before;
+      scratch = scratch_before;
+      const double ik_seconds = st.ik_seconds;
+      st = st_before;
+      st.ik_seconds = ik_seconds;  // the time was spent all the same
+      if (!senseAndSolve()) continue;
+    } else if (sensor) {
+      // mbm's own mode solves in the geometric scene first (and --compat original with a
+      // sensor of unknown resolution senses every scene).
+      if (!original && !solveIn(scene, false)) continue;
+      if (!senseAndSolve()) continue;
     } else if (!solveIn(scene, options_.verify)) {
       continue;
     }

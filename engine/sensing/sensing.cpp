@@ -14,7 +14,6 @@
 #include <cstdint>
 #include <cstdio>
 #include <mutex>
-#include <tuple>
 #include <unordered_set>
 
 namespace mbm {
@@ -129,14 +128,29 @@ DrawList sensingDrawList(const PlanningScene& scene) {
   return list;
 }
 
-SensedScene senseScene(Renderer& renderer, const SensorsConfig& sensors, const PlanningScene& scene) {
+namespace {
+
+/// Each view's depth image (the renderer's current context; the only part that needs it).
+std::vector<std::vector<float>> renderViews(Renderer& renderer, const std::vector<DepthCamera>& views,
+                                            const DrawList& list) {
+  std::vector<std::vector<float>> out;
+  out.reserve(views.size());
+  for (const DepthCamera& cam : views) out.push_back(renderer.renderDepth(list, cam));
+  return out;
+}
+
+/// The views' depth images into the cloud and the tree.
+SensedScene fuseViews(const SensorsConfig& sensors, std::vector<DepthCamera> views,
+                      const std::vector<std::vector<float>>& depths, bool points) {
   SensedScene out;
-  out.views = sensorCameras(sensors, scene);
-  const DrawList list = sensingDrawList(scene);
+  out.views = std::move(views);
   auto tree = std::make_shared<octomap::OcTree>(sensors.resolution);
-  // Every view's rays: the cells they pass are free, the cells they end in occupied; occupied
-  // wins over free whichever view says so (the original's union of views).
-  octomap::KeySet occupied, free;
+  // Each view updates the tree in turn, as OctoMap's sensor model and the original's
+  // OctomapGenerator::updateOctoMap do: the cells its rays pass are missed once (log-odds
+  // -0.41), except the cells this view sees a surface in, which are hit once (+0.85). A surface
+  // cell that later views' rays pass through is thus carved again (three misses undo a hit); a
+  // cell stays occupied while its log-odds is above 0 (probability 0.5). A view updates each
+  // cell once, so the tree does not depend on the order within a view.
   octomap::KeyRay ray;
   // The cloud is kept at a quarter of the resolution (the first point of each small cell, in
   // view and pixel order): a 640 x 480 view gives 300,000 points, most of them redundant.
@@ -146,55 +160,66 @@ SensedScene senseScene(Renderer& renderer, const SensorsConfig& sensors, const P
     const auto q = [&](double x) { return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(x / cell)) + (1 << 20)) & 0x1FFFFF; };
     return q(p.x()) | (q(p.y()) << 21) | (q(p.z()) << 42);
   };
-  for (const DepthCamera& cam : out.views) {
-    const std::vector<float> depth = renderer.renderDepth(list, cam);
+  for (std::size_t view = 0; view < out.views.size(); ++view) {
+    const DepthCamera& cam = out.views[view];
+    const std::vector<float>& depth = depths[view];
     const octomap::point3d origin(static_cast<float>(cam.pose.translation().x()),
                                   static_cast<float>(cam.pose.translation().y()),
                                   static_cast<float>(cam.pose.translation().z()));
     const double cx = cam.width / 2.0, cy = cam.height / 2.0;
     // This view's surface cells; rays are cast once per cell, to its centre (as octomap's
-    // discretized insertPointCloud), not once per pixel.
+    // discretized insertPointCloud and the original), not once per pixel. Neighbouring pixels
+    // mostly fall in the cell of the one before: those are skipped before any hashing.
     octomap::KeySet ends;
+    octomap::OcTreeKey last_key;
+    bool have_last = false;
+    std::uint64_t last_cell = 0;
+    bool have_cell = false;
     for (int v = 0; v < cam.height; ++v)
       for (int u = 0; u < cam.width; ++u) {
         const float z = depth[static_cast<std::size_t>(v) * cam.width + u];
         if (!(z > 0)) continue;
         const Vec3 local((u + 0.5 - cx) * z / cam.fx, (v + 0.5 - cy) * z / cam.fy, z);
         const Vec3 p = cam.pose * local;
-        if (kept.insert(cellKey(p)).second) out.points.emplace_back(p.cast<float>());
+        if (points) {
+          const std::uint64_t c = cellKey(p);
+          if (!have_cell || c != last_cell) {
+            if (kept.insert(c).second) out.points.emplace_back(p.cast<float>());
+            last_cell = c;
+            have_cell = true;
+          }
+        }
         octomap::OcTreeKey key;
         if (tree->coordToKeyChecked(octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()),
                                                      static_cast<float>(p.z())),
-                                    key))
+                                    key) &&
+            (!have_last || key != last_key)) {
           ends.insert(key);
+          last_key = key;
+          have_last = true;
+        }
       }
-    std::vector<octomap::OcTreeKey> ordered(ends.begin(), ends.end());
-    std::sort(ordered.begin(), ordered.end(), [](const octomap::OcTreeKey& a, const octomap::OcTreeKey& b) {
-      return std::tie(a[0], a[1], a[2]) < std::tie(b[0], b[1], b[2]);
-    });
-    for (const octomap::OcTreeKey& key : ordered) {
-      occupied.insert(key);
-      if (tree->computeRayKeys(origin, tree->keyToCoord(key), ray))
-        for (const octomap::OcTreeKey& k : ray) free.insert(k);
-    }
+    octomap::KeySet passed;
+    for (const octomap::OcTreeKey& key : ends)
+      if (tree->computeRayKeys(origin, tree->keyToCoord(key), ray)) passed.insert(ray.begin(), ray.end());
+    for (const octomap::OcTreeKey& key : ends) passed.erase(key);  // this view sees them occupied
+    for (const auto& k : passed) tree->updateNode(k, false, true);
+    for (const auto& k : ends) tree->updateNode(k, true, true);
   }
-  // Insert in key order: the tree's bytes then follow from the sets' contents alone.
-  std::vector<octomap::OcTreeKey> occ(occupied.begin(), occupied.end()), fre;
-  for (const auto& k : free)
-    if (!occupied.count(k)) fre.push_back(k);
-  const auto less = [](const octomap::OcTreeKey& a, const octomap::OcTreeKey& b) {
-    return std::tie(a[0], a[1], a[2]) < std::tie(b[0], b[1], b[2]);
-  };
-  std::sort(occ.begin(), occ.end(), less);
-  std::sort(fre.begin(), fre.end(), less);
-  for (const auto& k : fre) tree->updateNode(k, false, true);
-  for (const auto& k : occ) tree->updateNode(k, true, true);
   tree->updateInnerOccupancy();
+  for (auto it = tree->begin_leafs(), end = tree->end_leafs(); it != end; ++it)
+    ++(tree->isNodeOccupied(*it) ? out.occupied : out.free);
   tree->prune();
-  out.occupied = occ.size();
-  out.free = fre.size();
   out.tree = std::move(tree);
   return out;
+}
+
+}  // namespace
+
+SensedScene senseScene(Renderer& renderer, const SensorsConfig& sensors, const PlanningScene& scene, bool points) {
+  std::vector<DepthCamera> views = sensorCameras(sensors, scene);
+  const std::vector<std::vector<float>> depths = renderViews(renderer, views, sensingDrawList(scene));
+  return fuseViews(sensors, std::move(views), depths, points);
 }
 
 PlanningScene sensedPlanningScene(const PlanningScene& geometric, const SensedScene& sensed) {
@@ -227,7 +252,7 @@ int senseDataset(Renderer& renderer, const fs::path& dir, const SensorsConfig& s
     const fs::path out = dir / numbered("scene_sensed", i, ".yaml");
     if (!options.all && fs::exists(out)) continue;
     const PlanningScene scene = loadPlanningScene(dir / numbered("scene", i, ".yaml"), resolver);
-    const SensedScene sensed = senseScene(renderer, sensors, scene);
+    const SensedScene sensed = senseScene(renderer, sensors, scene, options.pointcloud || static_cast<bool>(options.on_problem));
     // The cloud and the tree first, the YAML last: a sensed scene that exists is complete.
     if (options.pointcloud) writePcd(sensed.points, dir / numbered("scene_pcd", i, ".pcd"));
     if (options.octree) writeOctomapBt(*sensed.tree, dir / numbered("scene_sensed", i, ".bt"));
@@ -245,8 +270,12 @@ SceneSensor makeSceneSensor(const SensorsConfig& sensors, bool pointcloud) {
     std::unique_ptr<Renderer> renderer;
   };
   auto shared = std::make_shared<Shared>();
-  return [shared, sensors, pointcloud](const PlanningScene& geometric) {
-    SensedScene sensed;
+  SceneSensor sensor;
+  sensor.resolution = sensors.resolution;
+  sensor.sense = [shared, sensors, pointcloud](const PlanningScene& geometric) {
+    // The renderer one thread at a time; the rays and the tree in the calling thread.
+    std::vector<DepthCamera> views = sensorCameras(sensors, geometric);
+    std::vector<std::vector<float>> depths;
     {
       std::lock_guard<std::mutex> lock(shared->mutex);
       if (!shared->context) {
@@ -254,8 +283,9 @@ SceneSensor makeSceneSensor(const SensorsConfig& sensors, bool pointcloud) {
         shared->renderer = std::make_unique<Renderer>(shared->context->procLoader());
       }
       shared->context->makeCurrent();  // this thread's turn
-      sensed = senseScene(*shared->renderer, sensors, geometric);
+      depths = renderViews(*shared->renderer, views, sensingDrawList(geometric));
     }
+    SensedScene sensed = fuseViews(sensors, std::move(views), depths, pointcloud);
     SensedVersion out;
     out.scene = sensedPlanningScene(geometric, sensed);
     if (pointcloud) {
@@ -266,6 +296,7 @@ SceneSensor makeSceneSensor(const SensorsConfig& sensors, bool pointcloud) {
     }
     return out;
   };
+  return sensor;
 }
 
 }  // namespace mbm

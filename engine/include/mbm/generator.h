@@ -114,7 +114,15 @@ struct SensedVersion {
 };
 /// Senses a geometric scene. Called from generation's worker threads: must be thread-safe,
 /// and a function of the scene alone (same scene, same result) for determinism.
-using SceneSensor = std::function<SensedVersion(const PlanningScene& geometric)>;
+struct SceneSensor {
+  std::function<SensedVersion(const PlanningScene& geometric)> sense;
+  /// The map's cell size (m): an occupied cell lies within a cell diagonal of a surface the
+  /// cameras saw, which lets --compat original sense only scenes whose answers it can change.
+  /// 0: unknown (such generation senses every scene).
+  double resolution = 0.0;
+  explicit operator bool() const { return static_cast<bool>(sense); }
+  SensedVersion operator()(const PlanningScene& geometric) const { return sense(geometric); }
+};
 
 struct GeneratedProblem {
   bool ok = false;

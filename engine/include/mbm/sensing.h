@@ -66,15 +66,19 @@ DrawList sensingDrawList(const PlanningScene& scene);
 struct SensedScene {
   std::vector<DepthCamera> views;
   std::vector<Eigen::Vector3f> points;  // world frame: the first point of each resolution/4 cell, views in order
-  /// Cells along each camera ray up to the surface it meets are free; the cells the surfaces
-  /// fall in are occupied; a cell some view sees occupied stays occupied (as the original).
+  /// The views update the tree one after another with OctoMap's sensor model, as the
+  /// original's OctomapGenerator does: the cells a view's rays pass on their way to a surface
+  /// are missed once, the cells it sees surfaces in are hit once; a cell is occupied while its
+  /// log-odds stays above 0, so a surface cell that later views' rays pass can be carved free.
   std::shared_ptr<octomap::OcTree> tree;
-  std::size_t occupied = 0, free = 0;  // leaves at the finest resolution
+  std::size_t occupied = 0, free = 0;  // the tree's leaves at the finest resolution, before pruning
 };
 
 /// Senses a scene (objects in the world frame, e.g. a generated sceneNNNN.yaml with its object
 /// frames resolved). Deterministic: the same scene and sensors give the same points and tree.
-SensedScene senseScene(Renderer& renderer, const SensorsConfig& sensors, const PlanningScene& scene);
+/// Without `points` the cloud is left empty (faster: the tree alone).
+SensedScene senseScene(Renderer& renderer, const SensorsConfig& sensors, const PlanningScene& scene,
+                       bool points = true);
 
 /// The sensed version of a problem's scene, as the original's scene_sensedNNNN.yaml: the robot
 /// state, frames and allowed collisions of `geometric`, no collision objects, the OctoMap in
@@ -96,7 +100,7 @@ int senseDataset(Renderer& renderer, const std::filesystem::path& dir, const Sen
 
 /// A SceneSensor for generation (mbm generate --sensed): senses each scene with `sensors`
 /// through one offscreen renderer (made on first use) that the calling threads share one at a
-/// time; the sensed scene as sensedPlanningScene makes it; with `pointcloud`, the cloud is
+/// time for the depth images (the rays and the tree are each caller's own); the sensed scene as sensedPlanningScene makes it; with `pointcloud`, the cloud is
 /// written beside it as scene_pcdNNNN.pcd. Throws RenderError on first use without OSMesa.
 SceneSensor makeSceneSensor(const SensorsConfig& sensors, bool pointcloud);
 

@@ -737,6 +737,38 @@ TEST(CompatOriginal, RecordedDeterministicAndGoalsSeededFromTheScratchChain) {
   setWarningsEnabled(true);
 }
 
+// The original's createRequest tries the goal's IK whether or not the start's succeeded, and
+// its search moves the scratch state on: --compat original does the same; mbm's own mode stops
+// at the start's failure.
+TEST(CompatOriginal, GoalIkIsTriedWhenTheStartsFails) {
+  setWarningsEnabled(false);
+  const ResourceResolver r;
+  const ProblemConfig config = loadProblemConfig(test::sourceDir() / "configs/problems/table_under_pick_panda.yaml", r);
+  for (const std::string mode : {"mbm", "original"}) {
+    SCOPED_TRACE(mode);
+    GeneratorOptions o;
+    o.verify = false;
+    o.compat = mode;
+    const auto g = ProblemGenerator::create(config, r, o);
+    ASSERT_FALSE(g->startQueries().empty());
+    GenerationStats s;
+    for (int i = 1; i <= 6; ++i) {
+      const GeneratedProblem p = g->generate(i, 5);
+      ASSERT_TRUE(p.ok) << i;
+      s.add(p.stats);
+    }
+    std::size_t start_failures = 0;
+    for (const auto& [query, n] : s.start_ik_failures) start_failures += n;
+    ASSERT_GT(start_failures, 0u) << "no start IK failed: the test shows nothing";
+    const std::size_t attempts = s.attempts - s.scene_failures;
+    if (mode == "original")
+      EXPECT_EQ(s.ik_solves, 2 * attempts);
+    else
+      EXPECT_EQ(s.ik_solves, 2 * attempts - start_failures);
+  }
+  setWarningsEnabled(true);
+}
+
 // The original's published datasets show no swap of the variation types (docs/FIDELITY.md:
 // their "uniform" World offsets stay within the bounds), so `original` samples what the file
 // says; `original-code` swaps them as the original's code does as shipped. Both seed the IK
