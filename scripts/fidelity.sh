@@ -16,11 +16,13 @@
 # Needs MBM_PACKAGE_PATH to resolve the original's configs (package://motion_bench_maker/...),
 # e.g. ../shared/packages; MBM (default build/app/mbm) is the binary; CONFIGS narrows the list;
 # GENERATE_ARGS are passed on to mbm generate (e.g. --no-sensed: the objects alone, without the
-# sensing --compat original does as the original did). A dataset or profile already in OUT is
+# sensing --compat original does as the original did). Verification: the compat mode's own time
+# (60 s, twice, as the original) for --compat original and original-code, else 10 s; TIMEOUT
+# sets another. A dataset or profile already in OUT is
 # kept (generation continues it, profiling reuses its runs): remove OUT's profile folder to
 # measure again.
 set -euo pipefail
-[ $# -ge 2 ] || { sed -n 2,21p "$0"; exit 2; }
+[ $# -ge 2 ] || { sed -n 2,23p "$0"; exit 2; }
 originals=$1 out=$2 seed=${3:-1} compat=${4:-original}
 here=$(cd "$(dirname "$0")/.." && pwd)
 mbm=${MBM:-$here/build/app/mbm}
@@ -31,6 +33,8 @@ name=${ROBOT:-panda}
 robot=${ROBOT_FILE:-$pkg/motion_bench_maker/configs/robots/$name.yaml}
 robot_arg=()
 [ -z "${ROBOT_FILE:-}" ] || robot_arg=(--robot "$ROBOT_FILE")
+timeout_arg=()
+case "$compat" in original*) [ -z "${TIMEOUT:-}" ] || timeout_arg=(--timeout "$TIMEOUT") ;; *) timeout_arg=(--timeout "${TIMEOUT:-10}") ;; esac
 tag=$compat-s$seed
 [ "$name" = panda ] || tag=$name-$tag  # the Panda's folders keep their names
 mkdir -p "$out/profile-$tag"
@@ -40,7 +44,7 @@ for c in $configs; do
   mkdir -p "$(dirname "$d")"
   echo "== $c: generate (--compat $compat --seed $seed), then profile against the original's"
   "$mbm" generate "$pkg/motion_bench_maker/configs/problems/${c}_$name.yaml" --out "$d" --samples 100 \
-    --seed "$seed" --timeout 10 --compat "$compat" "${robot_arg[@]}" ${GENERATE_ARGS:-} > "$d.log" 2>&1
+    --seed "$seed" "${timeout_arg[@]}" --compat "$compat" "${robot_arg[@]}" ${GENERATE_ARGS:-} > "$d.log" 2>&1
   "$mbm" profile "$d" --reference "$originals/${c}_$name" --reference-robot "$robot" --planner RRTConnect \
     --runs 3 --timeout 10 --out "$out/profile-$tag/$c" > "$out/profile-$tag/$c.txt" 2>&1
 done
