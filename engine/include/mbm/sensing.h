@@ -100,8 +100,10 @@ int senseDataset(Renderer& renderer, const std::filesystem::path& dir, const Sen
 
 /// A SceneSensor for generation (mbm generate --sensed): senses each scene with `sensors`
 /// through one offscreen renderer (made on first use) that the calling threads share one at a
-/// time for the depth images (the rays and the tree are each caller's own); the sensed scene as sensedPlanningScene makes it; with `pointcloud`, the cloud is
-/// written beside it as scene_pcdNNNN.pcd. Throws RenderError on first use without OSMesa.
+/// time for the depth images (the rays and the tree are each caller's own); the sensed scene
+/// as sensedPlanningScene makes it; with `pointcloud`, the cloud is written beside it as
+/// scene_pcdNNNN.pcd. Throws RenderError on first use without OSMesa. Its `resolution` is the
+/// sensors' cell size.
 SceneSensor makeSceneSensor(const SensorsConfig& sensors, bool pointcloud);
 
 }  // namespace mbm
