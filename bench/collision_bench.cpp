@@ -275,12 +275,16 @@ void sphereKernelCase(benchmark::State& st, const RobotCase& robot) {
   auto partTime = [&](const detail::SphereProgram& prog) {
     std::vector<double> root(12, 0.0);
     root[0] = root[4] = root[8] = 1.0;
+    const double* first[detail::kMaxSphereLanes];
+    for (int j = 0; j < lanes; ++j) first[j] = free.front().data();
+    const double margin = layer->kernel().exact_poses ? 0.0 : layer->roundingMargin(Pose::Identity(), first, lanes);
     const auto t0 = std::chrono::steady_clock::now();
     std::uint32_t sink = 0;
     for (int rep = 0; rep < 20; ++rep)
       for (std::size_t i = 0; i + static_cast<std::size_t>(lanes) <= free.size(); i += static_cast<std::size_t>(lanes)) {
         for (int j = 0; j < lanes; ++j) q[j] = free[i + static_cast<std::size_t>(j)].data();
-        sink ^= layer->kernel().run(prog, q, lanes, root.data(), scratch.data(), true, nullptr, nullptr, nullptr, 0);
+        sink ^= layer->kernel().run(prog, q, lanes, root.data(), scratch.data(), true, nullptr, nullptr, nullptr, 0,
+                                    margin);
       }
     benchmark::DoNotOptimize(sink);
     const double n = 20.0 * static_cast<double>(free.size() / static_cast<std::size_t>(lanes) * static_cast<std::size_t>(lanes));

@@ -50,13 +50,16 @@ mbm_component(fit DEPS mbm_model PRIVATE_DEPS Qhull::qhull_r)
 
 # Bullet in double precision (Debian ships float and float64 builds side by side).
 mbm_component(collision DEPS mbm_scene PRIVATE_DEPS PkgConfig::BULLET mbm_fit)
-# The sphere layer's AVX2 kernel (engine/collision/sphere_kernel_avx2.cpp): that file alone is
-# built with -mavx2 (no FMA: the same rounding as the scalar code) and runs only where the CPU
-# has AVX2 (checked at run time); off, the SSE2 kernel is the widest.
-option(MBM_SIMD_AVX2 "Build the AVX2 kernel of the collision sphere layer (x86-64)" ON)
+# The sphere layer's AVX2 kernels: engine/collision/sphere_kernel_avx2.cpp alone is built with
+# -mavx2 (no FMA: the same rounding as the scalar code), sphere_kernel_avx2f.cpp (single
+# precision, 8 states a run) with -mavx2 -mfma; each runs only where the CPU has what it was
+# built for (checked at run time). Off, the SSE2 kernel is the widest.
+option(MBM_SIMD_AVX2 "Build the AVX2 kernels of the collision sphere layer (x86-64)" ON)
 if(MBM_SIMD_AVX2 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/collision/sphere_kernel_avx2.cpp
                               PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma")
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/collision/sphere_kernel_avx2f.cpp
+                              PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
   target_compile_definitions(mbm_collision PRIVATE MBM_SPHERE_AVX2)
 endif()
 

@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <mbm/error.h>
+#include <mbm/log.h>
 #include <mbm/paths.h>
+#include <mbm/robot_model.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -42,6 +44,16 @@ inline ResourceResolver sharedResolver() {
   ResourceResolver r;
   r.addSearchPath(sharedDir() / "packages");
   return r;
+}
+
+/// The real Panda of ../shared (the original's description, its meshes through package://),
+/// loaded without the fitting's warnings; call MBM_REQUIRE_SHARED() first.
+inline RobotModelPtr loadRealPanda() {
+  setWarningsEnabled(false);
+  RobotModelPtr model =
+      loadRobot((sharedDir() / "packages/motion_bench_maker/configs/robots/panda.yaml").string(), sharedResolver(), false);
+  setWarningsEnabled(true);
+  return model;
 }
 
 /// Path of the built mbm executable.

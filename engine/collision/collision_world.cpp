@@ -264,7 +264,7 @@ std::shared_ptr<const CollisionWorld> CollisionWorld::create(RobotModelPtr model
   // spheres today (docs/PERFORMANCE.md, "The sphere layer").
   if (options.sphere_layer && !w.robot_bodies.empty() && (!w.primitive_path || options.sphere_layer_on_fast_path)) {
     w.spheres = options.spheres ? options.spheres : sphereModelFor(model);
-    if (w.spheres) w.sphere_layer = detail::SphereLayer::build(w, *w.spheres, detail::bestSphereKernel());
+    if (w.spheres) w.sphere_layer = detail::SphereLayer::build(w, *w.spheres, detail::bestBatchKernel());
   }
   return world;
 }
@@ -499,7 +499,7 @@ bool CollisionContext::singleLayer(KinematicState& state) {
   std::uint32_t proved = 0;
   const std::uint32_t free =
       layer->certify(&q, 1, state.rootPose(), scratch, &scratch_->reference, &scratch_->hits, &proved, 1u);
-  layer->writePoses(scratch, layer->lanes(), 0, state);  // forward kinematics' poses, as promised
+  layer->writePoses(scratch, layer->kernelFor(1).lanes, 0, state);  // forward kinematics' poses, as promised
   if (free & 1u) {
     ++checks_;
     ++certified_;
@@ -515,6 +515,12 @@ bool CollisionContext::singleLayer(KinematicState& state) {
 
 bool CollisionContext::openLaneExact(const KinematicState& state, int j) {
   const auto* layer = world_->impl().sphere_layer.get();
+  if (layer->clearAlongAxes(scratch_->hits, j, state)) {  // every pair the spheres left is apart
+    ++checks_;
+    ++certified_;
+    layer->remember(scratch_->reference, state.positions().data(), state.rootPose());
+    return false;
+  }
   const detail::PairFilter filter = layer->filter(scratch_->hits, j);
   if (exactCheck(state, &filter)) return true;
   layer->remember(scratch_->reference, state.positions().data(), state.rootPose());
@@ -569,9 +575,14 @@ std::size_t CollisionContext::checkRows(KinematicState& state, const double* row
         ++proved_;
         hit = true;
       } else {
-        // The exact check of the pairs the spheres reach; the batch's poses are forwardKinematics'.
+        // The exact check of the pairs the spheres reach, at forwardKinematics' poses (a double
+        // kernel's, else computed here: the float kernel's are near them only).
         state.positions() = Eigen::Map<const VecX>(rows + i * stride, n);
-        layer->writePoses(scratch, lanes, j, state);
+        const detail::SphereKernelInfo used = layer->kernelFor(m);
+        if (used.exact_poses)
+          layer->writePoses(scratch, used.lanes, j, state);
+        else
+          forwardKinematics(model, state);
         hit = openLaneExact(state, j);
       }
       if (verdict(i, hit)) return i;
@@ -605,7 +616,11 @@ bool CollisionContext::exactCheck(const KinematicState& state, const detail::Pai
   if (const auto* path = world_->impl().primitive_path.get()) return path->inCollision(state, scratch_->primitive);
   const double pad = world_->impl().options.padding;
   PairWalker walker(world_->impl(), state, *scratch_, filter);
-  return walker.walk([pad](const Geom& a, const btTransform& ta, const Geom& b, const btTransform& tb, int, int) {
+  // Behind the sphere layer (a filter): a pair first tries the direction its spheres give, one
+  // projection of each geometry, before a GJK.
+  const auto* layer = filter ? world_->impl().sphere_layer.get() : nullptr;
+  return walker.walk([&](const Geom& a, const btTransform& ta, const Geom& b, const btTransform& tb, int ba, int bb) {
+    if (layer && layer->apartBySpheres(state, ba, bb, a, ta, b, tb)) return false;
     return detail::testPair(a, ta, b, tb, pad, false).hit;
   });
 }

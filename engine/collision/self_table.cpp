@@ -329,6 +329,35 @@ std::shared_ptr<const SelfTable> build(const CollisionWorldImpl& w, int la, int 
     prev_counts = counts;
   }
 
+  // One convex geometry on each side: at the centre of each cell that is not safe, where the
+  // two are apart, the direction that separates them best (the exact fallback of the sphere
+  // layer tries it first: one projection of each shape instead of a GJK near contact).
+  if (gp == 1 && ga[0]->kind == kExactGeometry && gb[0]->kind == kExactGeometry &&
+      ga[0]->geom->kind == Geom::Kind::Convex && gb[0]->geom->kind == Geom::Kind::Convex) {
+    table->axis.assign(3 * static_cast<std::size_t>(cells), 0.0f);
+    const PrimGeom& pa = *ga[0];
+    const PrimGeom& pb = *gb[0];
+    for (int cell = 0; cell < cells; ++cell) {
+      if (prev[0][static_cast<std::size_t>(cell)]) continue;
+      int rest = cell;
+      for (std::size_t i = 0; i < nv; ++i) {
+        const SelfTable::Axis& a = table->axes[i];
+        state.setPosition(a.variable, a.lo + (rest % a.cells + 0.5) * span[i] / a.cells);
+        rest /= a.cells;
+      }
+      forwardKinematics(m, state);
+      const Pose& A = state.linkPose(la);
+      const Pose& B = state.linkPose(lb);
+      Vec3 n;
+      double distance = 0.0;
+      if (!closestDirection(*pa.geom, toBt(A * pa.geom->local), *pb.geom, toBt(B * pb.geom->local), n, distance) ||
+          distance <= pad)
+        continue;
+      const Vec3 local = A.linear().transpose() * n;
+      for (int k = 0; k < 3; ++k) table->axis[3 * static_cast<std::size_t>(cell) + static_cast<std::size_t>(k)] = static_cast<float>(local[k]);
+    }
+  }
+
   table->cells = cells;
   table->geom_pairs = static_cast<int>(gp);
   table->words = (cells + 63) / 64;

@@ -51,6 +51,12 @@ struct SelfTable {
   int words = 1;       // 64-bit words per set
   std::vector<std::uint64_t> safe;  // (geom_pairs + 1) sets of `cells` bits
   double safe_fraction = 0.0;       // of the whole pair's cells (reports and tests)
+  /// Tables of one convex geometry on each side: per cell (x, y, z each) the direction, in link
+  /// a's frame, from a to b along which the two are farthest apart at the cell's centre (the
+  /// normal of their closest points), where they are apart there but the cell is not safe;
+  /// zero elsewhere. Near the centre it nearly always still separates them, which one
+  /// projection of each shape shows (SphereLayer::clearedAlongAxes); empty for other tables.
+  std::vector<float> axis;
 
   /// The cell of configuration `q` (the state's positions), -1 outside the table.
   int cell(const double* q) const {

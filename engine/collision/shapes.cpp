@@ -565,6 +565,38 @@ PairResult testPair(const Geom& a, const btTransform& ta, const Geom& b, const b
   return r;
 }
 
+bool closestDirection(const Geom& a, const btTransform& ta, const Geom& b, const btTransform& tb, Vec3& direction,
+                      double& distance) {
+  if (a.kind != Geom::Kind::Convex || b.kind != Geom::Kind::Convex) return false;
+  const auto* sa = static_cast<const btConvexShape*>(a.shape.get());
+  const auto* sb = static_cast<const btConvexShape*>(b.shape.get());
+  btVoronoiSimplexSolver simplex;
+  btGjkPairDetector gjk(sa, sb, &simplex, nullptr);  // no depth: touching shapes have no direction here
+  btDiscreteCollisionDetectorInterface::ClosestPointInput in;
+  in.m_transformA = ta;
+  in.m_transformB = tb;
+  btPointCollector out;
+  gjk.getClosestPoints(in, out, nullptr);
+  if (!out.m_hasResult || !(out.m_distance > 0)) return false;
+  direction = -fromBt(out.m_normalOnBInWorld);  // Bullet's normal points from b to a
+  distance = out.m_distance;
+  return direction.allFinite() && direction.squaredNorm() > 0.5;
+}
+
+bool apartAlong(const Geom& a, const btTransform& ta, const Geom& b, const btTransform& tb, const Vec3& direction,
+                double threshold) {
+  if (a.kind != Geom::Kind::Convex || b.kind != Geom::Kind::Convex) return false;
+  const auto* sa = static_cast<const btConvexShape*>(a.shape.get());
+  const auto* sb = static_cast<const btConvexShape*>(b.shape.get());
+  const double len = direction.norm();
+  if (!(len > 0)) return false;
+  const btVector3 n = toBt(direction / len);
+  // The farthest point of a along n and of b against it, each in its own frame (with margins).
+  const btScalar top = ta(sa->localGetSupportVertexNonVirtual(n * ta.getBasis())).dot(n);
+  const btScalar bottom = tb(sb->localGetSupportVertexNonVirtual(-n * tb.getBasis())).dot(n);
+  return bottom - top > threshold + 1e-9;
+}
+
 double pairDistance(const Geom& a, const btTransform& ta, const Geom& b, const btTransform& tb,
                     double max_distance) {
   const PairResult r = testPair(a, ta, b, tb, max_distance, true);

@@ -86,6 +86,17 @@ struct PairResult {
 PairResult testPair(const Geom& a, const btTransform& ta, const Geom& b, const btTransform& tb,
                     double threshold, bool deepest);
 
+/// For two convex geometries apart: their distance and the unit direction (world) from a to b
+/// of their closest points. False when either is not convex, or they touch.
+bool closestDirection(const Geom& a, const btTransform& ta, const Geom& b, const btTransform& tb, Vec3& direction,
+                      double& distance);
+
+/// Whether two convex geometries are farther apart than `threshold` along `direction` (world,
+/// any length): every point of a lies below every point of b by more than that (a separating
+/// axis, exact up to rounding, which the 1e-9 m slack covers). Margins of Bullet's shapes count.
+bool apartAlong(const Geom& a, const btTransform& ta, const Geom& b, const btTransform& tb, const Vec3& direction,
+                double threshold);
+
 /// Signed distance between two geometries (m), searched up to `max_distance`; returns
 /// max_distance when farther.
 double pairDistance(const Geom& a, const btTransform& ta, const Geom& b, const btTransform& tb,

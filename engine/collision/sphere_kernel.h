@@ -1,10 +1,11 @@
 // Internal: the sphere layer's kernel, as plain data and entry points per instruction set.
 //
-// A kernel takes B robot states at once (B = the SIMD width in doubles: 4 with AVX2, 2 with
-// SSE2, 1 for the scalar kernel), runs forward kinematics on all of them in SIMD lanes (the
-// same operations in the same order as forwardKinematics, so the same bits) and tests the
-// robot's enclosing spheres against the world's obstacles and against each other; it returns
-// the lanes it certifies collision-free. It reads only the plain data below (no Eigen, no
+// A kernel takes B robot states at once (B = the SIMD width: 4 doubles with AVX2, 2 with SSE2,
+// 1 for the scalar kernel; 8 floats for the single-precision AVX2 kernel), runs forward
+// kinematics on all of them in SIMD lanes (the double kernels: the same operations in the same
+// order as forwardKinematics, so the same bits; the float kernel: within a rounding margin the
+// caller gives) and tests the robot's enclosing spheres against the world's obstacles and
+// against each other; it returns the lanes it certifies collision-free. It reads only the plain data below (no Eigen, no
 // standard containers): the AVX2 kernel is compiled with -mavx2 in a translation unit of its
 // own and must share no inline code with the rest of the program.
 #pragma once
@@ -17,7 +18,7 @@
 namespace mbm::detail {
 
 /// Most lanes of any kernel.
-inline constexpr int kMaxSphereLanes = 4;
+inline constexpr int kMaxSphereLanes = 8;
 /// Core spheres per body that a proof of a collision tests (the rest prove nothing).
 inline constexpr int kMaxCoreSpheres = 24;
 
@@ -40,6 +41,18 @@ struct SphereObstacle {
   /// Its axis-aligned bounding box in the world (the first, cheapest test); half-spaces: none.
   double box_c[3] = {0, 0, 0}, box_half[3] = {0, 0, 0};
   bool bounded = true;
+  /// The float kernel's copies of c, rows, half, radius and half_length (mirrorFloats()).
+  float fc[3] = {0, 0, 0}, frows[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1}, fhalf[3] = {0, 0, 0};
+  float fradius = 0.0f, fhalf_length = 0.0f;
+  void mirrorFloats() {
+    for (int k = 0; k < 3; ++k) {
+      fc[k] = static_cast<float>(c[k]);
+      fhalf[k] = static_cast<float>(half[k]);
+    }
+    for (int k = 0; k < 9; ++k) frows[k] = static_cast<float>(rows[k]);
+    fradius = static_cast<float>(radius);
+    fhalf_length = static_cast<float>(half_length);
+  }
 };
 
 /// A node of a body's tree of world obstacles (bounding volumes of their world boxes), stored
@@ -48,6 +61,7 @@ struct SphereObstacle {
 /// tested.
 struct SphereNode {
   double c[3] = {0, 0, 0}, half[3] = {0, 0, 0};  // world axis-aligned box (bounded nodes)
+  float fc[3] = {0, 0, 0}, fhalf[3] = {0, 0, 0};  // the same for the float kernel
   int skip = 0;
   int obstacle = -1;  // index into obstacles; -1: an inner node
   bool bounded = true;
@@ -86,6 +100,8 @@ struct SphereProgram {
   const int* body_count = nullptr;  // spheres
   const double* body_sphere = nullptr;  // per body: x, y, z, radius of a sphere holding its spheres
   const double* sphere = nullptr;       // per sphere: x, y, z, radius
+  const float* fbody_sphere = nullptr;  // the same two in single precision (the float kernel)
+  const float* fsphere = nullptr;
   int nspheres = 0;
   double pad = 0.0;  // the world's padding: closer than this is a collision
   /// Sphere centres placed only for the bodies a test reaches (else all: the octomap test
@@ -97,6 +113,7 @@ struct SphereProgram {
   const int* core_first = nullptr;
   const int* core_count = nullptr;
   const double* core = nullptr;
+  const float* fcore = nullptr;  // the same in single precision
   double proof_slack = 0.0;  // a core sphere proves a collision only this much inside the padding
 
   // World: per robot body, the obstacles it is tested against as a tree, nodes
@@ -142,22 +159,33 @@ struct SphereProgram {
 /// are tested too (core_spheres.h), and *proved receives the lanes proved colliding.
 /// A proof of a lane in `proof_stop` ends the kernel at once (it returns 0; `hits` and *proved
 /// are then incomplete); otherwise every pair the spheres reach is tried, so a lane left out of
-/// *proved has no proof.
+/// *proved has no proof. `margin` (m): what rounding can move a float kernel's centres (every
+/// certifying test reaches that much farther, every proof needs that much more overlap); 0 for
+/// the double kernels, whose results are then exactly as without it.
 using SphereKernel = std::uint32_t (*)(const SphereProgram& p, const double* const* q, int count,
                                        const double* root, double* scratch, bool stop_early,
                                        const std::uint32_t* settled, std::uint32_t* hits, std::uint32_t* proved,
-                                       std::uint32_t proof_stop);
+                                       std::uint32_t proof_stop, double margin);
 
 struct SphereKernelInfo {
   SphereKernel run = nullptr;
   int lanes = 1;
   const char* name = "scalar";
+  /// The scratch holds forwardKinematics' bits afterwards (double kernels); false for the float
+  /// kernel, whose poses are near them only and need a margin (sphere_layer.cpp).
+  bool exact_poses = true;
 };
 
 SphereKernelInfo sphereKernelScalar();
 SphereKernelInfo sphereKernelSse2();  // x86-64 only; scalar elsewhere
 SphereKernelInfo sphereKernelAvx2();  // x86-64 built with the AVX2 kernel only; else SSE2
-/// The widest kernel this CPU runs, unless $MBM_SIMD names one (avx2, sse2, scalar).
+/// Single precision, 8 states per run (AVX2 and FMA); the widest double kernel where the CPU or
+/// the build lacks them.
+SphereKernelInfo sphereKernelAvx2Float();
+/// The widest double kernel this CPU runs, unless $MBM_SIMD names one (avx2, sse2, scalar).
 SphereKernelInfo bestSphereKernel();
+/// The kernel for batches of states: the float kernel where the CPU runs it, unless $MBM_SIMD
+/// names another (avx2f, avx2, sse2, scalar).
+SphereKernelInfo bestBatchKernel();
 
 }  // namespace mbm::detail

@@ -18,8 +18,8 @@ using Avx2 = avx2::Kernel<std::experimental::simd<double, std::experimental::sim
 static_assert(Avx2::L == 4);
 std::uint32_t runAvx2(const SphereProgram& p, const double* const* q, int count, const double* root, double* scratch,
                       bool stop_early, const std::uint32_t* settled, std::uint32_t* hits, std::uint32_t* proved,
-                      std::uint32_t proof_stop) {
-  return Avx2::run(p, q, count, root, scratch, stop_early, settled, hits, proved, proof_stop);
+                      std::uint32_t proof_stop, double margin) {
+  return Avx2::run(p, q, count, root, scratch, stop_early, settled, hits, proved, proof_stop, margin);
 }
 }  // namespace
 

@@ -13,16 +13,16 @@ namespace stdx = std::experimental;
 using Scalar = base::Kernel<stdx::simd<double, stdx::simd_abi::scalar>>;
 std::uint32_t runScalar(const SphereProgram& p, const double* const* q, int count, const double* root,
                         double* scratch, bool stop_early, const std::uint32_t* settled, std::uint32_t* hits, std::uint32_t* proved,
-                      std::uint32_t proof_stop) {
-  return Scalar::run(p, q, count, root, scratch, stop_early, settled, hits, proved, proof_stop);
+                      std::uint32_t proof_stop, double margin) {
+  return Scalar::run(p, q, count, root, scratch, stop_early, settled, hits, proved, proof_stop, margin);
 }
 #ifdef __SSE2__
 using Sse2 = base::Kernel<stdx::simd<double, stdx::simd_abi::_VecBuiltin<16>>>;
 static_assert(Sse2::L == 2);
 std::uint32_t runSse2(const SphereProgram& p, const double* const* q, int count, const double* root, double* scratch,
                       bool stop_early, const std::uint32_t* settled, std::uint32_t* hits, std::uint32_t* proved,
-                      std::uint32_t proof_stop) {
-  return Sse2::run(p, q, count, root, scratch, stop_early, settled, hits, proved, proof_stop);
+                      std::uint32_t proof_stop, double margin) {
+  return Sse2::run(p, q, count, root, scratch, stop_early, settled, hits, proved, proof_stop, margin);
 }
 #endif
 }  // namespace
@@ -46,6 +46,15 @@ SphereKernelInfo bestSphereKernel() {
   if (__builtin_cpu_supports("avx2")) return sphereKernelAvx2();
 #endif
   return sphereKernelSse2();
+}
+
+SphereKernelInfo bestBatchKernel() {
+  const char* e = std::getenv("MBM_SIMD");
+  if (e && std::strcmp(e, "avx2f") != 0) return bestSphereKernel();
+#if defined(__x86_64__) && defined(MBM_SPHERE_AVX2)
+  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return sphereKernelAvx2Float();
+#endif
+  return bestSphereKernel();
 }
 
 }  // namespace mbm::detail

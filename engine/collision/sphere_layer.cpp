@@ -10,6 +10,7 @@
 #include <mbm/kinematics.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -172,9 +173,12 @@ void setWorldBox(SphereObstacle& o) {
   }
 }
 
+// Obstacles a node of the tree holds as leaves of its own, unsplit.
+constexpr int kLeafGroup = 8;
+
 // Appends the tree of `list` (indices into `obs`) to `nodes`: half-spaces first, each a leaf of
 // its own; then the bounded obstacles, split at the median of their box centres along the
-// widest spread, down to one obstacle per leaf.
+// widest spread down to groups of at most kLeafGroup, each obstacle a leaf.
 void buildObstacleTree(const std::vector<SphereObstacle>& obs, const std::vector<int>& list,
                        std::vector<SphereNode>& nodes) {
   std::vector<int> bounded;
@@ -216,15 +220,21 @@ void buildObstacleTree(const std::vector<SphereObstacle>& obs, const std::vector
         // Rounding: the box must hold its children's.
         node.half[k] = (0.5 * (hi[k] - lo[k])) * (1 + 1e-12) + 1e-9;
       }
-      int axis = 0;
-      (chi - clo).maxCoeff(&axis);
-      int* mid = first + (last - first) / 2;
-      std::nth_element(first, mid, last, [&](int a, int b) {
-        const double ca = obs[static_cast<std::size_t>(a)].box_c[axis], cb = obs[static_cast<std::size_t>(b)].box_c[axis];
-        return ca < cb || (ca == cb && a < b);
-      });
-      self(self, first, mid);
-      self(self, mid, last);
+      if (last - first <= kLeafGroup) {
+        // A few obstacles: their leaves right under this box (fewer tests and branches than
+        // splitting further).
+        for (int* i = first; i < last; ++i) self(self, i, i + 1);
+      } else {
+        int axis = 0;
+        (chi - clo).maxCoeff(&axis);
+        int* mid = first + (last - first) / 2;
+        std::nth_element(first, mid, last, [&](int a, int b) {
+          const double ca = obs[static_cast<std::size_t>(a)].box_c[axis], cb = obs[static_cast<std::size_t>(b)].box_c[axis];
+          return ca < cb || (ca == cb && a < b);
+        });
+        self(self, first, mid);
+        self(self, mid, last);
+      }
     }
     node.skip = static_cast<int>(nodes.size());
     nodes[static_cast<std::size_t>(at)] = node;
@@ -291,6 +301,7 @@ std::unique_ptr<const SphereLayer> SphereLayer::build(const CollisionWorldImpl& 
   SphereLayer& s = *layer;
   s.w_ = &w;
   s.kernel_ = kernel;
+  s.pose_kernel_ = kernel.exact_poses ? kernel : bestSphereKernel();
   s.fk_ = std::make_shared<const FkProgram>(m);
   std::vector<std::shared_ptr<const std::vector<CoreSphere>>> cores;  // per robot body, may be null
   for (const RobotBody& rb : w.robot_bodies) {
@@ -342,6 +353,9 @@ std::unique_ptr<const SphereLayer> SphereLayer::build(const CollisionWorldImpl& 
   for (const GeomRef& g : w.world_geoms) {
     s.obstacles_.push_back(obstacleOf(*g.geom));
     setWorldBox(s.obstacles_.back());
+    const SphereObstacle& o = s.obstacles_.back();
+    s.extent_ = std::max(s.extent_, o.bounded ? Vec3(o.bound_c[0], o.bound_c[1], o.bound_c[2]).norm() + o.bound_r
+                                              : Vec3(o.c[0], o.c[1], o.c[2]).norm());
   }
   for (std::size_t b = 0; b < w.robot_bodies.size(); ++b) {
     s.obs_begin_.push_back(static_cast<int>(s.obs_index_.size()));
@@ -407,6 +421,7 @@ std::unique_ptr<const SphereLayer> SphereLayer::build(const CollisionWorldImpl& 
         // once per model and link: a real UR5's take ~10 ms); false when some geometry has none.
         auto geoms = [&](const RobotBody& body, std::vector<PrimGeom>& store) {
           const auto hulls = linkHulls(w, body);
+          s.hulls_.push_back(hulls);  // the tables' directions are tested on them
           for (int i = body.first; i < body.last; ++i) {
             const Geom* original = w.robot_geoms[static_cast<std::size_t>(i)].geom.get();
             const Geom* geom = original->kind == Geom::Kind::Concave ? (*hulls)[static_cast<std::size_t>(i - body.first)].get()
@@ -435,6 +450,8 @@ std::unique_ptr<const SphereLayer> SphereLayer::build(const CollisionWorldImpl& 
         for (const PrimGeom& g : sa) ga.push_back(&g);
         for (const PrimGeom& g : sb) gb.push_back(&g);
         table = selfTable(w, ra.link, rb.link, ga, gb, w.options.padding, exact ? kExactKey : sphere_key);
+        if (table && exact && !table->axis.empty() && sa.size() == 1 && sb.size() == 1)
+          s.axis_pairs_.push_back({static_cast<int>(s.pair_a_.size()) - 1, sa[0].geom, sb[0].geom, ra.link, rb.link});
       }
       s.tables_.push_back(table);
       SphereTable t;
@@ -478,6 +495,29 @@ std::unique_ptr<const SphereLayer> SphereLayer::build(const CollisionWorldImpl& 
       s.mimic_off_.push_back(j.mimic_offset);
     }
 
+  s.robot_body_.assign(w.bodies.size(), -1);
+  for (std::size_t b = 0; b < w.robot_bodies.size(); ++b)
+    s.robot_body_[static_cast<std::size_t>(w.robot_bodies[b].body)] = static_cast<int>(b);
+  // How far from the root any point of a body can be: the joints' offsets, the prismatic
+  // joints' travel, the farthest sphere (the float kernel's rounding margin scales with it).
+  for (const JointModel& j : m.joints()) s.extent_robot_ += j.origin.translation().norm();
+  for (std::size_t i = 0; i < s.fk_->steps.size(); ++i)
+    if (s.fk_->steps[i].kind == FkProgram::kPrismatic) s.slides_.push_back(s.fk_->values[i]);
+  double farthest = 0.0;
+  for (std::size_t b = 0; b < s.body_link_.size(); ++b)
+    farthest = std::max(farthest, Vec3(s.body_sphere_[4 * b], s.body_sphere_[4 * b + 1], s.body_sphere_[4 * b + 2]).norm() +
+                                      s.body_sphere_[4 * b + 3]);
+  s.extent_robot_ += farthest;
+  // The float kernel's copies of the data it reads.
+  for (SphereObstacle& o : s.obstacles_) o.mirrorFloats();
+  for (SphereNode& n : s.nodes_)
+    for (int k = 0; k < 3; ++k) {
+      n.fc[k] = static_cast<float>(n.c[k]);
+      n.fhalf[k] = static_cast<float>(n.half[k]);
+    }
+  s.fsphere_.assign(s.sphere_.begin(), s.sphere_.end());
+  s.fbody_sphere_.assign(s.body_sphere_.begin(), s.body_sphere_.end());
+  s.fcore_.assign(s.core_data_.begin(), s.core_data_.end());
   SphereProgram& p = s.program_;
   const FkProgram& fk = *s.fk_;
   p.steps = fk.steps.data();
@@ -495,6 +535,8 @@ std::unique_ptr<const SphereLayer> SphereLayer::build(const CollisionWorldImpl& 
   p.body_count = s.body_count_.data();
   p.body_sphere = s.body_sphere_.data();
   p.sphere = s.sphere_.data();
+  p.fbody_sphere = s.fbody_sphere_.data();
+  p.fsphere = s.fsphere_.data();
   p.nspheres = static_cast<int>(s.sphere_.size() / 4);
   p.pad = w.options.padding;
   p.lazy_centres = !w.octomap;  // octomapFree reads every centre after the kernel
@@ -502,6 +544,7 @@ std::unique_ptr<const SphereLayer> SphereLayer::build(const CollisionWorldImpl& 
   p.core_first = s.core_first_.data();
   p.core_count = s.core_count_.data();
   p.core = s.core_data_.data();
+  p.fcore = s.fcore_.data();
   p.proof_slack = kProofSlack;
   p.nodes = s.nodes_.data();
   p.node_first = s.node_first_.data();
@@ -515,7 +558,7 @@ std::unique_ptr<const SphereLayer> SphereLayer::build(const CollisionWorldImpl& 
 
 namespace {
 bool sameBits(const Pose& a, const Pose& b) { return std::memcmp(a.data(), b.data(), sizeof(double) * 16) == 0; }
-bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool sameBits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
 }  // namespace
 
 void SphereLayer::remember(SphereReference& ref, const double* q, const Pose& root) const {
@@ -529,6 +572,74 @@ void SphereLayer::remember(SphereReference& ref, const double* q, const Pose& ro
 void SphereLayer::initHits(SphereHits& hits) const {
   hits.kernel.assign(static_cast<std::size_t>(program_.npairs + program_.nbodies), 0);
   hits.octomap.assign(static_cast<std::size_t>(program_.nbodies), 0);
+}
+
+bool SphereLayer::clearAlongAxes(SphereHits& hits, int j, const KinematicState& state) const {
+  const std::uint32_t bit = 1u << j;
+  const double* q = state.positions().data();
+  for (const AxisPair& ap : axis_pairs_) {
+    std::uint32_t& word = hits.kernel[static_cast<std::size_t>(ap.pair)];
+    if (!(word & bit)) continue;
+    const SelfTable& t = *tables_[static_cast<std::size_t>(ap.pair)];
+    const int cell = t.cell(q);
+    if (cell < 0) continue;
+    const float* a = t.axis.data() + 3 * static_cast<std::size_t>(cell);
+    if (a[0] == 0.0f && a[1] == 0.0f && a[2] == 0.0f) continue;
+    const Pose& A = state.linkPose(ap.link_a);
+    const Pose& B = state.linkPose(ap.link_b);
+    const Vec3 n = A.linear() * Vec3(a[0], a[1], a[2]);
+    if (apartAlong(*ap.a, toBt(A * ap.a->local), *ap.b, toBt(B * ap.b->local), n, program_.pad)) word &= ~bit;
+  }
+  for (std::uint32_t w : hits.kernel)
+    if (w & bit) return false;
+  for (std::uint32_t w : hits.octomap)
+    if (w & bit) return false;
+  return true;
+}
+
+bool SphereLayer::apartBySpheres(const KinematicState& state, int body_a, int body_b, const Geom& a,
+                                 const btTransform& ta, const Geom& b, const btTransform& tb) const {
+  if (a.kind != Geom::Kind::Convex || b.kind != Geom::Kind::Convex) return false;
+  const int ra = robot_body_[static_cast<std::size_t>(body_a)];
+  const int rb = body_b >= 0 && static_cast<std::size_t>(body_b) < robot_body_.size() ? robot_body_[static_cast<std::size_t>(body_b)] : -1;
+  if (ra < 0) return false;
+  auto centre = [&](int body, int i) {
+    return state.linkPose(body_link_[static_cast<std::size_t>(body)]) * Vec3(sphere_[4 * i], sphere_[4 * i + 1], sphere_[4 * i + 2]);
+  };
+  const int first = body_first_[static_cast<std::size_t>(ra)], last = first + body_count_[static_cast<std::size_t>(ra)];
+  double best = std::numeric_limits<double>::infinity();
+  Vec3 direction = Vec3::Zero();
+  if (rb >= 0) {  // a robot body: the nearest pair of spheres
+    const int fb = body_first_[static_cast<std::size_t>(rb)], lb = fb + body_count_[static_cast<std::size_t>(rb)];
+    for (int i = first; i < last; ++i) {
+      const Vec3 ci = centre(ra, i);
+      for (int k = fb; k < lb; ++k) {
+        const Vec3 ck = centre(rb, k);
+        const double gap = (ck - ci).norm() - sphere_[4 * i + 3] - sphere_[4 * k + 3];
+        if (gap < best) {
+          best = gap;
+          direction = ck - ci;
+        }
+      }
+    }
+  } else {  // a world geometry: the nearest point of its bounding box to each sphere
+    Mat3 axes;
+    for (int k = 0; k < 3; ++k) axes.col(k) = fromBt(tb.getBasis().getColumn(k));
+    const Vec3 box_centre = fromBt(tb(toBt(b.aabb_center)));
+    for (int i = first; i < last; ++i) {
+      const Vec3 c = centre(ra, i);
+      const Vec3 local = axes.transpose() * (c - box_centre);
+      const Vec3 nearest = box_centre + axes * local.cwiseMax(-b.aabb_half).cwiseMin(b.aabb_half);
+      const Vec3 d = nearest - c;
+      const double gap = d.norm() - sphere_[4 * i + 3];
+      if (gap < best && d.squaredNorm() > 0) {
+        best = gap;
+        direction = d;
+      }
+    }
+  }
+  if (!(direction.squaredNorm() > 0)) return false;
+  return apartAlong(a, ta, b, tb, direction, program_.pad);
 }
 
 PairFilter SphereLayer::filter(const SphereHits& hits, int j) const {
@@ -549,7 +660,8 @@ std::uint32_t SphereLayer::certifyWith(SphereKernelInfo kernel, const double* co
     for (int i = 0; i < 3; ++i) r[3 * k + i] = root.matrix()(i, k);
   for (int i = 0; i < 3; ++i) r[9 + i] = root.translation()[i];
   const std::uint32_t* settled = nullptr;
-  if (ref && ref->set && sameBits(ref->root, root) && w_->model->variableCount() <= 64) {
+  const bool at_reference = ref && ref->set && sameBits(ref->root, root);
+  if (at_reference && w_->model->variableCount() <= 64) {
     // Per lane, the variables that differ from the reference; a body is settled when none of
     // those its pose depends on does.
     std::uint64_t differ[kMaxSphereLanes] = {};
@@ -563,7 +675,7 @@ std::uint32_t SphereLayer::certifyWith(SphereKernelInfo kernel, const double* co
       ref->settled[b] = bits;
     }
     settled = ref->settled.data();
-  } else if (ref && ref->set && sameBits(ref->root, root)) {
+  } else if (at_reference) {
     for (std::size_t b = 0; b < path_vars_.size(); ++b) {
       std::uint32_t bits = 0;
       for (int j = 0; j < count; ++j) {
@@ -575,33 +687,62 @@ std::uint32_t SphereLayer::certifyWith(SphereKernelInfo kernel, const double* co
     }
     settled = ref->settled.data();
   }
+  const double margin = kernel.exact_poses ? 0.0 : roundingMargin(root, q, count);
   std::uint32_t mask =
       kernel.run(program_, q, count, r, scratch, stop_early, settled, hits ? hits->kernel.data() : nullptr, proved,
-                 proof_stop);
+                 proof_stop, margin);
   if (hits) std::fill(hits->octomap.begin(), hits->octomap.end(), 0u);
   if (proved && (*proved & proof_stop)) return 0;
   if (w_->octomap && (mask || hits))
     for (int j = 0; j < count; ++j)
-      if (((mask >> j & 1u) || hits) && !octomapFree(scratch, kernel.lanes, j, hits)) mask &= ~(1u << j);
+      if (((mask >> j & 1u) || hits) && !octomapFree(scratch, kernel, margin, j, hits)) mask &= ~(1u << j);
   return mask;
+}
+
+double SphereLayer::roundingMargin(const Pose& root, const double* const* q, int count) const {
+  // Single precision rounds at 6e-8 of a value; forward kinematics through a dozen joints, the
+  // centres and the distances lose a few hundred times that, relative to the largest
+  // coordinate involved: the root's, the robot's reach (its prismatic joints' travel as the
+  // states have it) and the obstacles'. This margin is several times what the float kernel
+  // was measured to lose (tests/unit/collision/sphere_layer_test.cpp) and stays tiny beside
+  // the spheres' slack.
+  double reach = extent_robot_ + extent_;
+  for (const FkProgram::Value& v : slides_) {
+    double most = 0.0;
+    for (int j = 0; j < count; ++j) {
+      const double x = v.source >= 0 ? v.multiplier * q[j][v.source] + v.offset : v.variable >= 0 ? q[j][v.variable] : 0.0;
+      most = std::max(most, std::abs(x));
+    }
+    reach += most;
+  }
+  const double margin = 2e-5 + 4e-6 * (root.translation().norm() + reach);
+  return std::isfinite(margin) ? margin : std::numeric_limits<double>::infinity();
 }
 
 std::uint32_t SphereLayer::certify(const double* const* q, int count, const Pose& root, double* scratch,
                                    SphereReference* ref, SphereHits* hits, std::uint32_t* proved,
                                    std::uint32_t proof_stop) const {
-  return certifyWith(kernel_, q, count, root, scratch, true, ref, hits, proved, proof_stop);
+  return certifyWith(kernelFor(count), q, count, root, scratch, true, ref, hits, proved, proof_stop);
 }
 
-bool SphereLayer::octomapFree(const double* scratch, int lanes, int j, SphereHits* hits) const {
+bool SphereLayer::octomapFree(const double* scratch, SphereKernelInfo kernel, double margin, int j,
+                              SphereHits* hits) const {
   const VoxelMap& map = *w_->octomap;
-  const double* centres = scratch + program_.centresOffset() * static_cast<std::size_t>(lanes);
+  const std::size_t lanes = static_cast<std::size_t>(kernel.lanes);
+  const std::size_t at = program_.centresOffset() * lanes;
+  const float* fcentres = reinterpret_cast<const float*>(scratch) + at;  // the float kernel's
+  auto coordinate = [&](std::size_t k) {
+    return kernel.exact_poses ? scratch[at + k * lanes + static_cast<std::size_t>(j)]
+                              : static_cast<double>(fcentres[k * lanes + static_cast<std::size_t>(j)]);
+  };
   bool free = true;
   for (int b = 0; b < program_.nbodies; ++b) {
     if (!octomap_body_[static_cast<std::size_t>(b)]) continue;
     for (int i = body_first_[static_cast<std::size_t>(b)], e = i + body_count_[static_cast<std::size_t>(b)]; i < e;
          ++i) {
-      const Vec3 c(centres[(3 * i) * lanes + j], centres[(3 * i + 1) * lanes + j], centres[(3 * i + 2) * lanes + j]);
-      if (map.reaches(map.toMap(c), sphere_[static_cast<std::size_t>(4 * i + 3)] + program_.pad)) {
+      const std::size_t k = 3 * static_cast<std::size_t>(i);
+      const Vec3 c(coordinate(k), coordinate(k + 1), coordinate(k + 2));
+      if (map.reaches(map.toMap(c), sphere_[static_cast<std::size_t>(4 * i + 3)] + program_.pad + margin)) {
         if (!hits) return false;
         hits->octomap[static_cast<std::size_t>(b)] |= 1u << j;
         free = false;

@@ -13,6 +13,9 @@
 
 #include <mbm/sphere_model.h>
 
+#include <btBulletCollisionCommon.h>
+
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -26,6 +29,7 @@ namespace mbm::detail {
 
 struct SelfTable;
 struct CoreSphere;
+struct Geom;
 
 /// A state the exact check found free, per checking context: bodies that stand where they stood
 /// then (the same root pose and the same values of every variable between them and the root)
@@ -65,15 +69,23 @@ class SphereLayer {
   static std::unique_ptr<const SphereLayer> build(const CollisionWorldImpl& w, const SphereModel& spheres,
                                                   SphereKernelInfo kernel);
 
-  /// Lanes of the kernel in use.
+  /// Lanes of the kernel for batches (the most states one certify() takes).
   int lanes() const { return kernel_.lanes; }
   SphereKernelInfo kernel() const { return kernel_; }
+  /// The kernel certify() runs on `count` states: the batch kernel, or for a few states (no
+  /// more than its lanes) the widest double kernel, whose poses are forwardKinematics' bits.
+  SphereKernelInfo kernelFor(int count) const { return count <= pose_kernel_.lanes ? pose_kernel_ : kernel_; }
   const char* kernelName() const { return kernel_.name; }
-  std::size_t scratchDoubles() const { return program_.scratchDoubles(kernel_.lanes); }
+  std::size_t scratchDoubles() const {
+    return std::max(program_.scratchDoubles(kernel_.lanes), program_.scratchDoubles(pose_kernel_.lanes));
+  }
+  /// The float kernel's rounding margin (m) for these states at this root pose (sphere_kernel.h).
+  double roundingMargin(const Pose& root, const double* const* q, int count) const;
   std::size_t sphereCount() const { return static_cast<std::size_t>(program_.nspheres); }
 
   /// Bit j set when state j of `count` (<= lanes(); positions rows q[j], root pose `root`) is
-  /// certainly collision-free. `scratch`: scratchDoubles(), holds the link poses afterwards.
+  /// certainly collision-free. `scratch`: scratchDoubles(), holds the link poses afterwards
+  /// (forwardKinematics' when kernelFor(count).exact_poses, in that kernel's lanes).
   /// `ref` (may be null) lets settled bodies skip their tests. `proved` (may be null): where
   /// spheres reach a pair, the kernel also tests the spheres inside the geometry
   /// (core_spheres.h: one within the padding of an obstacle of exact shape, or of a core sphere
@@ -91,6 +103,20 @@ class SphereLayer {
                             std::uint32_t proof_stop = 0) const;
   /// Sizes `hits` for this layer.
   void initHits(SphereHits& hits) const;
+  /// Before the exact check of lane j of the last certify() with `hits` (`state`: that lane's
+  /// positions and forwardKinematics' poses): clears the self pairs whose table gives a
+  /// direction along which the two geometries are farther apart than the padding (one
+  /// projection of each: exact, as a GJK would find, at a fraction of its cost near contact).
+  /// True when no pair of lane j is left, so that the state is free.
+  bool clearAlongAxes(SphereHits& hits, int j, const KinematicState& state) const;
+  /// In the exact check of a state the spheres left open (`state`: forwardKinematics' poses):
+  /// whether geometries a (of body `body_a`, a robot body) and b (of body `body_b`: a robot
+  /// body, a world object or the octomap) are farther apart than the padding along the
+  /// direction from a's sphere nearest b to b (its nearest sphere, or the nearest point of
+  /// b's bounding box): one projection of each, exact; false when it shows nothing (the GJK
+  /// decides) or a geometry is not convex. Bodies are indices into CollisionWorldImpl::bodies.
+  bool apartBySpheres(const KinematicState& state, int body_a, int body_b, const Geom& a, const btTransform& ta,
+                      const Geom& b, const btTransform& tb) const;
   /// The exact check's filter for lane j of the last certify() with `hits`.
   PairFilter filter(const SphereHits& hits, int j) const;
   /// Records `q` at `root` as free (the exact check said so) unless `ref` holds a state at that
@@ -115,18 +141,35 @@ class SphereLayer {
   SphereLayer() = default;
   /// Sets bit j of hits->octomap[b] for each body b whose spheres reach the octomap in lane j
   /// (all of them with hits; else stops at the first). True when none does.
-  bool octomapFree(const double* scratch, int lanes, int j, SphereHits* hits) const;
+  bool octomapFree(const double* scratch, SphereKernelInfo kernel, double margin, int j, SphereHits* hits) const;
 
   const CollisionWorldImpl* w_ = nullptr;
-  SphereKernelInfo kernel_;
+  SphereKernelInfo kernel_;       // batches
+  SphereKernelInfo pose_kernel_;  // a few states, with forwardKinematics' poses
   SphereProgram program_;
+  double extent_ = 0.0;        // the farthest point of any obstacle from the world origin (m)
+  double extent_robot_ = 0.0;  // the joints' offsets and the farthest sphere: a bound on a body's
+                               // distance from the root, prismatic joints' travel aside (m)
+  std::vector<FkProgram::Value> slides_;  // the prismatic joints' values
   std::shared_ptr<const FkProgram> fk_;
   std::vector<int> body_link_, body_first_, body_count_, obs_begin_, obs_index_, pair_a_, pair_b_;
   std::vector<double> body_sphere_, sphere_;
+  std::vector<float> fbody_sphere_, fsphere_, fcore_;  // the float kernel's copies
   std::vector<SphereObstacle> obstacles_;
   std::vector<SphereNode> nodes_;            // the bodies' obstacle trees
   std::vector<int> node_first_, node_last_;  // per robot body: its tree
   std::vector<std::shared_ptr<const SelfTable>> tables_;  // per self pair, may be null
+  /// Self pairs whose table has separating directions (SelfTable::axis), with the one convex
+  /// geometry of each side it was made of (the links' own, or their meshes' hulls).
+  struct AxisPair {
+    int pair = -1;
+    const Geom* a = nullptr;
+    const Geom* b = nullptr;
+    int link_a = -1, link_b = -1;
+  };
+  std::vector<AxisPair> axis_pairs_;
+  std::vector<int> robot_body_;  // per body of the world: its robot body index, or -1
+  std::vector<std::shared_ptr<const std::vector<std::unique_ptr<Geom>>>> hulls_;  // keeps the hulls alive
   std::vector<SphereTable> table_data_;
   std::vector<const SphereTable*> table_ptr_;
   std::vector<char> octomap_body_;  // per robot body: tested against the octomap

@@ -75,11 +75,7 @@ TEST(CoreSpheres, LieInsideEveryBuiltinRobotsGeometry) {
 
 TEST(CoreSpheres, LieInsideTheRealPandasHulls) {
   MBM_REQUIRE_SHARED();
-  const ResourceResolver resolver = test::sharedResolver();
-  setWarningsEnabled(false);
-  const RobotModelPtr model =
-      loadRobot((test::sharedDir() / "packages/motion_bench_maker/configs/robots/panda.yaml").string(), resolver, false);
-  setWarningsEnabled(true);
+  const RobotModelPtr model = test::loadRealPanda();
   std::size_t geometries = 0, spheres = 0;
   const int with = checkModel(model, geometries, spheres);
   EXPECT_GE(with, 10);  // the arm's hulls, the hand and the fingers

@@ -1,5 +1,6 @@
 // The sphere layer (engine/collision/sphere_layer.h): its batched forward kinematics give
-// forwardKinematics' bits in every kernel (scalar, SSE2, AVX2), the kernels certify the same
+// forwardKinematics' bits in every double kernel (scalar, SSE2, AVX2), the kernels certify the
+// same states, the float kernel stays well within its rounding margin and certifies only free
 // states, and checks with the layer answer exactly as without it, for single states and for
 // rows of states (firstCollision, validStates), with and without padding.
 #include "fixture.h"
@@ -14,6 +15,7 @@
 #include <mbm/scene.h>
 
 #include <cstring>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -202,6 +204,178 @@ TEST(SphereLayer, BuiltinPandaInTheBuiltinBoxAnswersAsTheExactCheck) {
     EXPECT_LT(r.valid, r.states * 9 / 10);
     EXPECT_LE(r.certified, r.valid);
     EXPECT_GT(r.certified, r.valid / 2);  // link5 and link7 (spheres always touching): their exact table
+  }
+}
+
+// The float kernel's link poses against forwardKinematics' over `trials` batches of random
+// states at `root`: the largest error (m; rotation entries count per metre of lever) as a
+// share of the batch's rounding margin; `least_margin`: the least margin of a batch.
+double floatKernelPoseError(const RobotModelPtr& model, const Pose& root, int trials, std::uint64_t seed, bool wild,
+                            double* least_margin) {
+  const auto world = layerWorld(model);
+  const auto* layer = world->impl().sphere_layer.get();
+  const detail::SphereKernelInfo k = detail::sphereKernelAvx2Float();
+  if (!layer || k.exact_poses) return -1.0;
+  std::vector<double> scratch(layer->program().scratchDoubles(k.lanes));
+  const float* f = reinterpret_cast<const float*>(scratch.data());
+  KinematicState ref(model);
+  ref.setRootPose(root);
+  Rng rng(seed);
+  double worst = 0.0;
+  *least_margin = std::numeric_limits<double>::infinity();
+  for (int trial = 0; trial < trials; ++trial) {
+    std::vector<std::vector<double>> rows;
+    const double* q[detail::kMaxSphereLanes];
+    for (int j = 0; j < k.lanes; ++j) rows.push_back(randomPositions(*model, rng, wild && trial % 3 == 0));
+    for (int j = 0; j < k.lanes; ++j) q[j] = rows[static_cast<std::size_t>(j)].data();
+    layer->certifyWith(k, q, k.lanes, root, scratch.data(), false);
+    const double margin = layer->roundingMargin(root, q, k.lanes);  // wild prismatic positions widen it
+    *least_margin = std::min(*least_margin, margin);
+    for (int j = 0; j < k.lanes; ++j) {
+      ref.setPositions(Eigen::Map<const VecX>(q[j], model->variableCount()));
+      forwardKinematics(*model, ref);
+      for (std::size_t l = 0; l < model->links().size(); ++l) {
+        const std::size_t at = (layer->program().posesOffset() + 12 * l) * static_cast<std::size_t>(k.lanes);
+        const Pose& P = ref.linkPose(static_cast<int>(l));
+        for (int e = 0; e < 12; ++e) {
+          const double expected = e < 9 ? P.matrix()(e % 3, e / 3) : P.translation()[e - 9];
+          const double got = f[at + static_cast<std::size_t>(e * k.lanes + j)];
+          worst = std::max(worst, std::abs(got - expected) / margin);
+        }
+      }
+    }
+  }
+  return worst;
+}
+
+TEST(SphereLayer, FloatKernelPosesStayWellWithinItsRoundingMargin) {
+  if (detail::sphereKernelAvx2Float().exact_poses) GTEST_SKIP() << "no float kernel on this CPU or build";
+  ResourceResolver resolver;
+  for (const std::string& name : builtinRobots()) {
+    SCOPED_TRACE(name);
+    for (const Vec3& at : {Vec3(0.3, -0.2, 0.1), Vec3(40, -25, 3)}) {
+      Pose root = Pose::Identity();
+      root.translate(at);
+      root.rotate(Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()));
+      const RobotModelPtr model = loadRobot(name, resolver, false);
+      double margin = 0.0;
+      const double share = floatKernelPoseError(model, root, 300, 5, true, &margin);
+      EXPECT_GE(share, 0.0);
+      // Measured (2026-12-25): at most 4 % of the margin near the origin, 10 % at 47 m.
+      EXPECT_LT(share, 0.25) << "root at " << at.transpose();
+      EXPECT_GT(share, 0.0);  // single precision does round: the test would notice a double kernel
+      EXPECT_LT(margin, 1e-4 + 4e-6 * at.norm());  // and the margin stays small
+    }
+  }
+}
+
+TEST(SphereLayer, FloatKernelCertifiesOnlyFreeStatesAndNearlyAllTheDoubleOnesDo) {
+  if (detail::sphereKernelAvx2Float().exact_poses) GTEST_SKIP() << "no float kernel on this CPU or build";
+  ResourceResolver resolver;
+  const RobotModelPtr model = loadRobot("panda", resolver, false);
+  const PlanningScene scene = loadPlanningScene(test::sourceDir() / "assets/scenes/box.yaml", resolver);
+  CollisionOptions options;
+  options.sphere_layer_on_fast_path = true;
+  const auto world = CollisionWorld::create(model, scene, options);
+  const auto* layer = world->impl().sphere_layer.get();
+  ASSERT_NE(layer, nullptr);
+  const detail::SphereKernelInfo fk = detail::sphereKernelAvx2Float(), dk = detail::bestSphereKernel();
+  CollisionOptions exact_options;
+  exact_options.sphere_layer = false;
+  CollisionContext exact(CollisionWorld::create(model, scene, exact_options));
+  KinematicState s(model);
+  if (!scene.robot_state.empty()) s.apply(scene.robot_state);
+  const GroupModel& g = model->group("panda_arm");
+  const std::size_t n = static_cast<std::size_t>(model->variableCount());
+  Rng rng(17);
+  std::vector<double> scratch(layer->scratchDoubles());
+  std::size_t by_float = 0, by_double = 0, free = 0;
+  for (int batch = 0; batch < 2500; ++batch) {
+    std::vector<double> rows;
+    std::vector<char> valid;
+    for (int j = 0; j < fk.lanes; ++j) {
+      std::vector<double> gq(g.variables.size());
+      for (std::size_t d = 0; d < gq.size(); ++d) {
+        const JointModel& jm = model->joint(g.active_joints[d]);
+        gq[d] = rng.uniform(jm.lower, jm.upper);
+      }
+      s.setGroupPositions(g, gq.data());
+      rows.insert(rows.end(), s.positions().data(), s.positions().data() + n);
+      valid.push_back(exact.isValid(s) ? 1 : 0);
+      free += static_cast<std::size_t>(valid.back());
+    }
+    const double* q[detail::kMaxSphereLanes];
+    for (int j = 0; j < fk.lanes; ++j) q[j] = rows.data() + static_cast<std::size_t>(j) * n;
+    const std::uint32_t f = layer->certifyWith(fk, q, fk.lanes, s.rootPose(), scratch.data(), false);
+    std::uint32_t d = 0;
+    for (int j = 0; j < fk.lanes; j += dk.lanes)
+      d |= layer->certifyWith(dk, q + j, dk.lanes, s.rootPose(), scratch.data(), false) << j;
+    for (int j = 0; j < fk.lanes; ++j) {
+      if (f >> j & 1u) {
+        EXPECT_TRUE(valid[static_cast<std::size_t>(j)]) << "batch " << batch << " lane " << j;
+      }
+      by_float += f >> j & 1u;
+      by_double += d >> j & 1u;
+    }
+  }
+  EXPECT_GT(free, 2500u);
+  EXPECT_GT(by_double, free / 2);
+  EXPECT_LE(by_float, by_double);
+  EXPECT_GE(static_cast<double>(by_float), 0.995 * static_cast<double>(by_double));
+}
+
+// The tables' separating directions (SelfTable::axis) clear a pair only where its geometries
+// are apart: on random states of the real Panda in its box, every pair clearAlongAxes clears is
+// absent from the exact check's contacts, and it clears many (link5 against link7 and the hand
+// sit within millimetres of each other over part of their joints' range, where the tables'
+// cells cannot be safe).
+TEST(SphereLayer, TableDirectionsClearOnlyPairsThatAreApart) {
+  MBM_REQUIRE_SHARED();
+  const ResourceResolver resolver = test::sharedResolver();
+  const RobotModelPtr model = test::loadRealPanda();
+  const PlanningScene scene = loadPlanningScene(test::sharedDir() / "problems/box_panda/scene0001.yaml", resolver);
+  for (double pad : {0.0, 0.003}) {
+    SCOPED_TRACE(pad);
+    CollisionOptions options;
+    options.padding = pad;
+    const auto world = CollisionWorld::create(model, scene, options);
+    const auto* layer = world->impl().sphere_layer.get();
+    ASSERT_NE(layer, nullptr);
+    CollisionContext ctx(world);
+    KinematicState s(model);
+    s.apply(scene.robot_state);
+    const GroupModel& g = model->group("panda_arm");
+    const auto& P = layer->program();
+    auto name = [&](int b) {
+      return world->impl().bodies[static_cast<std::size_t>(world->impl().robot_bodies[static_cast<std::size_t>(b)].body)].name;
+    };
+    Rng rng(31);
+    detail::SphereHits hits;
+    layer->initHits(hits);
+    std::size_t cleared = 0;
+    std::vector<Contact> contacts;
+    for (int i = 0; i < 20000; ++i) {
+      std::vector<double> gq(g.variables.size());
+      for (std::size_t d = 0; d < gq.size(); ++d) {
+        const JointModel& jm = model->joint(g.active_joints[d]);
+        gq[d] = rng.uniform(jm.lower, jm.upper);
+      }
+      s.setGroupPositions(g, gq.data());
+      forwardKinematics(*model, s);
+      std::fill(hits.kernel.begin(), hits.kernel.end(), 1u);  // every pair open in lane 0
+      EXPECT_FALSE(layer->clearAlongAxes(hits, 0, s));        // the world's pairs stay open
+      contacts.clear();
+      ctx.contacts(s, contacts);
+      for (int k = 0; k < P.npairs; ++k) {
+        if (hits.kernel[static_cast<std::size_t>(k)] & 1u) continue;
+        ++cleared;
+        const std::string a = name(P.pair_a[k]), b = name(P.pair_b[k]);
+        for (const Contact& c : contacts)
+          EXPECT_FALSE((c.body_a == a && c.body_b == b) || (c.body_a == b && c.body_b == a))
+              << a << " - " << b << " cleared in collision, state " << i;
+      }
+    }
+    EXPECT_GT(cleared, 3000u);  // measured: about 6 700 (directions exist only in cells not safe)
   }
 }
 
