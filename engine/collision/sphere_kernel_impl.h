@@ -123,8 +123,8 @@ struct Kernel {
     T* sines = jv + p.nsteps * L;     // per turning joint
     T* cosines = sines + p.turning * L;
     T* poses = scratch + p.posesOffset() * L;
-    // Float kernels: the joint values (sign applied) in double, for angles libm must reduce.
     for (int i = 0; i < p.nsteps; ++i) {
+      if (p.steps[i].kind == FkProgram::kFixed) continue;  // no value read
       const FkProgram::Value& v = p.values[i];
       T* out = jv + i * L;
       for (int j = 0; j < L; ++j) {
