@@ -61,10 +61,16 @@ struct SphereObstacle {
 /// tested.
 struct SphereNode {
   double c[3] = {0, 0, 0}, half[3] = {0, 0, 0};  // world axis-aligned box (bounded nodes)
-  float fc[3] = {0, 0, 0}, fhalf[3] = {0, 0, 0};  // the same for the float kernel
+  float fc[3] = {0, 0, 0}, fhalf[3] = {0, 0, 0};  // the same for the float kernel (mirrorFloats())
   int skip = 0;
   int obstacle = -1;  // index into obstacles; -1: an inner node
   bool bounded = true;
+  void mirrorFloats() {
+    for (int k = 0; k < 3; ++k) {
+      fc[k] = static_cast<float>(c[k]);
+      fhalf[k] = static_cast<float>(half[k]);
+    }
+  }
 };
 
 /// A self pair's configuration-space table (self_table.h) as plain data: the cells where no

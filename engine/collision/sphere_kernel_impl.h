@@ -48,8 +48,6 @@ struct Kernel {
   static std::uint32_t bits(const M& m) { return static_cast<std::uint32_t>(m.__to_bitset().to_ulong()); }
   static M maskOf(std::uint32_t b) { return M::__from_bitset(std::bitset<L>(b & ((1u << L) - 1u))); }
 
-  // sin and cos as forwardKinematics' sinCos (kinematics.cpp): the same operations in the same
-  // order, so the same bits; the quadrant from the rounded multiple k of pi/2 (exact on doubles).
   static void sinCos(const V& x, V& s, V& c) {
     if constexpr (kFloat)
       sinCosFloat(x, s, c);
@@ -69,6 +67,9 @@ struct Kernel {
     quadrant(k, sr, cr, s, c);
   }
 
+  // Double kernels: sin and cos as forwardKinematics' sinCos (kinematics.cpp), the same
+  // operations in the same order, so the same bits; the quadrant from the rounded multiple k of
+  // pi/2 (exact on doubles).
   static void sinCosDouble(const V& x, V& s, V& c) {
     V half(0.5);
     stdx::where(x < 0.0, half) = V(-0.5);  // copysign(0.5, x); -0.0 rounds to 0 either way

@@ -510,11 +510,7 @@ std::unique_ptr<const SphereLayer> SphereLayer::build(const CollisionWorldImpl& 
   s.extent_robot_ += farthest;
   // The float kernel's copies of the data it reads.
   for (SphereObstacle& o : s.obstacles_) o.mirrorFloats();
-  for (SphereNode& n : s.nodes_)
-    for (int k = 0; k < 3; ++k) {
-      n.fc[k] = static_cast<float>(n.c[k]);
-      n.fhalf[k] = static_cast<float>(n.half[k]);
-    }
+  for (SphereNode& n : s.nodes_) n.mirrorFloats();
   s.fsphere_.assign(s.sphere_.begin(), s.sphere_.end());
   s.fbody_sphere_.assign(s.body_sphere_.begin(), s.body_sphere_.end());
   s.fcore_.assign(s.core_data_.begin(), s.core_data_.end());
@@ -611,10 +607,16 @@ bool SphereLayer::apartBySpheres(const KinematicState& state, int body_a, int bo
   Vec3 direction = Vec3::Zero();
   if (rb >= 0) {  // a robot body: the nearest pair of spheres
     const int fb = body_first_[static_cast<std::size_t>(rb)], lb = fb + body_count_[static_cast<std::size_t>(rb)];
+    // b's centres placed once (bodies of more spheres than this place them per pair).
+    constexpr int kPlacedOnce = 64;
+    Vec3 placed[kPlacedOnce];
+    const bool once = lb - fb <= kPlacedOnce;
+    if (once)
+      for (int k = fb; k < lb; ++k) placed[k - fb] = centre(rb, k);
     for (int i = first; i < last; ++i) {
       const Vec3 ci = centre(ra, i);
       for (int k = fb; k < lb; ++k) {
-        const Vec3 ck = centre(rb, k);
+        const Vec3 ck = once ? placed[k - fb] : centre(rb, k);
         const double gap = (ck - ci).norm() - sphere_[4 * i + 3] - sphere_[4 * k + 3];
         if (gap < best) {
           best = gap;

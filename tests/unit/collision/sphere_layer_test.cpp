@@ -34,6 +34,16 @@ std::vector<double> randomPositions(const RobotModel& m, Rng& rng, bool wild) {
   return q;
 }
 
+// `lanes` rows of randomPositions and a kernel's row pointers to them.
+struct RandomBatch {
+  RandomBatch(const RobotModel& m, Rng& rng, int lanes, bool wild) {
+    for (int j = 0; j < lanes; ++j) rows.push_back(randomPositions(m, rng, wild));
+    for (int j = 0; j < lanes; ++j) q[j] = rows[static_cast<std::size_t>(j)].data();
+  }
+  std::vector<std::vector<double>> rows;
+  const double* q[detail::kMaxSphereLanes] = {};
+};
+
 bool sameBits(const Pose& a, const Pose& b) { return std::memcmp(a.data(), b.data(), sizeof(double) * 16) == 0; }
 
 std::vector<detail::SphereKernelInfo> kernels() {
@@ -63,10 +73,8 @@ std::size_t expectKernelPosesAreForwardKinematics(const RobotModelPtr& model, co
   for (const auto& k : kernels()) {
     std::vector<double> scratch(layer->program().scratchDoubles(k.lanes));
     for (int trial = 0; trial < trials; ++trial) {
-      std::vector<std::vector<double>> rows;
-      const double* q[detail::kMaxSphereLanes];
-      for (int j = 0; j < k.lanes; ++j) rows.push_back(randomPositions(*model, rng, wild && trial % 3 == 0));
-      for (int j = 0; j < k.lanes; ++j) q[j] = rows[static_cast<std::size_t>(j)].data();
+      const RandomBatch batch(*model, rng, k.lanes, wild && trial % 3 == 0);
+      const double* const* q = batch.q;
       layer->certifyWith(k, q, k.lanes, root, scratch.data(), false);
       for (int j = 0; j < k.lanes; ++j) {
         ref.setPositions(Eigen::Map<const VecX>(q[j], model->variableCount()));
@@ -224,10 +232,8 @@ double floatKernelPoseError(const RobotModelPtr& model, const Pose& root, int tr
   double worst = 0.0;
   *least_margin = std::numeric_limits<double>::infinity();
   for (int trial = 0; trial < trials; ++trial) {
-    std::vector<std::vector<double>> rows;
-    const double* q[detail::kMaxSphereLanes];
-    for (int j = 0; j < k.lanes; ++j) rows.push_back(randomPositions(*model, rng, wild && trial % 3 == 0));
-    for (int j = 0; j < k.lanes; ++j) q[j] = rows[static_cast<std::size_t>(j)].data();
+    const RandomBatch batch(*model, rng, k.lanes, wild && trial % 3 == 0);
+    const double* const* q = batch.q;
     layer->certifyWith(k, q, k.lanes, root, scratch.data(), false);
     const double margin = layer->roundingMargin(root, q, k.lanes);  // wild prismatic positions widen it
     *least_margin = std::min(*least_margin, margin);
