@@ -564,6 +564,16 @@ std::size_t CollisionContext::checkRows(KinematicState& state, const double* row
       verdict(first + static_cast<std::size_t>(j), true);
       return first + static_cast<std::size_t>(j);
     }
+    const detail::SphereKernelInfo used = layer->kernelFor(m);
+    double margin = -1.0;  // the float kernel's rounding margin, computed when first needed
+    // A lane the spheres left open whose every pair is apart, along its table's direction, by
+    // more than the float kernel's poses can be off is free without forwardKinematics (state
+    // keeps what it held).
+    auto clearNear = [&](int j) {
+      if (used.exact_poses) return false;
+      if (margin < 0.0) margin = layer->roundingMargin(state.rootPose(), q, m);
+      return layer->clearAlongAxesNear(scratch_->hits, j, q[j], scratch, used, margin);
+    };
     for (int j = 0; j < m; ++j) {
       const std::size_t i = first + static_cast<std::size_t>(j);
       bool hit = false;
@@ -574,11 +584,14 @@ std::size_t CollisionContext::checkRows(KinematicState& state, const double* row
         ++checks_;
         ++proved_;
         hit = true;
+      } else if (clearNear(j)) {
+        ++checks_;
+        ++certified_;
+        layer->remember(scratch_->reference, q[j], state.rootPose());
       } else {
         // The exact check of the pairs the spheres reach, at forwardKinematics' poses (a double
         // kernel's, else computed here: the float kernel's are near them only).
         state.positions() = Eigen::Map<const VecX>(rows + i * stride, n);
-        const detail::SphereKernelInfo used = layer->kernelFor(m);
         if (used.exact_poses)
           layer->writePoses(scratch, used.lanes, j, state);
         else

@@ -89,6 +89,9 @@ struct SphereTable {
 struct SphereProgram {
   // Forward kinematics (FkProgram's arrays).
   const FkProgram::Step* steps = nullptr;
+  /// The same steps for the float kernel, each origin's entries below 1e-10 left out (their
+  /// share of a single-precision pose is far below its rounding; the margin covers them).
+  const FkProgram::Step* fsteps = nullptr;
   const FkProgram::Value* values = nullptr;
   const int* revolute = nullptr;
   const double* sign = nullptr;

@@ -113,10 +113,18 @@ struct Kernel {
       return;
     }
     for (int r = 0; r < 3; ++r) {
-      V acc = k(st.value[col][0]) * load(P + (3 * st.row[col][0] + r) * L);
-      for (int e = 1; e < n; ++e) acc = acc + k(st.value[col][e]) * load(P + (3 * st.row[col][e] + r) * L);
+      V acc = times(st.value[col][0], P + (3 * st.row[col][0] + r) * L);
+      for (int e = 1; e < n; ++e) acc = acc + times(st.value[col][e], P + (3 * st.row[col][e] + r) * L);
       out[r] = acc;
     }
+  }
+
+  // v times the values at x: a copy or a negation for v = 1 or -1 (the same bits as the
+  // product, without the multiplication: URDF origins are mostly quarter turns).
+  static V times(double v, const T* x) {
+    if (v == 1.0) return load(x);
+    if (v == -1.0) return -load(x);
+    return k(v) * load(x);
   }
 
   static void forward(const SphereProgram& p, const double* const* q, const double* root, T* scratch) {
@@ -128,6 +136,16 @@ struct Kernel {
       if (p.steps[i].kind == FkProgram::kFixed) continue;  // no value read
       const FkProgram::Value& v = p.values[i];
       T* out = jv + i * L;
+      if (v.source < 0 && v.variable >= 0) {  // most joints: the variable itself
+        for (int j = 0; j < L; ++j) out[j] = static_cast<T>(q[j][v.variable]);
+        if constexpr (kFloat)
+          if (p.steps[i].kind != FkProgram::kPrismatic && stdx::any_of(stdx::abs(load(out)) > V(T(16))))
+            for (int j = 0; j < L; ++j) {  // as below
+              const double x = q[j][v.variable];
+              if (std::abs(x) > 16.0) out[j] = static_cast<T>(std::atan2(std::sin(x), std::cos(x)));
+            }
+        continue;
+      }
       for (int j = 0; j < L; ++j) {
         double x = 0.0;
         if (v.source >= 0)
@@ -160,8 +178,11 @@ struct Kernel {
           }
     }
     for (int e = 0; e < 12; ++e) store(poses + e * L, k(root[e]));
+    // Float kernels: the steps without the origins' entries that single precision cannot hold
+    // beside the others (below 1e-10: the cosines of nearly quarter turns).
+    const FkProgram::Step* steps = kFloat && p.fsteps ? p.fsteps : p.steps;
     for (int i = 0; i < p.nsteps; ++i) {
-      const FkProgram::Step& st = p.steps[i];
+      const FkProgram::Step& st = steps[i];
       const T* P = poses + 12 * st.parent * L;
       T* C = poses + 12 * st.child * L;
       switch (st.kind) {
@@ -195,9 +216,8 @@ struct Kernel {
       }
       V t[3] = {load(P + 9 * L), load(P + 10 * L), load(P + 11 * L)};
       for (int e = 0; e < st.tcount; ++e) {
-        const V v = k(st.tvalue[e]);
         const int row = st.trow[e];
-        for (int r = 0; r < 3; ++r) t[r] = t[r] + v * load(P + (3 * row + r) * L);
+        for (int r = 0; r < 3; ++r) t[r] = t[r] + times(st.tvalue[e], P + (3 * row + r) * L);
       }
       if (st.kind == FkProgram::kPrismatic) {
         const V qv = load(jv + i * L);
@@ -389,53 +409,72 @@ struct Kernel {
       return out;
     };
     // Self pairs first: more random states collide with the robot itself than with the world.
-    for (int k = 0; k < p.npairs; ++k) {
-      const int a = p.pair_a[k], b = p.pair_b[k];
-      V ca[3], cb[3];
-      bodyCentre(a, ca);
-      bodyCentre(b, cb);
-      const double ra = p.body_sphere[4 * a + 3], rb = p.body_sphere[4 * b + 3];
-      // Lanes whose pair is within reach and not cleared by its table.
-      M live = within(ca, cb, ra + rb + pad) && open();
-      if (settled && (settled[a] & settled[b])) live = live && !maskOf(settled[a] & settled[b]);
-      if (stdx::none_of(live)) continue;
-      if (const SphereTable* t = p.pair_table[k]) {
-        const std::uint32_t was = bits(live);
-        std::uint32_t left = was;
-        for (std::uint32_t r = was; r; r &= r - 1) {
-          const int j = __builtin_ctz(r);
-          if (clears(*t, lanes[j])) left &= ~(1u << j);
-        }
-        if (!left) continue;
-        if (left != was) live = maskOf(left);
+    // Their bounding spheres are tested a chunk of pairs at a time without a branch, then only
+    // the pairs some lane reaches are followed (most pairs of a free state are far apart).
+    constexpr int kChunk = 64;
+    std::uint32_t reach_bits[kChunk];
+    for (int k0 = 0; k0 < p.npairs; k0 += kChunk) {
+      const int k1 = k0 + kChunk < p.npairs ? k0 + kChunk : p.npairs;
+      const std::uint32_t open_bits = bits(open());
+      std::uint32_t any = 0;
+      for (int k = k0; k < k1; ++k) {
+        const int a = p.pair_a[k], b = p.pair_b[k];
+        V ca[3], cb[3];
+        bodyCentre(a, ca);
+        bodyCentre(b, cb);
+        std::uint32_t r = bits(within(ca, cb, p.body_sphere[4 * a + 3] + p.body_sphere[4 * b + 3] + pad)) & open_bits;
+        if (settled) r &= ~(settled[a] & settled[b]);
+        reach_bits[k - k0] = r;
+        any |= r;
       }
-      M hit(false);
-      placeSpheres(a);
-      placeSpheres(b);
-      for (int i = p.body_first[a], ie = i + p.body_count[a]; i < ie; ++i) {
-        V si[3];
-        centre(i, si);
-        const double ri = p.sphere[4 * i + 3] + pad;
-        // Sphere i against b's bounding sphere, then against b's spheres.
-        const M near = within(si, cb, ri + rb) && live;
-        if (stdx::none_of(near)) continue;
-        for (int j = p.body_first[b], je = j + p.body_count[b]; j < je; ++j) {
-          V sj[3];
-          centre(j, sj);
-          hit = hit || (within(si, sj, ri + p.sphere[4 * j + 3]) && near);
+      if (!any) continue;
+      for (int k = k0; k < k1; ++k) {
+        if (!reach_bits[k - k0]) continue;
+        const int a = p.pair_a[k], b = p.pair_b[k];
+        V cb[3];
+        bodyCentre(b, cb);
+        const double rb = p.body_sphere[4 * b + 3];
+        // Lanes whose pair is within reach (and still open) and not cleared by its table.
+        M live = maskOf(reach_bits[k - k0]) && open();
+        if (stdx::none_of(live)) continue;
+        if (const SphereTable* t = p.pair_table[k]) {
+          const std::uint32_t was = bits(live);
+          std::uint32_t left = was;
+          for (std::uint32_t r = was; r; r &= r - 1) {
+            const int j = __builtin_ctz(r);
+            if (clears(*t, lanes[j])) left &= ~(1u << j);
+          }
+          if (!left) continue;
+          if (left != was) live = maskOf(left);
         }
-      }
-      bad = bad || hit;
-      if (hits) hits[k] = bits(hit);
-      if (proved && p.core_count[a] && p.core_count[b]) {
-        const M open_hit = hit && !maskOf(proofs);
-        if (stdx::any_of(open_hit)) {
-          proofs |= bits(proveSelf(a, b, open_hit));
-          *proved = proofs;
-          if (proofs & proof_stop) return 0;
+        M hit(false);
+        placeSpheres(a);
+        placeSpheres(b);
+        for (int i = p.body_first[a], ie = i + p.body_count[a]; i < ie; ++i) {
+          V si[3];
+          centre(i, si);
+          const double ri = p.sphere[4 * i + 3] + pad;
+          // Sphere i against b's bounding sphere, then against b's spheres.
+          const M near = within(si, cb, ri + rb) && live;
+          if (stdx::none_of(near)) continue;
+          for (int j = p.body_first[b], je = j + p.body_count[b]; j < je; ++j) {
+            V sj[3];
+            centre(j, sj);
+            hit = hit || (within(si, sj, ri + p.sphere[4 * j + 3]) && near);
+          }
         }
+        bad = bad || hit;
+        if (hits) hits[k] = bits(hit);
+        if (proved && p.core_count[a] && p.core_count[b]) {
+          const M open_hit = hit && !maskOf(proofs);
+          if (stdx::any_of(open_hit)) {
+            proofs |= bits(proveSelf(a, b, open_hit));
+            *proved = proofs;
+            if (proofs & proof_stop) return 0;
+          }
+        }
+        if (stop_early && !hits && stdx::all_of(bad)) return 0;
       }
-      if (stop_early && !hits && stdx::all_of(bad)) return 0;
     }
     for (int b = 0; b < p.nbodies; ++b) {
       const int nb = p.node_first[b], ne = p.node_last[b];
@@ -445,21 +484,12 @@ struct Kernel {
       V cb[3];
       bodyCentre(b, cb);
       const double breach = p.body_sphere[4 * b + 3] + pad;
-      for (int n = nb; n < ne;) {
-        const SphereNode& nd = p.nodes[n];
-        M live = moved && open();
-        if (nd.bounded) {
-          live = live && reachesBox(pick(nd.c, nd.fc), pick(nd.half, nd.fhalf), cb, breach);
-          if (stdx::none_of(live)) {
-            n = nd.skip;
-            continue;
-          }
-        }
-        ++n;
-        if (nd.obstacle < 0) continue;  // an inner node: its children next
+      // The obstacle of a leaf, for the lanes `live` that reach its box: false when the kernel
+      // is done (a proof in proof_stop, or no lane left to certify).
+      auto obstacle = [&](const SphereNode& nd, M live) __attribute__((always_inline)) {
         const SphereObstacle& o = p.obstacles[nd.obstacle];
         live = live && reaches(o, cb, breach);
-        if (stdx::none_of(live)) continue;
+        if (stdx::none_of(live)) return true;
         M hit(false);
         placeSpheres(b);
         for (int i = p.body_first[b], ie = i + p.body_count[b]; i < ie; ++i) {
@@ -474,10 +504,44 @@ struct Kernel {
           if (stdx::any_of(open_hit)) {
             proofs |= bits(proveWorld(b, o, open_hit));
             *proved = proofs;
-            if (proofs & proof_stop) return 0;
+            if (proofs & proof_stop) return false;
           }
         }
-        if (stop_early && !hits && stdx::all_of(bad)) return 0;
+        return !(stop_early && !hits && stdx::all_of(bad));
+      };
+      for (int n = nb; n < ne;) {
+        const SphereNode& nd = p.nodes[n];
+        if (nd.bounded && nd.obstacle >= 0) {
+          // A run of bounded leaves (a flat tree's children): their boxes tested without a
+          // branch, then only the obstacles some lane reaches.
+          constexpr int kRun = 32;
+          std::uint32_t reach_bits[kRun];
+          const std::uint32_t live_bits = bits(moved && open());
+          std::uint32_t any = 0;
+          int e = n;
+          for (; e < ne && e - n < kRun && p.nodes[e].bounded && p.nodes[e].obstacle >= 0; ++e) {
+            const SphereNode& leaf = p.nodes[e];
+            const std::uint32_t r = bits(reachesBox(pick(leaf.c, leaf.fc), pick(leaf.half, leaf.fhalf), cb, breach)) & live_bits;
+            reach_bits[e - n] = r;
+            any |= r;
+          }
+          if (any)
+            for (int i = n; i < e; ++i)
+              if (reach_bits[i - n] && !obstacle(p.nodes[i], maskOf(reach_bits[i - n]) && open())) return 0;
+          n = e;
+          continue;
+        }
+        M live = moved && open();
+        if (nd.bounded) {
+          live = live && reachesBox(pick(nd.c, nd.fc), pick(nd.half, nd.fhalf), cb, breach);
+          if (stdx::none_of(live)) {
+            n = nd.skip;
+            continue;
+          }
+        }
+        ++n;
+        if (nd.obstacle < 0) continue;  // an inner node: its children next
+        if (!obstacle(nd, live)) return 0;
       }
     }
     return bits(!bad);

@@ -176,6 +176,9 @@ void setWorldBox(SphereObstacle& o) {
 // Obstacles a node of the tree holds as leaves of its own, unsplit.
 constexpr int kLeafGroup = 8;
 
+// Entries of a joint origin the float kernel leaves out (SphereProgram::fsteps).
+constexpr double kTinyEntry = 1e-10;
+
 // Appends the tree of `list` (indices into `obs`) to `nodes`: half-spaces first, each a leaf of
 // its own; then the bounded obstacles, split at the median of their box centres along the
 // widest spread down to groups of at most kLeafGroup, each obstacle a leaf.
@@ -514,9 +517,29 @@ std::unique_ptr<const SphereLayer> SphereLayer::build(const CollisionWorldImpl& 
   s.fsphere_.assign(s.sphere_.begin(), s.sphere_.end());
   s.fbody_sphere_.assign(s.body_sphere_.begin(), s.body_sphere_.end());
   s.fcore_.assign(s.core_data_.begin(), s.core_data_.end());
+  s.fsteps_ = s.fk_->steps;
+  for (FkProgram::Step& st : s.fsteps_) {
+    for (int c = 0; c < 3; ++c) {
+      int kept = 0;
+      for (int e = 0; e < st.count[c]; ++e)
+        if (std::abs(st.value[c][e]) >= kTinyEntry) {
+          st.row[c][kept] = st.row[c][e];
+          st.value[c][kept++] = st.value[c][e];
+        }
+      st.count[c] = kept;
+    }
+    int kept = 0;
+    for (int e = 0; e < st.tcount; ++e)
+      if (std::abs(st.tvalue[e]) >= kTinyEntry) {
+        st.trow[kept] = st.trow[e];
+        st.tvalue[kept++] = st.tvalue[e];
+      }
+    st.tcount = kept;
+  }
   SphereProgram& p = s.program_;
   const FkProgram& fk = *s.fk_;
   p.steps = fk.steps.data();
+  p.fsteps = s.fsteps_.data();
   p.values = fk.values.data();
   p.revolute = fk.revolute.data();
   p.sign = fk.sign.data();
@@ -570,9 +593,10 @@ void SphereLayer::initHits(SphereHits& hits) const {
   hits.octomap.assign(static_cast<std::size_t>(program_.nbodies), 0);
 }
 
-bool SphereLayer::clearAlongAxes(SphereHits& hits, int j, const KinematicState& state) const {
+template <class LinkPose>
+bool SphereLayer::clearAlong(SphereHits& hits, int j, const double* q, const LinkPose& link_pose,
+                             double threshold) const {
   const std::uint32_t bit = 1u << j;
-  const double* q = state.positions().data();
   for (const AxisPair& ap : axis_pairs_) {
     std::uint32_t& word = hits.kernel[static_cast<std::size_t>(ap.pair)];
     if (!(word & bit)) continue;
@@ -581,16 +605,29 @@ bool SphereLayer::clearAlongAxes(SphereHits& hits, int j, const KinematicState& 
     if (cell < 0) continue;
     const float* a = t.axis.data() + 3 * static_cast<std::size_t>(cell);
     if (a[0] == 0.0f && a[1] == 0.0f && a[2] == 0.0f) continue;
-    const Pose& A = state.linkPose(ap.link_a);
-    const Pose& B = state.linkPose(ap.link_b);
+    const Pose A = link_pose(ap.link_a);
+    const Pose B = link_pose(ap.link_b);
     const Vec3 n = A.linear() * Vec3(a[0], a[1], a[2]);
-    if (apartAlong(*ap.a, toBt(A * ap.a->local), *ap.b, toBt(B * ap.b->local), n, program_.pad)) word &= ~bit;
+    if (apartAlong(*ap.a, toBt(A * ap.a->local), *ap.b, toBt(B * ap.b->local), n, threshold)) word &= ~bit;
   }
   for (std::uint32_t w : hits.kernel)
     if (w & bit) return false;
   for (std::uint32_t w : hits.octomap)
     if (w & bit) return false;
   return true;
+}
+
+bool SphereLayer::clearAlongAxes(SphereHits& hits, int j, const KinematicState& state) const {
+  return clearAlong(hits, j, state.positions().data(), [&](int link) -> const Pose& { return state.linkPose(link); },
+                    program_.pad);
+}
+
+bool SphereLayer::clearAlongAxesNear(SphereHits& hits, int j, const double* q, const double* scratch,
+                                     SphereKernelInfo kernel, double margin) const {
+  if (axis_pairs_.empty()) return false;
+  // Both geometries' points are off by what the margin covers for the spheres' centres (the
+  // spheres hold them); twice that more apart is apart at forwardKinematics' poses too.
+  return clearAlong(hits, j, q, [&](int link) { return pose(scratch, kernel, j, link); }, program_.pad + 2 * margin);
 }
 
 bool SphereLayer::apartBySpheres(const KinematicState& state, int body_a, int body_b, const Geom& a,
@@ -808,6 +845,19 @@ std::vector<std::string> SphereLayer::blockers(const KinematicState& state, cons
       if (hit) out.push_back(name(b) + " - " + obj);
     }
   }
+  return out;
+}
+
+Pose SphereLayer::pose(const double* scratch, SphereKernelInfo kernel, int j, int link) const {
+  if (kernel.exact_poses) return pose(scratch, kernel.lanes, j, link);
+  // The float kernel's scratch holds floats (sphere_kernel_impl.h).
+  const float* P = reinterpret_cast<const float*>(scratch) +
+                   (program_.posesOffset() + 12 * static_cast<std::size_t>(link)) * static_cast<std::size_t>(kernel.lanes);
+  const std::size_t lanes = static_cast<std::size_t>(kernel.lanes), at = static_cast<std::size_t>(j);
+  Pose out = Pose::Identity();
+  for (std::size_t k = 0; k < 3; ++k)
+    for (std::size_t r = 0; r < 3; ++r) out.matrix()(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(k)) = P[(3 * k + r) * lanes + at];
+  for (std::size_t r = 0; r < 3; ++r) out.matrix()(static_cast<Eigen::Index>(r), 3) = P[(9 + r) * lanes + at];
   return out;
 }
 

@@ -109,6 +109,12 @@ class SphereLayer {
   /// projection of each: exact, as a GJK would find, at a fraction of its cost near contact).
   /// True when no pair of lane j is left, so that the state is free.
   bool clearAlongAxes(SphereHits& hits, int j, const KinematicState& state) const;
+  /// The same before any forwardKinematics, at the poses lane j of the last certify() left in
+  /// `scratch` (kernel `kernel`; the float kernel's, near forwardKinematics' within `margin`,
+  /// roundingMargin()), the pairs cleared only when apart by twice the margin more. `q`: lane
+  /// j's positions.
+  bool clearAlongAxesNear(SphereHits& hits, int j, const double* q, const double* scratch, SphereKernelInfo kernel,
+                          double margin) const;
   /// In the exact check of a state the spheres left open (`state`: forwardKinematics' poses):
   /// whether geometries a (of body `body_a`, a robot body) and b (of body `body_b`: a robot
   /// body, a world object or the octomap) are farther apart than the padding along the
@@ -129,6 +135,8 @@ class SphereLayer {
   void writePoses(const double* scratch, int lanes, int j, KinematicState& state) const;
   /// Link l's pose in lane j of a kernel of `lanes` lanes.
   Pose pose(const double* scratch, int lanes, int j, int link) const;
+  /// The same from a scratch of kernel `kernel` (the float kernel's holds floats).
+  Pose pose(const double* scratch, SphereKernelInfo kernel, int j, int link) const;
 
   const SphereProgram& program() const { return program_; }
 
@@ -141,6 +149,8 @@ class SphereLayer {
   SphereLayer() = default;
   /// Sets bit j of hits->octomap[b] for each body b whose spheres reach the octomap in lane j
   /// (all of them with hits; else stops at the first). True when none does.
+  template <class LinkPose>
+  bool clearAlong(SphereHits& hits, int j, const double* q, const LinkPose& link_pose, double threshold) const;
   bool octomapFree(const double* scratch, SphereKernelInfo kernel, double margin, int j, SphereHits* hits) const;
 
   const CollisionWorldImpl* w_ = nullptr;
@@ -152,6 +162,7 @@ class SphereLayer {
                                // distance from the root, prismatic joints' travel aside (m)
   std::vector<FkProgram::Value> slides_;  // the prismatic joints' values
   std::shared_ptr<const FkProgram> fk_;
+  std::vector<FkProgram::Step> fsteps_;  // program_.fsteps
   std::vector<int> body_link_, body_first_, body_count_, obs_begin_, obs_index_, pair_a_, pair_b_;
   std::vector<double> body_sphere_, sphere_;
   std::vector<float> fbody_sphere_, fsphere_, fcore_;  // the float kernel's copies

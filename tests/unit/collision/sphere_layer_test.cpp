@@ -330,6 +330,62 @@ TEST(SphereLayer, FloatKernelCertifiesOnlyFreeStatesAndNearlyAllTheDoubleOnesDo)
   EXPECT_GE(static_cast<double>(by_float), 0.995 * static_cast<double>(by_double));
 }
 
+// The real Panda in box_panda/scene0001 at padding `pad`: its world (with the sphere layer)
+// and what the directions' tests below read.
+struct RealPandaBox {
+  RealPandaBox(const RobotModelPtr& m, const PlanningScene& scene, double pad) : model(m), state(m) {
+    CollisionOptions options;
+    options.padding = pad;
+    world = CollisionWorld::create(model, scene, options);
+    layer = world->impl().sphere_layer.get();
+    ctx = std::make_unique<CollisionContext>(world);
+    state.apply(scene.robot_state);
+  }
+  // The self pairs that `before` holds open in lane bit `bit` and `after` cleared (at `state`,
+  // forwardKinematics done): each must be absent from the exact check's contacts. Returns how
+  // many there were.
+  std::size_t expectClearedApart(const detail::SphereHits& before, const detail::SphereHits& after, std::uint32_t bit,
+                                 const std::string& where) {
+    const detail::SphereProgram& P = layer->program();
+    auto name = [&](int b) {
+      return world->impl().bodies[static_cast<std::size_t>(world->impl().robot_bodies[static_cast<std::size_t>(b)].body)].name;
+    };
+    contacts.clear();
+    ctx->contacts(state, contacts);
+    std::size_t cleared = 0;
+    for (int k = 0; k < P.npairs; ++k) {
+      const std::size_t at = static_cast<std::size_t>(k);
+      if (!(before.kernel[at] & bit) || (after.kernel[at] & bit)) continue;
+      ++cleared;
+      const std::string a = name(P.pair_a[k]), b = name(P.pair_b[k]);
+      for (const Contact& c : contacts)
+        EXPECT_FALSE((c.body_a == a && c.body_b == b) || (c.body_a == b && c.body_b == a))
+            << a << " - " << b << " cleared in collision, " << where;
+    }
+    return cleared;
+  }
+  RobotModelPtr model;
+  CollisionWorldPtr world;
+  const detail::SphereLayer* layer = nullptr;
+  std::unique_ptr<CollisionContext> ctx;
+  KinematicState state;
+  std::vector<Contact> contacts;
+};
+
+// Runs `body` on the real Panda's box world at padding 0 and 3 mm.
+template <class Body>
+void onRealPandaBox(Body&& body) {
+  const ResourceResolver resolver = test::sharedResolver();
+  const RobotModelPtr model = test::loadRealPanda();
+  const PlanningScene scene = loadPlanningScene(test::sharedDir() / "problems/box_panda/scene0001.yaml", resolver);
+  for (double pad : {0.0, 0.003}) {
+    SCOPED_TRACE(pad);
+    RealPandaBox box(model, scene, pad);
+    ASSERT_NE(box.layer, nullptr);
+    body(box);
+  }
+}
+
 // The tables' separating directions (SelfTable::axis) clear a pair only where its geometries
 // are apart: on random states of the real Panda in its box, every pair clearAlongAxes clears is
 // absent from the exact check's contacts, and it clears many (link5 against link7 and the hand
@@ -337,29 +393,15 @@ TEST(SphereLayer, FloatKernelCertifiesOnlyFreeStatesAndNearlyAllTheDoubleOnesDo)
 // cells cannot be safe).
 TEST(SphereLayer, TableDirectionsClearOnlyPairsThatAreApart) {
   MBM_REQUIRE_SHARED();
-  const ResourceResolver resolver = test::sharedResolver();
-  const RobotModelPtr model = test::loadRealPanda();
-  const PlanningScene scene = loadPlanningScene(test::sharedDir() / "problems/box_panda/scene0001.yaml", resolver);
-  for (double pad : {0.0, 0.003}) {
-    SCOPED_TRACE(pad);
-    CollisionOptions options;
-    options.padding = pad;
-    const auto world = CollisionWorld::create(model, scene, options);
-    const auto* layer = world->impl().sphere_layer.get();
-    ASSERT_NE(layer, nullptr);
-    CollisionContext ctx(world);
-    KinematicState s(model);
-    s.apply(scene.robot_state);
+  onRealPandaBox([](RealPandaBox& box) {
+    const RobotModelPtr& model = box.model;
+    KinematicState& s = box.state;
     const GroupModel& g = model->group("panda_arm");
-    const auto& P = layer->program();
-    auto name = [&](int b) {
-      return world->impl().bodies[static_cast<std::size_t>(world->impl().robot_bodies[static_cast<std::size_t>(b)].body)].name;
-    };
     Rng rng(31);
-    detail::SphereHits hits;
-    layer->initHits(hits);
+    detail::SphereHits all, hits;
+    box.layer->initHits(all);
+    std::fill(all.kernel.begin(), all.kernel.end(), 1u);  // every pair open in lane 0
     std::size_t cleared = 0;
-    std::vector<Contact> contacts;
     for (int i = 0; i < 20000; ++i) {
       std::vector<double> gq(g.variables.size());
       for (std::size_t d = 0; d < gq.size(); ++d) {
@@ -368,21 +410,53 @@ TEST(SphereLayer, TableDirectionsClearOnlyPairsThatAreApart) {
       }
       s.setGroupPositions(g, gq.data());
       forwardKinematics(*model, s);
-      std::fill(hits.kernel.begin(), hits.kernel.end(), 1u);  // every pair open in lane 0
-      EXPECT_FALSE(layer->clearAlongAxes(hits, 0, s));        // the world's pairs stay open
-      contacts.clear();
-      ctx.contacts(s, contacts);
-      for (int k = 0; k < P.npairs; ++k) {
-        if (hits.kernel[static_cast<std::size_t>(k)] & 1u) continue;
-        ++cleared;
-        const std::string a = name(P.pair_a[k]), b = name(P.pair_b[k]);
-        for (const Contact& c : contacts)
-          EXPECT_FALSE((c.body_a == a && c.body_b == b) || (c.body_a == b && c.body_b == a))
-              << a << " - " << b << " cleared in collision, state " << i;
-      }
+      hits = all;
+      EXPECT_FALSE(box.layer->clearAlongAxes(hits, 0, s));  // the world's pairs stay open
+      cleared += box.expectClearedApart(all, hits, 1u, "state " + std::to_string(i));
     }
     EXPECT_GT(cleared, 3000u);  // measured: about 6 700 (directions exist only in cells not safe)
-  }
+  });
+}
+
+// The same directions at the float kernel's poses (clearAlongAxesNear, before any
+// forwardKinematics): a pair is cleared only where its geometries are apart at the exact poses,
+// and nearly every pair the exact poses clear is cleared so (the float poses need the margin
+// twice more).
+TEST(SphereLayer, TableDirectionsAtFloatPosesClearOnlyPairsThatAreApart) {
+  MBM_REQUIRE_SHARED();
+  const detail::SphereKernelInfo fk = detail::sphereKernelAvx2Float();
+  if (fk.exact_poses) GTEST_SKIP() << "no float kernel on this CPU or build";
+  onRealPandaBox([&fk](RealPandaBox& box) {
+    const RobotModelPtr& model = box.model;
+    const detail::SphereLayer& layer = *box.layer;
+    KinematicState& s = box.state;
+    Rng rng(37);
+    detail::SphereHits hits, near, exact;
+    layer.initHits(hits);
+    std::vector<double> scratch(layer.scratchDoubles());
+    std::size_t by_near = 0, by_exact = 0;
+    for (int trial = 0; trial < 2500; ++trial) {
+      const RandomBatch batch(*model, rng, fk.lanes, false);
+      const double* const* q = batch.q;
+      const std::uint32_t free = layer.certifyWith(fk, q, fk.lanes, s.rootPose(), scratch.data(), false, nullptr, &hits);
+      const double margin = layer.roundingMargin(s.rootPose(), q, fk.lanes);
+      for (int j = 0; j < fk.lanes; ++j) {
+        if (free >> j & 1u) continue;
+        near = hits;
+        exact = hits;
+        layer.clearAlongAxesNear(near, j, q[j], scratch.data(), fk, margin);
+        s.setPositions(Eigen::Map<const VecX>(q[j], model->variableCount()));
+        forwardKinematics(*model, s);
+        layer.clearAlongAxes(exact, j, s);
+        const std::string where = "trial " + std::to_string(trial) + " lane " + std::to_string(j);
+        by_near += box.expectClearedApart(hits, near, 1u << j, where);
+        for (std::size_t k = 0; k < static_cast<std::size_t>(layer.program().npairs); ++k)
+          by_exact += (hits.kernel[k] >> j & 1u) && !(exact.kernel[k] >> j & 1u);
+      }
+    }
+    EXPECT_GT(by_exact, 300u);
+    EXPECT_GE(static_cast<double>(by_near), 0.97 * static_cast<double>(by_exact)) << by_near << " of " << by_exact;
+  });
 }
 
 TEST(SphereLayer, BoundingSpheresEncloseEveryVertexAndPrimitive) {
