@@ -83,6 +83,12 @@ void measureDifficulty(DatasetProfile& profile, const LoadedDataset& d, const Pr
   b.seed = o.seed;
   b.out_dir = out;
   b.resume = true;
+  // Difficulty is the time to a path valid at the validation resolution, as a MoveIt-style
+  // checker (and the original) counts it: no continuous-time certificate (its distance queries
+  // take minutes a path on concave meshes, the real UR5's) and no simplification, which are
+  // timed apart and change no run's time.
+  b.certify = false;
+  b.simplify = false;
   b.robot_name = d.model->name();
   std::printf("  %s: %s x %d runs per problem (%.3g s each at most) -> %s\n", profile.dataset.c_str(), o.planner.c_str(),
               o.runs, o.timeout, out.c_str());
