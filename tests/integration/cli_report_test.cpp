@@ -17,6 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using ::testing::Not;
 using test::CliRun;
 using test::mbmRun;
 using test::quote;
@@ -160,6 +161,17 @@ TEST_F(CliReport, DatasetProfileAloneAndInAReport) {
   EXPECT_THAT(fixed.out, HasSubstr("time per run"));
   EXPECT_THAT(fixed.out, HasSubstr("goal panda_joint7"));  // the goals joint by joint
   EXPECT_TRUE(fs::exists(tmp_ / "p4" / "difficulty" / "1-box_panda" / "results.db"));
+  // The difficulty runs as a MoveIt-style checker counts them: neither certified nor simplified
+  // (their OMPL logs name no such property).
+  std::size_t logs = 0;
+  for (const auto& e : fs::directory_iterator(tmp_ / "p4" / "difficulty" / "1-box_panda" / "logs")) {
+    ++logs;
+    const std::string log = readFile(e.path());
+    EXPECT_THAT(log, HasSubstr("time REAL")) << e.path();
+    EXPECT_THAT(log, Not(HasSubstr("solution certified"))) << e.path();
+    EXPECT_THAT(log, Not(HasSubstr("simplification time"))) << e.path();
+  }
+  EXPECT_EQ(logs, 2u);  // one per problem
   const std::string json = readFile(tmp_ / "p4" / "profile.json");
   EXPECT_THAT(json, HasSubstr("\"reference\""));
   EXPECT_THAT(json, HasSubstr("\"test\": \"Kolmogorov-Smirnov\""));
