@@ -136,29 +136,21 @@ struct Kernel {
       if (p.steps[i].kind == FkProgram::kFixed) continue;  // no value read
       const FkProgram::Value& v = p.values[i];
       T* out = jv + i * L;
+      // Float kernels: large angles brought into [-pi, pi] in double first (a float keeps 6e-8
+      // of a value: of a continuous joint's 100 rad, 6e-6 rad), through libm's sine and cosine
+      // of the angle itself, as forwardKinematics takes them.
+      const bool reduce = kFloat && p.steps[i].kind != FkProgram::kPrismatic;
+      auto value = [reduce](double x) {
+        return static_cast<T>(reduce && std::abs(x) > 16.0 ? std::atan2(std::sin(x), std::cos(x)) : x);
+      };
       if (v.source < 0 && v.variable >= 0) {  // most joints: the variable itself
         for (int j = 0; j < L; ++j) out[j] = static_cast<T>(q[j][v.variable]);
-        if constexpr (kFloat)
-          if (p.steps[i].kind != FkProgram::kPrismatic && stdx::any_of(stdx::abs(load(out)) > V(T(16))))
-            for (int j = 0; j < L; ++j) {  // as below
-              const double x = q[j][v.variable];
-              if (std::abs(x) > 16.0) out[j] = static_cast<T>(std::atan2(std::sin(x), std::cos(x)));
-            }
+        if (reduce && stdx::any_of(stdx::abs(load(out)) > V(T(16))))
+          for (int j = 0; j < L; ++j) out[j] = value(q[j][v.variable]);
         continue;
       }
-      for (int j = 0; j < L; ++j) {
-        double x = 0.0;
-        if (v.source >= 0)
-          x = v.multiplier * q[j][v.source] + v.offset;
-        else if (v.variable >= 0)
-          x = q[j][v.variable];
-        // Float kernels: large angles brought into [-pi, pi] in double first (a float keeps
-        // 6e-8 of a value: of a continuous joint's 100 rad, 6e-6 rad), through libm's sine and
-        // cosine of the angle itself, as forwardKinematics takes them.
-        if constexpr (kFloat)
-          if (p.steps[i].kind != FkProgram::kPrismatic && std::abs(x) > 16.0) x = std::atan2(std::sin(x), std::cos(x));
-        out[j] = static_cast<T>(x);
-      }
+      for (int j = 0; j < L; ++j)
+        out[j] = value(v.source >= 0 ? v.multiplier * q[j][v.source] + v.offset : v.variable >= 0 ? q[j][v.variable] : 0.0);
     }
     for (int t = 0; t < p.turning; ++t) {
       const V x = k(p.sign[t]) * load(jv + p.revolute[t] * L);

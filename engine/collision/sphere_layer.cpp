@@ -518,23 +518,18 @@ std::unique_ptr<const SphereLayer> SphereLayer::build(const CollisionWorldImpl& 
   s.fbody_sphere_.assign(s.body_sphere_.begin(), s.body_sphere_.end());
   s.fcore_.assign(s.core_data_.begin(), s.core_data_.end());
   s.fsteps_ = s.fk_->steps;
-  for (FkProgram::Step& st : s.fsteps_) {
-    for (int c = 0; c < 3; ++c) {
-      int kept = 0;
-      for (int e = 0; e < st.count[c]; ++e)
-        if (std::abs(st.value[c][e]) >= kTinyEntry) {
-          st.row[c][kept] = st.row[c][e];
-          st.value[c][kept++] = st.value[c][e];
-        }
-      st.count[c] = kept;
-    }
+  auto prune = [](int& count, int* rows, double* values) {  // the entries of at least kTinyEntry
     int kept = 0;
-    for (int e = 0; e < st.tcount; ++e)
-      if (std::abs(st.tvalue[e]) >= kTinyEntry) {
-        st.trow[kept] = st.trow[e];
-        st.tvalue[kept++] = st.tvalue[e];
+    for (int e = 0; e < count; ++e)
+      if (std::abs(values[e]) >= kTinyEntry) {
+        rows[kept] = rows[e];
+        values[kept++] = values[e];
       }
-    st.tcount = kept;
+    count = kept;
+  };
+  for (FkProgram::Step& st : s.fsteps_) {
+    for (int c = 0; c < 3; ++c) prune(st.count[c], st.row[c], st.value[c]);
+    prune(st.tcount, st.trow, st.tvalue);
   }
   SphereProgram& p = s.program_;
   const FkProgram& fk = *s.fk_;
@@ -848,26 +843,27 @@ std::vector<std::string> SphereLayer::blockers(const KinematicState& state, cons
   return out;
 }
 
-Pose SphereLayer::pose(const double* scratch, SphereKernelInfo kernel, int j, int link) const {
-  if (kernel.exact_poses) return pose(scratch, kernel.lanes, j, link);
-  // The float kernel's scratch holds floats (sphere_kernel_impl.h).
-  const float* P = reinterpret_cast<const float*>(scratch) +
-                   (program_.posesOffset() + 12 * static_cast<std::size_t>(link)) * static_cast<std::size_t>(kernel.lanes);
-  const std::size_t lanes = static_cast<std::size_t>(kernel.lanes), at = static_cast<std::size_t>(j);
-  Pose out = Pose::Identity();
-  for (std::size_t k = 0; k < 3; ++k)
-    for (std::size_t r = 0; r < 3; ++r) out.matrix()(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(k)) = P[(3 * k + r) * lanes + at];
-  for (std::size_t r = 0; r < 3; ++r) out.matrix()(static_cast<Eigen::Index>(r), 3) = P[(9 + r) * lanes + at];
-  return out;
-}
-
-Pose SphereLayer::pose(const double* scratch, int lanes, int j, int link) const {
-  const double* P = scratch + (program_.posesOffset() + 12 * static_cast<std::size_t>(link)) * lanes;
+namespace {
+// Link `link`'s pose in lane j of a scratch of `lanes` lanes holding values of type T (the
+// float kernel's: floats).
+template <class T>
+Pose lanePose(const T* scratch, std::size_t poses_offset, int lanes, int j, int link) {
+  const T* P = scratch + (poses_offset + 12 * static_cast<std::size_t>(link)) * static_cast<std::size_t>(lanes);
   Pose out = Pose::Identity();
   for (int k = 0; k < 3; ++k)
     for (int r = 0; r < 3; ++r) out.matrix()(r, k) = P[(3 * k + r) * lanes + j];
   for (int r = 0; r < 3; ++r) out.matrix()(r, 3) = P[(9 + r) * lanes + j];
   return out;
+}
+}  // namespace
+
+Pose SphereLayer::pose(const double* scratch, SphereKernelInfo kernel, int j, int link) const {
+  if (kernel.exact_poses) return pose(scratch, kernel.lanes, j, link);
+  return lanePose(reinterpret_cast<const float*>(scratch), program_.posesOffset(), kernel.lanes, j, link);
+}
+
+Pose SphereLayer::pose(const double* scratch, int lanes, int j, int link) const {
+  return lanePose(scratch, program_.posesOffset(), lanes, j, link);
 }
 
 void SphereLayer::writePoses(const double* scratch, int lanes, int j, KinematicState& state) const {

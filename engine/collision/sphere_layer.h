@@ -147,10 +147,12 @@ class SphereLayer {
 
  private:
   SphereLayer() = default;
-  /// Sets bit j of hits->octomap[b] for each body b whose spheres reach the octomap in lane j
-  /// (all of them with hits; else stops at the first). True when none does.
+  /// clearAlongAxes at positions q with link poses link_pose(l), a pair cleared when apart by
+  /// more than `threshold`.
   template <class LinkPose>
   bool clearAlong(SphereHits& hits, int j, const double* q, const LinkPose& link_pose, double threshold) const;
+  /// Sets bit j of hits->octomap[b] for each body b whose spheres reach the octomap in lane j
+  /// (all of them with hits; else stops at the first). True when none does.
   bool octomapFree(const double* scratch, SphereKernelInfo kernel, double margin, int j, SphereHits* hits) const;
 
   const CollisionWorldImpl* w_ = nullptr;
