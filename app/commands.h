@@ -53,10 +53,11 @@ DatasetProfile profileDatasetFolder(const std::string& dir, const std::string& r
                                     const ResourceResolver& resolver);
 
 /// Writes scene_sensedNNNN.yaml (and .pcd / .bt) beside every problem of a dataset folder that
-/// lacks one (`all`: every problem), with the sensors file given (empty: the manifest's).
-/// Returns the number written.
+/// lacks one (`all`: every problem), with the sensors file given (empty: the manifest's), the
+/// cameras seeing primitives as `compat` says ("original": MoveIt's triangles; empty: the
+/// manifest's compat). Returns the number written.
 int senseDatasetFolder(const std::string& dir, const std::string& sensors, bool pointcloud, bool octree, bool all,
-                       const ResourceResolver& resolver);
+                       const ResourceResolver& resolver, const std::string& compat = "");
 
 /// Writes sceneNNNN.png beside every problem of a dataset folder that lacks one (generate and
 /// suite generate --render). Returns the number written.

@@ -158,7 +158,11 @@ CommandRun addGenerateCommand(CLI::App& app, const GlobalOptions& global) {
       // verification see its objects and its OctoMap, so both versions are valid problems.
       if (config.sensors_file.empty())
         throw InputError(config.file.string(), "sensors", "--sensed needs the config's sensors file");
-      opts.sensor = makeSceneSensor(loadSensorsConfig(config.sensors_file, resolver), o->pointcloud);
+      SensorsConfig sensors = loadSensorsConfig(config.sensors_file, resolver);
+      // The original's cameras saw MoveIt's triangles of the primitives (a can as a hexagonal
+      // prism: docs/FIDELITY.md), so the voxels beside a can sit where its cameras put them.
+      if (original) sensors.primitives = PrimitiveMeshes::MoveIt;
+      opts.sensor = makeSceneSensor(sensors, o->pointcloud);
     }
     opts.robot = config.robot_file.empty() ? config.robot_description : config.robot_file.string();
     opts.version = versionString();

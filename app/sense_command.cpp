@@ -20,23 +20,31 @@ namespace fs = std::filesystem;
 namespace {
 
 struct SenseArgs {
-  std::string dataset, sensors;
+  std::string dataset, sensors, compat;
   bool pointcloud = false, octree = false, all = false, timing = false;
 };
 
 }  // namespace
 
 int senseDatasetFolder(const std::string& dir, const std::string& sensors_file, bool pointcloud, bool octree, bool all,
-                       const ResourceResolver& resolver) {
+                       const ResourceResolver& resolver, const std::string& compat) {
   if (!fs::is_directory(dir)) throw InputError(dir, "", "no such dataset folder");
+  if (!compat.empty() && compat != "mbm" && !ProblemConfig::originalCompat(compat))
+    throw InputError("--compat", "", "expected mbm or original, got '" + compat + "'");
   fs::path sensors = sensors_file;
-  if (sensors.empty()) {
-    if (!fs::exists(fs::path(dir) / "config.yaml"))
-      throw InputError(dir, "", "has no config.yaml naming its sensors file: give --sensors");
-    const ProblemConfig manifest = loadProblemConfig(fs::path(dir) / "config.yaml", resolver);
-    sensors = manifest.sensors_file;
+  std::string mode = compat;
+  const bool has_manifest = fs::exists(fs::path(dir) / "config.yaml");
+  if (sensors.empty() || mode.empty()) {
+    if (!has_manifest) {
+      if (sensors.empty()) throw InputError(dir, "", "has no config.yaml naming its sensors file: give --sensors");
+    } else {
+      const ProblemConfig manifest = loadProblemConfig(fs::path(dir) / "config.yaml", resolver);
+      if (sensors.empty()) sensors = manifest.sensors_file;
+      if (mode.empty()) mode = manifest.compat;  // as the dataset was generated
+    }
   }
-  const SensorsConfig config = loadSensorsConfig(sensors, resolver);
+  SensorsConfig config = loadSensorsConfig(sensors, resolver);
+  if (ProblemConfig::originalCompat(mode)) config.primitives = PrimitiveMeshes::MoveIt;
   auto context = OffscreenContext::create();
   Renderer renderer(context->procLoader());
   SenseDatasetOptions o;
@@ -54,10 +62,14 @@ CommandRun addSenseCommand(CLI::App& app, const GlobalOptions& global) {
   cmd->add_flag("--pointcloud", o->pointcloud, "Also scene_pcdNNNN.pcd: the cameras' world-frame cloud (PCD v0.7)");
   cmd->add_flag("--octree", o->octree, "Also scene_sensedNNNN.bt: the OctoMap in octomap's own format (octovis)");
   cmd->add_flag("--all", o->all, "Sense every problem again, not only those without a sensed scene");
+  cmd->add_option("--compat", o->compat,
+                  "original: the cameras see curved primitives as the original's did, MoveIt's coarse triangles (a "
+                  "can as a hexagonal prism); mbm: as they are (default: the compat the dataset's config.yaml "
+                  "records, else mbm)");
   cmd->add_flag("--timing", o->timing, "Print the time taken on stderr");
   return [o, &global]() {
     const auto t0 = std::chrono::steady_clock::now();
-    const int n = senseDatasetFolder(o->dataset, o->sensors, o->pointcloud, o->octree, o->all, makeResolver(global));
+    const int n = senseDatasetFolder(o->dataset, o->sensors, o->pointcloud, o->octree, o->all, makeResolver(global), o->compat);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf("%d sensed scenes written in %s\n", n, o->dataset.c_str());
     if (o->timing) std::fprintf(stderr, "mbm sense: %.2f s (%.2f s a scene)\n", s, n ? s / n : 0.0);

@@ -124,20 +124,44 @@ RenderMeshPtr makeSphere(float r) {
   return b.finish();
 }
 
-RenderMeshPtr makeCylinder(float length, float r) {
+RenderMeshPtr makeCylinder(float length, float r, int segments = kSegments) {
   MeshBuilder b;
-  addRevolution(b, {{r, -length / 2, 1, 0}, {r, length / 2, 1, 0}}, kSegments);
-  addDisc(b, r, length / 2, 1, kSegments);
-  addDisc(b, r, -length / 2, -1, kSegments);
+  addRevolution(b, {{r, -length / 2, 1, 0}, {r, length / 2, 1, 0}}, segments);
+  addDisc(b, r, length / 2, 1, segments);
+  addDisc(b, r, -length / 2, -1, segments);
   return b.finish();
 }
 
-RenderMeshPtr makeCone(float length, float r) {
+RenderMeshPtr makeCone(float length, float r, int segments = kSegments) {
   MeshBuilder b;
   const float slant = std::hypot(length, r);
   const float nr = length / slant, nz = r / slant;
-  addRevolution(b, {{r, -length / 2, nr, nz}, {0, length / 2, nr, nz}}, kSegments);
-  addDisc(b, r, -length / 2, -1, kSegments);
+  addRevolution(b, {{r, -length / 2, nr, nz}, {0, length / 2, nr, nz}}, segments);
+  addDisc(b, r, -length / 2, -1, segments);
+  return b.finish();
+}
+
+// geometric_shapes' counts (PrimitiveMeshes::MoveIt), in its own double arithmetic so that
+// the rounding is the same: ceil(100 * 0.07) is 8, not 7.
+int moveItCylinderSides(double r) { return static_cast<int>(std::max(6.0, std::ceil(100.0 * r))); }
+int moveItConeSides(double r) { return std::max(3, static_cast<int>(static_cast<unsigned>(100.0 * r))); }
+
+// A sphere as geometric_shapes makes it: `rings` circles of latitude at polar angles
+// k·π/(rings + 1), k = 1..rings, of `segments` points each, and the two poles.
+RenderMeshPtr makeMoveItSphere(double r) {
+  const double pi = 3.14159265358979323846;
+  const int segments = std::max(6, static_cast<int>(static_cast<unsigned>(0.5 + 2.0 * pi * r / 0.01)));
+  const int rings = std::max(6, static_cast<int>(static_cast<unsigned>(2.0 * r / 0.01)));
+  std::vector<std::array<float, 4>> profile;  // south pole to north pole
+  profile.push_back({0, static_cast<float>(-r), 0, -1});
+  for (int k = rings; k >= 1; --k) {
+    const double t = pi * k / (rings + 1);
+    profile.push_back({static_cast<float>(r * std::sin(t)), static_cast<float>(r * std::cos(t)),
+                       static_cast<float>(std::sin(t)), static_cast<float>(std::cos(t))});
+  }
+  profile.push_back({0, static_cast<float>(r), 0, 1});
+  MeshBuilder b;
+  addRevolution(b, profile, segments);
   return b.finish();
 }
 
@@ -321,7 +345,23 @@ RenderMeshPtr capsuleMesh(double length, double radius) {
                 [&] { return makeCapsule(static_cast<float>(length), static_cast<float>(radius)); });
 }
 
-RenderMeshPtr meshForShape(const Shape& shape) {
+RenderMeshPtr meshForShape(const Shape& shape, PrimitiveMeshes style) {
+  if (style == PrimitiveMeshes::MoveIt) switch (shape.type) {
+      case Shape::Type::Sphere:
+        return cached(numbersKey("moveit sphere", {dim(shape, 0)}), [&] { return makeMoveItSphere(dim(shape, 0)); });
+      case Shape::Type::Cylinder:
+        return cached(numbersKey("moveit cylinder", {dim(shape, 0), dim(shape, 1)}), [&] {
+          return makeCylinder(static_cast<float>(dim(shape, 0)), static_cast<float>(dim(shape, 1)),
+                              moveItCylinderSides(dim(shape, 1)));
+        });
+      case Shape::Type::Cone:
+        return cached(numbersKey("moveit cone", {dim(shape, 0), dim(shape, 1)}), [&] {
+          return makeCone(static_cast<float>(dim(shape, 0)), static_cast<float>(dim(shape, 1)),
+                          moveItConeSides(dim(shape, 1)));
+        });
+      default:
+        break;  // the same either way
+    }
   switch (shape.type) {
     case Shape::Type::Box:
       return cached(numbersKey("box", {dim(shape, 0), dim(shape, 1), dim(shape, 2)}), [&] {

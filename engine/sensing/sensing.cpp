@@ -114,14 +114,14 @@ std::vector<DepthCamera> sensorCameras(const SensorsConfig& sensors, const Plann
   return out;
 }
 
-DrawList sensingDrawList(const PlanningScene& scene) {
+DrawList sensingDrawList(const PlanningScene& scene, PrimitiveMeshes primitives) {
   DrawList list;
   list.grid = false;
   for (const CollisionObject& o : scene.objects)
     for (std::size_t k = 0; k < o.shapes.size(); ++k) {
       if (o.shapes[k].type == Shape::Type::Plane) continue;  // an infinite plane sees no camera ray end
       DrawItem item;
-      item.mesh = meshForShape(o.shapes[k]);
+      item.mesh = meshForShape(o.shapes[k], primitives);
       item.pose = o.pose * o.shape_poses[k];
       list.items.push_back(item);
     }
@@ -218,7 +218,7 @@ SensedScene fuseViews(const SensorsConfig& sensors, std::vector<DepthCamera> vie
 
 SensedScene senseScene(Renderer& renderer, const SensorsConfig& sensors, const PlanningScene& scene, bool points) {
   std::vector<DepthCamera> views = sensorCameras(sensors, scene);
-  const std::vector<std::vector<float>> depths = renderViews(renderer, views, sensingDrawList(scene));
+  const std::vector<std::vector<float>> depths = renderViews(renderer, views, sensingDrawList(scene, sensors.primitives));
   return fuseViews(sensors, std::move(views), depths, points);
 }
 
@@ -283,7 +283,7 @@ SceneSensor makeSceneSensor(const SensorsConfig& sensors, bool pointcloud) {
         shared->renderer = std::make_unique<Renderer>(shared->context->procLoader());
       }
       shared->context->makeCurrent();  // this thread's turn
-      depths = renderViews(*shared->renderer, views, sensingDrawList(geometric));
+      depths = renderViews(*shared->renderer, views, sensingDrawList(geometric, sensors.primitives));
     }
     SensedScene sensed = fuseViews(sensors, std::move(views), depths, pointcloud);
     SensedVersion out;

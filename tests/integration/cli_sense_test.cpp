@@ -65,6 +65,24 @@ TEST(CliSense, BadInputIsOneLine) {
   fs::remove_all(dir);
 }
 
+// --compat original: the cameras see the can as the original's did (MoveIt's hexagonal prism),
+// so the OctoMap differs from mbm's; without --compat, the dataset's config.yaml decides.
+TEST(CliSense, CompatOriginalSeesPrimitivesAsTheOriginalsCamerasDid) {
+  const fs::path dir = copyDataset("box_panda");
+  auto sensed = [&](const std::string& args) {
+    const auto r = test::mbmRun("sense " + test::quote(dir) + " --all" + args);
+    EXPECT_EQ(r.status, 0) << r.err;
+    return slurp(dir / "scene_sensed0001.yaml");
+  };
+  const std::string mbm = sensed(""), original = sensed(" --compat original");
+  EXPECT_NE(mbm, original) << "the box scene's can, a prism of six sides for the original's cameras";
+  EXPECT_EQ(sensed(" --compat mbm"), mbm);
+  std::ofstream(dir / "config.yaml", std::ios::app) << "compat: original\n";
+  EXPECT_EQ(sensed(""), original) << "the compat its config.yaml records";
+  test::expectCliError(test::mbmRun("sense " + test::quote(dir) + " --compat orignal"), {"--compat", "orignal"});
+  fs::remove_all(dir);
+}
+
 TEST(CliSense, GenerateSensedMakesProblemsValidInBothVersions) {
   // As the original's generate with `sensed`: the queries and the verification see the
   // scene's objects and its OctoMap, so the sensed problems start and end in free space and

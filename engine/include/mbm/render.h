@@ -58,10 +58,23 @@ using RenderMeshPtr = std::shared_ptr<const RenderMesh>;
 /// (the mesh itself, or one of its coarser versions whose error stays under half a pixel).
 RenderMeshPtr meshDetailFor(const RenderMeshPtr& mesh, double pixels_per_metre);
 
+/// How curved primitives are made into triangles.
+enum class PrimitiveMeshes {
+  Smooth,  ///< finely (48 segments around), as they look
+  /// As MoveIt's geometric_shapes (0.6.1 and later, `shapes::createMeshFromShape`) makes them,
+  /// which is what the original's depth cameras rendered: a cylinder of radius r as a prism of
+  /// max(6, ceil(100 r)) sides, its first corner on local +x (a can of 3 cm radius is a
+  /// hexagonal prism, its flat sides 4 mm inside the circle); a sphere of max(6, ⌊0.5 +
+  /// 2πr / 1 cm⌋) segments and max(6, ⌊2r / 1 cm⌋) rings; a cone of ⌊100 r⌋ sides (at least 3).
+  /// Boxes, planes and meshes are the same either way.
+  MoveIt,
+};
+
 /// Triangles of a shape (box, sphere, cylinder, cone, mesh; a plane as a 10 m square), smooth
-/// where the surface is curved. Shared per shape parameters. Mesh shapes keep their triangles,
-/// with normals averaged across edges of less than 30 degrees.
-RenderMeshPtr meshForShape(const Shape& shape);
+/// where the surface is curved (or as MoveIt makes them: PrimitiveMeshes). Shared per shape
+/// parameters. Mesh shapes keep their triangles, with normals averaged across edges of less
+/// than 30 degrees.
+RenderMeshPtr meshForShape(const Shape& shape, PrimitiveMeshes style = PrimitiveMeshes::Smooth);
 /// A capsule along local z: `length` between the two sphere centres, radius `radius`.
 RenderMeshPtr capsuleMesh(double length, double radius);
 /// A visual mesh file (STL, DAE, OBJ, ... through assimp) with its materials' diffuse colours,

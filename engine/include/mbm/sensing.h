@@ -48,6 +48,10 @@ struct SensorsConfig {
   std::vector<LookObject> look_objects;
   std::vector<Vec3> cam_points;  // camera positions in the world
   double resolution = 0;         // OctoMap cell size (m)
+  /// How the cameras see curved primitives (not in the file): as they are, or as the
+  /// original's cameras saw them, MoveIt's coarse triangles (PrimitiveMeshes::MoveIt: a can of
+  /// 3 cm radius as a hexagonal prism). --compat original takes the latter.
+  PrimitiveMeshes primitives = PrimitiveMeshes::Smooth;
 };
 
 /// Reads a sensors file and the camera config it names. Throws InputError naming the file and
@@ -60,8 +64,9 @@ SensorsConfig loadSensorsConfig(const std::filesystem::path& file, const Resourc
 /// the objects it has) or a cam point at its look-at point.
 std::vector<DepthCamera> sensorCameras(const SensorsConfig& sensors, const PlanningScene& scene);
 
-/// A scene's objects to draw for the depth cameras (the robot is never sensed).
-DrawList sensingDrawList(const PlanningScene& scene);
+/// A scene's objects to draw for the depth cameras (the robot is never sensed), curved
+/// primitives made into triangles as `primitives` says.
+DrawList sensingDrawList(const PlanningScene& scene, PrimitiveMeshes primitives = PrimitiveMeshes::Smooth);
 
 struct SensedScene {
   std::vector<DepthCamera> views;

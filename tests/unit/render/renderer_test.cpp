@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 namespace mbm {
 namespace {
@@ -208,6 +209,39 @@ TEST(Meshes, ShapesAreClosedAndSized) {
   EXPECT_NEAR(cyl->hi.z(), 0.25f, 1e-6f);
   EXPECT_NEAR(cyl->hi.x(), 0.1f, 1e-6f);
   EXPECT_EQ(b->indices.size() % 3, 0u);
+}
+
+// The angles around z of a mesh's vertices off its axis, rounded to 0.01 degree: its sides.
+std::set<long> sideAngles(const RenderMesh& m) {
+  std::set<long> out;
+  for (const auto& p : m.positions)
+    if (std::hypot(p.x(), p.y()) > 1e-4f)
+      out.insert(std::lround(std::fmod(std::atan2(p.y(), p.x()) * 180.0 / M_PI + 360.0, 360.0) * 100) % 36000);
+  return out;
+}
+
+// PrimitiveMeshes::MoveIt: the counts of MoveIt's geometric_shapes, in its double arithmetic
+// (ceil(100 * 0.07) is 8), first corner on +x; the smooth meshes keep their 48 segments.
+TEST(Meshes, MoveItPrimitivesHaveGeometricShapesCounts) {
+  const Shape can = primitive(Shape::Type::Cylinder, {0.12, 0.03});
+  EXPECT_EQ(sideAngles(*meshForShape(can)).size(), 48u);
+  const auto hex = sideAngles(*meshForShape(can, PrimitiveMeshes::MoveIt));
+  EXPECT_EQ(hex, (std::set<long>{0, 6000, 12000, 18000, 24000, 30000})) << "a can of 3 cm: a hexagonal prism";
+  EXPECT_NE(meshForShape(can, PrimitiveMeshes::MoveIt), meshForShape(can)) << "cached apart";
+  EXPECT_EQ(sideAngles(*meshForShape(primitive(Shape::Type::Cylinder, {0.3, 0.07}), PrimitiveMeshes::MoveIt)).size(), 8u);
+  EXPECT_EQ(sideAngles(*meshForShape(primitive(Shape::Type::Cylinder, {0.3, 0.2}), PrimitiveMeshes::MoveIt)).size(), 20u);
+  // A sphere of 5 cm: floor(0.5 + 2 pi 0.05 / 0.01) = 31 segments, max(6, 10) rings and two poles.
+  const RenderMeshPtr ball = meshForShape(primitive(Shape::Type::Sphere, {0.05}), PrimitiveMeshes::MoveIt);
+  EXPECT_EQ(sideAngles(*ball).size(), 31u);
+  std::set<long> heights;
+  for (const auto& p : ball->positions) {
+    EXPECT_NEAR(p.norm(), 0.05f, 1e-6f);
+    heights.insert(std::lround(p.z() * 1e6));
+  }
+  EXPECT_EQ(heights.size(), 12u);
+  EXPECT_EQ(sideAngles(*meshForShape(primitive(Shape::Type::Cone, {0.2, 0.05}), PrimitiveMeshes::MoveIt)).size(), 5u);
+  const Shape b = box(0.4, 0.2, 0.1);
+  EXPECT_EQ(meshForShape(b, PrimitiveMeshes::MoveIt), meshForShape(b)) << "boxes are the same either way";
 }
 
 // A finely tessellated sphere (40,000 triangles) as a mesh shape.

@@ -76,6 +76,37 @@ TEST(Sensing, PointsLieOnTheSurfaces) {
   EXPECT_LT(sum / s.points.size(), f.sensors.resolution / 4);
 }
 
+// One camera 1 m along +x from a can (3 cm radius) looks at it: with MoveIt's triangles (the
+// original's cameras) the can is a hexagonal prism with corners at 0, 60, ... degrees, so seen
+// along x its outline spans y = ±r sin 60°; smooth, ±r.
+TEST(Sensing, MoveItPrimitivesSeeACanAsAHexagonalPrism) {
+  PlanningScene scene;
+  CollisionObject can;
+  can.id = "Can";
+  Shape cyl;
+  cyl.type = Shape::Type::Cylinder;
+  cyl.dimensions = {0.12, 0.03};
+  can.shapes.push_back(cyl);
+  can.shape_poses.push_back(Pose::Identity());
+  scene.objects.push_back(can);
+  SensorsConfig sensors;
+  sensors.camera = {550, 550, 640, 480, 0.01, 10};
+  sensors.look_objects.push_back({"Can", Vec3::Zero()});
+  sensors.cam_points.push_back(Vec3(1, 0, 0));
+  sensors.resolution = 0.005;
+  auto half_width = [&](PrimitiveMeshes style) {
+    sensors.primitives = style;
+    double w = 0;
+    for (const auto& p : senseScene(renderer(), sensors, scene).points) w = std::max(w, std::abs(double(p.y())));
+    return w;
+  };
+  const double smooth = half_width(PrimitiveMeshes::Smooth), moveit = half_width(PrimitiveMeshes::MoveIt);
+  // A pixel at 1 m is 1.8 mm; points are the first of each quarter cell (1.25 mm).
+  EXPECT_NEAR(smooth, 0.03, 0.003);
+  EXPECT_NEAR(moveit, 0.03 * std::sin(M_PI / 3), 0.003);
+  EXPECT_GT(smooth - moveit, 0.002);
+}
+
 TEST(Sensing, OctomapCoversWhatTheCamerasSeeAndNothingElse) {
   BoxFixture f;
   const SensedScene s = senseScene(renderer(), f.sensors, f.scene);
