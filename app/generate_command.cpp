@@ -159,9 +159,10 @@ CommandRun addGenerateCommand(CLI::App& app, const GlobalOptions& global) {
       if (config.sensors_file.empty())
         throw InputError(config.file.string(), "sensors", "--sensed needs the config's sensors file");
       SensorsConfig sensors = loadSensorsConfig(config.sensors_file, resolver);
-      // The original's cameras saw MoveIt's triangles of the primitives (a can as a hexagonal
-      // prism: docs/FIDELITY.md), so the voxels beside a can sit where its cameras put them.
-      if (original) sensors.primitives = PrimitiveMeshes::MoveIt;
+      // As the original's cameras: MoveIt's triangles of the primitives (a can as a hexagonal
+      // prism) and gl_depth_sim's points at the pixels' corners (docs/SENSING.md), so the voxels
+      // beside a can sit where its cameras put them.
+      if (original) sensors = originalCameras(std::move(sensors));
       opts.sensor = makeSceneSensor(sensors, o->pointcloud);
     }
     opts.robot = config.robot_file.empty() ? config.robot_description : config.robot_file.string();

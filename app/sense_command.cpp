@@ -44,7 +44,7 @@ int senseDatasetFolder(const std::string& dir, const std::string& sensors_file, 
     }
   }
   SensorsConfig config = loadSensorsConfig(sensors, resolver);
-  if (ProblemConfig::originalCompat(mode)) config.primitives = PrimitiveMeshes::MoveIt;
+  if (ProblemConfig::originalCompat(mode)) config = originalCameras(std::move(config));
   auto context = OffscreenContext::create();
   Renderer renderer(context->procLoader());
   SenseDatasetOptions o;

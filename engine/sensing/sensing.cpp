@@ -114,6 +114,12 @@ std::vector<DepthCamera> sensorCameras(const SensorsConfig& sensors, const Plann
   return out;
 }
 
+SensorsConfig originalCameras(SensorsConfig sensors) {
+  sensors.primitives = PrimitiveMeshes::MoveIt;
+  sensors.pixel_offset = 0.0;
+  return sensors;
+}
+
 DrawList sensingDrawList(const PlanningScene& scene, PrimitiveMeshes primitives) {
   DrawList list;
   list.grid = false;
@@ -166,7 +172,7 @@ SensedScene fuseViews(const SensorsConfig& sensors, std::vector<DepthCamera> vie
     const octomap::point3d origin(static_cast<float>(cam.pose.translation().x()),
                                   static_cast<float>(cam.pose.translation().y()),
                                   static_cast<float>(cam.pose.translation().z()));
-    const double cx = cam.width / 2.0, cy = cam.height / 2.0;
+    const double cx = cam.width / 2.0 - sensors.pixel_offset, cy = cam.height / 2.0 - sensors.pixel_offset;
     // This view's surface cells; rays are cast once per cell, to its centre (as octomap's
     // discretized insertPointCloud and the original), not once per pixel. Neighbouring pixels
     // mostly fall in the cell of the one before: those are skipped before any hashing.
@@ -179,7 +185,7 @@ SensedScene fuseViews(const SensorsConfig& sensors, std::vector<DepthCamera> vie
       for (int u = 0; u < cam.width; ++u) {
         const float z = depth[static_cast<std::size_t>(v) * cam.width + u];
         if (!(z > 0)) continue;
-        const Vec3 local((u + 0.5 - cx) * z / cam.fx, (v + 0.5 - cy) * z / cam.fy, z);
+        const Vec3 local((u - cx) * z / cam.fx, (v - cy) * z / cam.fy, z);
         const Vec3 p = cam.pose * local;
         if (points) {
           const std::uint64_t c = cellKey(p);

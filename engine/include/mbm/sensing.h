@@ -52,7 +52,16 @@ struct SensorsConfig {
   /// original's cameras saw them, MoveIt's coarse triangles (PrimitiveMeshes::MoveIt: a can of
   /// 3 cm radius as a hexagonal prism). --compat original takes the latter.
   PrimitiveMeshes primitives = PrimitiveMeshes::Smooth;
+  /// Where in a pixel its depth is placed when the image becomes points (not in the file):
+  /// 0.5, its centre (the ray the renderer drew it on); 0, its top-left corner, as the
+  /// original's gl_depth_sim (`toPointCloudXYZ`: x = (u − cx) z / fx) does, which moves every
+  /// point by half a pixel (0.9 mm at 1 m for its cameras). --compat original takes 0.
+  double pixel_offset = 0.5;
 };
+
+/// `sensors` with cameras as the original's saw (--compat original): MoveIt's triangles of
+/// the primitives and each pixel's depth at its corner (PrimitiveMeshes::MoveIt, pixel_offset 0).
+SensorsConfig originalCameras(SensorsConfig sensors);
 
 /// Reads a sensors file and the camera config it names. Throws InputError naming the file and
 /// the field (a missing camera field, resolution <= 0, no look objects or cam points).

@@ -107,6 +107,41 @@ TEST(Sensing, MoveItPrimitivesSeeACanAsAHexagonalPrism) {
   EXPECT_GT(smooth - moveit, 0.002);
 }
 
+// pixel_offset 0 (the original's gl_depth_sim: a pixel's depth at its corner) moves every
+// point half a pixel up and left in the image: a wall 0.99 m in front of the camera comes back
+// 0.99 / (2 * 550) m = 0.9 mm along the camera's -x (world -y) and -y (world +z).
+TEST(Sensing, PixelOffsetZeroMovesPointsHalfAPixel) {
+  PlanningScene scene;
+  CollisionObject wall;
+  wall.id = "Wall";
+  Shape box;
+  box.type = Shape::Type::Box;
+  box.dimensions = {0.02, 3, 3};
+  wall.shapes.push_back(box);
+  wall.shape_poses.push_back(Pose::Identity());
+  scene.objects.push_back(wall);
+  SensorsConfig sensors;
+  sensors.camera = {550, 550, 160, 120, 0.01, 10};
+  sensors.look_objects.push_back({"Wall", Vec3::Zero()});
+  sensors.cam_points.push_back(Vec3(1, 0, 0));
+  sensors.resolution = 0.004;  // points kept per millimetre cell: every pixel (1.8 mm apart)
+  auto mean = [&](double offset) {
+    sensors.pixel_offset = offset;
+    const SensedScene s = senseScene(renderer(), sensors, scene);
+    Vec3 sum = Vec3::Zero();
+    for (const auto& p : s.points) sum += p.cast<double>();
+    EXPECT_EQ(s.points.size(), 160u * 120u);
+    return Vec3(sum / static_cast<double>(s.points.size()));
+  };
+  const Vec3 shift = mean(0.0) - mean(0.5);
+  const double half = 0.99 / (2 * 550);
+  EXPECT_NEAR(shift.x(), 0.0, 1e-6);
+  EXPECT_NEAR(shift.y(), -half, 2e-5);
+  EXPECT_NEAR(shift.z(), half, 2e-5);
+  EXPECT_EQ(originalCameras(SensorsConfig{}).pixel_offset, 0.0);
+  EXPECT_EQ(originalCameras(SensorsConfig{}).primitives, PrimitiveMeshes::MoveIt);
+}
+
 TEST(Sensing, OctomapCoversWhatTheCamerasSeeAndNothingElse) {
   BoxFixture f;
   const SensedScene s = senseScene(renderer(), f.sensors, f.scene);
