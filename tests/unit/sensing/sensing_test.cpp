@@ -76,24 +76,34 @@ TEST(Sensing, PointsLieOnTheSurfaces) {
   EXPECT_LT(sum / s.points.size(), f.sensors.resolution / 4);
 }
 
+// A scene of one object at the origin, "Thing", and the original's camera 1 m along +x looking at it.
+PlanningScene oneObject(Shape::Type type, std::vector<double> dimensions) {
+  PlanningScene scene;
+  CollisionObject o;
+  o.id = "Thing";
+  Shape shape;
+  shape.type = type;
+  shape.dimensions = std::move(dimensions);
+  o.shapes.push_back(shape);
+  o.shape_poses.push_back(Pose::Identity());
+  scene.objects.push_back(o);
+  return scene;
+}
+SensorsConfig oneCamera(int width, int height, double resolution) {
+  SensorsConfig sensors;
+  sensors.camera = {550, 550, width, height, 0.01, 10};
+  sensors.look_objects.push_back({"Thing", Vec3::Zero()});
+  sensors.cam_points.push_back(Vec3(1, 0, 0));
+  sensors.resolution = resolution;
+  return sensors;
+}
+
 // One camera 1 m along +x from a can (3 cm radius) looks at it: with MoveIt's triangles (the
 // original's cameras) the can is a hexagonal prism with corners at 0, 60, ... degrees, so seen
 // along x its outline spans y = ±r sin 60°; smooth, ±r.
 TEST(Sensing, MoveItPrimitivesSeeACanAsAHexagonalPrism) {
-  PlanningScene scene;
-  CollisionObject can;
-  can.id = "Can";
-  Shape cyl;
-  cyl.type = Shape::Type::Cylinder;
-  cyl.dimensions = {0.12, 0.03};
-  can.shapes.push_back(cyl);
-  can.shape_poses.push_back(Pose::Identity());
-  scene.objects.push_back(can);
-  SensorsConfig sensors;
-  sensors.camera = {550, 550, 640, 480, 0.01, 10};
-  sensors.look_objects.push_back({"Can", Vec3::Zero()});
-  sensors.cam_points.push_back(Vec3(1, 0, 0));
-  sensors.resolution = 0.005;
+  const PlanningScene scene = oneObject(Shape::Type::Cylinder, {0.12, 0.03});
+  SensorsConfig sensors = oneCamera(640, 480, 0.005);
   auto half_width = [&](PrimitiveMeshes style) {
     sensors.primitives = style;
     double w = 0;
@@ -111,20 +121,8 @@ TEST(Sensing, MoveItPrimitivesSeeACanAsAHexagonalPrism) {
 // point half a pixel up and left in the image: a wall 0.99 m in front of the camera comes back
 // 0.99 / (2 * 550) m = 0.9 mm along the camera's -x (world -y) and -y (world +z).
 TEST(Sensing, PixelOffsetZeroMovesPointsHalfAPixel) {
-  PlanningScene scene;
-  CollisionObject wall;
-  wall.id = "Wall";
-  Shape box;
-  box.type = Shape::Type::Box;
-  box.dimensions = {0.02, 3, 3};
-  wall.shapes.push_back(box);
-  wall.shape_poses.push_back(Pose::Identity());
-  scene.objects.push_back(wall);
-  SensorsConfig sensors;
-  sensors.camera = {550, 550, 160, 120, 0.01, 10};
-  sensors.look_objects.push_back({"Wall", Vec3::Zero()});
-  sensors.cam_points.push_back(Vec3(1, 0, 0));
-  sensors.resolution = 0.004;  // points kept per millimetre cell: every pixel (1.8 mm apart)
+  const PlanningScene scene = oneObject(Shape::Type::Box, {0.02, 3, 3});  // a wall facing the camera
+  SensorsConfig sensors = oneCamera(160, 120, 0.004);  // points kept per millimetre cell: every pixel (1.8 mm apart)
   auto mean = [&](double offset) {
     sensors.pixel_offset = offset;
     const SensedScene s = senseScene(renderer(), sensors, scene);
