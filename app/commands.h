@@ -54,8 +54,8 @@ DatasetProfile profileDatasetFolder(const std::string& dir, const std::string& r
 
 /// Writes scene_sensedNNNN.yaml (and .pcd / .bt) beside every problem of a dataset folder that
 /// lacks one (`all`: every problem), with the sensors file given (empty: the manifest's), the
-/// cameras seeing primitives as `compat` says ("original": MoveIt's triangles; empty: the
-/// manifest's compat). Returns the number written.
+/// cameras as `compat` says ("original": the original's, originalCameras(); "mbm": mbm's own;
+/// empty: the manifest's compat). Returns the number written.
 int senseDatasetFolder(const std::string& dir, const std::string& sensors, bool pointcloud, bool octree, bool all,
                        const ResourceResolver& resolver, const std::string& compat = "");
 

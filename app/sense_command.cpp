@@ -63,9 +63,9 @@ CommandRun addSenseCommand(CLI::App& app, const GlobalOptions& global) {
   cmd->add_flag("--octree", o->octree, "Also scene_sensedNNNN.bt: the OctoMap in octomap's own format (octovis)");
   cmd->add_flag("--all", o->all, "Sense every problem again, not only those without a sensed scene");
   cmd->add_option("--compat", o->compat,
-                  "original: the cameras see curved primitives as the original's did, MoveIt's coarse triangles (a "
-                  "can as a hexagonal prism); mbm: as they are (default: the compat the dataset's config.yaml "
-                  "records, else mbm)");
+                  "original: cameras as the original's (curved primitives as MoveIt's coarse triangles, a can as a "
+                  "hexagonal prism; each pixel's depth at its corner, as gl_depth_sim); mbm: mbm's own (default: "
+                  "the compat the dataset's config.yaml records, else mbm)");
   cmd->add_flag("--timing", o->timing, "Print the time taken on stderr");
   return [o, &global]() {
     const auto t0 = std::chrono::steady_clock::now();
