@@ -346,22 +346,7 @@ RenderMeshPtr capsuleMesh(double length, double radius) {
 }
 
 RenderMeshPtr meshForShape(const Shape& shape, PrimitiveMeshes style) {
-  if (style == PrimitiveMeshes::MoveIt) switch (shape.type) {
-      case Shape::Type::Sphere:
-        return cached(numbersKey("moveit sphere", {dim(shape, 0)}), [&] { return makeMoveItSphere(dim(shape, 0)); });
-      case Shape::Type::Cylinder:
-        return cached(numbersKey("moveit cylinder", {dim(shape, 0), dim(shape, 1)}), [&] {
-          return makeCylinder(static_cast<float>(dim(shape, 0)), static_cast<float>(dim(shape, 1)),
-                              moveItCylinderSides(dim(shape, 1)));
-        });
-      case Shape::Type::Cone:
-        return cached(numbersKey("moveit cone", {dim(shape, 0), dim(shape, 1)}), [&] {
-          return makeCone(static_cast<float>(dim(shape, 0)), static_cast<float>(dim(shape, 1)),
-                          moveItConeSides(dim(shape, 1)));
-        });
-      default:
-        break;  // the same either way
-    }
+  const bool moveit = style == PrimitiveMeshes::MoveIt;
   switch (shape.type) {
     case Shape::Type::Box:
       return cached(numbersKey("box", {dim(shape, 0), dim(shape, 1), dim(shape, 2)}), [&] {
@@ -369,15 +354,21 @@ RenderMeshPtr meshForShape(const Shape& shape, PrimitiveMeshes style) {
                           static_cast<float>(dim(shape, 2))));
       });
     case Shape::Type::Sphere:
+      if (moveit)
+        return cached(numbersKey("moveit sphere", {dim(shape, 0)}), [&] { return makeMoveItSphere(dim(shape, 0)); });
       return cached(numbersKey("sphere", {dim(shape, 0)}), [&] { return makeSphere(static_cast<float>(dim(shape, 0))); });
-    case Shape::Type::Cylinder:
-      return cached(numbersKey("cylinder", {dim(shape, 0), dim(shape, 1)}), [&] {
-        return makeCylinder(static_cast<float>(dim(shape, 0)), static_cast<float>(dim(shape, 1)));
+    case Shape::Type::Cylinder: {
+      const int sides = moveit ? moveItCylinderSides(dim(shape, 1)) : kSegments;
+      return cached(numbersKey("cylinder", {dim(shape, 0), dim(shape, 1), double(sides)}), [&] {
+        return makeCylinder(static_cast<float>(dim(shape, 0)), static_cast<float>(dim(shape, 1)), sides);
       });
-    case Shape::Type::Cone:
-      return cached(numbersKey("cone", {dim(shape, 0), dim(shape, 1)}), [&] {
-        return makeCone(static_cast<float>(dim(shape, 0)), static_cast<float>(dim(shape, 1)));
+    }
+    case Shape::Type::Cone: {
+      const int sides = moveit ? moveItConeSides(dim(shape, 1)) : kSegments;
+      return cached(numbersKey("cone", {dim(shape, 0), dim(shape, 1), double(sides)}), [&] {
+        return makeCone(static_cast<float>(dim(shape, 0)), static_cast<float>(dim(shape, 1)), sides);
       });
+    }
     case Shape::Type::Plane:
       return cached(numbersKey("plane", {shape.plane[0], shape.plane[1], shape.plane[2], shape.plane[3]}),
                     [&] { return makePlane(shape.plane); });
